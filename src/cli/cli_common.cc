@@ -1,0 +1,53 @@
+#include "src/cli/cli_common.h"
+
+#include <sstream>
+
+#include "src/io/input_error.h"
+#include "src/io/scenario_json.h"
+
+namespace adrc::cli {
+
+ControllerKind ParseControllerOrThrow(const std::string& name, const std::string& what) {
+  ControllerKind kind;
+  if (ParseControllerKind(name, &kind)) return kind;
+  std::ostringstream os;
+  os << what << " = \"" << name << "\": unknown controller; allowed: ";
+  for (std::size_t i = 0; i < kControllerNames.size(); ++i) {
+    os << (i ? ", " : "") << kControllerNames[i];
+  }
+  throw InputError(os.str());
+}
+
+Scenario LoadScenarioForRun(const std::string& path,
+                            const std::optional<std::string>& controller) {
+  Scenario s = LoadScenarioFile(path);
+  if (controller) s.controller.kind = ParseControllerOrThrow(*controller, "--controller");
+  if (const std::string err = ValidateScenario(s); !err.empty()) {
+    throw InputError(path + ": " + err);
+  }
+  return s;
+}
+
+std::vector<ControllerKind> ParseControllerList(const std::string& list) {
+  std::vector<ControllerKind> kinds;
+  if (list == "all") {
+    for (std::size_t i = 0; i < kControllerNames.size(); ++i) {
+      kinds.push_back(static_cast<ControllerKind>(i));
+    }
+    return kinds;
+  }
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const ControllerKind k = ParseControllerOrThrow(item, "--controllers");
+    for (ControllerKind existing : kinds) {
+      if (existing == k) throw InputError("--controllers: \"" + item + "\" is listed twice");
+    }
+    kinds.push_back(k);
+  }
+  if (kinds.empty()) throw InputError("--controllers: the list is empty");
+  return kinds;
+}
+
+}  // namespace adrc::cli

@@ -1,0 +1,44 @@
+#pragma once
+// Pieces shared by the subcommands: loading a scenario with command-line overrides, parsing
+// controller lists, decimated traces, and the output directory.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/sim/closed_loop_simulator.h"
+
+namespace adrc::cli {
+
+/// Loads and validates a scenario file; `controller` (if given) replaces its controller.
+/// Throws InputError.
+Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller);
+
+/// "fuzzy-adrc,adrc" → kinds; "all" → every controller. Throws InputError naming the bad name.
+std::vector<ControllerKind> ParseControllerList(const std::string& list);
+
+/// Parses a controller name; throws InputError listing the allowed names.
+ControllerKind ParseControllerOrThrow(const std::string& name, const std::string& what);
+
+/// Forwards every `every`-th control step to another sink (figure data).
+class DecimatedTrace final : public TraceSink {
+ public:
+  DecimatedTrace(TraceSink* target, int every) : target_(target), every_(every) {}
+  void Append(const TraceRow& row) override {
+    if (count_++ % every_ == 0) target_->Append(row);
+  }
+
+ private:
+  TraceSink* target_;
+  int every_;
+  long count_ = 0;
+};
+
+/// The seed of run k of a comparison with base seed s: s + k (each run's disturbance stream is
+/// then keyed by Mix64(seed ^ stream constant), see counter_random.h).
+inline std::uint64_t ComparisonSeed(std::uint64_t base, int k) {
+  return base + static_cast<std::uint64_t>(k);
+}
+
+}  // namespace adrc::cli

@@ -1,0 +1,28 @@
+#pragma once
+// `adrc compare SCENARIO [--seeds N] [--seed S] [--controllers LIST] [--threads T] [--out DIR]`
+// Runs every controller on the same seeds S, S+1, …, S+N−1 (paired comparison), prints a table
+// of ITAE per channel (mean ± std, the best marked with *) and writes DIR/compare.json, the
+// figure data of the first seed per controller (DIR/figure-data/<controller>.csv, every 10th
+// control step) and the paper's figures 2–4 (DIR/figures/).
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace adrc::cli {
+
+struct CompareOptions {
+  std::string scenario;
+  int seeds = 8;
+  std::optional<std::uint64_t> seed;
+  std::string controllers = "all";
+  int threads = 0;  ///< 0 = all cores
+  std::string out = "out/compare";
+  bool no_figures = false;
+};
+
+void AddCompareCommand(CLI::App& app, CompareOptions* options);
+int RunCompare(const CompareOptions& options);
+
+}  // namespace adrc::cli

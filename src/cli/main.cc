@@ -1,0 +1,42 @@
+// adrc: command-line entry point. Each subcommand lives in src/cli/<name>_command.{h,cc}.
+//
+// Exit codes: 0 success; 1 usage error (bad flags); 2 bad input (file, field, value), reported
+// before any work; 3 the job ran but some simulation diverged (recorded in the results);
+// 4 internal error.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "adrc/version.h"
+#include "src/cli/compare_command.h"
+#include "src/cli/simulate_command.h"
+#include "src/io/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "adrc: tuning and optimization workbench for (fuzzy) active disturbance rejection control "
+      "of a wheeled mobile manipulator.\nSee README.md and docs/ for the model, the controllers "
+      "and the file formats."};
+  app.set_version_flag("--version", std::string(adrc::kVersion) + " (" + adrc::kGitCommit + ")");
+  app.require_subcommand(1);
+  adrc::cli::SimulateOptions simulate;
+  adrc::cli::CompareOptions compare;
+  adrc::cli::AddSimulateCommand(app, &simulate);
+  adrc::cli::AddCompareCommand(app, &compare);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (app.got_subcommand("simulate")) return adrc::cli::RunSimulate(simulate);
+    if (app.got_subcommand("compare")) return adrc::cli::RunCompare(compare);
+  } catch (const adrc::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 4;
+  }
+  return 1;
+}

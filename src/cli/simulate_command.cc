@@ -1,0 +1,100 @@
+#include "src/cli/simulate_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "src/cli/cli_common.h"
+#include "src/model/mobile_manipulator.h"
+#include "src/io/atomic_file.h"
+#include "src/io/run_result_json.h"
+#include "src/io/scenario_json.h"
+#include "src/io/trace_csv.h"
+#include "src/plot/gnuplot_figures.h"
+
+namespace adrc::cli {
+
+void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Run one closed loop and write result.json, trace.csv and figures");
+  cmd->add_option("scenario", o->scenario, "Scenario JSON file (e.g. scenarios/paper.json)")
+      ->required();
+  cmd->add_option("--controller", o->controller,
+                  "Controller to run instead of the scenario's: fuzzy-adrc, adrc, ladrc, ctc-pd");
+  cmd->add_option("--seed", o->seed, "Disturbance/noise seed (default: the scenario's seed)");
+  cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv (nor the figures)");
+  cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
+}
+
+int RunSimulate(const SimulateOptions& o) {
+  const Scenario scenario = LoadScenarioForRun(o.scenario, o.controller);
+  const std::uint64_t seed = o.seed.value_or(scenario.seed);
+  const std::filesystem::path out(o.out);
+  const std::string controller_name(ControllerName(scenario.controller.kind));
+
+  auto controller = MakeController(scenario.controller, scenario.nominal);
+  const auto t0 = std::chrono::steady_clock::now();
+  RunResult result;
+  const std::filesystem::path trace_path = out / "trace.csv";
+  if (o.no_trace) {
+    result = RunClosedLoop(scenario, *controller, seed);
+  } else {
+    AtomicFileWriter trace_file(trace_path);
+    CsvTraceWriter writer(trace_file.stream());
+    result = RunClosedLoop(scenario, *controller, seed, &writer);
+    trace_file.Commit();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json j = {{"schema", "adrc.result/1"},
+                      {"program", ProgramInfoJson()},
+                      {"controller", controller_name},
+                      {"scenario_file", o.scenario},
+                      {"scenario_hash", ScenarioHash(scenario)}};
+  j["run"] = RunResultToJson(result);
+  j["scenario"] = ScenarioToJson(scenario);
+  WriteFileAtomically(out / "result.json", DumpJson(j));
+
+  const RunMetrics& m = result.metrics;
+  std::printf("%s on %s, seed %llu: %s after %ld steps (%.3f s wall)\n", controller_name.c_str(),
+              scenario.name.c_str(), static_cast<unsigned long long>(seed),
+              std::string(RunStatusName(result.status)).c_str(), result.steps, wall);
+  if (result.status == RunStatus::kDiverged) {
+    std::printf("  diverged: %s\n", std::string(DivergenceReasonName(result.divergence)).c_str());
+  }
+  std::printf("  %-6s %12s %12s %12s %12s\n", "", "ITAE", "IAE", "RMS [m]", "max|e| [m]");
+  for (int i = 0; i < 4; ++i) {
+    const ChannelMetrics& c = m.channel[static_cast<std::size_t>(i)];
+    std::printf("  %-6s %12.5g %12.5g %12.5g %12.5g\n", kChannelNames[i], c.itae, c.iae, c.rms,
+                c.max_abs);
+  }
+  std::printf("  %-6s %12.5g %12.5g %12.5g %12.5g\n", "sum", m.sum.itae, m.sum.iae, m.sum.rms,
+              m.sum.max_abs);
+  std::printf("  control effort %.5g N²m²s, peak torque %.4g N·m, min σ(J) %.3g\n",
+              m.control_effort, m.peak_torque, m.jacobian_sigma_min);
+  std::printf("wrote %s\n", (out / "result.json").c_str());
+  if (!o.no_trace) {
+    std::printf("wrote %s\n", trace_path.c_str());
+    if (!o.no_figures) {
+      const std::filesystem::path fig = out / "figures";
+      std::filesystem::create_directories(fig);
+      const FigureFiles paths = PlotPlanarPaths(
+          trace_path.string(), (fig / "paths").string(),
+          controller_name + " on " + scenario.name + ": desired and actual paths");
+      const FigureFiles ex = PlotErrorComparison({{controller_name, trace_path.string()}}, "e_xa",
+                                                 "x error of the end effector [mm]",
+                                                 (fig / "error-x").string(),
+                                                 "End-effector x error (" + scenario.name + ")");
+      const FigureFiles ey = PlotErrorComparison({{controller_name, trace_path.string()}}, "e_ya",
+                                                 "y error of the end effector [mm]",
+                                                 (fig / "error-y").string(),
+                                                 "End-effector y error (" + scenario.name + ")");
+      std::printf("figures: %s, %s, %s (and .svg)\n", paths.png.c_str(), ex.png.c_str(),
+                  ey.png.c_str());
+    }
+  }
+  return result.status == RunStatus::kCompleted ? 0 : 3;
+}
+
+}  // namespace adrc::cli

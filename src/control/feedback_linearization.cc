@@ -1,0 +1,103 @@
+#include "src/control/feedback_linearization.h"
+
+#include "src/model/small_linear_solve.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace adrc {
+
+double SmallestSingularValue(const Eigen::Matrix4d& J) {
+  // Characteristic polynomial of G = JᵀJ: λ⁴ − e1 λ³ + e2 λ² − e3 λ + e4 (Newton's identities).
+  const Eigen::Matrix4d G = J.transpose() * J;
+  const Eigen::Matrix4d G2 = G * G;
+  const double p1 = G.trace();
+  const double p2 = G2.trace();
+  const double p3 = (G2.cwiseProduct(G.transpose())).sum();  // tr(G³) = Σ (G²)_ij G_ji
+  const double e1 = p1;
+  const double e2 = 0.5 * (e1 * p1 - p2);
+  const double e3 = (e2 * p1 - e1 * p2 + p3) / 3.0;
+  const double det = J.determinant();
+  const double e4 = det * det;
+  if (e4 <= 0.0 || e3 <= 0.0) return 0.0;
+  // All roots are real and ≥ 0. Laguerre's method from λ = 0 converges monotonically (and
+  // cubically) to the smallest root of a real-rooted polynomial; 2–4 iterations in practice.
+  double lambda = 0.0;
+  for (int it = 0; it < 20; ++it) {
+    const double f = (((lambda - e1) * lambda + e2) * lambda - e3) * lambda + e4;
+    if (f <= 0.0) break;
+    const double df = ((4.0 * lambda - 3.0 * e1) * lambda + 2.0 * e2) * lambda - e3;
+    const double ddf = (12.0 * lambda - 6.0 * e1) * lambda + 2.0 * e2;
+    const double g = df / f;
+    const double h = g * g - ddf / f;
+    const double root = std::sqrt(std::max(0.0, 3.0 * (4.0 * h - g * g)));
+    // Step towards larger λ: g < 0 left of the smallest root, so use the denominator g − root.
+    const double step = -4.0 / (g - root);
+    if (!(step > 0.0)) break;
+    lambda += step;
+    if (step <= 1e-15 * lambda) break;
+  }
+  return std::sqrt(std::max(lambda, 0.0));
+}
+
+Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4d& b) {
+  // J = [Pa A; P 0] (rows x_a, y_a, x_c, y_c; columns wheels, joints): the platform point C
+  // depends on the wheels only, so J x = b splits into two 2×2 solves (Cramer's rule).
+  const double det_p = J(2, 0) * J(3, 1) - J(2, 1) * J(3, 0);
+  const double w0 = (b[2] * J(3, 1) - J(2, 1) * b[3]) / det_p;
+  const double w1 = (J(2, 0) * b[3] - b[2] * J(3, 0)) / det_p;
+  const double r0 = b[0] - J(0, 0) * w0 - J(0, 1) * w1;
+  const double r1 = b[1] - J(1, 0) * w0 - J(1, 1) * w1;
+  const double det_a = J(0, 2) * J(1, 3) - J(0, 3) * J(1, 2);
+  return Eigen::Vector4d(w0, w1, (r0 * J(1, 3) - J(0, 3) * r1) / det_a,
+                         (J(0, 2) * r1 - r0 * J(1, 2)) / det_a);
+}
+
+void FeedbackLinearization::Prepare(const Vec5<double>& q, const Eigen::Vector4d& v,
+                                    LinearizationPoint* point) const {
+  const ConfigurationTrig<double> trig = ComputeTrig(q);
+  const TaskKinematics<double> kin = ComputeTaskKinematics(model_, q, v, trig);
+  point->task_position = kin.position;
+  point->jacobian = kin.jacobian;
+  point->task_velocity.noalias() = kin.jacobian * v;
+  point->jacobian_rate_times_v = kin.jacobian_rate_times_v;
+  point->dynamics = ComputeReducedDynamics(model_, trig, v);
+  point->sigma_min = SmallestSingularValue(point->jacobian);
+}
+
+LinearizationResult FeedbackLinearization::Torque(const LinearizationPoint& point,
+                                                  const Eigen::Vector4d& u) const {
+  const Eigen::Matrix4d& J = point.jacobian;
+  const Eigen::Vector4d rhs = u - point.jacobian_rate_times_v;
+  Eigen::Vector4d vdot;
+  const double eps = options_.dls_threshold;
+  if (point.sigma_min < eps) {
+    const double ratio = point.sigma_min / eps;
+    const double damping2 =
+        options_.dls_max_damping * options_.dls_max_damping * (1.0 - ratio * ratio);
+    Eigen::Matrix4d JJt = J * J.transpose();
+    JJt.diagonal().array() += damping2;
+    vdot.noalias() = J.transpose() * JJt.llt().solve(rhs);
+  } else {
+    vdot = SolveTaskJacobian(J, rhs);
+  }
+  LinearizationResult out;
+  out.torque.noalias() = point.dynamics.mass * vdot;
+  out.torque += point.dynamics.bias;
+  for (int i = 0; i < 4; ++i) {
+    const double lim = options_.torque_limit[static_cast<std::size_t>(i)];
+    if (out.torque[i] > lim) {
+      out.torque[i] = lim;
+      out.saturated = true;
+    } else if (out.torque[i] < -lim) {
+      out.torque[i] = -lim;
+      out.saturated = true;
+    }
+  }
+  if (out.saturated) vdot = SolveSpd4<double>(point.dynamics.mass, out.torque - point.dynamics.bias);
+  out.u_applied.noalias() = J * vdot;
+  out.u_applied += point.jacobian_rate_times_v;
+  return out;
+}
+
+}  // namespace adrc

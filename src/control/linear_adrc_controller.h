@@ -1,0 +1,37 @@
+#pragma once
+// Linear ADRC with bandwidth parameterization (Gao 2003), the industry-standard baseline.
+//
+// Per channel i, every control period:
+//   ESO:  discrete current estimator of ż = A z + B u + L (y − z1), B = [0, b0, 0]ᵀ, with its
+//         three discrete poles at e^{−ω_o h} (the discrete twin of L = [3ω_o, 3ω_o², ω_o³]ᵀ)
+//   u  = (ω_c² (X_d − z1) + 2ω_c (Ẋ_d − z2) + Ẍ_d − z3) / b0
+// followed by the same feedback linearization as every controller. Only the position is fed
+// to the observer (the standard form); z2 is its velocity estimate.
+
+#include <array>
+
+#include "src/control/controller.h"
+#include "src/control/extended_state_observer.h"
+#include "src/control/feedback_linearization.h"
+
+namespace adrc {
+
+class LinearAdrcController final : public Controller {
+ public:
+  LinearAdrcController(const ControllerConfig& config, const ModelParams& nominal);
+  ControllerKind kind() const override { return ControllerKind::kLadrc; }
+  void Reset(const ControllerInput& first) override;
+  void Compute(const ControllerInput& in, ControllerOutput* out) override;
+
+ private:
+  struct Channel {
+    ExtendedStateObserver eso;
+    double kp = 0.0, kd = 0.0, b0 = 1.0;
+  };
+  FeedbackLinearization linearization_;
+  std::array<Channel, 4> channels_;
+  LinearizationPoint point_;
+  Eigen::Vector4d last_u_applied_ = Eigen::Vector4d::Zero();
+};
+
+}  // namespace adrc

@@ -1,0 +1,423 @@
+#include "src/io/json_reader.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+namespace adrc {
+
+namespace {
+
+const nlohmann::json& EmptyJsonObject() {
+  static const nlohmann::json empty = nlohmann::json::object();
+  return empty;
+}
+
+std::string TypeArticle(const nlohmann::json& v) {
+  switch (v.type()) {
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    default:
+      return "a number";
+  }
+}
+
+bool IsIdentifier(std::string_view key) {
+  if (key.empty()) return false;
+  if (!(std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_')) return false;
+  return std::all_of(key.begin(), key.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
+
+std::string Lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Removes nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
+std::string ParseErrorDetail(const std::string& what) {
+  std::string s = what;
+  if (const auto p = s.find("] "); s.rfind("[json.exception.", 0) == 0 && p != std::string::npos) {
+    s = s.substr(p + 2);
+  }
+  if (s.rfind("parse error", 0) == 0) {
+    if (const auto p = s.find(": "); p != std::string::npos) s = s.substr(p + 2);
+  }
+  return s;
+}
+
+}  // namespace
+
+// ---- NumberRange ----
+
+bool NumberRange::Contains(double x) const {
+  if (!std::isfinite(x)) return false;
+  if (lo_inclusive ? x < lo : x <= lo) return false;
+  if (hi_inclusive ? x > hi : x >= hi) return false;
+  return true;
+}
+
+std::string NumberRange::Describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (!has_lo && !has_hi) return "must be a finite number";
+  if (has_lo && !has_hi)
+    return std::string("must be ") + (lo_inclusive ? ">= " : "> ") + FormatNumber(lo);
+  if (!has_lo && has_hi)
+    return std::string("must be ") + (hi_inclusive ? "<= " : "< ") + FormatNumber(hi);
+  return std::string("must be in ") + (lo_inclusive ? "[" : "(") + FormatNumber(lo) + ", " +
+         FormatNumber(hi) + (hi_inclusive ? "]" : ")");
+}
+
+// ---- free functions ----
+
+std::string FormatNumber(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  // nlohmann prints the shortest representation that reads back as the same double.
+  std::string s = nlohmann::json(x).dump();
+  // Integral values print as "3.0"; "3" reads better in messages.
+  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
+  return s;
+}
+
+std::string FormatJsonForMessage(const nlohmann::json& value) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) {
+    return FormatNumber(value.get<double>());
+  }
+  std::string s = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  constexpr std::size_t kMax = 60;
+  if (s.size() > kMax) {
+    std::size_t cut = kMax - 3;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
+    s = s.substr(0, cut) + "...";
+  }
+  return s;
+}
+
+std::string JsonKeyPath(const std::string& parent, std::string_view key) {
+  if (IsIdentifier(key)) return parent + "." + std::string(key);
+  return parent + "[" + nlohmann::json(std::string(key)).dump() + "]";
+}
+
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[n][m];
+}
+
+std::string ClosestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::string w = Lower(word);
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const std::string& c : candidates) {
+    const std::size_t dist = EditDistance(w, Lower(c));
+    // Within 2 edits, and not more edits than half the candidate (so that "x" is not
+    // "suggested" for "b").
+    const std::size_t limit = std::min<std::size_t>(2, std::max<std::size_t>(1, c.size() / 2));
+    if (dist <= limit && dist < best_distance) {
+      best = c;
+      best_distance = dist;
+    }
+  }
+  return best;
+}
+
+std::pair<std::size_t, std::size_t> LineColumnOfByte(std::string_view text, std::size_t byte) {
+  // `byte` counts the characters read, the offending one included: index byte − 1.
+  const std::size_t end = std::min(byte == 0 ? 0 : byte - 1, text.size());
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source) {
+  // Duplicate keys are found with the parser callback, which sees every key as it is read.
+  struct Frame {
+    bool is_object = false;
+    std::string key;        // the current key (objects)
+    std::size_t index = 0;  // the current element (arrays)
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> stack;
+  auto path_of_top = [&stack]() {
+    std::string path = "$";
+    for (std::size_t i = 0; i + 1 < stack.size(); ++i) {
+      path = stack[i].is_object ? JsonKeyPath(path, stack[i].key)
+                                : path + "[" + std::to_string(stack[i].index) + "]";
+    }
+    return path;
+  };
+  auto element_done = [&stack]() {
+    if (!stack.empty() && !stack.back().is_object) ++stack.back().index;
+  };
+  const nlohmann::json::parser_callback_t callback =
+      [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using Event = nlohmann::json::parse_event_t;
+        switch (event) {
+          case Event::object_start:
+            stack.push_back(Frame{true, {}, 0, {}});
+            break;
+          case Event::array_start:
+            stack.push_back(Frame{false, {}, 0, {}});
+            break;
+          case Event::key: {
+            Frame& top = stack.back();
+            top.key = parsed.get<std::string>();
+            if (!top.keys.insert(top.key).second) {
+              throw InputError(Prefix(source) + JsonKeyPath(path_of_top(), top.key) +
+                               ": duplicate key (a key may appear only once in an object)");
+            }
+            break;
+          }
+          case Event::object_end:
+          case Event::array_end:
+            stack.pop_back();
+            element_done();
+            break;
+          case Event::value:
+            element_done();
+            break;
+        }
+        return true;
+      };
+  try {
+    return nlohmann::json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true,
+                                 /*ignore_comments=*/false);
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto [line, column] = LineColumnOfByte(text, e.byte);
+    throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     ": JSON syntax error: " + ParseErrorDetail(e.what()));
+  }
+}
+
+std::string ReadTextFile(const std::filesystem::path& path, std::string_view what) {
+  auto fail = [&](int err) {
+    throw InputError(path.string() + ": cannot read " + std::string(what) + ": " +
+                     std::strerror(err));
+  };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(errno);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+    const int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
+    ::close(fd);
+    fail(err);
+  }
+  std::string out;
+  char buffer[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      fail(err);
+    }
+    if (n == 0) break;
+    out.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return out;
+}
+
+// ---- JsonNode ----
+
+void JsonNode::Fail(std::string_view what) const {
+  throw InputError(Prefix(*source_) + path_ + " = " + FormatJsonForMessage(*value_) + ": " +
+                   std::string(what));
+}
+
+double JsonNode::CheckedNumber(const NumberRange& range, std::optional<double> null_value) const {
+  if (value_->is_null() && null_value) return *null_value;
+  if (!value_->is_number()) {
+    Fail("must be a number" + std::string(null_value ? " or null" : "") + ", not " +
+         TypeArticle(*value_));
+  }
+  const double x = value_->get<double>();
+  if (!range.Contains(x)) Fail(range.Describe());
+  return x;
+}
+
+double JsonNode::Number(const NumberRange& range) const {
+  return CheckedNumber(range, std::nullopt);
+}
+
+double JsonNode::NullableNumber(const NumberRange& range, double null_value) const {
+  return CheckedNumber(range, null_value);
+}
+
+bool JsonNode::Bool() const {
+  if (!value_->is_boolean()) Fail("must be true or false, not " + TypeArticle(*value_));
+  return value_->get<bool>();
+}
+
+std::string JsonNode::String() const {
+  if (!value_->is_string()) Fail("must be a string, not " + TypeArticle(*value_));
+  return value_->get<std::string>();
+}
+
+std::uint64_t JsonNode::Uint64() const {
+  if (value_->is_number_unsigned()) return value_->get<std::uint64_t>();
+  if (value_->is_number_integer() && value_->get<std::int64_t>() >= 0) {
+    return static_cast<std::uint64_t>(value_->get<std::int64_t>());
+  }
+  Fail("must be an integer in [0, 18446744073709551615]");
+}
+
+long long JsonNode::Integer(long long lo, long long hi) const {
+  const std::string allowed =
+      "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (value_->is_number_unsigned()) {
+    const std::uint64_t u = value_->get<std::uint64_t>();
+    if (hi < 0 || u > static_cast<std::uint64_t>(hi)) Fail(allowed);
+    return static_cast<long long>(u);
+  }
+  if (!value_->is_number_integer()) Fail(allowed);
+  const long long v = value_->get<long long>();
+  if (v < lo || v > hi) Fail(allowed);
+  return v;
+}
+
+std::size_t JsonNode::ArraySize(std::size_t min_size, std::size_t max_size) const {
+  auto describe = [&]() {
+    if (min_size == max_size) return "must be an array of " + std::to_string(min_size);
+    if (max_size == std::numeric_limits<std::size_t>::max()) {
+      return "must be an array of at least " + std::to_string(min_size);
+    }
+    return "must be an array of " + std::to_string(min_size) + " to " + std::to_string(max_size);
+  };
+  if (!value_->is_array()) Fail(describe() + " elements, not " + TypeArticle(*value_));
+  const std::size_t n = value_->size();
+  if (n < min_size || n > max_size) {
+    Fail(describe() + " elements (got " + std::to_string(n) + ")");
+  }
+  return n;
+}
+
+JsonNode JsonNode::Element(std::size_t i) const {
+  return JsonNode((*value_)[i], path_ + "[" + std::to_string(i) + "]", *source_);
+}
+
+JsonObjectReader JsonNode::Object() const { return JsonObjectReader(*this); }
+
+// ---- JsonObjectReader ----
+
+JsonObjectReader::JsonObjectReader(JsonNode node) : node_(std::move(node)) {
+  if (!node_.value().is_object())
+    node_.Fail("must be an object, not " + TypeArticle(node_.value()));
+}
+
+JsonObjectReader JsonObjectReader::Empty(std::string path, const std::string& source) {
+  return JsonObjectReader(JsonNode(EmptyJsonObject(), std::move(path), source));
+}
+
+bool JsonObjectReader::Contains(std::string_view key) const {
+  return node_.value().contains(std::string(key));
+}
+
+std::optional<JsonNode> JsonObjectReader::Get(std::string_view key) {
+  Allow(key);
+  const auto it = node_.value().find(std::string(key));
+  if (it == node_.value().end()) return std::nullopt;
+  return JsonNode(*it, KeyPath(key), node_.source());
+}
+
+JsonNode JsonObjectReader::Required(std::string_view key, std::string_view hint) {
+  std::optional<JsonNode> node = Get(key);
+  if (!node) {
+    std::string msg = Prefix(node_.source()) + KeyPath(key) + ": missing required key";
+    if (!hint.empty()) msg += " (" + std::string(hint) + ")";
+    throw InputError(msg);
+  }
+  return *node;
+}
+
+bool JsonObjectReader::Read(std::string_view key, double* out, const NumberRange& range) {
+  const std::optional<JsonNode> node = Get(key);
+  if (!node) return false;
+  *out = node->Number(range);
+  return true;
+}
+
+bool JsonObjectReader::Read(std::string_view key, bool* out) {
+  const std::optional<JsonNode> node = Get(key);
+  if (!node) return false;
+  *out = node->Bool();
+  return true;
+}
+
+bool JsonObjectReader::Read(std::string_view key, std::string* out) {
+  const std::optional<JsonNode> node = Get(key);
+  if (!node) return false;
+  *out = node->String();
+  return true;
+}
+
+bool JsonObjectReader::Read(std::string_view key, std::uint64_t* out) {
+  const std::optional<JsonNode> node = Get(key);
+  if (!node) return false;
+  *out = node->Uint64();
+  return true;
+}
+
+JsonObjectReader JsonObjectReader::Object(std::string_view key) {
+  const std::optional<JsonNode> node = Get(key);
+  if (!node) return Empty(KeyPath(key), node_.source());
+  return node->Object();
+}
+
+void JsonObjectReader::Finish() const {
+  for (const auto& [key, value] : node_.value().items()) {
+    if (allowed_.count(key) != 0) continue;
+    const std::vector<std::string> allowed(allowed_.begin(), allowed_.end());
+    std::string what = "unknown key";
+    if (const std::string suggestion = ClosestMatch(key, allowed); !suggestion.empty()) {
+      what += " (did you mean \"" + suggestion + "\"?)";
+    }
+    if (allowed.empty()) {
+      what += "; this object takes no keys";
+    } else {
+      what += "; allowed keys here:";
+      for (std::size_t i = 0; i < allowed.size(); ++i) what += (i ? ", " : " ") + allowed[i];
+    }
+    JsonNode(value, KeyPath(key), node_.source()).Fail(what);
+  }
+}
+
+}  // namespace adrc

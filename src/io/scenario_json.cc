@@ -1,0 +1,671 @@
+#include "src/io/scenario_json.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include "src/io/json_reader.h"
+
+namespace adrc {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr std::array<const char*, kChannels> kChannelKeys = {"x_a", "y_a", "x_c", "y_c"};
+constexpr std::array<const char*, 7> kTermNames = {"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
+constexpr const char* kLinearPlusSine = "linear_plus_sine";
+constexpr const char* kSampled = "sampled";
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
+
+// Same rule as ValidateScenario: a / b is a whole number n >= 1 (to 1e-6 in n).
+bool IsWholeMultiple(double a, double b) {
+  const double n = a / b;
+  return std::isfinite(n) && n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+void ReadModel(JsonObjectReader& obj, ModelParams* p) {
+  const NumberRange positive = NumberRange::Positive();
+  const NumberRange non_negative = NumberRange::NonNegative();
+  obj.Read("m0", &p->m0, positive);
+  obj.Read("m1", &p->m1, positive);
+  obj.Read("m2", &p->m2, positive);
+  obj.Read("l1", &p->l1, non_negative);
+  obj.Read("l2", &p->l2, positive);
+  obj.Read("J0", &p->J0, positive);
+  obj.Read("J1", &p->J1, positive);
+  obj.Read("J2", &p->J2, positive);
+  obj.Read("r", &p->r, positive);
+  obj.Read("b", &p->b, positive);
+  obj.Read("d", &p->d, positive);
+  obj.Read("g", &p->g, non_negative);
+  obj.Read("viscous", &p->viscous, non_negative, ArrayForm::kScalarOrArray);
+  obj.Finish();
+  // Backstop for any rule of the model beyond the per-field ranges above.
+  if (const std::string err = ValidateModelParameters(*p); !err.empty()) {
+    throw InputError(Prefix(obj.node().source()) + obj.path() + "." + err);
+  }
+}
+
+void ReadSineChannel(JsonObjectReader& obj, SineChannel* c) {
+  obj.Read("offset", &c->offset);
+  obj.Read("slope", &c->slope);
+  obj.Read("amplitude", &c->amplitude);
+  obj.Read("frequency", &c->frequency);
+  obj.Read("phase", &c->phase);
+  obj.Finish();
+}
+
+void ReadInlineKnots(const JsonNode& knots, SampledTrajectory* out) {
+  const std::size_t n = knots.ArraySize(2);
+  out->time.clear();
+  out->position.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const JsonNode row = knots.Element(k);
+    row.ArraySize(5, 5);
+    const JsonNode time = row.Element(0);
+    const double t = time.Number();
+    if (k > 0 && !(t > out->time.back())) {
+      time.Fail("must be greater than the previous knot's time " + FormatNumber(out->time.back()) +
+                " (time must be strictly increasing)");
+    }
+    Eigen::Vector4d x;
+    for (int i = 0; i < kChannels; ++i)
+      x[i] = row.Element(static_cast<std::size_t>(i) + 1).Number();
+    out->time.push_back(t);
+    out->position.push_back(x);
+  }
+  if (const std::string err = out->Prepare(); !err.empty()) knots.Fail(err);
+}
+
+TaskTrajectory ReadTrajectory(JsonObjectReader& obj, const std::string& base_dir) {
+  TaskTrajectory t;
+  std::string type = kLinearPlusSine;
+  if (const auto node = obj.Get("type")) {
+    type = node->String();
+    if (type != kLinearPlusSine && type != kSampled) {
+      node->Fail(std::string("unknown trajectory type; allowed: \"") + kLinearPlusSine + "\", \"" +
+                 kSampled + "\"");
+    }
+  }
+  if (type == kLinearPlusSine) {
+    t.kind = TaskTrajectory::Kind::kLinearPlusSine;
+    for (std::size_t i = 0; i < kChannels; ++i) {
+      JsonObjectReader channel = obj.Object(kChannelKeys[i]);
+      ReadSineChannel(channel, &t.sine[i]);
+    }
+    obj.Finish();
+    return t;
+  }
+  t.kind = TaskTrajectory::Kind::kSampled;
+  const std::optional<JsonNode> csv = obj.Get("csv");
+  const std::optional<JsonNode> knots = obj.Get("knots");
+  if (csv && knots) knots->Fail("give either \"csv\" (a file) or \"knots\" (inline), not both");
+  if (!csv && !knots) {
+    throw InputError(Prefix(obj.node().source()) + obj.path() +
+                     ": a sampled trajectory needs \"csv\" (a file) or \"knots\" (inline)");
+  }
+  if (csv) {
+    const std::string relative = csv->String();
+    if (relative.empty()) csv->Fail("must be a file path");
+    std::filesystem::path path(relative);
+    if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+    path = path.lexically_normal();
+    try {
+      LoadTrajectoryCsv(path.string(), &t.sampled);
+    } catch (const InputError& e) {
+      csv->Fail(e.what());
+    }
+    t.source = path.string();
+  } else {
+    obj.Read("source", &t.source);
+    ReadInlineKnots(*knots, &t.sampled);
+  }
+  obj.Finish();
+  return t;
+}
+
+InitialStateConfig ReadInitialState(JsonObjectReader& obj) {
+  InitialStateConfig s;
+  obj.Read("from_reference", &s.from_reference);
+  if (const auto heading = obj.Get("heading")) {
+    s.heading =
+        heading->NullableNumber(NumberRange::Finite(), std::numeric_limits<double>::quiet_NaN());
+  }
+  obj.Read("q", &s.q, NumberRange::Finite(), ArrayForm::kArrayOnly);
+  obj.Read("v", &s.v, NumberRange::Finite(), ArrayForm::kArrayOnly);
+  obj.Finish();
+  return s;
+}
+
+DisturbanceConfig ReadDisturbance(JsonObjectReader& obj) {
+  DisturbanceConfig d;
+  obj.Read("enabled", &d.enabled);
+  obj.Read("amplitude", &d.amplitude, NumberRange::NonNegative(), ArrayForm::kScalarOrArray);
+  obj.Read("hold_interval", &d.hold_interval, NumberRange::Positive());
+  obj.Finish();
+  return d;
+}
+
+MeasurementNoiseConfig ReadNoise(JsonObjectReader& obj) {
+  MeasurementNoiseConfig n;
+  obj.Read("enabled", &n.enabled);
+  obj.Read("q_sigma", &n.q_sigma, NumberRange::NonNegative(), ArrayForm::kScalarOrArray);
+  obj.Read("v_sigma", &n.v_sigma, NumberRange::NonNegative(), ArrayForm::kScalarOrArray);
+  obj.Finish();
+  return n;
+}
+
+SimulationConfig ReadSimulation(JsonObjectReader& obj) {
+  SimulationConfig s;
+  obj.Read("duration", &s.duration, NumberRange::Positive());
+  obj.Read("plant_step", &s.plant_step, NumberRange::Positive());
+  obj.Read("divergence_bound", &s.divergence_bound, NumberRange::Positive());
+  obj.Finish();
+  return s;
+}
+
+// One per-channel leaf: a scalar (all channels) or 4 values, in channel order.
+template <typename S>
+void ReadChannelField(JsonObjectReader& obj, std::string_view key, PerChannel<S>* channels,
+                      double S::*field, const NumberRange& range) {
+  std::array<double, kChannels> values;
+  for (std::size_t i = 0; i < kChannels; ++i) values[i] = (*channels)[i].*field;
+  if (obj.Read(key, &values, range, ArrayForm::kScalarOrArray)) {
+    for (std::size_t i = 0; i < kChannels; ++i) (*channels)[i].*field = values[i];
+  }
+}
+
+void ReadRuleTable(const JsonNode& node, FuzzyRuleTable* table) {
+  node.ArraySize(7, 7);
+  for (std::size_t i = 0; i < 7; ++i) {
+    const JsonNode row = node.Element(i);
+    row.ArraySize(7, 7);
+    for (std::size_t j = 0; j < 7; ++j) {
+      const JsonNode cell = row.Element(j);
+      const json& v = cell.value();
+      int term = 99;
+      if (v.is_string()) {
+        const std::string name = v.get<std::string>();
+        for (std::size_t m = 0; m < kTermNames.size(); ++m) {
+          if (name == kTermNames[m]) term = static_cast<int>(m) - 3;
+        }
+      } else if (v.is_number_integer()) {
+        const long long k =
+            v.is_number_unsigned()
+                ? static_cast<long long>(std::min<std::uint64_t>(v.get<std::uint64_t>(), 99))
+                : v.get<long long>();
+        if (k >= -3 && k <= 3) term = static_cast<int>(k);
+      }
+      if (term == 99) {
+        cell.Fail("must be a term name NB, NM, NS, ZO, PS, PM, PB or its index -3 ... 3");
+      }
+      (*table)[i][j] = term;
+    }
+  }
+}
+
+ControllerConfig ReadController(JsonObjectReader& obj) {
+  ControllerConfig c;
+  const NumberRange positive = NumberRange::Positive();
+  const NumberRange non_negative = NumberRange::NonNegative();
+  const std::string& source = obj.node().source();
+
+  if (const auto name_node = obj.Get("name")) {
+    const std::string name = name_node->String();
+    if (!ParseControllerKind(name, &c.kind)) {
+      std::vector<std::string> names(kControllerNames.begin(), kControllerNames.end());
+      std::string what = "unknown controller";
+      if (const std::string s = ClosestMatch(name, names); !s.empty()) {
+        what += " (did you mean \"" + s + "\"?)";
+      }
+      what += "; allowed:";
+      for (std::size_t i = 0; i < names.size(); ++i) what += (i ? ", \"" : " \"") + names[i] + "\"";
+      name_node->Fail(what);
+    }
+  }
+  obj.Read("sample_time", &c.sample_time, positive);
+
+  {
+    JsonObjectReader lin = obj.Object("linearization");
+    lin.Read("dls_threshold", &c.linearization.dls_threshold, non_negative);
+    lin.Read("dls_max_damping", &c.linearization.dls_max_damping, non_negative);
+    lin.Read("torque_limit", &c.linearization.torque_limit, positive, ArrayForm::kScalarOrArray,
+             kInf);
+    lin.Finish();
+  }
+  {
+    JsonObjectReader adrc = obj.Object("adrc");
+    {
+      JsonObjectReader eso = adrc.Object("eso");
+      auto& g = c.adrc.eso;
+      ReadChannelField(eso, "gamma1", &g, &EsoGains::gamma1, positive);
+      ReadChannelField(eso, "gamma2", &g, &EsoGains::gamma2, positive);
+      ReadChannelField(eso, "gamma3", &g, &EsoGains::gamma3, positive);
+      ReadChannelField(eso, "eta1", &g, &EsoGains::eta1, non_negative);
+      ReadChannelField(eso, "eta2", &g, &EsoGains::eta2, non_negative);
+      eso.Finish();
+      for (std::size_t i = 0; i < kChannels; ++i) {
+        if (!(g[i].eta1 > 0.0 || g[i].eta2 > 0.0)) {
+          throw InputError(Prefix(source) + eso.path() + ": channel " + kChannelKeys[i] +
+                           ": eta1 = 0 and eta2 = 0: at least one must be > 0 (otherwise z3 is "
+                           "never corrected)");
+        }
+      }
+    }
+    {
+      JsonObjectReader fb = adrc.Object("feedback");
+      auto& g = c.adrc.feedback;
+      using F = NonlinearFeedbackGains;
+      ReadChannelField(fb, "b1", &g, &F::b1, non_negative);
+      ReadChannelField(fb, "b2", &g, &F::b2, non_negative);
+      ReadChannelField(fb, "theta1", &g, &F::theta1, NumberRange::Open(0.0, 1.0));
+      ReadChannelField(fb, "delta1", &g, &F::delta1, positive);
+      ReadChannelField(fb, "theta2", &g, &F::theta2, NumberRange::Open(0.0, 1.0));
+      ReadChannelField(fb, "delta2", &g, &F::delta2, positive);
+      fb.Finish();
+    }
+    {
+      JsonObjectReader fz = adrc.Object("fuzzy");
+      auto& g = c.adrc.fuzzy;
+      using F = FuzzyChannelParams;
+      ReadChannelField(fz, "ke", &g, &F::ke, positive);
+      ReadChannelField(fz, "kec", &g, &F::kec, positive);
+      ReadChannelField(fz, "kb1", &g, &F::kb1, non_negative);
+      ReadChannelField(fz, "kb2", &g, &F::kb2, non_negative);
+      ReadChannelField(fz, "input_shape", &g, &F::input_shape, positive);
+      ReadChannelField(fz, "output_shape", &g, &F::output_shape, positive);
+      fz.Finish();
+    }
+    {
+      JsonObjectReader rules = adrc.Object("rules");
+      if (const auto t = rules.Get("delta_b1")) ReadRuleTable(*t, &c.adrc.rules.delta_b1);
+      if (const auto t = rules.Get("delta_b2")) ReadRuleTable(*t, &c.adrc.rules.delta_b2);
+      rules.Finish();
+    }
+    adrc.Finish();
+  }
+  {
+    JsonObjectReader l = obj.Object("ladrc");
+    ReadChannelField(l, "omega_o", &c.ladrc, &LadrcChannelGains::omega_o, positive);
+    ReadChannelField(l, "omega_c", &c.ladrc, &LadrcChannelGains::omega_c, positive);
+    ReadChannelField(l, "b0", &c.ladrc, &LadrcChannelGains::b0, positive);
+    l.Finish();
+  }
+  {
+    JsonObjectReader p = obj.Object("ctc_pd");
+    ReadChannelField(p, "kp", &c.ctc_pd, &CtcPdChannelGains::kp, non_negative);
+    ReadChannelField(p, "kd", &c.ctc_pd, &CtcPdChannelGains::kd, non_negative);
+    p.Finish();
+  }
+  obj.Finish();
+  // Backstop: the controller's own validation (paths relative to the controller object).
+  if (const std::string err = ValidateControllerConfig(c); !err.empty()) {
+    throw InputError(Prefix(source) + obj.path() + "." + err);
+  }
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+json NumberOrNull(double x) { return std::isinf(x) && x > 0 ? json(nullptr) : json(x); }
+
+// A scalar when all elements are the same, else the array. +inf is written as null when
+// `inf_as_null` (torque limits).
+template <std::size_t N>
+json ScalarOrArray(const std::array<double, N>& a, bool inf_as_null = false) {
+  auto one = [&](double x) { return inf_as_null ? NumberOrNull(x) : json(x); };
+  if (std::all_of(a.begin(), a.end(), [&](double x) { return SameBits(x, a[0]); })) {
+    return one(a[0]);
+  }
+  json out = json::array();
+  for (double x : a) out.push_back(one(x));
+  return out;
+}
+
+template <std::size_t N>
+json Array(const std::array<double, N>& a) {
+  json out = json::array();
+  for (double x : a) out.push_back(x);
+  return out;
+}
+
+template <typename S>
+json ChannelField(const PerChannel<S>& channels, double S::*field) {
+  std::array<double, kChannels> values;
+  for (std::size_t i = 0; i < kChannels; ++i) values[i] = channels[i].*field;
+  return ScalarOrArray(values);
+}
+
+json ModelToJson(const ModelParams& p) {
+  return json{{"m0", p.m0},
+              {"m1", p.m1},
+              {"m2", p.m2},
+              {"l1", p.l1},
+              {"l2", p.l2},
+              {"J0", p.J0},
+              {"J1", p.J1},
+              {"J2", p.J2},
+              {"r", p.r},
+              {"b", p.b},
+              {"d", p.d},
+              {"g", p.g},
+              {"viscous", ScalarOrArray(p.viscous)}};
+}
+
+json TrajectoryToJson(const TaskTrajectory& t) {
+  json out;
+  if (t.kind == TaskTrajectory::Kind::kLinearPlusSine) {
+    out["type"] = kLinearPlusSine;
+    for (std::size_t i = 0; i < kChannels; ++i) {
+      const SineChannel& c = t.sine[i];
+      out[kChannelKeys[i]] = json{{"offset", c.offset},
+                                  {"slope", c.slope},
+                                  {"amplitude", c.amplitude},
+                                  {"frequency", c.frequency},
+                                  {"phase", c.phase}};
+    }
+    return out;
+  }
+  out["type"] = kSampled;
+  out["source"] = t.source;
+  json knots = json::array();
+  for (std::size_t k = 0; k < t.sampled.time.size(); ++k) {
+    const Eigen::Vector4d& x = t.sampled.position[k];
+    knots.push_back(json::array({t.sampled.time[k], x[0], x[1], x[2], x[3]}));
+  }
+  out["knots"] = std::move(knots);
+  return out;
+}
+
+json RuleTableToJson(const FuzzyRuleTable& table) {
+  json out = json::array();
+  for (const auto& row : table) {
+    json r = json::array();
+    for (int term : row) {
+      if (term >= -3 && term <= 3) {
+        r.push_back(kTermNames[static_cast<std::size_t>(term + 3)]);
+      } else {
+        r.push_back(term);  // invalid; written as is so that the reader reports it
+      }
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+json ControllerToJson(const ControllerConfig& c) {
+  json out;
+  out["name"] = std::string(kControllerNames[static_cast<std::size_t>(c.kind)]);
+  out["sample_time"] = c.sample_time;
+  out["linearization"] = {
+      {"dls_threshold", c.linearization.dls_threshold},
+      {"dls_max_damping", c.linearization.dls_max_damping},
+      {"torque_limit", ScalarOrArray(c.linearization.torque_limit, /*inf_as_null=*/true)}};
+  const auto& e = c.adrc.eso;
+  const auto& f = c.adrc.feedback;
+  const auto& z = c.adrc.fuzzy;
+  out["adrc"] = {{"eso",
+                  {{"gamma1", ChannelField(e, &EsoGains::gamma1)},
+                   {"gamma2", ChannelField(e, &EsoGains::gamma2)},
+                   {"gamma3", ChannelField(e, &EsoGains::gamma3)},
+                   {"eta1", ChannelField(e, &EsoGains::eta1)},
+                   {"eta2", ChannelField(e, &EsoGains::eta2)}}},
+                 {"feedback",
+                  {{"b1", ChannelField(f, &NonlinearFeedbackGains::b1)},
+                   {"b2", ChannelField(f, &NonlinearFeedbackGains::b2)},
+                   {"theta1", ChannelField(f, &NonlinearFeedbackGains::theta1)},
+                   {"delta1", ChannelField(f, &NonlinearFeedbackGains::delta1)},
+                   {"theta2", ChannelField(f, &NonlinearFeedbackGains::theta2)},
+                   {"delta2", ChannelField(f, &NonlinearFeedbackGains::delta2)}}},
+                 {"fuzzy",
+                  {{"ke", ChannelField(z, &FuzzyChannelParams::ke)},
+                   {"kec", ChannelField(z, &FuzzyChannelParams::kec)},
+                   {"kb1", ChannelField(z, &FuzzyChannelParams::kb1)},
+                   {"kb2", ChannelField(z, &FuzzyChannelParams::kb2)},
+                   {"input_shape", ChannelField(z, &FuzzyChannelParams::input_shape)},
+                   {"output_shape", ChannelField(z, &FuzzyChannelParams::output_shape)}}},
+                 {"rules",
+                  {{"delta_b1", RuleTableToJson(c.adrc.rules.delta_b1)},
+                   {"delta_b2", RuleTableToJson(c.adrc.rules.delta_b2)}}}};
+  out["ladrc"] = {{"omega_o", ChannelField(c.ladrc, &LadrcChannelGains::omega_o)},
+                  {"omega_c", ChannelField(c.ladrc, &LadrcChannelGains::omega_c)},
+                  {"b0", ChannelField(c.ladrc, &LadrcChannelGains::b0)}};
+  out["ctc_pd"] = {{"kp", ChannelField(c.ctc_pd, &CtcPdChannelGains::kp)},
+                   {"kd", ChannelField(c.ctc_pd, &CtcPdChannelGains::kd)}};
+  return out;
+}
+
+// CSV helpers.
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
+std::vector<std::string_view> SplitCommas(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(
+        Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+}  // namespace
+
+// -----------------------------------------------------------------------------------------------
+
+void LoadTrajectoryCsv(const std::string& path, SampledTrajectory* out) {
+  static constexpr std::array<std::string_view, 5> kColumns = {"t", "x_a", "y_a", "x_c", "y_c"};
+  std::string text = ReadTextFile(path, "trajectory CSV");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
+  auto fail = [&](std::size_t line, const std::string& what) {
+    throw InputError(path + ":" + std::to_string(line) + ": " + what);
+  };
+  out->time.clear();
+  out->position.clear();
+  out->second_derivative.clear();
+  bool have_header = false;
+  std::size_t line_number = 0, start = 0;
+  while (start <= text.size()) {
+    const std::size_t newline = text.find('\n', start);
+    const std::string_view raw = std::string_view(text).substr(
+        start, newline == std::string::npos ? std::string::npos : newline - start);
+    start = newline == std::string::npos ? text.size() + 1 : newline + 1;
+    ++line_number;
+    const std::string_view line = Trim(raw);
+    if (line.empty()) continue;
+    const std::vector<std::string_view> fields = SplitCommas(line);
+    if (!have_header) {
+      bool ok = fields.size() == kColumns.size();
+      for (std::size_t i = 0; ok && i < kColumns.size(); ++i) ok = fields[i] == kColumns[i];
+      if (!ok) {
+        fail(line_number,
+             "header must be \"t,x_a,y_a,x_c,y_c\", got \"" + std::string(line) + "\"");
+      }
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != kColumns.size()) {
+      fail(line_number, "expected 5 comma-separated values (t,x_a,y_a,x_c,y_c), got " +
+                            std::to_string(fields.size()));
+    }
+    std::array<double, 5> v{};
+    for (std::size_t i = 0; i < kColumns.size(); ++i) {
+      const std::string_view f = fields[i];
+      const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v[i]);
+      if (f.empty() || ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v[i])) {
+        fail(line_number, "column " + std::string(kColumns[i]) + " = \"" + std::string(f) +
+                              "\": must be a finite number");
+      }
+    }
+    if (!out->time.empty() && !(v[0] > out->time.back())) {
+      fail(line_number, "t = " + FormatNumber(v[0]) + ": must be greater than the previous t = " +
+                            FormatNumber(out->time.back()) + " (time must be strictly increasing)");
+    }
+    out->time.push_back(v[0]);
+    out->position.emplace_back(v[1], v[2], v[3], v[4]);
+  }
+  if (!have_header) fail(1, "empty file: expected the header \"t,x_a,y_a,x_c,y_c\"");
+  if (out->time.size() < 2) {
+    throw InputError(path + ": a sampled trajectory needs at least 2 data rows, got " +
+                     std::to_string(out->time.size()));
+  }
+  if (const std::string err = out->Prepare(); !err.empty()) throw InputError(path + ": " + err);
+}
+
+Scenario ScenarioFromJson(const json& j, const std::string& base_dir) {
+  return ScenarioFromJson(j, base_dir, std::string());
+}
+
+Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std::string& source) {
+  const std::string prefix = Prefix(source);
+  JsonObjectReader root(JsonNode(j, "$", source));
+
+  // The schema first: a file of another format or version is not worth reading further.
+  const JsonNode schema =
+      root.Required("schema", std::string("must be \"") + kScenarioSchema + "\"");
+  if (!schema.value().is_string() || schema.value().get<std::string>() != kScenarioSchema) {
+    schema.Fail(std::string("unsupported schema; this build reads \"") + kScenarioSchema + "\"");
+  }
+  // Unknown top-level keys next (a misspelt section would otherwise be silently defaulted).
+  for (const char* key : {"name", "description", "seed", "plant", "nominal_model", "trajectory",
+                          "initial_state", "disturbance", "noise", "simulation", "controller"}) {
+    root.Allow(key);
+  }
+  root.Finish();
+
+  Scenario s;
+  root.Read("name", &s.name);
+  root.Read("description", &s.description);
+  root.Read("seed", &s.seed);
+  {
+    JsonObjectReader plant = root.Object("plant");
+    ReadModel(plant, &s.plant);
+  }
+  s.nominal = s.plant;  // the keys given in nominal_model override the plant's values
+  {
+    JsonObjectReader nominal = root.Object("nominal_model");
+    ReadModel(nominal, &s.nominal);
+  }
+  {
+    JsonObjectReader trajectory = root.Object("trajectory");
+    s.trajectory = ReadTrajectory(trajectory, base_dir);
+  }
+  {
+    JsonObjectReader initial = root.Object("initial_state");
+    s.initial_state = ReadInitialState(initial);
+  }
+  {
+    JsonObjectReader disturbance = root.Object("disturbance");
+    s.disturbance = ReadDisturbance(disturbance);
+  }
+  {
+    JsonObjectReader noise = root.Object("noise");
+    s.noise = ReadNoise(noise);
+  }
+  {
+    JsonObjectReader simulation = root.Object("simulation");
+    s.simulation = ReadSimulation(simulation);
+  }
+  {
+    JsonObjectReader controller = root.Object("controller");
+    s.controller = ReadController(controller);
+  }
+
+  // Consistency between sections.
+  const double hp = s.simulation.plant_step, hc = s.controller.sample_time;
+  if (!IsWholeMultiple(hc, hp)) {
+    throw InputError(
+        prefix + "$.controller.sample_time = " + FormatNumber(hc) +
+        ": must be a whole multiple (>= 1) of $.simulation.plant_step = " + FormatNumber(hp));
+  }
+  if (!IsWholeMultiple(s.disturbance.hold_interval, hp)) {
+    throw InputError(
+        prefix + "$.disturbance.hold_interval = " + FormatNumber(s.disturbance.hold_interval) +
+        ": must be a whole multiple (>= 1) of $.simulation.plant_step = " + FormatNumber(hp));
+  }
+  if (!IsWholeMultiple(s.simulation.duration, hc)) {
+    throw InputError(
+        prefix + "$.simulation.duration = " + FormatNumber(s.simulation.duration) +
+        ": must be a whole multiple (>= 1) of $.controller.sample_time = " + FormatNumber(hc));
+  }
+  // Backstop: the simulator's own consistency rules (e.g. the reference within the arm's reach).
+  if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(prefix + err);
+  return s;
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  const std::string text = ReadTextFile(path, "scenario file");
+  const json j = ParseJsonStrict(text, path);
+  const std::filesystem::path p(path);
+  Scenario s = ScenarioFromJson(j, p.parent_path().string(), path);
+  if (s.name.empty()) s.name = p.stem().string();
+  return s;
+}
+
+json ScenarioToJson(const Scenario& s) {
+  json out;
+  out["schema"] = kScenarioSchema;
+  out["name"] = s.name;
+  out["description"] = s.description;
+  out["seed"] = s.seed;
+  out["plant"] = ModelToJson(s.plant);
+  out["nominal_model"] = ModelToJson(s.nominal);
+  out["trajectory"] = TrajectoryToJson(s.trajectory);
+  const InitialStateConfig& is = s.initial_state;
+  out["initial_state"] = {{"from_reference", is.from_reference},
+                          {"heading", std::isnan(is.heading) ? json(nullptr) : json(is.heading)},
+                          {"q", Array(is.q)},
+                          {"v", Array(is.v)}};
+  out["disturbance"] = {{"enabled", s.disturbance.enabled},
+                        {"amplitude", ScalarOrArray(s.disturbance.amplitude)},
+                        {"hold_interval", s.disturbance.hold_interval}};
+  out["noise"] = {{"enabled", s.noise.enabled},
+                  {"q_sigma", ScalarOrArray(s.noise.q_sigma)},
+                  {"v_sigma", ScalarOrArray(s.noise.v_sigma)}};
+  out["simulation"] = {{"duration", s.simulation.duration},
+                       {"plant_step", s.simulation.plant_step},
+                       {"divergence_bound", s.simulation.divergence_bound}};
+  out["controller"] = ControllerToJson(s.controller);
+  return out;
+}
+
+std::string ScenarioHash(const Scenario& scenario) {
+  const std::string text = ScenarioToJson(scenario).dump();
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace adrc

@@ -1,0 +1,79 @@
+#include "src/io/trace_csv.h"
+
+#include <charconv>
+
+namespace adrc {
+
+const std::vector<std::string>& TraceColumnNames() {
+  static const std::vector<std::string> names = [] {
+    const char* ch[4] = {"xa", "ya", "xc", "yc"};
+    std::vector<std::string> n = {"t",    "q_xc", "q_yc", "q_phi", "q_theta1", "q_theta2",
+                                  "v_wl", "v_wr", "v_j1", "v_j2"};
+    for (const char* prefix : {"X_", "Xd_", "dXd_", "ddXd_", "e_"}) {
+      for (const char* c : ch) n.push_back(std::string(prefix) + c);
+    }
+    for (const char* c : ch) {
+      for (const char* z : {"z1_", "z2_", "z3_"}) n.push_back(std::string(z) + c);
+    }
+    for (const char* c : ch) n.push_back(std::string("u_") + c);
+    for (const char* t : {"tau_l", "tau_r", "tau_1", "tau_2", "F_x", "F_y"}) n.push_back(t);
+    for (const char* c : ch) {
+      n.push_back(std::string("b1_") + c);
+      n.push_back(std::string("b2_") + c);
+    }
+    n.push_back("sigma_min_J");
+    n.push_back("saturated");
+    return n;
+  }();
+  return names;
+}
+
+CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) {
+  const auto& names = TraceColumnNames();
+  for (std::size_t i = 0; i < names.size(); ++i) out_ << (i ? "," : "") << names[i];
+  out_ << '\n';
+  line_.reserve(4096);
+}
+
+namespace {
+
+// Shortest representation that round-trips (std::to_chars without precision).
+void AppendNumber(std::string* line, double x) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), x);
+  if (!line->empty()) line->push_back(',');
+  line->append(buf, res.ptr);
+}
+
+template <typename Vec>
+void AppendAll(std::string* line, const Vec& v) {
+  for (int i = 0; i < v.size(); ++i) AppendNumber(line, v[i]);
+}
+
+}  // namespace
+
+void CsvTraceWriter::Append(const TraceRow& r) {
+  line_.clear();
+  AppendNumber(&line_, r.time);
+  AppendAll(&line_, r.state.q);
+  AppendAll(&line_, r.state.v);
+  AppendAll(&line_, r.task);
+  AppendAll(&line_, r.reference.position);
+  AppendAll(&line_, r.reference.velocity);
+  AppendAll(&line_, r.reference.acceleration);
+  AppendAll(&line_, r.error);
+  for (int i = 0; i < 4; ++i) AppendAll(&line_, r.control.eso_state.row(i));
+  AppendAll(&line_, r.control.u);
+  AppendAll(&line_, r.control.torque);
+  AppendAll(&line_, r.disturbance);
+  for (int i = 0; i < 4; ++i) {
+    AppendNumber(&line_, r.control.b1[i]);
+    AppendNumber(&line_, r.control.b2[i]);
+  }
+  AppendNumber(&line_, r.control.jacobian_sigma_min);
+  line_ += r.control.saturated ? ",1" : ",0";
+  line_.push_back('\n');
+  out_ << line_;
+}
+
+}  // namespace adrc

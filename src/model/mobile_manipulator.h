@@ -1,0 +1,431 @@
+#pragma once
+// Kinematics and Lagrange dynamics of the differential-drive platform with a turret (link 1,
+// yaw about z at the platform's centre of mass C) and a pitching link 2. Full derivation in
+// docs/model.md; the symbols here are the ones used there.
+//
+//   q = [x_c, y_c, φ, θ1, θ2]ᵀ ∈ R⁵        generalized coordinates (m, m, rad, rad, rad)
+//   v = [θ̇_l, θ̇_r, θ̇1, θ̇2]ᵀ ∈ R⁴          wheel and joint rates (rad/s)
+//   X = [x_a, y_a, x_c, y_c]ᵀ ∈ R⁴          task coordinates (m)
+//   q̇ = S(q) v,   A(q) q̇ = 0 with A = [−sin φ, cos φ, −d, 0, 0]          (paper eqs. 1, 2, 4)
+//   Ẋ = J(q) v                                                           (paper eq. 5)
+//   Mr(q) v̇ + h(q, v) = τ + J_aᵀ F,
+//     Mr = Sᵀ M S,   h = Sᵀ (M Ṡ v + c(q, q̇)) + Sᵀ G + F_v v                (paper eq. 3 projected)
+// with M the 5×5 inertia matrix, c = C(q, q̇) q̇ the Coriolis/centrifugal vector, G gravity,
+// τ = [τ_l, τ_r, τ1, τ2] (so Sᵀ B = I), F the external force on the end effector and J_a the
+// first two rows of J.
+//
+// Every function is a small free function templated on the scalar, so `double` and `ceres::Jet`
+// run the same code. All sizes are fixed; nothing allocates.
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "src/model/model_parameters.h"
+
+namespace adrc {
+
+template <typename T>
+using Vec2 = Eigen::Matrix<T, 2, 1>;
+template <typename T>
+using Vec4 = Eigen::Matrix<T, 4, 1>;
+template <typename T>
+using Vec5 = Eigen::Matrix<T, 5, 1>;
+template <typename T>
+using Mat4 = Eigen::Matrix<T, 4, 4>;
+template <typename T>
+using Mat5 = Eigen::Matrix<T, 5, 5>;
+template <typename T>
+using Mat54 = Eigen::Matrix<T, 5, 4>;
+
+/// Indices into q, v and X.
+enum QIndex { kXc = 0, kYc = 1, kPhi = 2, kTheta1 = 3, kTheta2 = 4 };
+enum VIndex { kWheelLeft = 0, kWheelRight = 1, kJoint1 = 2, kJoint2 = 3 };
+enum XIndex { kXa = 0, kYa = 1, kXcTask = 2, kYcTask = 3 };
+
+/// Names of the task channels, in X order.
+inline constexpr const char* kChannelNames[4] = {"x_a", "y_a", "x_c", "y_c"};
+
+/// sin/cos of the configuration's angles, computed once and shared by the fast functions
+/// (ψ = φ + θ1 by the angle-addition formulas).
+template <typename T>
+struct ConfigurationTrig {
+  T cphi, sphi, c1, s1, c2, s2, cpsi, spsi;
+};
+
+template <typename T>
+ConfigurationTrig<T> ComputeTrig(const Vec5<T>& q) {
+  using std::cos;
+  using std::sin;
+  ConfigurationTrig<T> t;
+  t.cphi = cos(q[kPhi]);
+  t.sphi = sin(q[kPhi]);
+  t.c1 = cos(q[kTheta1]);
+  t.s1 = sin(q[kTheta1]);
+  t.c2 = cos(q[kTheta2]);
+  t.s2 = sin(q[kTheta2]);
+  t.cpsi = t.cphi * t.c1 - t.sphi * t.s1;
+  t.spsi = t.sphi * t.c1 + t.cphi * t.s1;
+  return t;
+}
+
+/// Nonholonomic constraint row A(q) (1×5): A q̇ = 0.
+template <typename T>
+Eigen::Matrix<T, 1, 5> ConstraintMatrix(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<T, 1, 5> a;
+  a << -sin(q[kPhi]), cos(q[kPhi]), -p.d, T(0), T(0);
+  return a;
+}
+
+/// S(q) (5×4), a basis of the null space of A(q): q̇ = S v.
+///   ẋ_c = V cos φ − d ω sin φ,  ẏ_c = V sin φ + d ω cos φ,  φ̇ = ω,
+///   V = r (θ̇_l + θ̇_r) / 2,  ω = r (θ̇_r − θ̇_l) / (2b).
+template <typename T>
+Mat54<T> VelocityMap(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(q[kPhi]), s = sin(q[kPhi]);
+  const T hv = p.r / T(2);               // ∂V/∂θ̇_{l,r}
+  const T hw = p.r / (T(2) * p.b);       // ∂ω/∂θ̇_r = −∂ω/∂θ̇_l
+  Mat54<T> S = Mat54<T>::Zero();
+  S(0, 0) = hv * c + p.d * hw * s;
+  S(0, 1) = hv * c - p.d * hw * s;
+  S(1, 0) = hv * s - p.d * hw * c;
+  S(1, 1) = hv * s + p.d * hw * c;
+  S(2, 0) = -hw;
+  S(2, 1) = hw;
+  S(3, 2) = T(1);
+  S(4, 3) = T(1);
+  return S;
+}
+
+/// Platform forward speed V and yaw rate ω from the wheel rates.
+template <typename T>
+Vec2<T> PlatformTwist(const ModelParameters<T>& p, const Vec4<T>& v) {
+  return Vec2<T>(p.r * (v[kWheelLeft] + v[kWheelRight]) / T(2),
+                 p.r * (v[kWheelRight] - v[kWheelLeft]) / (T(2) * p.b));
+}
+
+/// Ṡ(q, q̇) v (5): the part of q̈ that does not depend on v̇.
+template <typename T>
+Vec5<T> VelocityMapRateTimesV(const ModelParameters<T>& p, const Vec5<T>& q, const Vec4<T>& v) {
+  using std::cos;
+  using std::sin;
+  const Vec2<T> tw = PlatformTwist(p, v);
+  const T V = tw[0], w = tw[1];
+  const T c = cos(q[kPhi]), s = sin(q[kPhi]);
+  Vec5<T> out = Vec5<T>::Zero();
+  out[0] = -V * w * s - p.d * w * w * c;
+  out[1] = V * w * c - p.d * w * w * s;
+  return out;
+}
+
+/// Inertia matrix M(q) (5×5), symmetric positive definite:
+///   T = ½ q̇ᵀ M q̇ = ½ m (ẋ² + ẏ²) + ½ J0 φ̇² + ½ Iψ ψ̇² + ½ I2 θ̇2²
+///       + K [−sin θ2 θ̇2 (ẋ cos ψ + ẏ sin ψ) + cos θ2 ψ̇ (−ẋ sin ψ + ẏ cos ψ)],
+/// m = m0 + m1 + m2, ψ = φ + θ1, K = m2 l2/2, I2 = J2 + m2 l2²/4, Iψ = J1 + I2 cos² θ2.
+template <typename T>
+Mat5<T> InertiaMatrix(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::cos;
+  using std::sin;
+  const T m = p.m0 + p.m1 + p.m2;
+  const T a = p.l2 / T(2);
+  const T K = p.m2 * a;
+  const T I2 = p.J2 + p.m2 * a * a;
+  const T psi = q[kPhi] + q[kTheta1];
+  const T cp = cos(psi), sp = sin(psi), c2 = cos(q[kTheta2]), s2 = sin(q[kTheta2]);
+  const T Ipsi = p.J1 + I2 * c2 * c2;
+  Mat5<T> M = Mat5<T>::Zero();
+  M(0, 0) = m;
+  M(1, 1) = m;
+  M(0, 2) = M(2, 0) = M(0, 3) = M(3, 0) = -K * c2 * sp;
+  M(1, 2) = M(2, 1) = M(1, 3) = M(3, 1) = K * c2 * cp;
+  M(0, 4) = M(4, 0) = -K * s2 * cp;
+  M(1, 4) = M(4, 1) = -K * s2 * sp;
+  M(2, 2) = p.J0 + Ipsi;
+  M(2, 3) = M(3, 2) = Ipsi;
+  M(3, 3) = Ipsi;
+  M(4, 4) = I2;
+  return M;
+}
+
+/// Coriolis and centrifugal vector c(q, q̇) = C(q, q̇) q̇ (5), from Lagrange's equations of T:
+///   c_x = −K cos θ2 cos ψ (θ̇2² + ψ̇²) + 2K sin θ2 sin ψ ψ̇ θ̇2
+///   c_y = −K cos θ2 sin ψ (θ̇2² + ψ̇²) − 2K sin θ2 cos ψ ψ̇ θ̇2
+///   c_φ = c_θ1 = −2 I2 cos θ2 sin θ2 θ̇2 ψ̇,   c_θ2 = I2 cos θ2 sin θ2 ψ̇².
+template <typename T>
+Vec5<T> CoriolisVector(const ModelParameters<T>& p, const Vec5<T>& q, const Vec5<T>& qd) {
+  using std::cos;
+  using std::sin;
+  const T a = p.l2 / T(2);
+  const T K = p.m2 * a;
+  const T I2 = p.J2 + p.m2 * a * a;
+  const T psi = q[kPhi] + q[kTheta1];
+  const T cp = cos(psi), sp = sin(psi), c2 = cos(q[kTheta2]), s2 = sin(q[kTheta2]);
+  const T psid = qd[kPhi] + qd[kTheta1];
+  const T t2d = qd[kTheta2];
+  const T sq = t2d * t2d + psid * psid;
+  Vec5<T> c;
+  c[0] = -K * c2 * cp * sq + T(2) * K * s2 * sp * psid * t2d;
+  c[1] = -K * c2 * sp * sq - T(2) * K * s2 * cp * psid * t2d;
+  c[2] = T(-2) * I2 * c2 * s2 * t2d * psid;
+  c[3] = c[2];
+  c[4] = I2 * c2 * s2 * psid * psid;
+  return c;
+}
+
+/// Gravity vector G(q) = ∂U/∂q (5), U = m2 g (l1 + l2/2 sin θ2).
+template <typename T>
+Vec5<T> GravityVector(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::cos;
+  Vec5<T> G = Vec5<T>::Zero();
+  G[kTheta2] = p.m2 * p.g * (p.l2 / T(2)) * cos(q[kTheta2]);
+  return G;
+}
+
+/// Task coordinates X(q) = [x_a, y_a, x_c, y_c]:
+///   x_a = x_c + l2 cos θ2 cos ψ,  y_a = y_c + l2 cos θ2 sin ψ.
+template <typename T>
+Vec4<T> TaskPosition(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::cos;
+  using std::sin;
+  const T psi = q[kPhi] + q[kTheta1];
+  const T reach = p.l2 * cos(q[kTheta2]);
+  return Vec4<T>(q[kXc] + reach * cos(psi), q[kYc] + reach * sin(psi), q[kXc], q[kYc]);
+}
+
+/// Task Jacobian J(q) (4×4): Ẋ = J v.
+///   |det J| = (r² d / 2b) · l2² |sin θ2 cos θ2|: singular at θ2 = 0 and θ2 = ±90° (arm vertical).
+template <typename T>
+Mat4<T> TaskJacobian(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::cos;
+  using std::sin;
+  const Mat54<T> S = VelocityMap(p, q);
+  const T psi = q[kPhi] + q[kTheta1];
+  const T cp = cos(psi), sp = sin(psi), c2 = cos(q[kTheta2]), s2 = sin(q[kTheta2]);
+  // ∂(x_a, y_a)/∂ψ and ∂(x_a, y_a)/∂θ2.
+  const T dxa_dpsi = -p.l2 * c2 * sp, dya_dpsi = p.l2 * c2 * cp;
+  const T dxa_dt2 = -p.l2 * s2 * cp, dya_dt2 = -p.l2 * s2 * sp;
+  Mat4<T> J;
+  for (int k = 0; k < 2; ++k) {  // wheel columns: platform translation plus the yaw of the arm.
+    J(0, k) = S(0, k) + dxa_dpsi * S(2, k);
+    J(1, k) = S(1, k) + dya_dpsi * S(2, k);
+    J(2, k) = S(0, k);
+    J(3, k) = S(1, k);
+  }
+  J(0, 2) = dxa_dpsi;
+  J(1, 2) = dya_dpsi;
+  J(0, 3) = dxa_dt2;
+  J(1, 3) = dya_dt2;
+  J(2, 2) = J(2, 3) = J(3, 2) = J(3, 3) = T(0);
+  return J;
+}
+
+/// J̇(q, v) v (4): the task acceleration at v̇ = 0, so that Ẍ = J v̇ + J̇ v.
+template <typename T>
+Vec4<T> TaskJacobianRateTimesV(const ModelParameters<T>& p, const Vec5<T>& q, const Vec4<T>& v) {
+  using std::cos;
+  using std::sin;
+  const Vec5<T> sdv = VelocityMapRateTimesV(p, q, v);
+  const Vec2<T> tw = PlatformTwist(p, v);
+  const T psi = q[kPhi] + q[kTheta1];
+  const T cp = cos(psi), sp = sin(psi), c2 = cos(q[kTheta2]), s2 = sin(q[kTheta2]);
+  const T psid = tw[1] + v[kJoint1];
+  const T t2d = v[kJoint2];
+  const T sq = t2d * t2d + psid * psid;
+  const T ax = p.l2 * (-c2 * cp * sq + T(2) * s2 * sp * t2d * psid);
+  const T ay = p.l2 * (-c2 * sp * sq - T(2) * s2 * cp * t2d * psid);
+  return Vec4<T>(sdv[0] + ax, sdv[1] + ay, sdv[0], sdv[1]);
+}
+
+/// X, J and J̇ v together, sharing the trigonometry (the controller needs all three each step).
+template <typename T>
+struct TaskKinematics {
+  Vec4<T> position;             ///< X(q)
+  Mat4<T> jacobian;             ///< J(q)
+  Vec4<T> jacobian_rate_times_v;  ///< J̇ v
+};
+
+template <typename T>
+TaskKinematics<T> ComputeTaskKinematics(const ModelParameters<T>& p, const Vec5<T>& q,
+                                        const Vec4<T>& v, const ConfigurationTrig<T>& trig) {
+  const T cphi = trig.cphi, sphi = trig.sphi;
+  const T cp = trig.cpsi, sp = trig.spsi, c2 = trig.c2, s2 = trig.s2;
+  const T hv = p.r / T(2), hw = p.r / (T(2) * p.b);
+  TaskKinematics<T> k;
+  const T reach = p.l2 * c2;
+  k.position << q[kXc] + reach * cp, q[kYc] + reach * sp, q[kXc], q[kYc];
+  // Platform columns: ∂(ẋ_c, ẏ_c, φ̇)/∂(θ̇_l, θ̇_r).
+  const T sx[2] = {hv * cphi + p.d * hw * sphi, hv * cphi - p.d * hw * sphi};
+  const T sy[2] = {hv * sphi - p.d * hw * cphi, hv * sphi + p.d * hw * cphi};
+  const T sw[2] = {-hw, hw};
+  const T dxa_dpsi = -reach * sp, dya_dpsi = reach * cp;
+  const T dxa_dt2 = -p.l2 * s2 * cp, dya_dt2 = -p.l2 * s2 * sp;
+  Mat4<T>& J = k.jacobian;
+  for (int c = 0; c < 2; ++c) {
+    J(0, c) = sx[c] + dxa_dpsi * sw[c];
+    J(1, c) = sy[c] + dya_dpsi * sw[c];
+    J(2, c) = sx[c];
+    J(3, c) = sy[c];
+  }
+  J(0, 2) = dxa_dpsi;
+  J(1, 2) = dya_dpsi;
+  J(0, 3) = dxa_dt2;
+  J(1, 3) = dya_dt2;
+  J(2, 2) = J(2, 3) = J(3, 2) = J(3, 3) = T(0);
+  // J̇ v: platform part Ṡ v, arm part from ρ̈ at zero joint accelerations.
+  const T V = hv * (v[0] + v[1]);
+  const T w = hw * (v[1] - v[0]);
+  const T psid = w + v[kJoint1];
+  const T t2d = v[kJoint2];
+  const T sq = t2d * t2d + psid * psid;
+  const T ax_c = -V * w * sphi - p.d * w * w * cphi;
+  const T ay_c = V * w * cphi - p.d * w * w * sphi;
+  const T ax = p.l2 * (-c2 * cp * sq + T(2) * s2 * sp * t2d * psid);
+  const T ay = p.l2 * (-c2 * sp * sq - T(2) * s2 * cp * t2d * psid);
+  k.jacobian_rate_times_v << ax_c + ax, ay_c + ay, ax_c, ay_c;
+  return k;
+}
+
+template <typename T>
+TaskKinematics<T> ComputeTaskKinematics(const ModelParameters<T>& p, const Vec5<T>& q,
+                                        const Vec4<T>& v) {
+  return ComputeTaskKinematics(p, q, v, ComputeTrig(q));
+}
+
+/// The reduced (constraint-free) dynamics in v: Mr v̇ + h = τ + J_aᵀ F.
+template <typename T>
+struct ReducedDynamics {
+  Mat4<T> mass;  ///< Mr = Sᵀ M S (4×4, SPD)
+  Vec4<T> bias;  ///< h = Sᵀ (M Ṡ v + c) + Sᵀ G + F_v v (4)
+};
+
+/// Reference implementation straight from the definition (full 5×5 M, S, c): slow, used by
+/// the tests to check the fast body-frame form below.
+template <typename T>
+ReducedDynamics<T> ComputeReducedDynamicsReference(const ModelParameters<T>& p, const Vec5<T>& q,
+                                                   const Vec4<T>& v) {
+  const Mat54<T> S = VelocityMap(p, q);
+  const Mat5<T> M = InertiaMatrix(p, q);
+  const Vec5<T> qd = S * v;
+  const Eigen::Matrix<T, 4, 5> StM = S.transpose() * M;
+  ReducedDynamics<T> out;
+  out.mass.noalias() = StM * S;
+  out.bias.noalias() = StM * VelocityMapRateTimesV(p, q, v);
+  out.bias.noalias() += S.transpose() * (CoriolisVector(p, q, qd) + GravityVector(p, q));
+  for (int i = 0; i < 4; ++i) out.bias[i] += p.viscous[static_cast<std::size_t>(i)] * v[i];
+  return out;
+}
+
+/// The same quantities, fast: Mr and h do not depend on (x_c, y_c, φ) (the plane's translations
+/// and rotations are symmetries), so they are evaluated in the platform frame (φ = 0, ψ = θ1)
+/// and in quasi-velocities w = [V, ω, θ̇1, θ̇2] = T v, T = [r/2 r/2 0 0; −r/2b r/2b 0 0; 0 0 1 0;
+/// 0 0 0 1], where S_w = ∂q̇/∂w at φ = 0 is constant and sparse:
+///   Mr_w = S_wᵀ M S_w,   h_w = S_wᵀ (M Ṡ_w w + c + G),   Mr = Tᵀ Mr_w T,  h = Tᵀ h_w + F_v v.
+/// Only sin/cos of θ1 and θ2 are needed. If `force_body` is given (the end-effector force in
+/// the platform frame, F_b = R(φ)ᵀ F), also returns J_aᵀ F in `force_torque`.
+template <typename T>
+ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p,
+                                          const ConfigurationTrig<T>& trig, const Vec4<T>& v,
+                                          const Vec2<T>* force_body = nullptr,
+                                          Vec4<T>* force_torque = nullptr) {
+  const T c1 = trig.c1, s1 = trig.s1;
+  const T c2 = trig.c2, s2 = trig.s2;
+  const T m = p.m0 + p.m1 + p.m2;
+  const T a = p.l2 / T(2);
+  const T K = p.m2 * a;
+  const T I2 = p.J2 + p.m2 * a * a;
+  const T Ipsi = p.J1 + I2 * c2 * c2;
+  const T hv = p.r / T(2);
+  const T hw = p.r / (T(2) * p.b);
+  const T V = hv * (v[0] + v[1]);
+  const T w = hw * (v[1] - v[0]);
+  const T psid = w + v[2];
+  const T t2d = v[3];
+  const T d = p.d;
+  // Non-zero entries of M at ψ = θ1 that couple the platform with the arm.
+  const T Mxpsi = -K * c2 * s1, Mypsi = K * c2 * c1;
+  const T Mxt2 = -K * s2 * c1, Myt2 = -K * s2 * s1;
+  // Mr_w = S_wᵀ M S_w, S_w columns: x ; d·y + φ ; θ1 ; θ2.
+  Mat4<T> Mw;
+  Mw(0, 0) = m;
+  Mw(0, 1) = Mxpsi;
+  Mw(0, 2) = Mxpsi;
+  Mw(0, 3) = Mxt2;
+  Mw(1, 1) = d * d * m + T(2) * d * Mypsi + p.J0 + Ipsi;
+  Mw(1, 2) = d * Mypsi + Ipsi;
+  Mw(1, 3) = d * Myt2;
+  Mw(2, 2) = Ipsi;
+  Mw(2, 3) = T(0);
+  Mw(3, 3) = I2;
+  // a = M Ṡ_w w + c + G at φ = 0, with Ṡ_w w = [−d ω², V ω, 0, 0, 0].
+  const T ax0 = -d * w * w, ay0 = V * w;
+  const T sq = t2d * t2d + psid * psid;
+  const T cx = -K * c2 * c1 * sq + T(2) * K * s2 * s1 * psid * t2d;
+  const T cy = -K * c2 * s1 * sq - T(2) * K * s2 * c1 * psid * t2d;
+  const T cpsi = T(-2) * I2 * c2 * s2 * t2d * psid;
+  const T ct2 = I2 * c2 * s2 * psid * psid;
+  const T a_x = m * ax0 + cx;
+  const T a_y = m * ay0 + cy;
+  const T a_psi = Mxpsi * ax0 + Mypsi * ay0 + cpsi;  // φ and θ1 rows are equal
+  const T a_t2 = Mxt2 * ax0 + Myt2 * ay0 + ct2 + p.m2 * p.g * a * c2;
+  const Vec4<T> hwv(a_x, d * a_y + a_psi, a_psi, a_t2);
+  // Back to v: Mr = Tᵀ Mr_w T, h = Tᵀ h_w (+ friction).
+  ReducedDynamics<T> out;
+  const T A00 = Mw(0, 0), A01 = Mw(0, 1), A11 = Mw(1, 1);
+  out.mass(0, 0) = hv * hv * A00 - T(2) * hv * hw * A01 + hw * hw * A11;
+  out.mass(1, 1) = hv * hv * A00 + T(2) * hv * hw * A01 + hw * hw * A11;
+  out.mass(0, 1) = out.mass(1, 0) = hv * hv * A00 - hw * hw * A11;
+  for (int j = 2; j < 4; ++j) {
+    out.mass(0, j) = out.mass(j, 0) = hv * Mw(0, j) - hw * Mw(1, j);
+    out.mass(1, j) = out.mass(j, 1) = hv * Mw(0, j) + hw * Mw(1, j);
+  }
+  out.mass(2, 2) = Mw(2, 2);
+  out.mass(2, 3) = out.mass(3, 2) = Mw(2, 3);
+  out.mass(3, 3) = Mw(3, 3);
+  out.bias << hv * hwv[0] - hw * hwv[1], hv * hwv[0] + hw * hwv[1], hwv[2], hwv[3];
+  for (int i = 0; i < 4; ++i) out.bias[i] += p.viscous[static_cast<std::size_t>(i)] * v[i];
+  if (force_body != nullptr && force_torque != nullptr) {
+    const T fx = (*force_body)[0];
+    const T fy = (*force_body)[1];
+    const T q_psi = p.l2 * c2 * (-s1 * fx + c1 * fy);
+    const T q_t2 = -p.l2 * s2 * (c1 * fx + s1 * fy);
+    const T w0 = fx, w1 = d * fy + q_psi;
+    *force_torque << hv * w0 - hw * w1, hv * w0 + hw * w1, q_psi, q_t2;
+  }
+  return out;
+}
+
+/// Convenience form: q in, optional world-frame force.
+template <typename T>
+ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p, const Vec5<T>& q,
+                                          const Vec4<T>& v, const Vec2<T>* force = nullptr,
+                                          Vec4<T>* force_torque = nullptr) {
+  const ConfigurationTrig<T> trig = ComputeTrig(q);
+  if (force == nullptr) return ComputeReducedDynamics(p, trig, v);
+  const Vec2<T> fb(trig.cphi * (*force)[0] + trig.sphi * (*force)[1],
+                   -trig.sphi * (*force)[0] + trig.cphi * (*force)[1]);
+  return ComputeReducedDynamics(p, trig, v, &fb, force_torque);
+}
+
+/// Generalized force J_aᵀ F (4) of a horizontal force F = [F_x, F_y] on the end effector.
+template <typename T>
+Vec4<T> EndEffectorForceToJointTorque(const Mat4<T>& J, const Vec2<T>& force) {
+  return J.template topRows<2>().transpose() * force;
+}
+
+/// Kinetic energy ½ q̇ᵀ M q̇ [J] and potential energy m2 g (l1 + l2/2 sin θ2) [J].
+template <typename T>
+T KineticEnergy(const ModelParameters<T>& p, const Vec5<T>& q, const Vec4<T>& v) {
+  const Vec5<T> qd = VelocityMap(p, q) * v;
+  return T(0.5) * qd.dot(InertiaMatrix(p, q) * qd);
+}
+
+template <typename T>
+T PotentialEnergy(const ModelParameters<T>& p, const Vec5<T>& q) {
+  using std::sin;
+  return p.m2 * p.g * (p.l1 + p.l2 / T(2) * sin(q[kTheta2]));
+}
+
+}  // namespace adrc

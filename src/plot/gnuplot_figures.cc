@@ -1,0 +1,580 @@
+#include "src/plot/gnuplot_figures.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "src/io/atomic_file.h"
+
+extern char** environ;
+
+namespace adrc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Colour cycle (line types 1…8), distinguishable in print and for most colour-blind readers.
+constexpr const char* kColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                    "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+
+[[noreturn]] void Fail(const std::string& what) { throw std::runtime_error(what); }
+
+// A gnuplot single-quoted string literal (no escapes are processed inside; ' is doubled).
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "''";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
+  }
+  out += '\'';
+  return out;
+}
+
+std::string Number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", x);
+  return buf;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CSV inspection: header names and number of data rows.
+
+struct CsvInfo {
+  std::vector<std::string> columns;
+  long rows = 0;
+};
+
+std::string Trim(std::string s) {
+  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
+  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
+  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+CsvInfo InspectCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Fail("cannot open CSV file '" + path + "': " + std::strerror(errno));
+  }
+  std::string header;
+  if (!std::getline(in, header)) Fail("CSV file '" + path + "' is empty (no header row)");
+  CsvInfo info;
+  std::stringstream ss(header);
+  std::string name;
+  while (std::getline(ss, name, ',')) info.columns.push_back(Trim(name));
+  // Count the non-empty lines after the header, in large chunks.
+  std::vector<char> buf(1 << 20);
+  bool line_has_content = false;
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const std::streamsize n = in.gcount();
+    for (std::streamsize i = 0; i < n; ++i) {
+      const char c = buf[static_cast<std::size_t>(i)];
+      if (c == '\n') {
+        if (line_has_content) ++info.rows;
+        line_has_content = false;
+      } else if (c != '\r' && c != ' ' && c != '\t') {
+        line_has_content = true;
+      }
+    }
+  }
+  if (line_has_content) ++info.rows;
+  if (in.bad()) Fail("error reading CSV file '" + path + "'");
+  if (info.rows == 0) Fail("CSV file '" + path + "' has a header but no data rows");
+  return info;
+}
+
+// Remembers the files already inspected by one figure.
+class CsvCatalog {
+ public:
+  const CsvInfo& Get(const std::string& path) {
+    auto it = cache_.find(path);
+    if (it == cache_.end()) it = cache_.emplace(path, InspectCsv(path)).first;
+    return it->second;
+  }
+
+  void RequireColumn(const std::string& path, const std::string& column) {
+    const CsvInfo& info = Get(path);
+    if (std::find(info.columns.begin(), info.columns.end(), column) != info.columns.end()) return;
+    std::string list;
+    for (std::size_t i = 0; i < info.columns.size() && i < 24; ++i) {
+      list += (i ? ", " : "") + info.columns[i];
+    }
+    if (info.columns.size() > 24) list += ", …";
+    Fail("column '" + column + "' not found in the header of CSV file '" + path +
+         "' (columns: " + list + ")");
+  }
+
+ private:
+  std::map<std::string, CsvInfo> cache_;
+};
+
+int DecimationStep(long rows, int max_points) {
+  if (max_points <= 0 || rows <= max_points) return 1;
+  return static_cast<int>((rows + max_points - 1) / max_points);
+}
+
+std::string EveryClause(long rows, int max_points) {
+  const int step = DecimationStep(rows, max_points);
+  return step > 1 ? " every " + std::to_string(step) : "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Paths.
+
+struct OutputPaths {
+  fs::path dir;       // absolute, canonical directory of the script
+  std::string stem;   // file name stem
+  FigureFiles files;  // as the caller named them
+};
+
+OutputPaths ResolveOutput(const std::string& out_stem) {
+  if (out_stem.empty()) Fail("figure output stem is empty");
+  const fs::path stem_path(out_stem);
+  if (stem_path.filename().empty() || stem_path.filename() == "." || stem_path.filename() == "..") {
+    Fail("figure output stem '" + out_stem + "' does not end in a file name");
+  }
+  OutputPaths out;
+  const fs::path parent = fs::absolute(stem_path).parent_path();
+  fs::create_directories(parent);
+  out.dir = fs::weakly_canonical(parent);
+  out.stem = stem_path.filename().string();
+  out.files.png = out_stem + ".png";
+  out.files.svg = out_stem + ".svg";
+  out.files.script = out_stem + ".gp";
+  return out;
+}
+
+// How the script (run in `dir`) refers to a data file: relative to `dir` unless the two share
+// no ancestor below the root, then absolute.
+std::string ScriptDataPath(const fs::path& dir, const std::string& data_path) {
+  const fs::path data = fs::weakly_canonical(fs::absolute(data_path));
+  const fs::path rel = data.lexically_relative(dir);
+  if (rel.empty()) return data.string();
+  long ups = 0;
+  for (const fs::path& part : rel) {
+    if (part == "..") ++ups;
+  }
+  long depth = 0;
+  for (const fs::path& part : dir.relative_path()) {
+    if (!part.empty()) ++depth;
+  }
+  if (ups >= depth) return data.string();
+  return rel.string();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Running gnuplot.
+
+struct ProcessResult {
+  int exit_status = 0;     // exit code, or 128 + signal
+  std::string error_text;  // stderr (last 16 kB)
+};
+
+ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>& args,
+                         const fs::path& cwd) {
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) {
+    throw std::system_error(errno, std::generic_category(), "pipe for gnuplot's stderr");
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
+  posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawn_error = ::posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipe_fds[1]);
+  if (spawn_error != 0) {
+    ::close(pipe_fds[0]);
+    throw std::system_error(spawn_error, std::generic_category(),
+                            "cannot start '" + exe + "' in '" + cwd.string() + "'");
+  }
+  ProcessResult result;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(pipe_fds[0], buf, sizeof(buf));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    result.error_text.append(buf, static_cast<std::size_t>(n));
+    if (result.error_text.size() > 32768) result.error_text.erase(0, 16384);
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::system_error(errno, std::generic_category(), "waiting for gnuplot");
+    }
+  }
+  if (WIFEXITED(status)) {
+    result.exit_status = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    result.exit_status = 128 + WTERMSIG(status);
+  } else {
+    result.exit_status = -1;
+  }
+  if (result.error_text.size() > 16384) {
+    result.error_text = "…" + result.error_text.substr(result.error_text.size() - 16384);
+  }
+  return result;
+}
+
+void RemoveQuietly(const fs::path& p) {
+  std::error_code ec;
+  fs::remove(p, ec);
+}
+
+// The script: header comment, defaults for the output names, common settings, `body` (which
+// sets up axes and defines the plot command), rendering to PNG and SVG.
+std::string ComposeScript(const OutputPaths& out, const FigureOptions& o, const std::string& body,
+                          const std::string& plot_command, int entries) {
+  std::ostringstream s;
+  s << "# " << (o.title.empty() ? out.stem : o.title) << "\n"
+    << "# Written by adrc (src/plot/gnuplot_figures.cc). Re-render from this directory with\n"
+    << "#   gnuplot " << out.stem << ".gp\n"
+    << "# which writes " << out.stem << ".png and " << out.stem << ".svg.\n"
+    << "if (!exists('png_out')) png_out = " << Quote(out.stem + ".png") << "\n"
+    << "if (!exists('svg_out')) svg_out = " << Quote(out.stem + ".svg") << "\n"
+    << "set encoding utf8\n"
+    << "set datafile separator ','\n";
+  for (int i = 0; i < 8; ++i) {
+    s << "set linetype " << (i + 1) << " lc rgb " << Quote(kColours[i]) << " lw 1.5 dt solid\n";
+  }
+  s << "set linetype cycle 8\n";
+  if (!o.title.empty()) s << "set title " << Quote(o.title) << "\n";
+  if (!o.x_label.empty()) s << "set xlabel " << Quote(o.x_label) << "\n";
+  if (!o.y_label.empty()) s << "set ylabel " << Quote(o.y_label) << "\n";
+  if (o.grid) s << "set grid xtics ytics mxtics mytics lt 0 lw 1 lc rgb '#c0c0c0'\n";
+  s << "set mxtics\nset mytics\n";
+  if (o.key == "below") {
+    // gnuplot's own "below" placement lets the key overlap the x label; place it explicitly at
+    // the bottom of the canvas, in at most two columns, and reserve the margin for it.
+    const int rows = (entries + 1) / 2;
+    s << "set bmargin " << Number(4.5 + 1.2 * rows) << "\n"
+      << "set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 2 box opaque "
+         "samplen 3\n";
+  } else {
+    s << "set key " << (o.key.empty() ? "top right" : o.key) << " box opaque samplen 3\n";
+  }
+  if (!o.extra_settings.empty()) s << o.extra_settings << "\n";
+  s << body;
+  s << "\nset terminal pngcairo size " << o.width << "," << o.height
+    << " noenhanced font 'sans,11' background rgb 'white'\n"
+    << "set output png_out\n"
+    << plot_command << "\n"
+    << "set terminal svg size " << o.width << "," << o.height
+    << " dynamic noenhanced font 'sans,11' background rgb 'white'\n"
+    << "set output svg_out\n"
+    << "replot\n"
+    << "unset output\n";
+  return s.str();
+}
+
+// Writes the script, runs gnuplot on it and renames the outputs into place.
+FigureFiles Render(const OutputPaths& out, const FigureOptions& options, const std::string& body,
+                   const std::string& plot_command, int entries) {
+  const std::string gnuplot = FindGnuplot();
+  if (gnuplot.empty()) {
+    Fail("gnuplot not found: run scripts/setup.sh (needed to draw " + out.files.png + ")");
+  }
+  const fs::path script = out.dir / (out.stem + ".gp");
+  WriteFileAtomically(script, ComposeScript(out, options, body, plot_command, entries));
+
+  const std::string png_tmp = out.stem + ".png.tmp";
+  const std::string svg_tmp = out.stem + ".svg.tmp";
+  const fs::path png_tmp_path = out.dir / png_tmp;
+  const fs::path svg_tmp_path = out.dir / svg_tmp;
+  RemoveQuietly(png_tmp_path);
+  RemoveQuietly(svg_tmp_path);
+  const std::string defs = "png_out = " + Quote(png_tmp) + "; svg_out = " + Quote(svg_tmp);
+  ProcessResult run;
+  try {
+    run = RunProcess(gnuplot, {"-e", defs, out.stem + ".gp"}, out.dir);
+  } catch (...) {
+    RemoveQuietly(png_tmp_path);
+    RemoveQuietly(svg_tmp_path);
+    throw;
+  }
+  std::error_code ec_png, ec_svg;
+  const bool png_ok = fs::file_size(png_tmp_path, ec_png) > 0 && !ec_png;
+  const bool svg_ok = fs::file_size(svg_tmp_path, ec_svg) > 0 && !ec_svg;
+  if (run.exit_status != 0 || !png_ok || !svg_ok) {
+    RemoveQuietly(png_tmp_path);
+    RemoveQuietly(svg_tmp_path);
+    std::string what = "gnuplot ";
+    what += run.exit_status != 0 ? "exited with status " + std::to_string(run.exit_status)
+                                 : std::string("wrote no (or an empty) PNG/SVG");
+    what += " on script '" + script.string() + "'";
+    what +=
+        run.error_text.empty() ? std::string(" (no stderr output)") : ": " + Trim(run.error_text);
+    Fail(what);
+  }
+  try {
+    fs::rename(png_tmp_path, out.dir / (out.stem + ".png"));
+    fs::rename(svg_tmp_path, out.dir / (out.stem + ".svg"));
+  } catch (...) {
+    RemoveQuietly(png_tmp_path);
+    RemoveQuietly(svg_tmp_path);
+    throw;
+  }
+  return out.files;
+}
+
+// `(column('name') * scale)` or `(column('name'))`.
+std::string ColumnExpr(const std::string& column, double scale) {
+  if (scale == 1.0) return "(column(" + Quote(column) + "))";
+  return "(column(" + Quote(column) + ")*" + Number(scale) + ")";
+}
+
+void WriteDataFile(const fs::path& path, const std::vector<std::string>& header,
+                   const std::vector<std::vector<double>>& columns) {
+  std::string text;
+  for (std::size_t j = 0; j < header.size(); ++j) text += (j ? "," : "") + header[j];
+  text += '\n';
+  const std::size_t rows = columns.empty() ? 0 : columns.front().size();
+  text.reserve(text.size() + rows * columns.size() * 14);
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      if (j) text += ',';
+      text += Number(columns[j][i]);
+    }
+    text += '\n';
+  }
+  WriteFileAtomically(path, text);
+}
+
+}  // namespace
+
+std::string FindGnuplot() {
+  const char* env = std::getenv("PATH");
+  const std::string path = env ? env : "/usr/local/bin:/usr/bin:/bin";
+  std::size_t begin = 0;
+  while (begin <= path.size()) {
+    std::size_t end = path.find(':', begin);
+    if (end == std::string::npos) end = path.size();
+    std::string dir = path.substr(begin, end - begin);
+    if (dir.empty()) dir = ".";
+    const std::string candidate = dir + "/gnuplot";
+    struct stat st;
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+        ::access(candidate.c_str(), X_OK) == 0) {
+      return fs::absolute(candidate).string();
+    }
+    begin = end + 1;
+  }
+  return "";
+}
+
+FigureFiles PlotLines(const std::vector<LineSpec>& lines, const FigureOptions& options,
+                      const std::string& out_stem) {
+  if (lines.empty()) Fail("PlotLines: no lines to plot for '" + out_stem + "'");
+  CsvCatalog catalog;
+  for (const LineSpec& line : lines) {
+    catalog.RequireColumn(line.csv_path, line.x_column);
+    catalog.RequireColumn(line.csv_path, line.y_column);
+  }
+  const OutputPaths out = ResolveOutput(out_stem);
+  std::string plot = "plot";
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const LineSpec& line = lines[k];
+    const long rows = catalog.Get(line.csv_path).rows;
+    plot += (k ? ", \\\n     " : " ") + Quote(ScriptDataPath(out.dir, line.csv_path)) +
+            EveryClause(rows, options.max_points_per_line) + " using " +
+            ColumnExpr(line.x_column, line.x_scale) + ":" +
+            ColumnExpr(line.y_column, line.y_scale) + " with " +
+            (line.with.empty() ? "lines lt " + std::to_string(k + 1) : line.with) + " title " +
+            Quote(line.label);
+  }
+  return Render(out, options, "", plot, static_cast<int>(lines.size()));
+}
+
+FigureFiles PlotPlanarPaths(const std::string& trace_csv, const std::string& out_stem,
+                            const std::string& title, int max_points_per_line) {
+  FigureOptions o;
+  o.title = title;
+  o.x_label = "x [m]";
+  o.y_label = "y [m]";
+  o.max_points_per_line = max_points_per_line;
+  // Actual paths solid, desired dashed on top (the tracking error is millimetres, so the two
+  // usually overlap).
+  std::vector<LineSpec> lines = {
+      {"end effector, actual (X_xa, X_ya)", trace_csv, "X_xa", "X_ya", 1.0, 1.0, "lines lt 1 lw 2"},
+      {"end effector, desired (Xd_xa, Xd_ya)", trace_csv, "Xd_xa", "Xd_ya", 1.0, 1.0,
+       "lines lt 7 lw 1.5 dt (6,4)"},
+      {"platform, actual (X_xc, X_yc)", trace_csv, "X_xc", "X_yc", 1.0, 1.0, "lines lt 2 lw 2"},
+      {"platform, desired (Xd_xc, Xd_yc)", trace_csv, "Xd_xc", "Xd_yc", 1.0, 1.0,
+       "lines lt 3 lw 1.5 dt (6,4)"},
+  };
+  return PlotLines(lines, o, out_stem);
+}
+
+FigureFiles PlotErrorComparison(const std::vector<FigureSeries>& series, const std::string& column,
+                                const std::string& y_label, const std::string& out_stem,
+                                const std::string& title, int max_points_per_line) {
+  if (series.empty()) Fail("PlotErrorComparison: no series to plot for '" + out_stem + "'");
+  FigureOptions o;
+  o.title = title;
+  o.x_label = "t [s]";
+  o.y_label = y_label;
+  o.max_points_per_line = max_points_per_line;
+  std::vector<LineSpec> lines;
+  for (const FigureSeries& s : series) {
+    lines.push_back({s.label, s.csv_path, "t", column, 1.0, 1000.0, ""});
+  }
+  return PlotLines(lines, o, out_stem);
+}
+
+FigureFiles PlotHistogram(const std::vector<std::pair<std::string, std::vector<double>>>& samples,
+                          const std::string& x_label, const std::string& out_stem,
+                          const std::string& title, int bins) {
+  if (samples.empty()) Fail("PlotHistogram: no samples to plot for '" + out_stem + "'");
+  double lo = INFINITY, hi = -INFINITY;
+  std::size_t largest = 0;
+  for (const auto& [label, values] : samples) {
+    std::size_t finite = 0;
+    for (double x : values) {
+      if (!std::isfinite(x)) continue;
+      ++finite;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    largest = std::max(largest, finite);
+  }
+  if (largest == 0) Fail("PlotHistogram: no finite sample values for '" + out_stem + "'");
+  if (bins <= 0) {
+    bins = static_cast<int>(std::ceil(2.0 * std::cbrt(static_cast<double>(largest))));
+    bins = std::clamp(bins, 5, 60);
+  }
+  if (!(hi > lo)) {  // one distinct value: a unit-ish bin around it
+    const double half = lo != 0.0 ? 0.05 * std::abs(lo) : 0.5;
+    lo -= half;
+    hi += half;
+  }
+  const double width = (hi - lo) / bins;
+  std::vector<std::vector<double>> columns(3 + samples.size(),
+                                           std::vector<double>(static_cast<std::size_t>(bins)));
+  std::vector<std::string> header = {"bin_lo", "bin_hi", "bin_mid"};
+  for (int b = 0; b < bins; ++b) {
+    columns[0][b] = lo + b * width;
+    columns[1][b] = b + 1 == bins ? hi : lo + (b + 1) * width;
+    columns[2][b] = 0.5 * (columns[0][b] + columns[1][b]);
+  }
+  std::vector<std::string> legends;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    header.push_back("count_" + std::to_string(k + 1));
+    std::size_t finite = 0, other = 0;
+    for (double x : samples[k].second) {
+      if (!std::isfinite(x)) {
+        ++other;
+        continue;
+      }
+      ++finite;
+      const int b = std::clamp(static_cast<int>(std::floor((x - lo) / width)), 0, bins - 1);
+      columns[3 + k][static_cast<std::size_t>(b)] += 1.0;
+    }
+    std::string legend = samples[k].first + " (n = " + std::to_string(finite);
+    if (other) legend += ", " + std::to_string(other) + " non-finite left out";
+    legends.push_back(legend + ")");
+  }
+  const OutputPaths out = ResolveOutput(out_stem);
+  const fs::path data = out.dir / (out.stem + ".data.csv");
+  WriteDataFile(data, header, columns);
+
+  FigureOptions o;
+  o.title = title;
+  o.x_label = x_label;
+  o.y_label = "count";
+  const std::string body =
+      "set style fill transparent solid 0.35 border\nset yrange [0:*]\nset xrange [" +
+      Number(lo - width) + ":" + Number(hi + width) + "]\n";
+  std::string plot = "plot";
+  const std::string data_name = Quote(out.stem + ".data.csv");
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    plot += (k ? ", \\\n     " : " ") + data_name + " using (column('bin_mid')):(column('count_" +
+            std::to_string(k + 1) + "')):(column('bin_hi')-column('bin_lo')) with boxes lt " +
+            std::to_string(k + 1) + " title " + Quote(legends[k]);
+  }
+  FigureFiles files = Render(out, o, body, plot, static_cast<int>(samples.size()));
+  files.data = out_stem + ".data.csv";
+  return files;
+}
+
+FigureFiles PlotEnvelope(const std::vector<double>& time, const std::vector<EnvelopeSeries>& series,
+                         const std::string& y_label, const std::string& out_stem,
+                         const std::string& title, const std::string& x_label,
+                         int max_points_per_line) {
+  if (series.empty()) Fail("PlotEnvelope: no series to plot for '" + out_stem + "'");
+  if (time.empty()) Fail("PlotEnvelope: empty time vector for '" + out_stem + "'");
+  std::vector<std::string> header = {"t"};
+  std::vector<std::vector<double>> columns = {time};
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const EnvelopeSeries& s = series[k];
+    const std::string n = std::to_string(k + 1);
+    for (const auto& [name, values] :
+         {std::pair{"p5", &s.p5}, std::pair{"p50", &s.p50}, std::pair{"p95", &s.p95}}) {
+      if (values->size() != time.size()) {
+        Fail("PlotEnvelope: series '" + s.label + "' has " + std::to_string(values->size()) + " " +
+             name + " values but there are " + std::to_string(time.size()) + " times");
+      }
+      header.push_back(std::string(name) + "_" + n);
+      columns.push_back(*values);
+    }
+  }
+  const OutputPaths out = ResolveOutput(out_stem);
+  const fs::path data = out.dir / (out.stem + ".data.csv");
+  WriteDataFile(data, header, columns);
+
+  FigureOptions o;
+  o.title = title;
+  o.x_label = x_label;
+  o.y_label = y_label;
+  o.max_points_per_line = max_points_per_line;
+  const std::string data_name = Quote(out.stem + ".data.csv");
+  const std::string every = EveryClause(static_cast<long>(time.size()), max_points_per_line);
+  std::string plot = "plot";
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const std::string n = std::to_string(k + 1);
+    plot += (k ? ", \\\n     " : " ") + data_name + every + " using (column('t')):(column('p5_" +
+            n + "')):(column('p95_" + n +
+            "')) with filledcurves fs transparent solid 0.25 noborder lt " + n + " title " +
+            Quote(series[k].label + " 5–95 %");
+  }
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const std::string n = std::to_string(k + 1);
+    plot += ", \\\n     " + data_name + every + " using (column('t')):(column('p50_" + n +
+            "')) with lines lt " + n + " lw 2 title " + Quote(series[k].label + " median");
+  }
+  FigureFiles files = Render(out, o, "", plot, 2 * static_cast<int>(series.size()));
+  files.data = out_stem + ".data.csv";
+  return files;
+}
+
+}  // namespace adrc

@@ -1,0 +1,206 @@
+#include "src/sim/closed_loop_simulator.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "src/model/mobile_manipulator.h"
+#include "src/model/small_linear_solve.h"
+#include "src/sim/counter_random.h"
+
+namespace adrc {
+
+std::string_view RunStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kCompleted: return "completed";
+    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kInterrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+std::string_view DivergenceReasonName(DivergenceReason reason) {
+  switch (reason) {
+    case DivergenceReason::kNone: return "none";
+    case DivergenceReason::kNonFiniteState: return "non-finite state";
+    case DivergenceReason::kErrorBound: return "tracking error beyond the divergence bound";
+  }
+  return "unknown";
+}
+
+PlantState InitialStateAtReference(const ModelParams& model, const TaskTrajectory& trajectory,
+                                   double heading) {
+  const TaskSample ref = trajectory.Evaluate(0.0);
+  PlantState s;
+  const Eigen::Vector2d rel(ref.position[kXa] - ref.position[kXcTask],
+                            ref.position[kYa] - ref.position[kYcTask]);
+  const Eigen::Vector2d rel_velocity(ref.velocity[kXa] - ref.velocity[kXcTask],
+                                     ref.velocity[kYa] - ref.velocity[kYcTask]);
+  double phi = heading;
+  if (!std::isfinite(phi)) {
+    const double vx = ref.velocity[kXcTask], vy = ref.velocity[kYcTask];
+    phi = (vx == 0.0 && vy == 0.0) ? 0.0 : std::atan2(vy, vx);
+  }
+  const double reach = rel.norm();
+  double psi;
+  if (reach > 1e-9 * model.l2) {
+    psi = std::atan2(rel.y(), rel.x());
+  } else if (rel_velocity.norm() > 0.0) {
+    psi = std::atan2(rel_velocity.y(), rel_velocity.x());  // leave the vertical continuously
+  } else {
+    psi = phi;
+  }
+  double theta1 = std::remainder(psi - phi, 2.0 * std::numbers::pi);
+  const double theta2 = std::acos(std::min(1.0, reach / model.l2));
+  s.q << ref.position[kXcTask], ref.position[kYcTask], phi, theta1, theta2;
+  s.v.setZero();
+  return s;
+}
+
+PlantState ResolveInitialState(const Scenario& scenario) {
+  const InitialStateConfig& c = scenario.initial_state;
+  if (c.from_reference) {
+    return InitialStateAtReference(scenario.plant, scenario.trajectory, c.heading);
+  }
+  PlantState s;
+  for (int i = 0; i < 5; ++i) s.q[i] = c.q[static_cast<std::size_t>(i)];
+  for (int i = 0; i < 4; ++i) s.v[i] = c.v[static_cast<std::size_t>(i)];
+  return s;
+}
+
+void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vector4d& torque,
+                     const Eigen::Vector2d& force, PlantState* dx) {
+  const ConfigurationTrig<double> trig = ComputeTrig(x.q);
+  const double c = trig.cphi, s = trig.sphi;
+  const Eigen::Vector2d force_body(c * force[0] + s * force[1], -s * force[0] + c * force[1]);
+  Eigen::Vector4d force_torque;
+  const ReducedDynamics<double> dyn =
+      ComputeReducedDynamics(p, trig, x.v, &force_body, &force_torque);
+  // q̇ = S(q) v, written out (S is sparse).
+  const double V = p.r * (x.v[0] + x.v[1]) / 2.0;
+  const double w = p.r * (x.v[1] - x.v[0]) / (2.0 * p.b);
+  dx->q << V * c - p.d * w * s, V * s + p.d * w * c, w, x.v[2], x.v[3];
+  dx->v = SolveSpd4<double>(dyn.mass, torque - dyn.bias + force_torque);
+}
+
+void Rk4Step(const ModelParams& p, double h, const Eigen::Vector4d& torque,
+             const Eigen::Vector2d& force, PlantState* x) {
+  PlantState k1, k2, k3, k4, tmp;
+  PlantDerivative(p, *x, torque, force, &k1);
+  tmp.q = x->q + 0.5 * h * k1.q;
+  tmp.v = x->v + 0.5 * h * k1.v;
+  PlantDerivative(p, tmp, torque, force, &k2);
+  tmp.q = x->q + 0.5 * h * k2.q;
+  tmp.v = x->v + 0.5 * h * k2.v;
+  PlantDerivative(p, tmp, torque, force, &k3);
+  tmp.q = x->q + h * k3.q;
+  tmp.v = x->v + h * k3.v;
+  PlantDerivative(p, tmp, torque, force, &k4);
+  x->q += (h / 6.0) * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
+  x->v += (h / 6.0) * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
+}
+
+namespace {
+
+long RoundToLong(double x) { return std::lround(x); }
+
+}  // namespace
+
+RunResult RunClosedLoop(const Scenario& scenario, Controller& controller, std::uint64_t seed,
+                        TraceSink* trace, const volatile bool* stop) {
+  const SimulationConfig& sim = scenario.simulation;
+  const double hp = sim.plant_step;
+  const double hc = scenario.controller.sample_time;
+  const long substeps = std::max(1L, RoundToLong(hc / hp));
+  const long control_steps = RoundToLong(sim.duration / hc);
+  const DisturbanceConfig& dist = scenario.disturbance;
+  const long hold_steps = std::max(1L, RoundToLong(dist.hold_interval / hp));
+  const std::uint64_t dist_key = Mix64(seed ^ kDisturbanceStream);
+  const std::uint64_t noise_key = Mix64(seed ^ kNoiseStream);
+  const MeasurementNoiseConfig& noise = scenario.noise;
+
+  RunResult result;
+  result.seed = seed;
+  PlantState x = ResolveInitialState(scenario);
+  MetricsAccumulator metrics(hc);
+
+  auto force_at = [&](long plant_step_index) -> Eigen::Vector2d {
+    if (!dist.enabled) return Eigen::Vector2d::Zero();
+    const auto k = static_cast<std::uint64_t>(plant_step_index / hold_steps);
+    return Eigen::Vector2d(dist.amplitude[0] * (2.0 * CounterUniform(dist_key, 2 * k) - 1.0),
+                           dist.amplitude[1] * (2.0 * CounterUniform(dist_key, 2 * k + 1) - 1.0));
+  };
+  auto measure = [&](long k, const PlantState& s, ControllerInput* in) {
+    in->q = s.q;
+    in->v = s.v;
+    if (!noise.enabled) return;
+    const auto base = static_cast<std::uint64_t>(k) * 9;
+    for (int j = 0; j < 5; ++j)
+      in->q[j] += noise.q_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + j);
+    for (int j = 0; j < 4; ++j)
+      in->v[j] +=
+          noise.v_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + 5 + j);
+  };
+
+  ControllerInput in;
+  ControllerOutput out;
+  out.eso_state.setConstant(std::numeric_limits<double>::quiet_NaN());
+  out.b1.setConstant(std::numeric_limits<double>::quiet_NaN());
+  out.b2.setConstant(std::numeric_limits<double>::quiet_NaN());
+  in.time = 0.0;
+  in.reference = scenario.trajectory.Evaluate(0.0);
+  measure(0, x, &in);
+  controller.Reset(in);
+
+  TraceRow row;
+  for (long k = 0; k < control_steps; ++k) {
+    if (stop != nullptr && *stop) {
+      result.status = RunStatus::kInterrupted;
+      break;
+    }
+    const double t = static_cast<double>(k) * hc;
+    in.time = t;
+    in.reference = scenario.trajectory.Evaluate(t);
+    measure(k, x, &in);
+    controller.Compute(in, &out);
+
+    const Eigen::Vector4d task = TaskPosition(scenario.plant, x.q);
+    const Eigen::Vector4d error = in.reference.position - task;
+    const Eigen::Vector2d force0 = force_at(k * substeps);
+    if (!x.q.allFinite() || !x.v.allFinite() || !out.torque.allFinite()) {
+      result.status = RunStatus::kDiverged;
+      result.divergence = DivergenceReason::kNonFiniteState;
+      break;
+    }
+    metrics.Add(t, error, out.torque, out.jacobian_sigma_min);
+    if (trace != nullptr) {
+      row.time = t;
+      row.state = x;
+      row.task = task;
+      row.reference = in.reference;
+      row.error = error;
+      row.control = out;
+      row.disturbance = force0;
+      trace->Append(row);
+    }
+    result.steps = k + 1;
+    if (error.cwiseAbs().maxCoeff() > sim.divergence_bound) {
+      result.status = RunStatus::kDiverged;
+      result.divergence = DivergenceReason::kErrorBound;
+      break;
+    }
+    for (long j = 0; j < substeps; ++j) {
+      Rk4Step(scenario.plant, hp, out.torque, force_at(k * substeps + j), &x);
+    }
+  }
+  if (result.status == RunStatus::kCompleted && (!x.q.allFinite() || !x.v.allFinite())) {
+    result.status = RunStatus::kDiverged;
+    result.divergence = DivergenceReason::kNonFiniteState;
+  }
+  result.metrics = metrics.Finish();
+  result.final_state = x;
+  return result;
+}
+
+}  // namespace adrc

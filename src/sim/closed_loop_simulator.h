@@ -1,0 +1,81 @@
+#pragma once
+// Closed-loop simulation of one scenario with one controller: fixed-step RK4 on the plant
+// state (q, v) with the torque held over each control period (zero-order hold) and the
+// disturbance force held over its own interval.
+//
+//   plant:       q̇ = S(q) v,  Mr(q) v̇ = τ + J_a(q)ᵀ F(t) − h(q, v)       (true parameters)
+//   controller:  τ_k = controller(q̃_k, ṽ_k, X_d(t_k), Ẋ_d(t_k), Ẍ_d(t_k))  every h_c seconds
+//   q̃, ṽ:        q, v plus optional Gaussian noise (counter-based, see disturbance.h)
+//
+// A run is a pure function of (scenario, controller config, seed): Run() allocates nothing
+// per step and never throws; a non-finite state or an error beyond the divergence bound ends
+// the run with Status::kDiverged and the metrics so far.
+
+#include <cstdint>
+#include <string_view>
+
+#include "src/control/controller.h"
+#include "src/sim/run_metrics.h"
+#include "src/sim/scenario.h"
+
+namespace adrc {
+
+enum class RunStatus { kCompleted, kDiverged, kInterrupted };
+std::string_view RunStatusName(RunStatus status);
+
+/// Why a diverged run stopped.
+enum class DivergenceReason { kNone, kNonFiniteState, kErrorBound };
+std::string_view DivergenceReasonName(DivergenceReason reason);
+
+/// The plant state.
+struct PlantState {
+  Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();
+  Eigen::Vector4d v = Eigen::Vector4d::Zero();
+};
+
+/// One control step, as handed to a TraceSink (one trace.csv row).
+struct TraceRow {
+  double time = 0.0;
+  PlantState state;               ///< true state at t_k
+  Eigen::Vector4d task;           ///< X(q) true
+  TaskSample reference;
+  Eigen::Vector4d error;          ///< X_d − X
+  ControllerOutput control;       ///< τ, u, ESO states, b1, b2, σ_min
+  Eigen::Vector2d disturbance;    ///< F at t_k [N]
+};
+
+/// Receives every control step of a run (for traces). Not called when no sink is given.
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void Append(const TraceRow& row) = 0;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::kCompleted;
+  DivergenceReason divergence = DivergenceReason::kNone;
+  RunMetrics metrics;
+  std::uint64_t seed = 0;
+  long steps = 0;              ///< control steps completed
+  PlantState final_state;
+};
+
+/// q0 at rest at X_d(0) (see InitialStateConfig); returns the plant state.
+PlantState InitialStateAtReference(const ModelParams& model, const TaskTrajectory& trajectory,
+                                   double heading);
+PlantState ResolveInitialState(const Scenario& scenario);
+
+/// Plant derivative: (q̇, v̇) for state (q, v), torque τ and end-effector force F.
+void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vector4d& torque,
+                     const Eigen::Vector2d& force, PlantState* dx);
+
+/// One RK4 step of length h with τ and F held.
+void Rk4Step(const ModelParams& p, double h, const Eigen::Vector4d& torque,
+             const Eigen::Vector2d& force, PlantState* x);
+
+/// Runs one closed loop. `controller` is Reset() first. `stop` (may be null) is polled once per
+/// control step; when it becomes true the run ends with Status::kInterrupted.
+RunResult RunClosedLoop(const Scenario& scenario, Controller& controller, std::uint64_t seed,
+                        TraceSink* trace = nullptr, const volatile bool* stop = nullptr);
+
+}  // namespace adrc

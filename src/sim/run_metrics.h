@@ -1,0 +1,71 @@
+#pragma once
+// Tracking metrics accumulated during a run, sampled at every control step k (t_k = k h_c) on
+// the true plant state, e = X_d(t_k) − X(q(t_k)), by the rectangle rule over the control period:
+//   ITAE = Σ t_k |e_k| h_c,  IAE = Σ |e_k| h_c,  ISE = Σ e_k² h_c,
+//   RMS = sqrt(ISE / T),  max |e| = max_k |e_k|,  effort = Σ |τ_k|² h_c  (τ held over the period).
+// Per channel [x_a, y_a, x_c, y_c]; "sum" is the sum over channels (max: the largest).
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+
+namespace adrc {
+
+struct ChannelMetrics {
+  double itae = 0.0;  ///< [m·s²]
+  double iae = 0.0;   ///< [m·s]
+  double ise = 0.0;   ///< [m²·s]
+  double rms = 0.0;   ///< [m]
+  double max_abs = 0.0;  ///< [m]
+};
+
+struct RunMetrics {
+  std::array<ChannelMetrics, 4> channel;
+  ChannelMetrics sum;
+  double control_effort = 0.0;   ///< ∫|τ|² dt [N²·m²·s]
+  double peak_torque = 0.0;      ///< max_k max_i |τ_i| [N·m]
+  double jacobian_sigma_min = std::numeric_limits<double>::infinity();  ///< min over the run
+  double duration = 0.0;         ///< simulated time covered [s]
+};
+
+/// Accumulates RunMetrics step by step; no allocation.
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(double control_period) : h_(control_period) {}
+  void Add(double t, const Eigen::Vector4d& error, const Eigen::Vector4d& torque,
+           double sigma_min) {
+    for (int i = 0; i < 4; ++i) {
+      const double a = std::abs(error[i]);
+      ChannelMetrics& c = m_.channel[static_cast<std::size_t>(i)];
+      c.itae += t * a * h_;
+      c.iae += a * h_;
+      c.ise += a * a * h_;
+      if (a > c.max_abs) c.max_abs = a;
+    }
+    m_.control_effort += torque.squaredNorm() * h_;
+    const double peak = torque.cwiseAbs().maxCoeff();
+    if (peak > m_.peak_torque) m_.peak_torque = peak;
+    if (sigma_min < m_.jacobian_sigma_min) m_.jacobian_sigma_min = sigma_min;
+    m_.duration = t + h_;
+  }
+  /// Finalizes RMS and the channel sums.
+  RunMetrics Finish() const {
+    RunMetrics out = m_;
+    out.sum = ChannelMetrics{};
+    for (auto& c : out.channel) {
+      c.rms = out.duration > 0 ? std::sqrt(c.ise / out.duration) : 0.0;
+      out.sum.itae += c.itae;
+      out.sum.iae += c.iae;
+      out.sum.ise += c.ise;
+      out.sum.max_abs = std::max(out.sum.max_abs, c.max_abs);
+    }
+    out.sum.rms = out.duration > 0 ? std::sqrt(out.sum.ise / out.duration) : 0.0;
+    return out;
+  }
+
+ private:
+  double h_;
+  RunMetrics m_;
+};
+
+}  // namespace adrc

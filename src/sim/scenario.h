@@ -1,0 +1,74 @@
+#pragma once
+// A scenario: everything that defines one closed-loop experiment. Filled by the io layer from
+// a scenario JSON file (docs/scenario-format.md); the numerical core only reads it.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "src/control/controller_gains.h"
+#include "src/model/model_parameters.h"
+#include "src/trajectory/task_trajectory.h"
+
+namespace adrc {
+
+/// Random force on the end effector: F_x, F_y each uniform in [−amplitude, amplitude] N, held
+/// for hold_interval seconds (see src/sim/disturbance.h for the counter-based draw).
+struct DisturbanceConfig {
+  bool enabled = true;
+  std::array<double, 2> amplitude = {5.0, 5.0};  ///< [N]
+  double hold_interval = 0.01;                   ///< [s], a multiple of the plant step
+};
+
+/// Gaussian measurement noise added to the controller's q and v (off in the paper scenario).
+struct MeasurementNoiseConfig {
+  bool enabled = false;
+  std::array<double, 5> q_sigma = {0, 0, 0, 0, 0};  ///< [m, m, rad, rad, rad]
+  std::array<double, 4> v_sigma = {0, 0, 0, 0};     ///< [rad/s]
+};
+
+/// Where the run starts. By default at rest at the desired initial position (the paper does
+/// not give one): q0 from inverse kinematics of X_d(0) (see InitialStateAtReference), v0 = 0.
+struct InitialStateConfig {
+  bool from_reference = true;
+  std::array<double, 5> q = {0, 0, 0, 0, 0};  ///< used when from_reference is false
+  std::array<double, 4> v = {0, 0, 0, 0};
+  /// Platform heading φ0 when from_reference; NaN = the direction of the desired platform
+  /// velocity at t = 0 (0 rad for the paper).
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  /// Arm branch when from_reference: θ2 ∈ [0, π/2] ("up", reach in the direction ψ).
+  /// At zero reach (the paper's t = 0) ψ points along the desired end-effector velocity
+  /// relative to the platform, so the arm leaves the vertical continuously.
+};
+
+struct SimulationConfig {
+  double duration = 60.0;     ///< [s] (the paper does not say; our choice)
+  double plant_step = 1e-3;   ///< RK4 step [s]
+  /// A run stops as diverged when any |e_i| exceeds this bound [m] or the state is not finite.
+  double divergence_bound = 5.0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  ModelParams plant;          ///< the simulated robot
+  ModelParams nominal;        ///< the controller's model (may differ from the plant)
+  TaskTrajectory trajectory;
+  InitialStateConfig initial_state;
+  DisturbanceConfig disturbance;
+  MeasurementNoiseConfig noise;
+  SimulationConfig simulation;
+  ControllerConfig controller;
+  std::uint64_t seed = 1;     ///< default disturbance seed
+};
+
+/// Empty when the scenario is consistent (beyond per-field ranges, which the io layer checks):
+/// control period a multiple of the plant step, hold interval a multiple of the plant step, ….
+std::string ValidateScenario(const Scenario& scenario);
+
+/// The paper's scenario as the struct defaults give it (same as scenarios/paper.json).
+Scenario PaperScenario();
+
+}  // namespace adrc

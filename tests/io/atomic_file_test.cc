@@ -1,0 +1,198 @@
+#include "src/io/atomic_file.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace adrc {
+namespace {
+
+namespace fs = std::filesystem;
+
+class AtomicFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("adrc_atomic_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::permissions(dir_ / "locked", fs::perms::owner_all, ec);
+    fs::remove_all(dir_, ec);
+  }
+
+  static std::string Read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    return os.str();
+  }
+  static void Write(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+  }
+  // The names in `dir`, sorted.
+  static std::vector<std::string> Names(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(AtomicFileTest, CreatesParentDirectoriesAndWrites) {
+  const fs::path target = dir_ / "a" / "b" / "out.json";
+  WriteFileAtomically(target, "{\"x\": 1}\n");
+  EXPECT_EQ(Read(target), "{\"x\": 1}\n");
+  EXPECT_EQ(Names(target.parent_path()), std::vector<std::string>{"out.json"});
+}
+
+TEST_F(AtomicFileTest, ReplacesTheTargetAndLeavesNoTemporaryFiles) {
+  const fs::path target = dir_ / "result.json";
+  Write(target, "old content that is longer than the new one\n");
+  WriteFileAtomically(target, "new\n");
+  EXPECT_EQ(Read(target), "new\n");
+  WriteFileAtomically(target, "");  // empty content is fine
+  EXPECT_EQ(Read(target), "");
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"result.json"});
+}
+
+TEST_F(AtomicFileTest, StreamingWriterOnlyChangesTheTargetOnCommit) {
+  const fs::path target = dir_ / "trace.csv";
+  Write(target, "old\n");
+  std::string expected = "t,x\n";
+  {
+    AtomicFileWriter writer(target);
+    EXPECT_TRUE(fs::exists(writer.temp_path()));
+    EXPECT_EQ(writer.temp_path().parent_path(), target.parent_path());
+    writer.stream() << "t,x\n";
+    for (int k = 0; k < 200000; ++k) {  // several MB, past the buffer many times
+      writer.stream() << k << "," << 0.5 * k << "\n";
+      if (k < 3) expected += std::to_string(k) + "," + (k == 0 ? "0" : k == 1 ? "0.5" : "1") + "\n";
+    }
+    EXPECT_EQ(Read(target), "old\n");  // not yet
+    writer.Commit();
+    EXPECT_TRUE(writer.committed());
+    EXPECT_FALSE(fs::exists(writer.temp_path()));
+  }
+  const std::string content = Read(target);
+  EXPECT_EQ(content.substr(0, expected.size()), expected);
+  EXPECT_NE(content.find("\n199999,99999.5\n"), std::string::npos);
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"trace.csv"});
+}
+
+TEST_F(AtomicFileTest, UncommittedWriterRemovesItsTemporaryFile) {
+  const fs::path target = dir_ / "trace.csv";
+  Write(target, "old\n");
+  try {
+    AtomicFileWriter writer(target);
+    writer.stream() << "partial row,";
+    throw std::runtime_error("simulated failure mid-write");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(Read(target), "old\n");
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"trace.csv"});
+}
+
+TEST_F(AtomicFileTest, TwoWritersForTheSameTargetUseDifferentTemporaryFiles) {
+  const fs::path target = dir_ / "x.txt";
+  AtomicFileWriter a(target), b(target);
+  EXPECT_NE(a.temp_path(), b.temp_path());
+  a.stream() << "a";
+  b.stream() << "b";
+  a.Commit();
+  b.Commit();
+  EXPECT_EQ(Read(target), "b");
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"x.txt"});
+}
+
+TEST_F(AtomicFileTest, UnwritableDirectoryLeavesTheOldFileIntact) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
+  const fs::path locked = dir_ / "locked";
+  fs::create_directories(locked);
+  const fs::path target = locked / "result.json";
+  Write(target, "old\n");
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  try {
+    WriteFileAtomically(target, "new\n");
+    FAIL() << "no error";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Permission denied"), std::string::npos) << e.what();
+  }
+  fs::permissions(locked, fs::perms::owner_all);
+  EXPECT_EQ(Read(target), "old\n");
+  EXPECT_EQ(Names(locked), std::vector<std::string>{"result.json"});
+}
+
+// The same guarantee, provoked in a way that also fails for root: the temporary name (the
+// target's name plus a suffix) is longer than the file system allows.
+TEST_F(AtomicFileTest, FailureToCreateTheTemporaryFileLeavesTheOldFileIntact) {
+  const fs::path target = dir_ / std::string(250, 'n');
+  Write(target, "old\n");
+  ASSERT_EQ(Read(target), "old\n");
+  try {
+    WriteFileAtomically(target, "new\n");
+    FAIL() << "no error";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::strerror(ENAMETOOLONG)), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(Read(target), "old\n");
+  EXPECT_EQ(Names(dir_).size(), 1u);
+}
+
+TEST_F(AtomicFileTest, FailedRenameRemovesTheTemporaryFile) {
+  // A non-empty directory cannot be replaced by a file.
+  const fs::path target = dir_ / "occupied";
+  fs::create_directories(target / "inside");
+  try {
+    WriteFileAtomically(target, "new\n");
+    FAIL() << "no error";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rename"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(target / "inside"));
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"occupied"});
+}
+
+TEST_F(AtomicFileTest, ParentThatIsAFileIsReportedWithThePath) {
+  Write(dir_ / "plain", "x");
+  const fs::path target = dir_ / "plain" / "sub" / "out.txt";
+  try {
+    WriteFileAtomically(target, "new\n");
+    FAIL() << "no error";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Read(dir_ / "plain"), "x");
+}
+
+TEST_F(AtomicFileTest, CommitTwiceIsAnError) {
+  AtomicFileWriter w(dir_ / "once.txt");
+  w.stream() << "1";
+  w.Commit();
+  EXPECT_THROW(w.Commit(), std::system_error);
+  EXPECT_EQ(Read(dir_ / "once.txt"), "1");
+}
+
+}  // namespace
+}  // namespace adrc
