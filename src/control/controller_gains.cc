@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/control/extended_state_observer.h"
+
 namespace adrc {
 
 std::string_view ControllerName(ControllerKind kind) {
@@ -66,6 +68,22 @@ std::string ValidateControllerConfig(const ControllerConfig& c) {
     if (!(e.eta1 > 0.0 || e.eta2 > 0.0))
       return Bad(Indexed("adrc.eso", ch, "eta2"), e.eta2,
                  "eta1 and eta2 cannot both be 0 (z3 would never be corrected)");
+    {
+      const ExtendedStateObserver eso(
+          ExtendedStateObserver::PaperGain(e.gamma1, e.gamma2, e.gamma3, e.eta1, e.eta2,
+                                           c.sample_time),
+          1.0, c.sample_time);
+      const double rho = eso.ErrorSpectralRadius();
+      if (!(rho < 1.0)) {
+        std::ostringstream os;
+        os.precision(6);
+        os << "adrc.eso[" << ch << "] = {gamma1: " << e.gamma1 << ", gamma2: " << e.gamma2
+           << ", gamma3: " << e.gamma3 << ", eta1: " << e.eta1 << ", eta2: " << e.eta2
+           << "}: the discrete observer is unstable at sample_time = " << c.sample_time
+           << " s (spectral radius " << rho << " >= 1); lower the gains or the sample time";
+        return os.str();
+      }
+    }
     const NonlinearFeedbackGains& f = c.adrc.feedback[k];
     if (!NonNegative(f.b1)) return Bad(Indexed("adrc.feedback", ch, "b1"), f.b1, "must be >= 0");
     if (!NonNegative(f.b2)) return Bad(Indexed("adrc.feedback", ch, "b2"), f.b2, "must be >= 0");
