@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "src/io/gain_set_json.h"
 #include "src/io/input_error.h"
 #include "src/io/scenario_json.h"
 
@@ -18,10 +19,16 @@ ControllerKind ParseControllerOrThrow(const std::string& name, const std::string
   throw InputError(os.str());
 }
 
-Scenario LoadScenarioForRun(const std::string& path,
-                            const std::optional<std::string>& controller) {
+Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller,
+                            const std::optional<std::string>& gains) {
   Scenario s = LoadScenarioFile(path);
-  if (controller) s.controller.kind = ParseControllerOrThrow(*controller, "--controller");
+  std::optional<ControllerKind> kind;
+  if (controller) kind = ParseControllerOrThrow(*controller, "--controller");
+  if (gains) {
+    ApplyGainSet(LoadGainSetFile(*gains), kind, &s);
+  } else if (kind) {
+    s.controller.kind = *kind;
+  }
   if (const std::string err = ValidateScenario(s); !err.empty()) {
     throw InputError(path + ": " + err);
   }

@@ -11,9 +11,11 @@
 
 namespace adrc::cli {
 
-/// Loads and validates a scenario file; `controller` (if given) replaces its controller.
-/// Throws InputError.
-Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller);
+/// Loads and validates a scenario file; `controller` (if given) replaces its controller kind,
+/// `gains` (a gain-set file, if given) its whole controller configuration (refused when made for
+/// another controller than `controller`). Throws InputError.
+Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller,
+                            const std::optional<std::string>& gains = std::nullopt);
 
 /// "fuzzy-adrc,adrc" → kinds; "all" → every controller. Throws InputError naming the bad name.
 std::vector<ControllerKind> ParseControllerList(const std::string& list);

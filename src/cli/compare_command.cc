@@ -11,12 +11,13 @@
 #include <thread>
 
 #include "src/cli/cli_common.h"
-#include "src/model/mobile_manipulator.h"
 #include "src/io/atomic_file.h"
+#include "src/io/gain_set_json.h"
 #include "src/io/input_error.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/trace_csv.h"
+#include "src/model/mobile_manipulator.h"
 #include "src/plot/gnuplot_figures.h"
 
 namespace adrc::cli {
@@ -31,8 +32,10 @@ void AddCompareCommand(CLI::App& app, CompareOptions* o) {
   cmd->add_option("--controllers", o->controllers,
                   "Comma-separated controllers, or 'all' (fuzzy-adrc,adrc,ladrc,ctc-pd)")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+  cmd->add_option("--gains", o->gains,
+                  "Gain-set file for one of the controllers (repeatable); the others keep the "
+                  "scenario's gains");
+  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
 }
@@ -64,6 +67,26 @@ int RunCompare(const CompareOptions& o) {
     throw InputError("--threads = " + std::to_string(o.threads) + ": must be >= 1 (or 0 = all)");
   const Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
   const std::vector<ControllerKind> kinds = ParseControllerList(o.controllers);
+  std::vector<std::optional<GainSet>> gain_sets(kinds.size());
+  for (const std::string& file : o.gains) {
+    GainSet g = LoadGainSetFile(file);
+    bool used = false;
+    for (std::size_t c = 0; c < kinds.size(); ++c) {
+      if (kinds[c] != g.controller.kind) continue;
+      if (gain_sets[c])
+        throw InputError("--gains " + file + ": a second gain set for " +
+                         std::string(ControllerName(kinds[c])));
+      Scenario check = base;
+      ApplyGainSet(g, kinds[c], &check);  // validates against this scenario
+      gain_sets[c] = std::move(g);
+      used = true;
+    }
+    if (!used) {
+      throw InputError("--gains " + file + ": gain set for " +
+                       std::string(ControllerName(g.controller.kind)) +
+                       ", which is not among --controllers " + o.controllers);
+    }
+  }
   const std::uint64_t first_seed = o.seed.value_or(base.seed);
   const std::filesystem::path out(o.out);
   const std::filesystem::path data_dir = out / "figure-data";
@@ -73,20 +96,22 @@ int RunCompare(const CompareOptions& o) {
   std::vector<RunResult> results(static_cast<std::size_t>(n));  // one preallocated slot per run
   std::atomic<int> done{0};
   const auto t0 = std::chrono::steady_clock::now();
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  const int threads =
+      o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
   tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
     tbb::parallel_for(0, n, [&](int idx) {
       const int c = idx / o.seeds, k = idx % o.seeds;
       Scenario s = base;
       s.controller.kind = kinds[static_cast<std::size_t>(c)];
+      if (const auto& g = gain_sets[static_cast<std::size_t>(c)]) s.controller = g->controller;
       auto controller = MakeController(s.controller, s.nominal);
       const std::uint64_t seed = ComparisonSeed(first_seed, k);
       if (k == 0) {
-        // The first seed's trace, every 10th control step, for the figures.
+        // The first seed's path and errors, every 20th control step, for the figures.
         AtomicFileWriter file(data_dir / (std::string(ControllerName(s.controller.kind)) + ".csv"));
-        CsvTraceWriter writer(file.stream());
-        DecimatedTrace decimated(&writer, 10);
+        FigureDataWriter writer(file.stream());
+        DecimatedTrace decimated(&writer, 20);
         results[static_cast<std::size_t>(idx)] = RunClosedLoop(s, *controller, seed, &decimated);
         file.Commit();
       } else {
@@ -120,7 +145,9 @@ int RunCompare(const CompareOptions& o) {
       itae[static_cast<std::size_t>(c)][static_cast<std::size_t>(ch)] = s;
       summary[ch < 4 ? kChannelNames[ch] : "sum"] = {{"mean", s.mean}, {"std", s.std}};
     }
+    const auto& g = gain_sets[static_cast<std::size_t>(c)];
     jc.push_back({{"controller", ControllerName(kinds[static_cast<std::size_t>(c)])},
+                  {"gains_file", g ? nlohmann::json(g->source) : nlohmann::json("scenario")},
                   {"diverged_runs", diverged[static_cast<std::size_t>(c)]},
                   {"itae", summary},
                   {"runs", runs}});
@@ -135,7 +162,8 @@ int RunCompare(const CompareOptions& o) {
         b = c;
     }
     best[static_cast<std::size_t>(ch)] = b;
-    winners[ch < 4 ? kChannelNames[ch] : "sum"] = ControllerName(kinds[static_cast<std::size_t>(b)]);
+    winners[ch < 4 ? kChannelNames[ch] : "sum"] =
+        ControllerName(kinds[static_cast<std::size_t>(b)]);
   }
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < o.seeds; ++k) seeds.push_back(ComparisonSeed(first_seed, k));
@@ -187,16 +215,13 @@ int RunCompare(const CompareOptions& o) {
       }
     }
     if (series.empty()) series.push_back({std::string(ControllerName(main_kind)), data(main_kind)});
-    const FigureFiles f3 = PlotErrorComparison(series, "e_xa", "x error of the end effector [mm]",
-                                               (fig / "fig3-error-x").string(),
-                                               "End-effector x error, seed " +
-                                                   std::to_string(first_seed) + " (" + base.name + ")");
-    const FigureFiles f4 = PlotErrorComparison(series, "e_ya", "y error of the end effector [mm]",
-                                               (fig / "fig4-error-y").string(),
-                                               "End-effector y error, seed " +
-                                                   std::to_string(first_seed) + " (" + base.name + ")");
-    std::printf("figures: %s, %s, %s (and .svg)\n", f2.png.c_str(), f3.png.c_str(),
-                f4.png.c_str());
+    const FigureFiles f3 = PlotErrorComparison(
+        series, "e_xa", "x error of the end effector [mm]", (fig / "fig3-error-x").string(),
+        "End-effector x error, seed " + std::to_string(first_seed) + " (" + base.name + ")");
+    const FigureFiles f4 = PlotErrorComparison(
+        series, "e_ya", "y error of the end effector [mm]", (fig / "fig4-error-y").string(),
+        "End-effector y error, seed " + std::to_string(first_seed) + " (" + base.name + ")");
+    std::printf("figures: %s, %s, %s (and .svg)\n", f2.png.c_str(), f3.png.c_str(), f4.png.c_str());
   }
   int total_diverged = 0;
   for (int d : diverged) total_diverged += d;

@@ -1,14 +1,16 @@
 #pragma once
-// `adrc compare SCENARIO [--seeds N] [--seed S] [--controllers LIST] [--threads T] [--out DIR]`
+// `adrc compare SCENARIO [--seeds N] [--seed S] [--controllers LIST] [--gains FILE]...
+//                        [--threads T] [--out DIR]`
 // Runs every controller on the same seeds S, S+1, …, S+N−1 (paired comparison), prints a table
 // of ITAE per channel (mean ± std, the best marked with *) and writes DIR/compare.json, the
-// figure data of the first seed per controller (DIR/figure-data/<controller>.csv, every 10th
-// control step) and the paper's figures 2–4 (DIR/figures/).
+// figure data of the first seed per controller (DIR/figure-data/<controller>.csv: t, X, X_d, e
+// every 20th control step) and the paper's figures 2–4 (DIR/figures/).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace adrc::cli {
 
@@ -17,7 +19,8 @@ struct CompareOptions {
   int seeds = 8;
   std::optional<std::uint64_t> seed;
   std::string controllers = "all";
-  int threads = 0;  ///< 0 = all cores
+  std::vector<std::string> gains;  ///< gain-set files, each for one of the controllers
+  int threads = 0;                 ///< 0 = all cores
   std::string out = "out/compare";
   bool no_figures = false;
 };

@@ -23,10 +23,15 @@ int main(int argc, char** argv) {
   adrc::cli::CompareOptions compare;
   adrc::cli::AddSimulateCommand(app, &simulate);
   adrc::cli::AddCompareCommand(app, &compare);
+  if (argc < 2) {  // no subcommand: the usage, on stderr
+    std::fputs(app.help().c_str(), stderr);
+    return 1;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help / --version give 0; any usage error gives 1 (CLI11's own codes are 100+).
+    return app.exit(e) == 0 ? 0 : 1;
   }
   try {
     if (app.got_subcommand("simulate")) return adrc::cli::RunSimulate(simulate);

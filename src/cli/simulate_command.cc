@@ -5,11 +5,11 @@
 #include <filesystem>
 
 #include "src/cli/cli_common.h"
-#include "src/model/mobile_manipulator.h"
 #include "src/io/atomic_file.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/trace_csv.h"
+#include "src/model/mobile_manipulator.h"
 #include "src/plot/gnuplot_figures.h"
 
 namespace adrc::cli {
@@ -21,6 +21,9 @@ void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
       ->required();
   cmd->add_option("--controller", o->controller,
                   "Controller to run instead of the scenario's: fuzzy-adrc, adrc, ladrc, ctc-pd");
+  cmd->add_option("--gains", o->gains,
+                  "Gain-set file (adrc.gains/1, e.g. from adrc tune) replacing the scenario's "
+                  "controller configuration");
   cmd->add_option("--seed", o->seed, "Disturbance/noise seed (default: the scenario's seed)");
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv (nor the figures)");
@@ -28,7 +31,7 @@ void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
 }
 
 int RunSimulate(const SimulateOptions& o) {
-  const Scenario scenario = LoadScenarioForRun(o.scenario, o.controller);
+  const Scenario scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
   const std::uint64_t seed = o.seed.value_or(scenario.seed);
   const std::filesystem::path out(o.out);
   const std::string controller_name(ControllerName(scenario.controller.kind));
@@ -51,6 +54,7 @@ int RunSimulate(const SimulateOptions& o) {
                       {"program", ProgramInfoJson()},
                       {"controller", controller_name},
                       {"scenario_file", o.scenario},
+                      {"gains_file", o.gains ? nlohmann::json(*o.gains) : nlohmann::json(nullptr)},
                       {"scenario_hash", ScenarioHash(scenario)}};
   j["run"] = RunResultToJson(result);
   j["scenario"] = ScenarioToJson(scenario);
@@ -79,17 +83,15 @@ int RunSimulate(const SimulateOptions& o) {
     if (!o.no_figures) {
       const std::filesystem::path fig = out / "figures";
       std::filesystem::create_directories(fig);
-      const FigureFiles paths = PlotPlanarPaths(
-          trace_path.string(), (fig / "paths").string(),
-          controller_name + " on " + scenario.name + ": desired and actual paths");
-      const FigureFiles ex = PlotErrorComparison({{controller_name, trace_path.string()}}, "e_xa",
-                                                 "x error of the end effector [mm]",
-                                                 (fig / "error-x").string(),
-                                                 "End-effector x error (" + scenario.name + ")");
-      const FigureFiles ey = PlotErrorComparison({{controller_name, trace_path.string()}}, "e_ya",
-                                                 "y error of the end effector [mm]",
-                                                 (fig / "error-y").string(),
-                                                 "End-effector y error (" + scenario.name + ")");
+      const FigureFiles paths =
+          PlotPlanarPaths(trace_path.string(), (fig / "paths").string(),
+                          controller_name + " on " + scenario.name + ": desired and actual paths");
+      const FigureFiles ex = PlotErrorComparison(
+          {{controller_name, trace_path.string()}}, "e_xa", "x error of the end effector [mm]",
+          (fig / "error-x").string(), "End-effector x error (" + scenario.name + ")");
+      const FigureFiles ey = PlotErrorComparison(
+          {{controller_name, trace_path.string()}}, "e_ya", "y error of the end effector [mm]",
+          (fig / "error-y").string(), "End-effector y error (" + scenario.name + ")");
       std::printf("figures: %s, %s, %s (and .svg)\n", paths.png.c_str(), ex.png.c_str(),
                   ey.png.c_str());
     }

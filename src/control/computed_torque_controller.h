@@ -23,10 +23,9 @@ class ComputedTorqueController final : public Controller {
   void Reset(const ControllerInput&) override {}
   void Compute(const ControllerInput& in, ControllerOutput* out) override {
     linearization_.Prepare(in.q, in.v, &point_);
-    const Eigen::Vector4d u =
-        in.reference.acceleration +
-        kp_.cwiseProduct(in.reference.position - point_.task_position) +
-        kd_.cwiseProduct(in.reference.velocity - point_.task_velocity);
+    const Eigen::Vector4d u = in.reference.acceleration +
+                              kp_.cwiseProduct(in.reference.position - point_.task_position) +
+                              kd_.cwiseProduct(in.reference.velocity - point_.task_velocity);
     const LinearizationResult lin = linearization_.Torque(point_, u);
     out->torque = lin.torque;
     out->u = u;

@@ -23,9 +23,9 @@ struct TaskSample {
 };
 
 struct ControllerInput {
-  double time = 0.0;                                          ///< [s]
+  double time = 0.0;                                                    ///< [s]
   Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();  ///< measured q
-  Eigen::Vector4d v = Eigen::Vector4d::Zero();                ///< measured v
+  Eigen::Vector4d v = Eigen::Vector4d::Zero();                          ///< measured v
   TaskSample reference;
 };
 

@@ -57,9 +57,8 @@ std::string ValidateControllerConfig(const ControllerConfig& c) {
   for (int ch = 0; ch < kChannels; ++ch) {
     const auto k = static_cast<std::size_t>(ch);
     const EsoGains& e = c.adrc.eso[k];
-    const std::pair<const char*, double> eso_fields[] = {{"gamma1", e.gamma1},
-                                                         {"gamma2", e.gamma2},
-                                                         {"gamma3", e.gamma3}};
+    const std::pair<const char*, double> eso_fields[] = {
+        {"gamma1", e.gamma1}, {"gamma2", e.gamma2}, {"gamma3", e.gamma3}};
     for (const auto& [name, value] : eso_fields) {
       if (!Positive(value)) return Bad(Indexed("adrc.eso", ch, name), value, "must be > 0");
     }

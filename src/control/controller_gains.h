@@ -18,8 +18,8 @@ using PerChannel = std::array<T, kChannels>;
 
 /// Which control law. Names as on the command line.
 enum class ControllerKind { kFuzzyAdrc, kAdrc, kLadrc, kCtcPd };
-inline constexpr std::array<std::string_view, 4> kControllerNames = {"fuzzy-adrc", "adrc",
-                                                                     "ladrc", "ctc-pd"};
+inline constexpr std::array<std::string_view, 4> kControllerNames = {"fuzzy-adrc", "adrc", "ladrc",
+                                                                     "ctc-pd"};
 std::string_view ControllerName(ControllerKind kind);
 /// Returns false if `name` is not one of kControllerNames.
 bool ParseControllerKind(std::string_view name, ControllerKind* kind);
@@ -28,13 +28,12 @@ bool ParseControllerKind(std::string_view name, ControllerKind* kind);
 ///   v̇_d = J^#(u − J̇ v),  τ = Mr v̇_d + h,
 ///   J^# = Jᵀ (J Jᵀ + λ² I)⁻¹,  λ² = λ_max² (1 − (σ_min/ε)²) if σ_min < ε, else 0.
 struct FeedbackLinearizationOptions {
-  double dls_threshold = 0.01;     ///< ε: damping starts below this σ_min(J) [m/rad]
-  double dls_max_damping = 0.01;   ///< λ_max: damping at σ_min = 0 [m/rad]
+  double dls_threshold = 0.01;    ///< ε: damping starts below this σ_min(J) [m/rad]
+  double dls_max_damping = 0.01;  ///< λ_max: damping at σ_min = 0 [m/rad]
   /// |τ_i| ≤ torque_limit[i] [N·m] for [τ_l, τ_r, τ1, τ2]; infinity = no limit.
-  std::array<double, 4> torque_limit = {std::numeric_limits<double>::infinity(),
-                                        std::numeric_limits<double>::infinity(),
-                                        std::numeric_limits<double>::infinity(),
-                                        std::numeric_limits<double>::infinity()};
+  std::array<double, 4> torque_limit = {
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 };
 
 /// ESO of the paper's eq. (11), per channel:
@@ -105,7 +104,7 @@ struct AdrcGains {
 struct LadrcChannelGains {
   double omega_o = 200.0;  ///< observer bandwidth [rad/s]
   double omega_c = 25.0;   ///< controller bandwidth [rad/s]
-  double b0 = 1.0;        ///< input gain estimate (1 after feedback linearization)
+  double b0 = 1.0;         ///< input gain estimate (1 after feedback linearization)
 };
 
 /// `ctc-pd`: computed torque with PD on the measured state, no observer:

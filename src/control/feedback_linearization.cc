@@ -1,9 +1,9 @@
 #include "src/control/feedback_linearization.h"
 
-#include "src/model/small_linear_solve.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "src/model/small_linear_solve.h"
 
 namespace adrc {
 
@@ -94,7 +94,8 @@ LinearizationResult FeedbackLinearization::Torque(const LinearizationPoint& poin
       out.saturated = true;
     }
   }
-  if (out.saturated) vdot = SolveSpd4<double>(point.dynamics.mass, out.torque - point.dynamics.bias);
+  if (out.saturated)
+    vdot = SolveSpd4<double>(point.dynamics.mass, out.torque - point.dynamics.bias);
   out.u_applied.noalias() = J * vdot;
   out.u_applied += point.jacobian_rate_times_v;
   return out;

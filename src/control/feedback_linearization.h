@@ -33,9 +33,9 @@ double SmallestSingularValue(const Eigen::Matrix4d& J);
 
 /// Everything the control laws need from the nominal model at the measured (q, v).
 struct LinearizationPoint {
-  Eigen::Vector4d task_position;  ///< X(q)
-  Eigen::Vector4d task_velocity;  ///< Ẋ = J v
-  Eigen::Matrix4d jacobian;       ///< J
+  Eigen::Vector4d task_position;          ///< X(q)
+  Eigen::Vector4d task_velocity;          ///< Ẋ = J v
+  Eigen::Matrix4d jacobian;               ///< J
   Eigen::Vector4d jacobian_rate_times_v;  ///< J̇ v
   ReducedDynamics<double> dynamics;       ///< Mr, h
   double sigma_min = 0.0;

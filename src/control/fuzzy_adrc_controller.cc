@@ -4,18 +4,17 @@
 
 namespace adrc {
 
-FuzzyAdrcController::FuzzyAdrcController(const ControllerConfig& config,
-                                         const ModelParams& nominal, bool use_fuzzy)
+FuzzyAdrcController::FuzzyAdrcController(const ControllerConfig& config, const ModelParams& nominal,
+                                         bool use_fuzzy)
     : linearization_(nominal, config.linearization), use_fuzzy_(use_fuzzy) {
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     const EsoGains& g = config.adrc.eso[i];
     const NonlinearFeedbackGains& f = config.adrc.feedback[i];
     Channel& c = channels_[i];
-    c.eso = ExtendedStateObserver(
-        ExtendedStateObserver::PaperGain(g.gamma1, g.gamma2, g.gamma3, g.eta1, g.eta2,
-                                         config.sample_time),
-        1.0,
-        config.sample_time);
+    c.eso =
+        ExtendedStateObserver(ExtendedStateObserver::PaperGain(g.gamma1, g.gamma2, g.gamma3, g.eta1,
+                                                               g.eta2, config.sample_time),
+                              1.0, config.sample_time);
     c.fal1 = FalFunction(f.theta1, f.delta1);
     c.fal2 = FalFunction(f.theta2, f.delta2);
     c.b1 = f.b1;

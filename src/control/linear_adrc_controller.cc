@@ -10,8 +10,9 @@ LinearAdrcController::LinearAdrcController(const ControllerConfig& config,
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     const LadrcChannelGains& g = config.ladrc[i];
     Channel& c = channels_[i];
-    c.eso = ExtendedStateObserver(ExtendedStateObserver::BandwidthGain(g.omega_o, config.sample_time), g.b0,
-                                  config.sample_time);
+    c.eso =
+        ExtendedStateObserver(ExtendedStateObserver::BandwidthGain(g.omega_o, config.sample_time),
+                              g.b0, config.sample_time);
     c.kp = g.omega_c * g.omega_c;
     c.kd = 2.0 * g.omega_c;
     c.b0 = g.b0;

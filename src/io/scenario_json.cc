@@ -218,6 +218,8 @@ void ReadRuleTable(const JsonNode& node, FuzzyRuleTable* table) {
   }
 }
 
+}  // namespace
+
 ControllerConfig ReadController(JsonObjectReader& obj) {
   ControllerConfig c;
   const NumberRange positive = NumberRange::Positive();
@@ -319,6 +321,8 @@ ControllerConfig ReadController(JsonObjectReader& obj) {
   return c;
 }
 
+namespace {
+
 // ---------------------------------------------------------------------------------------------
 // Writing
 
@@ -412,6 +416,8 @@ json RuleTableToJson(const FuzzyRuleTable& table) {
   return out;
 }
 
+}  // namespace
+
 json ControllerToJson(const ControllerConfig& c) {
   json out;
   out["name"] = std::string(kControllerNames[static_cast<std::size_t>(c.kind)]);
@@ -453,6 +459,8 @@ json ControllerToJson(const ControllerConfig& c) {
                    {"kd", ChannelField(c.ctc_pd, &CtcPdChannelGains::kd)}};
   return out;
 }
+
+namespace {
 
 // CSV helpers.
 std::string_view Trim(std::string_view s) {
@@ -554,8 +562,11 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std:
     schema.Fail(std::string("unsupported schema; this build reads \"") + kScenarioSchema + "\"");
   }
   // Unknown top-level keys next (a misspelt section would otherwise be silently defaulted).
+  // "robustness" (the Monte Carlo settings of `adrc robustness`, docs/robustness.md) is read
+  // and checked by src/io/perturbation_json.h, not here.
   for (const char* key : {"name", "description", "seed", "plant", "nominal_model", "trajectory",
-                          "initial_state", "disturbance", "noise", "simulation", "controller"}) {
+                          "initial_state", "disturbance", "noise", "simulation", "controller",
+                          "robustness"}) {
     root.Allow(key);
   }
   root.Finish();

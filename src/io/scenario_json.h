@@ -43,6 +43,14 @@ nlohmann::json ScenarioToJson(const Scenario& scenario);
 /// FNV-1a 64 of ScenarioToJson(scenario).dump(), as 16 lowercase hex digits (for provenance).
 std::string ScenarioHash(const Scenario& scenario);
 
+class JsonObjectReader;
+
+/// The "controller" object of a scenario (also the core of a gain-set file): reads and checks
+/// every field, starting from the struct defaults. Throws InputError.
+ControllerConfig ReadController(JsonObjectReader& obj);
+/// The controller object with every field explicit.
+nlohmann::json ControllerToJson(const ControllerConfig& config);
+
 /// Reads a trajectory CSV (header "t,x_a,y_a,x_c,y_c", then one knot per line) into `out` and
 /// calls Prepare(). Throws InputError naming "<path>:<line>" on any problem.
 void LoadTrajectoryCsv(const std::string& path, SampledTrajectory* out);

@@ -1,14 +1,15 @@
 #include "src/io/trace_csv.h"
 
 #include <charconv>
+#include <cstdio>
 
 namespace adrc {
 
 const std::vector<std::string>& TraceColumnNames() {
   static const std::vector<std::string> names = [] {
     const char* ch[4] = {"xa", "ya", "xc", "yc"};
-    std::vector<std::string> n = {"t",    "q_xc", "q_yc", "q_phi", "q_theta1", "q_theta2",
-                                  "v_wl", "v_wr", "v_j1", "v_j2"};
+    std::vector<std::string> n = {"t",        "q_xc", "q_yc", "q_phi", "q_theta1",
+                                  "q_theta2", "v_wl", "v_wr", "v_j1",  "v_j2"};
     for (const char* prefix : {"X_", "Xd_", "dXd_", "ddXd_", "e_"}) {
       for (const char* c : ch) n.push_back(std::string(prefix) + c);
     }
@@ -74,6 +75,20 @@ void CsvTraceWriter::Append(const TraceRow& r) {
   line_ += r.control.saturated ? ",1" : ",0";
   line_.push_back('\n');
   out_ << line_;
+}
+
+FigureDataWriter::FigureDataWriter(std::ostream& out) : out_(out) {
+  out_ << "t,X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,e_xa,e_ya,e_xc,e_yc\n";
+}
+
+void FigureDataWriter::Append(const TraceRow& r) {
+  char buf[512];
+  int n = std::snprintf(buf, sizeof(buf), "%.9g", r.time);
+  for (const Eigen::Vector4d* v : {&r.task, &r.reference.position, &r.error}) {
+    for (int i = 0; i < 4; ++i) n += std::snprintf(buf + n, sizeof(buf) - n, ",%.9g", (*v)[i]);
+  }
+  buf[n++] = '\n';
+  out_.write(buf, n);
 }
 
 }  // namespace adrc

@@ -37,6 +37,16 @@ class CsvTraceWriter final : public TraceSink {
   std::string line_;
 };
 
+/// A small CSV for figures: t, X_*, Xd_*, e_* (the trace's names), 9 significant digits.
+class FigureDataWriter final : public TraceSink {
+ public:
+  explicit FigureDataWriter(std::ostream& out);
+  void Append(const TraceRow& row) override;
+
+ private:
+  std::ostream& out_;
+};
+
 /// Keeps every row in memory (tests, figures).
 class MemoryTrace final : public TraceSink {
  public:

@@ -86,8 +86,8 @@ Mat54<T> VelocityMap(const ModelParameters<T>& p, const Vec5<T>& q) {
   using std::cos;
   using std::sin;
   const T c = cos(q[kPhi]), s = sin(q[kPhi]);
-  const T hv = p.r / T(2);               // ∂V/∂θ̇_{l,r}
-  const T hw = p.r / (T(2) * p.b);       // ∂ω/∂θ̇_r = −∂ω/∂θ̇_l
+  const T hv = p.r / T(2);          // ∂V/∂θ̇_{l,r}
+  const T hw = p.r / (T(2) * p.b);  // ∂ω/∂θ̇_r = −∂ω/∂θ̇_l
   Mat54<T> S = Mat54<T>::Zero();
   S(0, 0) = hv * c + p.d * hw * s;
   S(0, 1) = hv * c - p.d * hw * s;
@@ -242,8 +242,8 @@ Vec4<T> TaskJacobianRateTimesV(const ModelParameters<T>& p, const Vec5<T>& q, co
 /// X, J and J̇ v together, sharing the trigonometry (the controller needs all three each step).
 template <typename T>
 struct TaskKinematics {
-  Vec4<T> position;             ///< X(q)
-  Mat4<T> jacobian;             ///< J(q)
+  Vec4<T> position;               ///< X(q)
+  Mat4<T> jacobian;               ///< J(q)
   Vec4<T> jacobian_rate_times_v;  ///< J̇ v
 };
 

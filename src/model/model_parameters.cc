@@ -19,8 +19,8 @@ std::string ValidateModelParameters(const ModelParams& p) {
     return os.str();
   };
   const std::pair<const char*, double> strictly_positive[] = {
-      {"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2}, {"l2", p.l2}, {"J0", p.J0}, {"J1", p.J1},
-      {"J2", p.J2}, {"r", p.r},   {"b", p.b},   {"d", p.d}};
+      {"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2}, {"l2", p.l2}, {"J0", p.J0},
+      {"J1", p.J1}, {"J2", p.J2}, {"r", p.r},   {"b", p.b},   {"d", p.d}};
   for (const auto& [name, value] : strictly_positive) {
     if (auto err = positive(name, value); !err.empty()) return err;
   }

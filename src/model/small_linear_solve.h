@@ -10,8 +10,7 @@ namespace adrc {
 /// Solves A x = b for a symmetric positive definite 4×4 A by Cholesky (A = L Lᵀ); reads only
 /// the lower triangle. Returns NaN if A is not positive definite.
 template <typename T>
-Eigen::Matrix<T, 4, 1> SolveSpd4(const Eigen::Matrix<T, 4, 4>& A,
-                                 const Eigen::Matrix<T, 4, 1>& b) {
+Eigen::Matrix<T, 4, 1> SolveSpd4(const Eigen::Matrix<T, 4, 4>& A, const Eigen::Matrix<T, 4, 1>& b) {
   using std::sqrt;
   T L[4][4] = {};
   for (int j = 0; j < 4; ++j) {

@@ -13,18 +13,24 @@ namespace adrc {
 
 std::string_view RunStatusName(RunStatus status) {
   switch (status) {
-    case RunStatus::kCompleted: return "completed";
-    case RunStatus::kDiverged: return "diverged";
-    case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kDiverged:
+      return "diverged";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
 
 std::string_view DivergenceReasonName(DivergenceReason reason) {
   switch (reason) {
-    case DivergenceReason::kNone: return "none";
-    case DivergenceReason::kNonFiniteState: return "non-finite state";
-    case DivergenceReason::kErrorBound: return "tracking error beyond the divergence bound";
+    case DivergenceReason::kNone:
+      return "none";
+    case DivergenceReason::kNonFiniteState:
+      return "non-finite state";
+    case DivergenceReason::kErrorBound:
+      return "tracking error beyond the divergence bound";
   }
   return "unknown";
 }

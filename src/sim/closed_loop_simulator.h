@@ -36,12 +36,12 @@ struct PlantState {
 /// One control step, as handed to a TraceSink (one trace.csv row).
 struct TraceRow {
   double time = 0.0;
-  PlantState state;               ///< true state at t_k
-  Eigen::Vector4d task;           ///< X(q) true
+  PlantState state;      ///< true state at t_k
+  Eigen::Vector4d task;  ///< X(q) true
   TaskSample reference;
-  Eigen::Vector4d error;          ///< X_d − X
-  ControllerOutput control;       ///< τ, u, ESO states, b1, b2, σ_min
-  Eigen::Vector2d disturbance;    ///< F at t_k [N]
+  Eigen::Vector4d error;        ///< X_d − X
+  ControllerOutput control;     ///< τ, u, ESO states, b1, b2, σ_min
+  Eigen::Vector2d disturbance;  ///< F at t_k [N]
 };
 
 /// Receives every control step of a run (for traces). Not called when no sink is given.
@@ -56,7 +56,7 @@ struct RunResult {
   DivergenceReason divergence = DivergenceReason::kNone;
   RunMetrics metrics;
   std::uint64_t seed = 0;
-  long steps = 0;              ///< control steps completed
+  long steps = 0;  ///< control steps completed
   PlantState final_state;
 };
 

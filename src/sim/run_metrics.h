@@ -12,20 +12,20 @@
 namespace adrc {
 
 struct ChannelMetrics {
-  double itae = 0.0;  ///< [m·s²]
-  double iae = 0.0;   ///< [m·s]
-  double ise = 0.0;   ///< [m²·s]
-  double rms = 0.0;   ///< [m]
+  double itae = 0.0;     ///< [m·s²]
+  double iae = 0.0;      ///< [m·s]
+  double ise = 0.0;      ///< [m²·s]
+  double rms = 0.0;      ///< [m]
   double max_abs = 0.0;  ///< [m]
 };
 
 struct RunMetrics {
   std::array<ChannelMetrics, 4> channel;
   ChannelMetrics sum;
-  double control_effort = 0.0;   ///< ∫|τ|² dt [N²·m²·s]
-  double peak_torque = 0.0;      ///< max_k max_i |τ_i| [N·m]
+  double control_effort = 0.0;  ///< ∫|τ|² dt [N²·m²·s]
+  double peak_torque = 0.0;     ///< max_k max_i |τ_i| [N·m]
   double jacobian_sigma_min = std::numeric_limits<double>::infinity();  ///< min over the run
-  double duration = 0.0;         ///< simulated time covered [s]
+  double duration = 0.0;  ///< simulated time covered [s]
 };
 
 /// Accumulates RunMetrics step by step; no allocation.

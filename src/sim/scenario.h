@@ -44,8 +44,8 @@ struct InitialStateConfig {
 };
 
 struct SimulationConfig {
-  double duration = 60.0;     ///< [s] (the paper does not say; our choice)
-  double plant_step = 1e-3;   ///< RK4 step [s]
+  double duration = 60.0;    ///< [s] (the paper does not say; our choice)
+  double plant_step = 1e-3;  ///< RK4 step [s]
   /// A run stops as diverged when any |e_i| exceeds this bound [m] or the state is not finite.
   double divergence_bound = 5.0;
 };
@@ -53,15 +53,15 @@ struct SimulationConfig {
 struct Scenario {
   std::string name;
   std::string description;
-  ModelParams plant;          ///< the simulated robot
-  ModelParams nominal;        ///< the controller's model (may differ from the plant)
+  ModelParams plant;    ///< the simulated robot
+  ModelParams nominal;  ///< the controller's model (may differ from the plant)
   TaskTrajectory trajectory;
   InitialStateConfig initial_state;
   DisturbanceConfig disturbance;
   MeasurementNoiseConfig noise;
   SimulationConfig simulation;
   ControllerConfig controller;
-  std::uint64_t seed = 1;     ///< default disturbance seed
+  std::uint64_t seed = 1;  ///< default disturbance seed
 };
 
 /// Empty when the scenario is consistent (beyond per-field ranges, which the io layer checks):

@@ -73,8 +73,8 @@ TaskSample TaskTrajectory::Evaluate(double t) const {
       static_cast<std::size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;
   const double h = T[k + 1] - T[k];
   const double a = (T[k + 1] - t) / h, b = (t - T[k]) / h;
-  s.position = a * P[k] + b * P[k + 1] + ((a * a * a - a) * M[k] + (b * b * b - b) * M[k + 1]) *
-                                             (h * h / 6.0);
+  s.position = a * P[k] + b * P[k + 1] +
+               ((a * a * a - a) * M[k] + (b * b * b - b) * M[k + 1]) * (h * h / 6.0);
   s.velocity = (P[k + 1] - P[k]) / h +
                ((1.0 - 3.0 * a * a) * M[k] + (3.0 * b * b - 1.0) * M[k + 1]) * (h / 6.0);
   s.acceleration = a * M[k] + b * M[k + 1];

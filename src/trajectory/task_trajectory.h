@@ -24,8 +24,8 @@ struct SineChannel {
 };
 
 struct SampledTrajectory {
-  std::vector<double> time;                   ///< strictly increasing [s]
-  std::vector<Eigen::Vector4d> position;      ///< X at each knot [m]
+  std::vector<double> time;               ///< strictly increasing [s]
+  std::vector<Eigen::Vector4d> position;  ///< X at each knot [m]
   // Filled by Prepare(): second derivatives of the natural spline at each knot.
   std::vector<Eigen::Vector4d> second_derivative;
   /// Computes the spline; returns an empty string or an error (too few knots, time not

@@ -39,7 +39,7 @@ TEST(Fal, IsContinuousAtDelta) {
 TEST(Fal, HasHighGainNearZeroAndSublinearGrowth) {
   const FalFunction fal(0.5, 0.01);
   EXPECT_NEAR(fal(0.001) / 0.001, std::pow(0.01, -0.5), 1e-9);  // slope δ^(θ−1) = 10
-  EXPECT_NEAR(fal(4.0), 2.0, 1e-12);                             // |ξ|^θ beyond δ
+  EXPECT_NEAR(fal(4.0), 2.0, 1e-12);                            // |ξ|^θ beyond δ
 }
 
 }  // namespace

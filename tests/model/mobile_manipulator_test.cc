@@ -179,8 +179,7 @@ TEST(MobileManipulatorModel, JetModelAgreesWithDoubleAndFiniteDifferences) {
     pp.m2 += eps;
     pm.m2 -= eps;
     const Eigen::Vector4d fd =
-        (ComputeReducedDynamics(pp, q, v).bias - ComputeReducedDynamics(pm, q, v).bias) /
-        (2 * eps);
+        (ComputeReducedDynamics(pp, q, v).bias - ComputeReducedDynamics(pm, q, v).bias) / (2 * eps);
     for (int i = 0; i < 4; ++i) {
       EXPECT_NEAR(dj.bias[i].a, dd.bias[i], 1e-13 * (1.0 + std::abs(dd.bias[i])));
       EXPECT_NEAR(dj.bias[i].v[0], fd[i], 1e-6);

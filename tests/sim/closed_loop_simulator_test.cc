@@ -56,14 +56,15 @@ TEST_P(ShippedScenarioTracking, TracksWithinTheStatedBound) {
 // cannot reject the ±5 N force, within 5 mm.
 INSTANTIATE_TEST_SUITE_P(
     Controllers, ShippedScenarioTracking,
-    ::testing::Values(TrackingCase{"scenarios/paper.json", ControllerKind::kFuzzyAdrc, 1.5e-3, 2e-3},
-                      TrackingCase{"scenarios/paper.json", ControllerKind::kAdrc, 1.5e-3, 2e-3},
-                      TrackingCase{"scenarios/paper.json", ControllerKind::kLadrc, 1.5e-3, 2e-3},
-                      TrackingCase{"scenarios/paper.json", ControllerKind::kCtcPd, 5e-3, 3e-3},
-                      TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kFuzzyAdrc, 1.5e-3, 2e-3},
-                      TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kAdrc, 1.5e-3, 2e-3},
-                      TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kLadrc, 1.5e-3, 2e-3},
-                      TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kCtcPd, 5e-3, 3e-3}));
+    ::testing::Values(
+        TrackingCase{"scenarios/paper.json", ControllerKind::kFuzzyAdrc, 1.5e-3, 2e-3},
+        TrackingCase{"scenarios/paper.json", ControllerKind::kAdrc, 1.5e-3, 2e-3},
+        TrackingCase{"scenarios/paper.json", ControllerKind::kLadrc, 1.5e-3, 2e-3},
+        TrackingCase{"scenarios/paper.json", ControllerKind::kCtcPd, 5e-3, 3e-3},
+        TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kFuzzyAdrc, 1.5e-3, 2e-3},
+        TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kAdrc, 1.5e-3, 2e-3},
+        TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kLadrc, 1.5e-3, 2e-3},
+        TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kCtcPd, 5e-3, 3e-3}));
 
 TEST(ClosedLoopSimulator, PaperTrajectoryMeetsTheSingularityAndPassesThroughIt) {
   const Scenario s = LoadScenarioFile("scenarios/paper.json");
@@ -132,7 +133,9 @@ TEST(ClosedLoopSimulator, StartsAtRestAtTheDesiredInitialPosition) {
   EXPECT_NEAR(x0.q[kTheta2], M_PI / 2, 1e-12);  // the paper starts at the singularity
   const Scenario ahead = LoadScenarioFile("scenarios/paper-ahead.json");
   EXPECT_LT((TaskPosition(ahead.plant, ResolveInitialState(ahead).q) -
-             ahead.trajectory.Evaluate(0.0).position).norm(), 1e-15);
+             ahead.trajectory.Evaluate(0.0).position)
+                .norm(),
+            1e-15);
 }
 
 }  // namespace

@@ -1,0 +1,264 @@
+// Speed of the closed loop on one thread (issue 2, section 7): the whole 60 s paper scenario
+// (60,000 control steps at 1 kHz, RK4 plant at 1 ms) per controller, and the hot pieces of a
+// step in isolation.
+//
+//   BM_ClosedLoop/<controller>   one RunClosedLoop of scenarios/paper.json per iteration;
+//                                "Time" is the wall time of one run, items_per_second the
+//                                control steps per second. Target: >= 1e6 steps/s for
+//                                fuzzy-adrc (the 60 s run in < 60 ms).
+//   BM_PlantDerivative, BM_Rk4Step, BM_FeedbackLinearizationPrepare,
+//   BM_SmallestSingularValue, BM_ControllerCompute/<controller>
+//                                one call per iteration.
+//
+// The micro-benchmarks cycle through states recorded from a real closed-loop run of the paper
+// scenario (kSamples consecutive control steps from t = 20 s, and, for the *AtSingularity
+// variants, centred on t = 5π s where the trajectory passes θ2 = 90°, so that about a third of
+// the steps take the damped-least-squares branch), so that every iteration sees a different,
+// realistic input and nothing can be hoisted out of the loop. The closed-loop benchmark uses a new
+// seed on every iteration.
+//
+// Run: ./build/adrc_bench --benchmark_filter='ClosedLoop|Compute' --benchmark_min_time=1
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "src/control/controller.h"
+#include "src/control/feedback_linearization.h"
+#include "src/io/scenario_json.h"
+#include "src/sim/closed_loop_simulator.h"
+
+namespace adrc {
+namespace {
+
+constexpr std::size_t kSamples = 1024;  // power of two: cheap wrap-around
+
+const Scenario& PaperScenarioFromFile() {
+  static const Scenario scenario =
+      LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper.json");
+  return scenario;
+}
+
+// One recorded control step: what the controller saw and what the plant got.
+struct Sample {
+  ControllerInput input;
+  PlantState state;
+  Eigen::Vector4d torque;
+  Eigen::Vector2d force;
+};
+
+// Keeps kSamples consecutive rows starting at t0.
+class WindowRecorder final : public TraceSink {
+ public:
+  explicit WindowRecorder(double t0) : t0_(t0) { samples_.reserve(kSamples); }
+  void Append(const TraceRow& row) override {
+    if (row.time + 1e-9 < t0_ || samples_.size() == kSamples) return;
+    Sample s;
+    s.input.time = row.time;
+    s.input.q = row.state.q;
+    s.input.v = row.state.v;
+    s.input.reference = row.reference;
+    s.state = row.state;
+    s.torque = row.control.torque;
+    s.force = row.disturbance;
+    samples_.push_back(s);
+  }
+  std::vector<Sample>& samples() { return samples_; }
+
+ private:
+  double t0_;
+  std::vector<Sample> samples_;
+};
+
+std::vector<Sample> RecordWindow(double t0) {
+  const Scenario& s = PaperScenarioFromFile();
+  auto controller = MakeController(s.controller, s.nominal);
+  WindowRecorder recorder(t0);
+  RunClosedLoop(s, *controller, s.seed, &recorder);
+  return std::move(recorder.samples());
+}
+
+// t = 20 s: regular configuration (θ2 well below 90°).
+const std::vector<Sample>& RegularSamples() {
+  static const std::vector<Sample> samples = RecordWindow(20.0);
+  return samples;
+}
+
+// Centred on t = 5π s, where the paper's trajectory has zero reach (θ2 = 90°, det J = 0).
+const std::vector<Sample>& SingularSamples() {
+  static const std::vector<Sample> samples =
+      RecordWindow(5.0 * std::numbers::pi - 0.5e-3 * static_cast<double>(kSamples));
+  return samples;
+}
+
+bool CheckSamples(benchmark::State& state, const std::vector<Sample>& samples) {
+  if (samples.size() == kSamples) return true;
+  state.SkipWithError("could not record the input states from scenarios/paper.json");
+  return false;
+}
+
+// ---- the whole closed loop ----
+
+void BM_ClosedLoop(benchmark::State& state, ControllerKind kind) {
+  Scenario s = PaperScenarioFromFile();
+  s.controller.kind = kind;
+  auto controller = MakeController(s.controller, s.nominal);
+  std::uint64_t seed = s.seed;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    RunResult r = RunClosedLoop(s, *controller, seed++);
+    if (r.status != RunStatus::kCompleted) {
+      state.SkipWithError("the paper scenario did not complete");
+      break;
+    }
+    steps += r.steps;
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(steps);
+  state.counters["steps_per_run"] =
+      static_cast<double>(steps) /
+      static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+}
+BENCHMARK_CAPTURE(BM_ClosedLoop, fuzzy_adrc, ControllerKind::kFuzzyAdrc)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, adrc, ControllerKind::kAdrc)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, ladrc, ControllerKind::kLadrc)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoop, ctc_pd, ControllerKind::kCtcPd)->Unit(benchmark::kMillisecond);
+
+// ---- the plant ----
+
+void BM_PlantDerivative(benchmark::State& state) {
+  const std::vector<Sample>& samples = RegularSamples();
+  if (!CheckSamples(state, samples)) return;
+  const ModelParams& p = PaperScenarioFromFile().plant;
+  PlantState dx;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const Sample& s = samples[n];
+    PlantDerivative(p, s.state, s.torque, s.force, &dx);
+    benchmark::DoNotOptimize(dx);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PlantDerivative);
+
+void BM_Rk4Step(benchmark::State& state) {
+  const std::vector<Sample>& samples = RegularSamples();
+  if (!CheckSamples(state, samples)) return;
+  const Scenario& scenario = PaperScenarioFromFile();
+  const double h = scenario.simulation.plant_step;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const Sample& s = samples[n];
+    PlantState x = s.state;
+    Rk4Step(scenario.plant, h, s.torque, s.force, &x);
+    benchmark::DoNotOptimize(x);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Rk4Step);
+
+// ---- the controller's pieces ----
+
+void RunPrepare(benchmark::State& state, const std::vector<Sample>& samples) {
+  if (!CheckSamples(state, samples)) return;
+  const Scenario& scenario = PaperScenarioFromFile();
+  const FeedbackLinearization lin(scenario.nominal, scenario.controller.linearization);
+  LinearizationPoint point;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const Sample& s = samples[n];
+    lin.Prepare(s.input.q, s.input.v, &point);
+    benchmark::DoNotOptimize(point);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_FeedbackLinearizationPrepare(benchmark::State& state) {
+  RunPrepare(state, RegularSamples());
+}
+BENCHMARK(BM_FeedbackLinearizationPrepare);
+void BM_FeedbackLinearizationPrepareAtSingularity(benchmark::State& state) {
+  RunPrepare(state, SingularSamples());
+}
+BENCHMARK(BM_FeedbackLinearizationPrepareAtSingularity);
+
+std::vector<Eigen::Matrix4d> Jacobians(const std::vector<Sample>& samples) {
+  const Scenario& scenario = PaperScenarioFromFile();
+  const FeedbackLinearization lin(scenario.nominal, scenario.controller.linearization);
+  std::vector<Eigen::Matrix4d> out;
+  out.reserve(samples.size());
+  LinearizationPoint point;
+  for (const Sample& s : samples) {
+    lin.Prepare(s.input.q, s.input.v, &point);
+    out.push_back(point.jacobian);
+  }
+  return out;
+}
+
+void RunSmallestSingularValue(benchmark::State& state, const std::vector<Sample>& samples) {
+  if (!CheckSamples(state, samples)) return;
+  const std::vector<Eigen::Matrix4d> jacobians = Jacobians(samples);
+  std::size_t n = 0;
+  double sum = 0.0;
+  for (auto _ : state) {
+    const double sigma = SmallestSingularValue(jacobians[n]);
+    benchmark::DoNotOptimize(sigma);
+    sum += sigma;
+    n = (n + 1) & (kSamples - 1);
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_SmallestSingularValue(benchmark::State& state) {
+  RunSmallestSingularValue(state, RegularSamples());
+}
+BENCHMARK(BM_SmallestSingularValue);
+void BM_SmallestSingularValueAtSingularity(benchmark::State& state) {
+  RunSmallestSingularValue(state, SingularSamples());
+}
+BENCHMARK(BM_SmallestSingularValueAtSingularity);
+
+// One Compute() per iteration along the recorded window (consecutive control steps, so the
+// observers see the inputs they would see in the loop; the window wraps every kSamples calls).
+void RunCompute(benchmark::State& state, ControllerKind kind, const std::vector<Sample>& samples) {
+  if (!CheckSamples(state, samples)) return;
+  Scenario scenario = PaperScenarioFromFile();
+  scenario.controller.kind = kind;
+  auto controller = MakeController(scenario.controller, scenario.nominal);
+  controller->Reset(samples.front().input);
+  ControllerOutput out;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    controller->Compute(samples[n].input, &out);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_ControllerCompute(benchmark::State& state, ControllerKind kind) {
+  RunCompute(state, kind, RegularSamples());
+}
+BENCHMARK_CAPTURE(BM_ControllerCompute, fuzzy_adrc, ControllerKind::kFuzzyAdrc);
+BENCHMARK_CAPTURE(BM_ControllerCompute, adrc, ControllerKind::kAdrc);
+BENCHMARK_CAPTURE(BM_ControllerCompute, ladrc, ControllerKind::kLadrc);
+BENCHMARK_CAPTURE(BM_ControllerCompute, ctc_pd, ControllerKind::kCtcPd);
+void BM_ControllerComputeAtSingularity(benchmark::State& state, ControllerKind kind) {
+  RunCompute(state, kind, SingularSamples());
+}
+BENCHMARK_CAPTURE(BM_ControllerComputeAtSingularity, fuzzy_adrc, ControllerKind::kFuzzyAdrc);
+
+}  // namespace
+}  // namespace adrc

@@ -1,0 +1,113 @@
+#include "src/batch/batch_runner.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <mutex>
+
+namespace adrc {
+
+namespace {
+
+// What one worker thread owns: a scenario copy whose plant and disturbance are overwritten per
+// run, and one controller per configuration (Reset() by RunClosedLoop at the start of a run).
+struct WorkerState {
+  Scenario scenario;
+  std::vector<std::unique_ptr<Controller>> controllers;
+};
+
+}  // namespace
+
+struct BatchRunner::Impl {
+  explicit Impl(int threads) : arena(threads) {}
+  mutable tbb::task_arena arena;
+};
+
+int ResolveThreadCount(int threads) {
+  if (threads > 0) return threads;
+  return std::max(1, tbb::info::default_concurrency());
+}
+
+BatchRunner::BatchRunner(int threads)
+    : threads_(ResolveThreadCount(threads)), impl_(std::make_unique<Impl>(threads_)) {}
+
+BatchRunner::~BatchRunner() = default;
+
+std::vector<RunResult> BatchRunner::Run(const Scenario& base, const ControllerConfig& config,
+                                        std::span<const PerturbationSample> runs,
+                                        const BatchOptions& options) const {
+  std::vector<std::vector<RunResult>> all =
+      Run(base, std::span<const ControllerConfig>(&config, 1), runs, options);
+  return std::move(all.front());
+}
+
+std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
+                                                     std::span<const ControllerConfig> configs,
+                                                     std::span<const PerturbationSample> runs,
+                                                     const BatchOptions& options) const {
+  const std::size_t n_configs = configs.size();
+  const std::size_t n_runs = runs.size();
+  // Preallocated slots: a run not reached (stop) stays kInterrupted with 0 steps.
+  std::vector<std::vector<RunResult>> results(n_configs);
+  for (std::size_t c = 0; c < n_configs; ++c) {
+    results[c].resize(n_runs);
+    for (std::size_t i = 0; i < n_runs; ++i) {
+      results[c][i].status = RunStatus::kInterrupted;
+      results[c][i].seed = runs[i].seed;
+    }
+  }
+  const std::size_t total = n_configs * n_runs;
+  if (total == 0) return results;
+
+  tbb::enumerable_thread_specific<WorkerState> workers([&] {
+    WorkerState w;
+    w.scenario = base;
+    w.controllers.reserve(n_configs);
+    for (const ControllerConfig& config : configs) {
+      w.controllers.push_back(MakeController(config, base.nominal));
+    }
+    return w;
+  });
+  std::mutex progress_mutex;
+  long done = 0;
+
+  impl_->arena.execute([&] {
+    // Grain 1: a run is tens of milliseconds, so scheduling overhead is negligible and the
+    // load stays balanced to the last run.
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, total, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          WorkerState& w = workers.local();
+          for (std::size_t job = range.begin(); job != range.end(); ++job) {
+            const std::size_t i = job / n_configs;  // run-major order
+            const std::size_t c = job % n_configs;
+            if (options.stop != nullptr && *options.stop) continue;  // left kInterrupted
+            w.scenario.plant = base.plant;
+            w.scenario.disturbance = base.disturbance;
+            ApplyPerturbation(runs[i], &w.scenario);
+            w.scenario.controller = configs[c];
+            TraceSink* sink = options.trace ? options.trace(c, i) : nullptr;
+            results[c][i] = RunClosedLoop(w.scenario, *w.controllers[c], runs[i].seed, sink,
+                                          options.stop);
+            if (options.progress) {
+              std::lock_guard<std::mutex> lock(progress_mutex);
+              ++done;
+              options.progress(BatchProgress{done, static_cast<long>(total)});
+            }
+          }
+        },
+        tbb::simple_partitioner());
+  });
+  return results;
+}
+
+std::vector<RunResult> RunBatch(const Scenario& base, const ControllerConfig& config,
+                                std::span<const PerturbationSample> runs,
+                                const BatchOptions& options) {
+  return BatchRunner(options.threads).Run(base, config, runs, options);
+}
+
+}  // namespace adrc

@@ -1,0 +1,332 @@
+#include "src/batch/plant_perturbation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+#include "src/sim/counter_random.h"
+
+namespace adrc {
+
+namespace {
+
+constexpr std::uint64_t kPerturbationStream = 0x7065727475726221ULL;  // "perturb!"
+constexpr const char* kAmplitudeDimension = "disturbance.amplitude";
+constexpr const char* kHoldDimension = "disturbance.hold_interval";
+
+std::uint64_t Fnv1a64(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::uint64_t DimensionKey(std::uint64_t base_seed, std::string_view name) {
+  return Mix64(base_seed ^ kPerturbationStream ^ Mix64(Fnv1a64(name)));
+}
+
+// Optimal-string-alignment distance, for the did-you-mean of unknown names.
+std::size_t Distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[n][m];
+}
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  // Shortest form that still reads back: try fewer digits first.
+  for (int p = 1; p <= 17; ++p) {
+    std::ostringstream s;
+    s.precision(p);
+    s << x;
+    if (std::stod(s.str()) == x) return s.str();
+  }
+  return os.str();
+}
+
+bool IsWholeMultiple(double a, double b) {
+  const double n = a / b;
+  return std::isfinite(n) && n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6;
+}
+
+// Fisher–Yates permutation of {0, …, n−1} from stream `key` (draws n − 1 … 1).
+std::vector<int> Permutation(std::uint64_t key, int n) {
+  std::vector<int> p(static_cast<std::size_t>(n));
+  std::iota(p.begin(), p.end(), 0);
+  for (int i = n - 1; i > 0; --i) {
+    // Draw index n − 1 − i of the stream; j uniform in [0, i].
+    const double u = CounterUniform(key, static_cast<std::uint64_t>(n - 1 - i));
+    int j = static_cast<int>(u * static_cast<double>(i + 1));
+    if (j > i) j = i;
+    std::swap(p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>(j)]);
+  }
+  return p;
+}
+
+// The uniforms of one dimension for all runs. The within-stratum (LHS) or plain (random)
+// uniform of run i is draw i of a sub-stream, so that the permutation's draws do not overlap.
+std::vector<double> DimensionUniforms(std::uint64_t key, int n, SamplingMethod sampling) {
+  std::vector<double> u(static_cast<std::size_t>(n));
+  const std::uint64_t point_key = Mix64(key ^ 0x706f696e74212121ULL);  // "point!!!"
+  if (sampling == SamplingMethod::kRandom) {
+    for (int i = 0; i < n; ++i) {
+      u[static_cast<std::size_t>(i)] = CounterUniform(point_key, static_cast<std::uint64_t>(i));
+    }
+    return u;
+  }
+  const std::vector<int> perm = Permutation(key, n);
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(perm[static_cast<std::size_t>(i)]);
+    const double v =
+        (s + CounterUniform(point_key, static_cast<std::uint64_t>(i))) / static_cast<double>(n);
+    u[static_cast<std::size_t>(i)] = std::min(v, std::nextafter(1.0, 0.0));
+  }
+  return u;
+}
+
+double RelativeChange(const ParameterPerturbation& p, double u) {
+  if (p.kind == PerturbationKind::kUniform) return p.percent / 100.0 * (2.0 * u - 1.0);
+  double z = NormalQuantile(u);
+  z = std::clamp(z, -kNormalTruncation, kNormalTruncation);
+  return p.percent / 100.0 * z;
+}
+
+}  // namespace
+
+std::string_view PerturbationKindName(PerturbationKind kind) {
+  return kind == PerturbationKind::kUniform ? "uniform" : "normal";
+}
+
+std::string_view SamplingMethodName(SamplingMethod method) {
+  return method == SamplingMethod::kLhs ? "lhs" : "random";
+}
+
+bool ParseSamplingMethod(std::string_view name, SamplingMethod* method) {
+  if (name == "lhs") {
+    *method = SamplingMethod::kLhs;
+    return true;
+  }
+  if (name == "random") {
+    *method = SamplingMethod::kRandom;
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::string> ExpandParameterGroup(std::string_view name) {
+  if (name == "masses") return {"m0", "m1", "m2"};
+  if (name == "inertias") return {"J0", "J1", "J2"};
+  if (name == "viscous") return {"viscous_l", "viscous_r", "viscous_1", "viscous_2"};
+  return {std::string(name)};
+}
+
+std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const ParameterPerturbation& p = spec.parameters[k];
+    const std::string field = "parameters[" + std::to_string(k) + "]";
+    const int index = ParameterIndex(p.name);
+    if (index < 0 || p.name == "g") {
+      std::string best;
+      std::size_t best_d = 3;
+      std::vector<std::string> allowed;
+      for (std::string_view n : kModelParameterNames) {
+        if (n != "g") allowed.emplace_back(n);
+      }
+      for (const char* g : {"masses", "inertias", "viscous"}) allowed.emplace_back(g);
+      for (const std::string& n : allowed) {
+        const std::size_t d = Distance(p.name, n);
+        if (d < best_d) {
+          best_d = d;
+          best = n;
+        }
+      }
+      std::string msg = field + ".name = \"" + p.name + "\": ";
+      msg += p.name == "g" ? "gravity is not a plant parameter to perturb"
+                           : "unknown plant parameter";
+      if (!best.empty() && p.name != "g") msg += " (did you mean \"" + best + "\"?)";
+      msg += "; allowed:";
+      for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
+      return msg;
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      if (spec.parameters[j].name == p.name) {
+        return field + ".name = \"" + p.name + "\": perturbed twice (also parameters[" +
+               std::to_string(j) + "])";
+      }
+    }
+    const bool uniform = p.kind == PerturbationKind::kUniform;
+    const double hi = uniform ? kMaxUniformPercent : kMaxNormalPercent;
+    if (!std::isfinite(p.percent) || p.percent <= 0.0 || p.percent > hi) {
+      std::string msg = field + ".percent = " + Num(p.percent) + ": must be in (0, " + Num(hi) +
+                        "] for a " + std::string(PerturbationKindName(p.kind)) + " perturbation";
+      if (std::isfinite(p.percent) && p.percent > hi) {
+        msg += uniform ? " (a larger one can make " + p.name + " zero or negative)"
+                       : " (its ±3σ truncation must keep " + p.name + " positive)";
+      }
+      return msg;
+    }
+  }
+  if (const auto& a = spec.disturbance.amplitude) {
+    if (!std::isfinite(a->min) || a->min < 0.0) {
+      return "disturbance.amplitude.min = " + Num(a->min) + ": must be a finite number >= 0 [N]";
+    }
+    if (!std::isfinite(a->max) || a->max < a->min) {
+      return "disturbance.amplitude.max = " + Num(a->max) +
+             ": must be a finite number >= disturbance.amplitude.min = " + Num(a->min);
+    }
+  }
+  const std::vector<double>& holds = spec.disturbance.hold_intervals;
+  for (std::size_t k = 0; k < holds.size(); ++k) {
+    if (!std::isfinite(holds[k]) || holds[k] <= 0.0) {
+      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + Num(holds[k]) +
+             ": must be > 0 [s]";
+    }
+  }
+  return {};
+}
+
+std::string ValidatePerturbationForScenario(const PerturbationSpec& spec,
+                                            const Scenario& scenario) {
+  ModelParams plant = scenario.plant;
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const ParameterPerturbation& p = spec.parameters[k];
+    const double nominal = ParameterByIndex(plant, ParameterIndex(p.name));
+    if (nominal == 0.0) {
+      return "parameters[" + std::to_string(k) + "].name = \"" + p.name +
+             "\": its nominal value in the scenario's plant is 0, so a relative perturbation "
+             "would not change it";
+    }
+  }
+  const bool sweeps = spec.disturbance.amplitude || !spec.disturbance.hold_intervals.empty();
+  if (sweeps && !scenario.disturbance.enabled) {
+    return "disturbance: a disturbance sweep was given but the scenario's disturbance is "
+           "disabled ($.disturbance.enabled = false)";
+  }
+  const std::vector<double>& holds = spec.disturbance.hold_intervals;
+  for (std::size_t k = 0; k < holds.size(); ++k) {
+    if (!IsWholeMultiple(holds[k], scenario.simulation.plant_step)) {
+      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + Num(holds[k]) +
+             ": must be a whole multiple (>= 1) of the plant step " +
+             Num(scenario.simulation.plant_step) + " s";
+    }
+  }
+  return {};
+}
+
+double NormalQuantile(double u) {
+  if (!(u > 0.0)) return -std::numeric_limits<double>::infinity();
+  if (!(u < 1.0)) return std::numeric_limits<double>::infinity();
+  // Acklam's algorithm.
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
+                                 -2.759285104469687e+02, 1.383577518672690e+02,
+                                 -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
+                                 -1.556989798598866e+02, 6.680131188771972e+01,
+                                 -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
+                                 -2.400758277161838e+00, -2.549732539343734e+00,
+                                 4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
+                                 2.445134137142996e+00, 3.754408661907416e+00};
+  constexpr double lo = 0.02425, hi = 1.0 - lo;
+  double x;
+  if (u < lo) {
+    const double q = std::sqrt(-2.0 * std::log(u));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  } else if (u <= hi) {
+    const double q = u - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+  } else {
+    const double q = std::sqrt(-2.0 * std::log1p(-u));
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  }
+  // One Halley step on Φ(x) − u = 0, Φ(x) = erfc(−x/√2)/2.
+  const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - u;
+  const double g = e * std::sqrt(2.0 * 3.14159265358979323846) * std::exp(0.5 * x * x);
+  x = x - g / (1.0 + 0.5 * x * g);
+  return x;
+}
+
+std::vector<PerturbationSample> SamplePerturbations(const PerturbationSpec& spec,
+                                                    const ModelParams& nominal_plant, int n_runs,
+                                                    std::uint64_t base_seed,
+                                                    SamplingMethod sampling) {
+  const int n = std::max(0, n_runs);
+  std::vector<PerturbationSample> out(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    PerturbationSample& s = out[static_cast<std::size_t>(i)];
+    s.index = i;
+    s.seed = base_seed + static_cast<std::uint64_t>(i);
+    s.plant = nominal_plant;
+    s.relative.resize(spec.parameters.size());
+    s.value.resize(spec.parameters.size());
+  }
+  if (n == 0) return out;
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const ParameterPerturbation& p = spec.parameters[k];
+    const int index = ParameterIndex(p.name);
+    const std::vector<double> u =
+        DimensionUniforms(DimensionKey(base_seed, p.name), n, sampling);
+    for (int i = 0; i < n; ++i) {
+      PerturbationSample& s = out[static_cast<std::size_t>(i)];
+      const double delta = RelativeChange(p, u[static_cast<std::size_t>(i)]);
+      double& value = ParameterByIndex(s.plant, index);
+      value = value * (1.0 + delta);
+      s.relative[k] = delta;
+      s.value[k] = value;
+    }
+  }
+  if (const auto& a = spec.disturbance.amplitude) {
+    const std::vector<double> u =
+        DimensionUniforms(DimensionKey(base_seed, kAmplitudeDimension), n, sampling);
+    for (int i = 0; i < n; ++i) {
+      const double f = a->min + (a->max - a->min) * u[static_cast<std::size_t>(i)];
+      out[static_cast<std::size_t>(i)].disturbance_amplitude = std::array<double, 2>{f, f};
+    }
+  }
+  if (const std::vector<double>& holds = spec.disturbance.hold_intervals; !holds.empty()) {
+    const std::vector<double> u =
+        DimensionUniforms(DimensionKey(base_seed, kHoldDimension), n, sampling);
+    const double m = static_cast<double>(holds.size());
+    for (int i = 0; i < n; ++i) {
+      std::size_t j = static_cast<std::size_t>(u[static_cast<std::size_t>(i)] * m);
+      j = std::min(j, holds.size() - 1);
+      out[static_cast<std::size_t>(i)].hold_interval = holds[j];
+    }
+  }
+  return out;
+}
+
+void ApplyPerturbation(const PerturbationSample& sample, Scenario* scenario) {
+  scenario->plant = sample.plant;
+  if (sample.disturbance_amplitude) scenario->disturbance.amplitude = *sample.disturbance_amplitude;
+  if (sample.hold_interval) scenario->disturbance.hold_interval = *sample.hold_interval;
+}
+
+Scenario ApplyPerturbation(const Scenario& base, const PerturbationSample& sample) {
+  Scenario s = base;
+  ApplyPerturbation(sample, &s);
+  return s;
+}
+
+}  // namespace adrc

@@ -1,0 +1,438 @@
+// End-to-end tests of the `adrc` command line: the built binary (ADRC_BINARY) is run through
+// std::system with stdout and stderr captured in files of a per-test scratch directory.
+//
+// Properties: --help on the program and both subcommands; same seed, same bytes (result.json,
+// trace.csv, compare.json whatever the thread count); result.json and trace.csv contents;
+// bad input rejected with exit code 2, a message naming the JSON path and the value, and no
+// output at all; an unstable gain set ends with exit code 3 and status "diverged".
+//
+// To keep the suite fast the runs use scenarios/paper-ahead.json shortened to 5 s (5,000
+// control steps) and --no-figures (the figures are tested in tests/plot).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "adrc/version.h"
+#include "src/io/scenario_json.h"
+#include "src/io/trace_csv.h"
+
+namespace adrc {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path SourceDir() { return fs::path(ADRC_SOURCE_DIR); }
+
+// A scratch directory under the system's temp directory, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("adrc_cli_test_" + std::to_string(::getpid()) + "_" +
+                                         info->test_suite_name() + "_" + info->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+// A shell word: single-quoted, with embedded single quotes escaped.
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+std::string Quote(const fs::path& p) { return Quote(p.string()); }
+
+struct CommandResult {
+  int exit_code = -1;  // the process's exit status; -1 if it did not exit normally
+  std::string out;
+  std::string err;
+};
+
+// Runs `adrc <args>` (args already shell-quoted as needed); stdout and stderr go to files in
+// `dir`.
+CommandResult RunAdrc(const TempDir& dir, const std::string& args) {
+  static int counter = 0;
+  const std::string tag = std::to_string(counter++);
+  const fs::path out = dir / ("stdout." + tag), err = dir / ("stderr." + tag);
+  const std::string command =
+      Quote(std::string(ADRC_BINARY)) + " " + args + " >" + Quote(out) + " 2>" + Quote(err);
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+::testing::AssertionResult Contains(const std::string& text,
+                                    std::initializer_list<const char*> parts) {
+  for (const char* p : parts) {
+    if (text.find(p) == std::string::npos) {
+      return ::testing::AssertionFailure() << "\"" << p << "\" not found in:\n" << text;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+json ReadJson(const fs::path& path) { return json::parse(ReadFile(path)); }
+
+// scenarios/paper-ahead.json with `edit` applied, written to dir/name.
+template <typename Edit>
+fs::path WriteScenario(const TempDir& dir, const std::string& name, Edit edit) {
+  json j = ReadJson(SourceDir() / "scenarios/paper-ahead.json");
+  edit(j);
+  const fs::path path = dir / name;
+  WriteFile(path, j.dump(2));
+  return path;
+}
+
+// paper-ahead shortened to 5 s: 5,000 control steps.
+fs::path ShortScenario(const TempDir& dir) {
+  return WriteScenario(dir, "short.json", [](json& j) { j["simulation"]["duration"] = 5; });
+}
+
+constexpr long kShortSteps = 5000;
+
+std::vector<std::string> SplitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> SplitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  std::string f;
+  while (std::getline(in, f, ',')) fields.push_back(f);
+  return fields;
+}
+
+// ---- help and usage ----
+
+TEST(CliHelpTest, ProgramHelpListsTheSubcommands) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "--help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {"Usage:", "simulate", "compare", "--version"}));
+}
+
+TEST(CliHelpTest, SimulateHelpListsItsOptions) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "simulate --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {"Usage:", "scenario", "--controller", "--gains", "--seed", "--out",
+                               "--no-trace", "--no-figures"}));
+}
+
+TEST(CliHelpTest, CompareHelpListsItsOptions) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "compare --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {"Usage:", "scenario", "--seeds", "--seed", "--controllers",
+                               "--gains", "--threads", "--out", "--no-figures"}));
+}
+
+TEST(CliHelpTest, VersionNamesTheVersionAndCommit) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {kVersion, kGitCommit}));
+}
+
+// Exit code 1 = usage error (src/cli/main.cc).
+TEST(CliUsageTest, NoSubcommandPrintsTheUsageAndFails) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(Contains(r.err, {"Usage:", "simulate", "compare"}));
+}
+
+TEST(CliUsageTest, UnknownFlagIsAUsageError) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "simulate " + Quote(ShortScenario(dir)) + " --bogus");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(Contains(r.err, {"--bogus"}));
+}
+
+TEST(CliUsageTest, MissingScenarioArgumentIsAUsageError) {
+  const TempDir dir;
+  const CommandResult r = RunAdrc(dir, "compare");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(Contains(r.err, {"scenario"}));
+}
+
+// ---- simulate ----
+
+std::string SimulateArgs(const fs::path& scenario, int seed, const fs::path& out) {
+  return "simulate " + Quote(scenario) + " --seed " + std::to_string(seed) + " --out " +
+         Quote(out) + " --no-figures";
+}
+
+TEST(CliSimulateTest, SameSeedGivesTheSameBytes) {
+  const TempDir dir;
+  const fs::path scenario = ShortScenario(dir);
+  for (const char* d : {"D1", "D2"}) {
+    const CommandResult r = RunAdrc(dir, SimulateArgs(scenario, 3, dir / d));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(Contains(r.out, {"completed after 5000 steps"}));
+  }
+  for (const char* file : {"result.json", "trace.csv"}) {
+    const std::string a = ReadFile(dir / "D1" / file), b = ReadFile(dir / "D2" / file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_TRUE(a == b) << file << " differs between two runs with the same seed";
+  }
+}
+
+TEST(CliSimulateTest, DifferentSeedGivesADifferentTrace) {
+  const TempDir dir;
+  const fs::path scenario = ShortScenario(dir);
+  ASSERT_EQ(RunAdrc(dir, SimulateArgs(scenario, 3, dir / "D1")).exit_code, 0);
+  ASSERT_EQ(RunAdrc(dir, SimulateArgs(scenario, 4, dir / "D3")).exit_code, 0);
+  EXPECT_FALSE(ReadFile(dir / "D1/trace.csv") == ReadFile(dir / "D3/trace.csv"));
+  const json a = ReadJson(dir / "D1/result.json"), b = ReadJson(dir / "D3/result.json");
+  EXPECT_EQ(a["run"]["seed"], 3);
+  EXPECT_EQ(b["run"]["seed"], 4);
+  EXPECT_NE(a["run"]["metrics"]["sum"]["itae"], b["run"]["metrics"]["sum"]["itae"]);
+}
+
+TEST(CliSimulateTest, ResultJsonHasStatusResolvedScenarioAndProgram) {
+  const TempDir dir;
+  const fs::path scenario = ShortScenario(dir);
+  const CommandResult r = RunAdrc(dir, SimulateArgs(scenario, 3, dir / "D1"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = ReadJson(dir / "D1/result.json");
+  EXPECT_EQ(j["schema"], "adrc.result/1");
+  EXPECT_EQ(j["controller"], "fuzzy-adrc");
+  EXPECT_EQ(j["scenario_file"], scenario.string());
+  EXPECT_TRUE(j["gains_file"].is_null());
+  EXPECT_EQ(j["program"]["version"], kVersion);
+  EXPECT_EQ(j["program"]["git_commit"], kGitCommit);
+  EXPECT_EQ(j["run"]["status"], "completed");
+  EXPECT_FALSE(j["run"].contains("divergence_reason"));
+  EXPECT_EQ(j["run"]["seed"], 3);
+  EXPECT_EQ(j["run"]["steps"], kShortSteps);
+  const json& m = j["run"]["metrics"];
+  for (const char* ch : {"x_a", "y_a", "x_c", "y_c"}) {
+    for (const char* k : {"itae", "iae", "ise", "rms", "max_abs"}) {
+      ASSERT_TRUE(m["channels"][ch][k].is_number()) << ch << "." << k;
+      EXPECT_GE(m["channels"][ch][k].get<double>(), 0.0) << ch << "." << k;
+    }
+  }
+  EXPECT_NEAR(m["duration"].get<double>(), 5.0, 1e-9);
+  // The resolved scenario: every field, exactly as the library resolves the file.
+  const Scenario resolved = LoadScenarioFile(scenario.string());
+  EXPECT_EQ(j["scenario"], ScenarioToJson(resolved));
+  EXPECT_EQ(j["scenario_hash"], ScenarioHash(resolved));
+  EXPECT_EQ(j["scenario"]["schema"], "adrc.scenario/1");
+  EXPECT_EQ(j["scenario"]["simulation"]["duration"], 5.0);
+  EXPECT_EQ(j["scenario"]["trajectory"]["x_a"]["offset"], 0.15);
+  EXPECT_TRUE(j["scenario"]["controller"]["adrc"]["eso"]["gamma1"].is_number());
+}
+
+TEST(CliSimulateTest, TraceCsvHasTheDocumentedHeaderAndOneRowPerStep) {
+  const TempDir dir;
+  ASSERT_EQ(RunAdrc(dir, SimulateArgs(ShortScenario(dir), 3, dir / "D1")).exit_code, 0);
+  const std::vector<std::string> lines = SplitLines(ReadFile(dir / "D1/trace.csv"));
+  ASSERT_EQ(static_cast<long>(lines.size()), kShortSteps + 1);
+  // As documented in src/io/trace_csv.h and docs/output-format.md.
+  const std::string header =
+      "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,v_j2,"
+      "X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,dXd_xa,dXd_ya,dXd_xc,dXd_yc,"
+      "ddXd_xa,ddXd_ya,ddXd_xc,ddXd_yc,e_xa,e_ya,e_xc,e_yc,"
+      "z1_xa,z2_xa,z3_xa,z1_ya,z2_ya,z3_ya,z1_xc,z2_xc,z3_xc,z1_yc,z2_yc,z3_yc,"
+      "u_xa,u_ya,u_xc,u_yc,tau_l,tau_r,tau_1,tau_2,F_x,F_y,"
+      "b1_xa,b2_xa,b1_ya,b2_ya,b1_xc,b2_xc,b1_yc,b2_yc,sigma_min_J,saturated";
+  EXPECT_EQ(lines[0], header);
+  const std::vector<std::string> names = SplitFields(header);
+  EXPECT_EQ(names, TraceColumnNames());
+  const std::size_t n = names.size();
+  for (long k = 1; k <= kShortSteps; ++k) {
+    const std::vector<std::string> f = SplitFields(lines[static_cast<std::size_t>(k)]);
+    ASSERT_EQ(f.size(), n) << "row " << k;
+    const double t = std::stod(f[0]);
+    ASSERT_NEAR(t, 1e-3 * static_cast<double>(k - 1), 1e-9) << "row " << k;
+    ASSERT_TRUE(f[n - 1] == "0" || f[n - 1] == "1") << "row " << k;
+    // The disturbance force is within ±5 N.
+    ASSERT_LE(std::abs(std::stod(f[50])), 5.0) << "row " << k;
+    ASSERT_LE(std::abs(std::stod(f[51])), 5.0) << "row " << k;
+  }
+}
+
+TEST(CliSimulateTest, GainSetForTheRequestedControllerIsUsed) {
+  const TempDir dir;
+  const fs::path gains = dir / "adrc-gains.json";
+  WriteFile(gains, R"({"schema": "adrc.gains/1",
+                       "controller": {"name": "adrc", "ctc_pd": {"kp": 400}},
+                       "provenance": {"note": "test"}})");
+  const CommandResult r = RunAdrc(dir, SimulateArgs(ShortScenario(dir), 1, dir / "D") +
+                                           " --controller adrc --gains " + Quote(gains));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = ReadJson(dir / "D/result.json");
+  EXPECT_EQ(j["controller"], "adrc");
+  EXPECT_EQ(j["gains_file"], gains.string());
+  EXPECT_EQ(j["scenario"]["controller"]["name"], "adrc");
+  EXPECT_EQ(j["scenario"]["controller"]["ctc_pd"]["kp"], 400.0);
+}
+
+TEST(CliSimulateTest, UnstableGainsDivergeWithExitCode3) {
+  const TempDir dir;
+  const fs::path scenario = WriteScenario(dir, "unstable.json", [](json& j) {
+    j["simulation"]["duration"] = 5;
+    j["controller"] = {
+        {"name", "ctc-pd"}, {"sample_time", 0.001}, {"ctc_pd", {{"kp", 4e6}, {"kd", 4e3}}}};
+  });
+  const CommandResult r = RunAdrc(dir, SimulateArgs(scenario, 1, dir / "D"));
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_TRUE(Contains(r.out, {"diverged"}));
+  const json j = ReadJson(dir / "D/result.json");
+  EXPECT_EQ(j["run"]["status"], "diverged");
+  ASSERT_TRUE(j["run"]["divergence_reason"].is_string());
+  EXPECT_FALSE(j["run"]["divergence_reason"].get<std::string>().empty());
+  const long steps = j["run"]["steps"].get<long>();
+  EXPECT_GT(steps, 0);
+  EXPECT_LT(steps, kShortSteps);
+  // The trace holds the steps that were run.
+  EXPECT_EQ(static_cast<long>(SplitLines(ReadFile(dir / "D/trace.csv")).size()), steps + 1);
+}
+
+// ---- compare ----
+
+TEST(CliCompareTest, ThreadCountDoesNotChangeTheBytes) {
+  const TempDir dir;
+  const fs::path scenario = ShortScenario(dir);
+  for (const char* threads : {"1", "2"}) {
+    const CommandResult r =
+        RunAdrc(dir, "compare " + Quote(scenario) + " --seeds 3 --threads " + threads +
+                         " --no-figures --out " + Quote(dir / (std::string("C") + threads)));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(Contains(r.out, {"fuzzy-adrc", "adrc", "ladrc", "ctc-pd", "*", "0/3"}));
+  }
+  const std::string a = ReadFile(dir / "C1/compare.json"), b = ReadFile(dir / "C2/compare.json");
+  EXPECT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "compare.json depends on the thread count";
+  for (const char* c : {"fuzzy-adrc", "adrc", "ladrc", "ctc-pd"}) {
+    const std::string name = std::string("figure-data/") + c + ".csv";
+    EXPECT_TRUE(ReadFile(dir / "C1" / name) == ReadFile(dir / "C2" / name)) << name;
+  }
+  const json j = json::parse(a);
+  EXPECT_EQ(j["schema"], "adrc.compare/1");
+  EXPECT_EQ(j["seeds"], json::array({1, 2, 3}));
+  ASSERT_EQ(j["controllers"].size(), 4u);
+  for (const json& c : j["controllers"]) {
+    EXPECT_EQ(c["runs"].size(), 3u);
+    EXPECT_EQ(c["diverged_runs"], 0);
+    EXPECT_TRUE(c["itae"]["sum"]["mean"].is_number());
+  }
+  EXPECT_TRUE(j["lowest_mean_itae"]["sum"].is_string());
+}
+
+// ---- bad input: exit code 2, a message naming what is wrong, and no output at all ----
+
+void ExpectRejected(const TempDir& dir, const std::string& args,
+                    std::initializer_list<const char*> message_parts) {
+  const fs::path out = dir / "out";
+  const CommandResult r = RunAdrc(dir, args + " --out " + Quote(out));
+  EXPECT_EQ(r.exit_code, 2) << args << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  EXPECT_TRUE(Contains(r.err, message_parts)) << args;
+  EXPECT_FALSE(fs::exists(out)) << args << ": an output directory was created";
+  // Nothing else appeared in the scratch directory either (no temp files).
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name.ends_with(".json")) << args << ": unexpected " << entry.path();
+  }
+}
+
+TEST(CliBadInputTest, MissingScenarioFile) {
+  const TempDir dir;
+  const std::string missing = (dir / "no-such-scenario.json").string();
+  ExpectRejected(dir, "simulate " + Quote(missing), {"no-such-scenario.json", "cannot read"});
+  ExpectRejected(dir, "compare " + Quote(missing), {"no-such-scenario.json", "cannot read"});
+}
+
+TEST(CliBadInputTest, BadFieldNamesThePathAndTheValue) {
+  const TempDir dir;
+  const fs::path bad = WriteScenario(dir, "bad-mass.json", [](json& j) { j["plant"]["m0"] = -1; });
+  ExpectRejected(dir, "simulate " + Quote(bad), {"bad-mass.json", "$.plant.m0 = -1", "> 0"});
+  ExpectRejected(dir, "compare " + Quote(bad), {"bad-mass.json", "$.plant.m0 = -1", "> 0"});
+}
+
+TEST(CliBadInputTest, UnknownControllerListsTheAllowedNames) {
+  const TempDir dir;
+  ExpectRejected(dir, "simulate " + Quote(ShortScenario(dir)) + " --controller nope",
+                 {"nope", "fuzzy-adrc, adrc, ladrc, ctc-pd"});
+  ExpectRejected(dir, "compare " + Quote(ShortScenario(dir)) + " --controllers adrc,nope",
+                 {"nope", "fuzzy-adrc, adrc, ladrc, ctc-pd"});
+}
+
+TEST(CliBadInputTest, ZeroSeeds) {
+  const TempDir dir;
+  ExpectRejected(dir, "compare " + Quote(ShortScenario(dir)) + " --seeds 0", {"--seeds", "0"});
+}
+
+TEST(CliBadInputTest, GainSetForAnotherControllerNamesBoth) {
+  const TempDir dir;
+  const fs::path gains = dir / "adrc-gains.json";
+  WriteFile(gains, R"({"schema": "adrc.gains/1", "controller": {"name": "adrc"}})");
+  ExpectRejected(
+      dir, "simulate " + Quote(ShortScenario(dir)) + " --controller ladrc --gains " + Quote(gains),
+      {"adrc-gains.json", "\"adrc\"", "\"ladrc\""});
+}
+
+TEST(CliBadInputTest, BadGainSetFieldNamesThePath) {
+  const TempDir dir;
+  const fs::path gains = dir / "bad-gains.json";
+  WriteFile(gains, R"({"schema": "adrc.gains/1",
+                       "controller": {"name": "adrc", "adrc": {"feedback": {"theta1": 1.5}}}})");
+  ExpectRejected(dir, "simulate " + Quote(ShortScenario(dir)) + " --gains " + Quote(gains),
+                 {"bad-gains.json", "$.controller.adrc.feedback.theta1 = 1.5", "(0, 1)"});
+}
+
+}  // namespace
+}  // namespace adrc
