@@ -2,14 +2,16 @@
 //
 // Exit codes: 0 success; 1 usage error (bad flags); 2 bad input (file, field, value), reported
 // before any work; 3 the job ran but some simulation diverged (recorded in the results);
-// 4 internal error.
+// 4 internal error; 130 interrupted (Ctrl-C) with partial results written.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
 #include "adrc/version.h"
 #include "src/cli/compare_command.h"
+#include "src/cli/robustness_command.h"
 #include "src/cli/simulate_command.h"
+#include "src/cli/tune_command.h"
 #include "src/io/input_error.h"
 
 int main(int argc, char** argv) {
@@ -23,6 +25,10 @@ int main(int argc, char** argv) {
   adrc::cli::CompareOptions compare;
   adrc::cli::AddSimulateCommand(app, &simulate);
   adrc::cli::AddCompareCommand(app, &compare);
+  adrc::cli::RobustnessOptions robustness;
+  adrc::cli::AddRobustnessCommand(app, &robustness);
+  adrc::cli::TuneOptions tune;
+  adrc::cli::AddTuneCommand(app, &tune);
   if (argc < 2) {  // no subcommand: the usage, on stderr
     std::fputs(app.help().c_str(), stderr);
     return 1;
@@ -36,6 +42,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("simulate")) return adrc::cli::RunSimulate(simulate);
     if (app.got_subcommand("compare")) return adrc::cli::RunCompare(compare);
+    if (app.got_subcommand("robustness")) return adrc::cli::RunRobustness(robustness);
+    if (app.got_subcommand("tune")) return adrc::cli::RunTune(tune);
   } catch (const adrc::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

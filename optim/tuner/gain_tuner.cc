@@ -1,0 +1,228 @@
+#include "optim/tuner/gain_tuner.h"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlopt.hpp>
+
+namespace adrc {
+
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool ParseAlgorithm(const std::string& name, nlopt::algorithm* out) {
+  const int a = nlopt_algorithm_from_string(name.c_str());
+  if (a < 0) return false;
+  *out = static_cast<nlopt::algorithm>(a);
+  return true;
+}
+
+bool IsGlobal(const std::string& name) { return name.rfind("G", 0) == 0; }
+bool NeedsGradient(const std::string& name) {
+  return name.size() > 1 && name[1] == 'D';  // GD_*, LD_*
+}
+
+/// Thrown from the objective to unwind NLopt on a stop request.
+struct StopRequested {};
+
+}  // namespace
+
+std::string_view TuningTerminationName(TuningTermination t) {
+  switch (t) {
+    case TuningTermination::kBudgetExhausted:
+      return "budget_exhausted";
+    case TuningTermination::kConverged:
+      return "converged";
+    case TuningTermination::kTimeLimit:
+      return "time_limit";
+    case TuningTermination::kInterrupted:
+      return "interrupted";
+    case TuningTermination::kFailure:
+      return "failure";
+  }
+  return "failure";
+}
+
+std::string ValidateTunerOptions(const TunerOptions& o) {
+  const std::string hint =
+      " (NLopt names such as GN_CRS2_LM, GN_ISRES, GN_DIRECT_L, GN_ESCH, G_MLSL_LDS, LN_BOBYQA, "
+      "LN_SBPLX, LN_NELDERMEAD, LN_COBYLA; or none)";
+  nlopt::algorithm a;
+  if (o.global_algorithm != "none") {
+    if (!ParseAlgorithm(o.global_algorithm, &a))
+      return "--algorithm global = \"" + o.global_algorithm + "\": unknown NLopt algorithm" + hint;
+    if (!IsGlobal(o.global_algorithm))
+      return "--algorithm global = \"" + o.global_algorithm +
+             "\": not a global algorithm (global names start with G)";
+    if (NeedsGradient(o.global_algorithm))
+      return "--algorithm global = \"" + o.global_algorithm +
+             "\": needs gradients, which a simulation objective does not have (use GN_*)";
+  }
+  if (o.local_algorithm != "none") {
+    if (!ParseAlgorithm(o.local_algorithm, &a))
+      return "--algorithm local = \"" + o.local_algorithm + "\": unknown NLopt algorithm" + hint;
+    if (NeedsGradient(o.local_algorithm) || IsGlobal(o.local_algorithm))
+      return "--algorithm local = \"" + o.local_algorithm +
+             "\": must be a derivative-free local algorithm (LN_*)";
+  }
+  if (o.global_algorithm == "none" && o.local_algorithm == "none")
+    return "--algorithm: both stages are none; give at least one algorithm";
+  if (o.budget < 1) return "--budget = " + std::to_string(o.budget) + ": must be >= 1";
+  if (!(o.global_fraction >= 0.0 && o.global_fraction <= 1.0))
+    return "global fraction = " + std::to_string(o.global_fraction) + ": must be in [0, 1]";
+  if (!(o.time_limit >= 0.0 && std::isfinite(o.time_limit)))
+    return "--time-limit = " + std::to_string(o.time_limit) + ": must be >= 0 (0 = none)";
+  return {};
+}
+
+double GainTuner::Evaluate(const std::vector<double>& x, const std::string& stage) {
+  const std::size_t n = history_.size();
+  if (n < replay_.size()) {
+    // Replaying a checkpoint: the optimizer must ask for the same point it asked for before.
+    const TuningRecord& r = replay_[n];
+    bool same = r.x.size() == x.size() && r.stage == stage;
+    for (std::size_t i = 0; same && i < x.size(); ++i) same = r.x[i] == x[i];
+    if (same) {
+      TuningRecord copy = r;
+      copy.replayed = true;
+      copy.wall_time = 0.0;
+      history_.push_back(copy);
+      return r.objective;
+    }
+    replay_.clear();  // diverged from the checkpoint (e.g. another NLopt build): evaluate anew
+  }
+  if (stop_ != nullptr && *stop_) {
+    stop_requested_ = true;
+    throw StopRequested{};
+  }
+  if (options_.time_limit > 0 && Now() - start_time_ > options_.time_limit) {
+    time_exceeded_ = true;
+    throw StopRequested{};
+  }
+  const TuningObjective::Evaluation e = objective_(x, stop_);
+  if (e.interrupted) {
+    stop_requested_ = true;
+    throw StopRequested{};
+  }
+  TuningRecord r;
+  r.index = static_cast<int>(n);
+  r.stage = stage;
+  r.x = x;
+  r.objective = e.objective;
+  r.diverged = e.diverged;
+  r.wall_time = Now() - start_time_;
+  history_.push_back(r);
+  if (observer_) observer_(history_.back(), history_);
+  return r.objective;
+}
+
+TuningSummary GainTuner::Run(const std::vector<double>& x0) {
+  TuningSummary s;
+  start_time_ = Now();
+  history_.clear();
+  stop_requested_ = time_exceeded_ = false;
+  const int n = static_cast<int>(x0.size());
+  s.initial_x = x0;
+  std::string message;
+  nlopt::result last_result = nlopt::MAXEVAL_REACHED;
+  auto best = [&]() -> const TuningRecord& {
+    return *std::min_element(
+        history_.begin(), history_.end(),
+        [](const TuningRecord& a, const TuningRecord& b) { return a.objective < b.objective; });
+  };
+  try {
+    Evaluate(x0, "start");
+    const int remaining = options_.budget - 1;
+    int global_budget = options_.local_algorithm == "none"
+                            ? remaining
+                            : static_cast<int>(std::floor(options_.global_fraction * remaining));
+    if (options_.global_algorithm == "none") global_budget = 0;
+    struct Stage {
+      std::string name, algorithm;
+      int budget;
+    };
+    const std::vector<Stage> stages = {{"global", options_.global_algorithm, global_budget},
+                                       {"local", options_.local_algorithm, 0}};
+    for (const Stage& st : stages) {
+      const int used = static_cast<int>(history_.size());
+      const int budget = st.name == "local" ? options_.budget - used : st.budget;
+      if (st.algorithm == "none" || budget <= 0) continue;
+      nlopt::algorithm alg;
+      ParseAlgorithm(st.algorithm, &alg);
+      nlopt::srand(options_.seed);
+      nlopt::opt opt(alg, static_cast<unsigned>(n));
+      opt.set_lower_bounds(std::vector<double>(static_cast<std::size_t>(n), 0.0));
+      opt.set_upper_bounds(std::vector<double>(static_cast<std::size_t>(n), 1.0));
+      opt.set_maxeval(budget);
+      if (st.name == "local") {
+        opt.set_initial_step(0.1);
+        opt.set_xtol_rel(1e-4);
+      }
+      if (st.algorithm.rfind("G_MLSL", 0) == 0) {
+        nlopt::algorithm local_alg = nlopt::LN_BOBYQA;
+        if (options_.local_algorithm != "none")
+          ParseAlgorithm(options_.local_algorithm, &local_alg);
+        nlopt::opt local(local_alg, static_cast<unsigned>(n));
+        local.set_xtol_rel(1e-3);
+        local.set_maxeval(std::max(10, budget / 10));
+        opt.set_local_optimizer(local);
+      }
+      struct Ctx {
+        GainTuner* self;
+        std::string stage;
+      } ctx{this, st.name};
+      opt.set_min_objective(
+          [](unsigned dim, const double* x, double* grad, void* data) -> double {
+            (void)grad;
+            auto* c = static_cast<Ctx*>(data);
+            return c->self->Evaluate(std::vector<double>(x, x + dim), c->stage);
+          },
+          &ctx);
+      std::vector<double> x = best().x;
+      double f = 0.0;
+      try {
+        last_result = opt.optimize(x, f);
+      } catch (const nlopt::forced_stop&) {
+        throw StopRequested{};
+      } catch (const nlopt::roundoff_limited&) {
+        last_result = nlopt::ROUNDOFF_LIMITED;
+      } catch (const std::exception& e) {
+        // NLopt wraps exceptions thrown by the objective; a stop request is one of those.
+        if (stop_requested_ || time_exceeded_) throw StopRequested{};
+        message += st.name + " stage (" + st.algorithm + ") failed: " + e.what() + ". ";
+        last_result = nlopt::FAILURE;
+      }
+      message += st.name + " stage (" + st.algorithm +
+                 "): " + nlopt_result_to_string(static_cast<nlopt_result>(last_result)) +
+                 " after " + std::to_string(static_cast<int>(history_.size()) - used) +
+                 " evaluations. ";
+    }
+    const bool budget_used = static_cast<int>(history_.size()) >= options_.budget;
+    s.termination = last_result == nlopt::FAILURE ? TuningTermination::kFailure
+                    : budget_used                 ? TuningTermination::kBudgetExhausted
+                                                  : TuningTermination::kConverged;
+  } catch (const StopRequested&) {
+    s.termination =
+        time_exceeded_ ? TuningTermination::kTimeLimit : TuningTermination::kInterrupted;
+    message += time_exceeded_ ? "Stopped: the time limit was reached. "
+                              : "Stopped: interrupted by the user. ";
+  }
+  s.evaluations = static_cast<int>(history_.size());
+  for (const TuningRecord& r : history_) s.replayed_evaluations += r.replayed ? 1 : 0;
+  if (!history_.empty()) {
+    s.initial_objective = history_.front().objective;
+    s.final_objective = best().objective;
+    s.best_x = best().x;
+  }
+  s.wall_time = Now() - start_time_;
+  if (!message.empty() && message.back() == ' ') message.pop_back();
+  s.message = message;
+  return s;
+}
+
+}  // namespace adrc

@@ -1,0 +1,112 @@
+#pragma once
+// Gain tuning with NLopt: a global stage on the unit cube of the search space, then a local
+// polish from the best point found, within one evaluation budget (and optionally wall time).
+//
+//   evaluation 0:        the start point x0 (the scenario's or the space's start gains)
+//   global stage:        `global_algorithm` (default GN_CRS2_LM), ⌊global_fraction · budget⌋
+//                        evaluations; G_MLSL/G_MLSL_LDS get `local_algorithm` as their local
+//                        optimizer
+//   local stage:         `local_algorithm` (default LN_BOBYQA) from the best point so far, the
+//                        rest of the budget, initial step 0.1 (unit cube), xtol_rel 1e-4
+// NLopt's stochastic algorithms are seeded with `seed` (nlopt::srand), so an evaluation-budget
+// job is reproducible.
+//
+// Checkpoint and resume: every evaluation (point, objective) is kept in the history; a
+// checkpoint holds it with the job's fingerprint. Resuming replays the same optimizer sequence,
+// answering the first evaluations from the history (no simulation), which brings NLopt back to
+// exactly the state it had, then continues: the final result equals an uninterrupted job's.
+// A wall-time limit makes a job depend on the machine's speed and is not reproducible.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "optim/tuner/tuning_objective.h"
+
+namespace adrc {
+
+struct TunerOptions {
+  std::string global_algorithm = "GN_CRS2_LM";  ///< any NLopt name, or "none"
+  std::string local_algorithm = "LN_BOBYQA";    ///< any NLopt name, or "none"
+  int budget = 400;                             ///< objective evaluations in all, ≥ 1 (x0 counts)
+  double global_fraction = 0.6;  ///< share of the budget for the global stage, in [0, 1]
+  double time_limit = 0.0;       ///< [s], 0 = none
+  std::uint64_t seed = 1;        ///< NLopt's RNG seed
+};
+
+/// Empty when valid, otherwise a message naming the option: unknown algorithm names (the
+/// message lists the accepted prefixes), a global algorithm that is not global (or a local one
+/// that needs gradients), a zero budget, ….
+std::string ValidateTunerOptions(const TunerOptions& options);
+
+struct TuningRecord {
+  int index = 0;
+  std::string stage;      ///< "start", "global", "local"
+  std::vector<double> x;  ///< unit cube
+  double objective = 0.0;
+  int diverged = 0;
+  double wall_time = 0.0;  ///< since the job started [s] (0 for replayed records)
+  bool replayed = false;   ///< answered from a checkpoint's history
+};
+
+enum class TuningTermination { kBudgetExhausted, kConverged, kTimeLimit, kInterrupted, kFailure };
+std::string_view TuningTerminationName(TuningTermination t);
+
+/// In the spirit of ceres::Solver::Summary.
+struct TuningSummary {
+  TuningTermination termination = TuningTermination::kFailure;
+  std::string message;  ///< human-readable, with NLopt's own result codes
+  double initial_objective = 0.0;
+  double final_objective = 0.0;
+  std::vector<double> initial_x, best_x;  ///< unit cube
+  int evaluations = 0;
+  int replayed_evaluations = 0;
+  double wall_time = 0.0;  ///< [s] this session
+};
+
+/// What the tuner minimizes: the objective of a unit-cube point (TuningObjective::Evaluate for
+/// the simulator; any function in tests).
+using TuningFunction = std::function<TuningObjective::Evaluation(const std::vector<double>& x,
+                                                                 const volatile bool* stop)>;
+
+class GainTuner {
+ public:
+  GainTuner(const TuningObjective& objective, const TunerOptions& options)
+      : objective_([&objective](const std::vector<double>& x, const volatile bool* stop) {
+          return objective.Evaluate(x, stop);
+        }),
+        options_(options) {}
+  GainTuner(TuningFunction objective, const TunerOptions& options)
+      : objective_(std::move(objective)), options_(options) {}
+
+  /// Records from a checkpoint to replay before evaluating anything new.
+  void SetReplayHistory(std::vector<TuningRecord> history) { replay_ = std::move(history); }
+  /// Called after every new evaluation (progress line, checkpointing), on the caller's thread.
+  void SetObserver(std::function<void(const TuningRecord&, const std::vector<TuningRecord>&)> f) {
+    observer_ = std::move(f);
+  }
+  /// Polled before and during every evaluation (SIGINT).
+  void SetStopFlag(const volatile bool* stop) { stop_ = stop; }
+
+  /// Runs the job from x0 (unit cube). Never throws for expected outcomes (interruption, NLopt
+  /// failures): the summary says what happened; the history has every evaluation.
+  TuningSummary Run(const std::vector<double>& x0);
+
+  const std::vector<TuningRecord>& history() const { return history_; }
+
+ private:
+  double Evaluate(const std::vector<double>& x, const std::string& stage);
+
+  TuningFunction objective_;
+  TunerOptions options_;
+  std::vector<TuningRecord> replay_;
+  std::vector<TuningRecord> history_;
+  std::function<void(const TuningRecord&, const std::vector<TuningRecord>&)> observer_;
+  const volatile bool* stop_ = nullptr;
+  double start_time_ = 0.0;
+  bool stop_requested_ = false;
+  bool time_exceeded_ = false;
+};
+
+}  // namespace adrc

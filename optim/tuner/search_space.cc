@@ -1,0 +1,260 @@
+#include "optim/tuner/search_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "src/model/mobile_manipulator.h"
+
+namespace adrc {
+
+namespace {
+
+using Getter = double* (*)(ControllerConfig*, std::size_t);
+
+struct Entry {
+  TunableParameter info;
+  Getter get;
+};
+
+const std::vector<Entry>& Catalogue() {
+  static const std::vector<Entry> entries = {
+      {{"adrc.eso.gamma1", "ESO gain on the position innovation [1/s]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].gamma1; }},
+      {{"adrc.eso.gamma2", "ESO gain on the velocity innovation [1/s]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].gamma2; }},
+      {{"adrc.eso.gamma3", "ESO gain of the extended state [1/s²]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].gamma3; }},
+      {{"adrc.eso.eta1", "ESO error coefficient of ẽ1 [1/s]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].eta1; }},
+      {{"adrc.eso.eta2", "ESO error coefficient of ẽ2 [-]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].eta2; }},
+      {{"adrc.feedback.b1", "initial proportional gain b'1", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].b1; }},
+      {{"adrc.feedback.b2", "initial derivative gain b'2", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].b2; }},
+      {{"adrc.feedback.theta1", "fal θ of e1, in (0, 1)", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].theta1; }},
+      {{"adrc.feedback.delta1", "fal δ of e1 [m]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].delta1; }},
+      {{"adrc.feedback.theta2", "fal θ of e2, in (0, 1)", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].theta2; }},
+      {{"adrc.feedback.delta2", "fal δ of e2 [m/s]", true, false, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].delta2; }},
+      {{"adrc.fuzzy.ke", "fuzzy input scale of e1 [1/m]", true, true, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].ke; }},
+      {{"adrc.fuzzy.kec", "fuzzy input scale of e2 [s/m]", true, true, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].kec; }},
+      {{"adrc.fuzzy.kb1", "fuzzy output scale of Δb1", true, true, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].kb1; }},
+      {{"adrc.fuzzy.kb2", "fuzzy output scale of Δb2", true, true, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].kb2; }},
+      {{"adrc.fuzzy.input_shape", "membership shape α (term spacing), > 0", true, true, false,
+        false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].input_shape; }},
+      {{"adrc.fuzzy.output_shape", "consequent shape β, > 0", true, true, false, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].output_shape; }},
+      {{"ladrc.omega_o", "LADRC observer bandwidth [rad/s]", false, false, true, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->ladrc[i].omega_o; }},
+      {{"ladrc.omega_c", "LADRC controller bandwidth [rad/s]", false, false, true, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->ladrc[i].omega_c; }},
+      {{"ladrc.b0", "LADRC input gain estimate", false, false, true, false},
+       [](ControllerConfig* c, std::size_t i) { return &c->ladrc[i].b0; }},
+      {{"ctc_pd.kp", "computed-torque proportional gain [1/s²]", false, false, false, true},
+       [](ControllerConfig* c, std::size_t i) { return &c->ctc_pd[i].kp; }},
+      {{"ctc_pd.kd", "computed-torque derivative gain [1/s]", false, false, false, true},
+       [](ControllerConfig* c, std::size_t i) { return &c->ctc_pd[i].kd; }},
+  };
+  return entries;
+}
+
+const Entry* Find(std::string_view name) {
+  for (const Entry& e : Catalogue()) {
+    if (e.info.name == name) return &e;
+  }
+  return nullptr;
+}
+
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string Num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+}  // namespace
+
+const std::vector<TunableParameter>& TunableParameters() {
+  static const std::vector<TunableParameter> list = [] {
+    std::vector<TunableParameter> v;
+    for (const Entry& e : Catalogue()) v.push_back(e.info);
+    return v;
+  }();
+  return list;
+}
+
+bool ParameterUsedBy(std::string_view name, ControllerKind kind) {
+  const Entry* e = Find(name);
+  if (e == nullptr) return false;
+  switch (kind) {
+    case ControllerKind::kFuzzyAdrc:
+      return e->info.for_adrc;
+    case ControllerKind::kAdrc:
+      return e->info.for_adrc && !e->info.fuzzy_only;
+    case ControllerKind::kLadrc:
+      return e->info.for_ladrc;
+    case ControllerKind::kCtcPd:
+      return e->info.for_ctc_pd;
+  }
+  return false;
+}
+
+bool GetGain(const ControllerConfig& config, std::string_view name, int channel, double* value) {
+  const Entry* e = Find(name);
+  if (e == nullptr || channel < 0 || channel >= kChannels) return false;
+  *value = *e->get(const_cast<ControllerConfig*>(&config), static_cast<std::size_t>(channel));
+  return true;
+}
+
+bool SetGain(ControllerConfig* config, std::string_view name, int channel, double value) {
+  const Entry* e = Find(name);
+  if (e == nullptr || channel < 0 || channel >= kChannels) return false;
+  *e->get(config, static_cast<std::size_t>(channel)) = value;
+  return true;
+}
+
+std::string SearchDimension::Label() const {
+  if (channel < 0) return parameter;
+  return parameter + "[" + kChannelNames[channel] + "]";
+}
+
+double SearchSpace::ToValue(int d, double x) const {
+  const SearchDimension& dim = dimensions[static_cast<std::size_t>(d)];
+  x = std::clamp(x, 0.0, 1.0);
+  if (dim.log_scale) return dim.lower * std::pow(dim.upper / dim.lower, x);
+  return dim.lower + x * (dim.upper - dim.lower);
+}
+
+double SearchSpace::ToUnit(int d, double value) const {
+  const SearchDimension& dim = dimensions[static_cast<std::size_t>(d)];
+  const double x = dim.log_scale ? std::log(value / dim.lower) / std::log(dim.upper / dim.lower)
+                                 : (value - dim.lower) / (dim.upper - dim.lower);
+  return std::clamp(x, 0.0, 1.0);
+}
+
+ControllerConfig SearchSpace::Apply(const ControllerConfig& base,
+                                    const std::vector<double>& x) const {
+  ControllerConfig c = base;
+  c.kind = controller;
+  for (int d = 0; d < size(); ++d) {
+    const SearchDimension& dim = dimensions[static_cast<std::size_t>(d)];
+    const double value = ToValue(d, x[static_cast<std::size_t>(d)]);
+    if (dim.channel >= 0) {
+      SetGain(&c, dim.parameter, dim.channel, value);
+    } else {
+      for (int ch = 0; ch < kChannels; ++ch) SetGain(&c, dim.parameter, ch, value);
+    }
+  }
+  return c;
+}
+
+std::vector<double> SearchSpace::StartPoint(const ControllerConfig& base) const {
+  std::vector<double> x(dimensions.size());
+  for (int d = 0; d < size(); ++d) {
+    const SearchDimension& dim = dimensions[static_cast<std::size_t>(d)];
+    double value = 0.0;
+    if (dim.start) {
+      value = *dim.start;
+    } else {
+      GetGain(base, dim.parameter, std::max(0, dim.channel), &value);
+    }
+    x[static_cast<std::size_t>(d)] = ToUnit(d, value);
+  }
+  return x;
+}
+
+std::string ValidateSearchSpace(const SearchSpace& space) {
+  if (space.dimensions.empty()) return "dimensions: empty; give at least one parameter";
+  for (std::size_t d = 0; d < space.dimensions.size(); ++d) {
+    const SearchDimension& dim = space.dimensions[d];
+    const std::string at = "dimensions[" + std::to_string(d) + "]";
+    if (Find(dim.parameter) == nullptr) {
+      std::string best;
+      std::size_t best_dist = 3;
+      std::string all;
+      for (const TunableParameter& p : TunableParameters()) {
+        const std::size_t dist = EditDistance(dim.parameter, p.name);
+        if (dist < best_dist) {
+          best_dist = dist;
+          best = std::string(p.name);
+        }
+        if (ParameterUsedBy(p.name, space.controller))
+          all += (all.empty() ? "" : ", ") + std::string(p.name);
+      }
+      return at + ".parameter = \"" + dim.parameter + "\": unknown parameter" +
+             (best.empty() ? "" : " (did you mean \"" + best + "\"?)") + "; allowed for " +
+             std::string(ControllerName(space.controller)) + ": " + all;
+    }
+    if (!ParameterUsedBy(dim.parameter, space.controller)) {
+      return at + ".parameter = \"" + dim.parameter + "\": not a parameter of " +
+             std::string(ControllerName(space.controller));
+    }
+    if (dim.channel < -1 || dim.channel >= kChannels) {
+      return at + ".channel = " + std::to_string(dim.channel) +
+             ": must be one of x_a, y_a, x_c, y_c (or absent for all channels)";
+    }
+    if (!std::isfinite(dim.lower) || !std::isfinite(dim.upper)) {
+      return at + ": bounds [" + Num(dim.lower) + ", " + Num(dim.upper) + "] must be finite";
+    }
+    if (!(dim.lower < dim.upper)) {
+      return at + ".lower = " + Num(dim.lower) + ": must be < upper = " + Num(dim.upper);
+    }
+    if (dim.log_scale && !(dim.lower > 0.0)) {
+      return at + ".lower = " + Num(dim.lower) + ": must be > 0 for a log-scale dimension";
+    }
+    if (dim.start && !(*dim.start >= dim.lower && *dim.start <= dim.upper)) {
+      return at + ".start = " + Num(*dim.start) + ": outside the bounds [" + Num(dim.lower) + ", " +
+             Num(dim.upper) + "]";
+    }
+    for (std::size_t e = 0; e < d; ++e) {
+      const SearchDimension& other = space.dimensions[e];
+      if (other.parameter == dim.parameter &&
+          (other.channel == dim.channel || other.channel < 0 || dim.channel < 0)) {
+        return at + ".parameter = \"" + dim.parameter + "\": overlaps dimensions[" +
+               std::to_string(e) + "] (" + other.Label() + ")";
+      }
+    }
+  }
+  return {};
+}
+
+std::string ValidateSearchSpaceStart(const SearchSpace& space, const ControllerConfig& base) {
+  for (std::size_t d = 0; d < space.dimensions.size(); ++d) {
+    const SearchDimension& dim = space.dimensions[d];
+    if (dim.start) continue;
+    double value = 0.0;
+    GetGain(base, dim.parameter, std::max(0, dim.channel), &value);
+    if (!(value >= dim.lower && value <= dim.upper)) {
+      return "dimensions[" + std::to_string(d) + "] (" + dim.Label() +
+             "): the start value from the scenario's gains, " + Num(value) +
+             ", is outside the bounds [" + Num(dim.lower) + ", " + Num(dim.upper) +
+             "]; widen the bounds or give \"start\"";
+    }
+  }
+  return {};
+}
+
+}  // namespace adrc

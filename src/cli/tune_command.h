@@ -1,0 +1,44 @@
+#pragma once
+// `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
+//            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
+//            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--seed S] [--threads T]
+//            [--gains FILE] [--out DIR]`
+// `adrc tune --resume DIR`
+// Searches the controller's gains with NLopt to minimize a robust ITAE objective over training
+// runs, then evaluates the start and the best gains on held-out validation runs. Writes
+// DIR/gains.json (adrc.gains/1 with provenance), DIR/history.csv, DIR/summary.json,
+// DIR/figures/convergence.{png,svg}, and DIR/job.json + DIR/checkpoint.json for --resume.
+// See docs/tuning.md.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace adrc::cli {
+
+struct TuneOptions {
+  std::string scenario;
+  std::optional<std::string> controller;
+  std::optional<std::string> space;
+  std::string algorithm = "GN_CRS2_LM,LN_BOBYQA";
+  int budget = 1000;
+  double time_limit = 0.0;
+  int train_seeds = 8;
+  int validate_seeds = 16;
+  std::string objective = "mean";
+  std::string weights = "1,1";
+  std::string perturb = "masses=20%,inertias=20%";
+  std::optional<double> peak_torque;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::optional<std::string> gains;
+  std::string out = "out/tune";
+  std::optional<std::string> resume;
+  int checkpoint_every = 10;
+};
+
+void AddTuneCommand(CLI::App& app, TuneOptions* options);
+int RunTune(const TuneOptions& options);
+
+}  // namespace adrc::cli

@@ -1,0 +1,229 @@
+// The tuner: finds a known optimum through the same code path, improves a real closed loop
+// without hurting held-out runs, resumes to the same result, and refuses bad settings.
+#include "optim/tuner/gain_tuner.h"
+
+#include <gtest/gtest.h>
+
+#include "src/io/gain_set_json.h"
+#include "src/io/scenario_json.h"
+#include "src/io/search_space_json.h"
+
+namespace adrc {
+namespace {
+
+// A shifted quadratic on the unit cube with its minimum at c.
+TuningFunction Quadratic(std::vector<double> c, int* calls = nullptr) {
+  return [c, calls](const std::vector<double>& x, const volatile bool*) {
+    if (calls) ++*calls;
+    TuningObjective::Evaluation e;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      e.objective += (x[i] - c[i]) * (x[i] - c[i]) * (1.0 + i);
+    e.objective += 0.5;
+    return e;
+  };
+}
+
+TEST(GainTuner, FindsTheKnownOptimumOfAQuadratic) {
+  const std::vector<double> c = {0.3, 0.72, 0.15, 0.55};
+  for (const char* global : {"GN_CRS2_LM", "GN_ISRES", "GN_DIRECT_L", "GN_ESCH", "G_MLSL_LDS"}) {
+    TunerOptions o;
+    o.global_algorithm = global;
+    o.budget = 600;
+    ASSERT_EQ(ValidateTunerOptions(o), "");
+    GainTuner tuner(Quadratic(c), o);
+    const TuningSummary s = tuner.Run({0.9, 0.1, 0.9, 0.1});
+    ASSERT_EQ(s.best_x.size(), c.size()) << global;
+    for (std::size_t i = 0; i < c.size(); ++i) EXPECT_NEAR(s.best_x[i], c[i], 1e-3) << global;
+    EXPECT_NEAR(s.final_objective, 0.5, 1e-5) << global;
+    EXPECT_LE(s.evaluations, o.budget) << global;
+    EXPECT_LT(s.final_objective, s.initial_objective);
+  }
+}
+
+TEST(GainTuner, ResumingACheckpointGivesTheSameResultAsAnUninterruptedJob) {
+  const std::vector<double> c = {0.3, 0.72, 0.15};
+  TunerOptions o;
+  o.budget = 80;
+  o.seed = 7;
+  GainTuner full(Quadratic(c), o);
+  const TuningSummary a = full.Run({0.5, 0.5, 0.5});
+
+  // Interrupt after 30 evaluations, keep the history (the checkpoint), resume.
+  volatile bool stop = false;
+  GainTuner first(Quadratic(c), o);
+  first.SetStopFlag(&stop);
+  first.SetObserver([&](const TuningRecord&, const std::vector<TuningRecord>& h) {
+    if (h.size() == 30) stop = true;
+  });
+  const TuningSummary interrupted = first.Run({0.5, 0.5, 0.5});
+  EXPECT_EQ(interrupted.termination, TuningTermination::kInterrupted);
+  EXPECT_EQ(interrupted.evaluations, 30);
+
+  int calls = 0;
+  GainTuner resumed(Quadratic(c, &calls), o);
+  resumed.SetReplayHistory(first.history());
+  const TuningSummary b = resumed.Run({0.5, 0.5, 0.5});
+  EXPECT_EQ(b.replayed_evaluations, 30);
+  EXPECT_EQ(calls, a.evaluations - 30);  // the replayed ones were not evaluated again
+  EXPECT_EQ(b.evaluations, a.evaluations);
+  EXPECT_EQ(b.best_x, a.best_x);  // bitwise
+  EXPECT_EQ(b.final_objective, a.final_objective);
+  ASSERT_EQ(resumed.history().size(), full.history().size());
+  for (std::size_t i = 0; i < full.history().size(); ++i) {
+    EXPECT_EQ(resumed.history()[i].x, full.history()[i].x) << i;
+  }
+}
+
+TEST(GainTuner, ShortTuneOnThePaperScenarioImprovesTrainingAndNotValidation) {
+  Scenario s = LoadScenarioFile("scenarios/paper-ahead.json");
+  s.simulation.duration = 10.0;
+  s.controller.kind = ControllerKind::kLadrc;
+  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kLadrc));
+  PerturbationSpec perturb;
+  perturb.parameters.push_back({"m0", PerturbationKind::kUniform, 20.0});
+  perturb.parameters.push_back({"m2", PerturbationKind::kUniform, 20.0});
+  const BatchRunner runner(2);
+  const ObjectiveOptions obj;
+  const TuningObjective train(
+      s, space, SamplePerturbations(perturb, s.plant, 3, 1, SamplingMethod::kLhs), obj, runner);
+  const TuningObjective validation(
+      s, space, SamplePerturbations(perturb, s.plant, 4, 1000001, SamplingMethod::kLhs), obj,
+      runner);
+  TunerOptions o;
+  o.budget = 25;
+  GainTuner tuner(train, o);
+  const std::vector<double> x0 = space.StartPoint(s.controller);
+  const TuningSummary r = tuner.Run(x0);
+  EXPECT_LT(r.final_objective, r.initial_objective);
+  const double before = validation.Evaluate(x0).objective;
+  const double after = validation.Evaluate(r.best_x).objective;
+  EXPECT_LE(after, before);
+}
+
+TEST(GainTuner, RejectsBadSettingsBeforeAnyWork) {
+  TunerOptions o;
+  o.global_algorithm = "GN_CRS3";
+  EXPECT_NE(ValidateTunerOptions(o).find("unknown NLopt algorithm"), std::string::npos);
+  o = TunerOptions{};
+  o.local_algorithm = "LD_LBFGS";
+  EXPECT_NE(ValidateTunerOptions(o).find("derivative-free"), std::string::npos);
+  o = TunerOptions{};
+  o.global_algorithm = "LN_BOBYQA";
+  EXPECT_NE(ValidateTunerOptions(o).find("not a global algorithm"), std::string::npos);
+  o = TunerOptions{};
+  o.budget = 0;
+  EXPECT_NE(ValidateTunerOptions(o).find("--budget = 0"), std::string::npos);
+}
+
+SearchSpace SpaceFromText(const std::string& text) {
+  return SearchSpaceFromJson(nlohmann::json::parse(text), "space.json");
+}
+
+std::string SpaceError(const std::string& text) {
+  try {
+    SpaceFromText(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SearchSpace, RejectsBadSpaceFilesNamingTheField) {
+  const std::string head = R"({"schema": "adrc.space/1", "controller": "adrc", "dimensions": [)";
+  EXPECT_NE(SpaceError(head + R"({"parameter": "adrc.eso.gama1", "lower": 1, "upper": 2}]})")
+                .find("did you mean \"adrc.eso.gamma1\""),
+            std::string::npos);
+  EXPECT_NE(SpaceError(head + R"({"parameter": "adrc.eso.gamma1", "lower": 5, "upper": 2}]})")
+                .find("dimensions[0].lower = 5: must be < upper = 2"),
+            std::string::npos);
+  EXPECT_NE(
+      SpaceError(head + R"({"parameter": "adrc.eso.gamma1", "lower": 1, "upper": 2, "start": 3}]})")
+          .find("dimensions[0].start = 3: outside the bounds [1, 2]"),
+      std::string::npos);
+  EXPECT_NE(SpaceError(head + R"({"parameter": "adrc.fuzzy.ke", "lower": 1, "upper": 2}]})")
+                .find("not a parameter of adrc"),
+            std::string::npos);
+  EXPECT_NE(SpaceError(head +
+                       R"({"parameter": "adrc.eso.gamma1", "lower": 0, "upper": 2, "log": true}]})")
+                .find("must be > 0 for a log-scale dimension"),
+            std::string::npos);
+  EXPECT_NE(SpaceError(R"({"schema": "adrc.space/2", "controller": "adrc", "dimensions": []})")
+                .find("unsupported schema"),
+            std::string::npos);
+}
+
+TEST(SearchSpace, MapsTheUnitCubeToTheBoundsAndBack) {
+  const SearchSpace space = SpaceFromText(
+      R"({"schema": "adrc.space/1", "controller": "adrc", "dimensions": [
+          {"parameter": "adrc.eso.gamma1", "lower": 10, "upper": 1000, "log": true},
+          {"parameter": "adrc.feedback.b1", "lower": 0, "upper": 50, "channels": "each"}]})");
+  ASSERT_EQ(space.size(), 5);
+  EXPECT_DOUBLE_EQ(space.ToValue(0, 0.5), 100.0);
+  EXPECT_DOUBLE_EQ(space.ToValue(1, 0.2), 10.0);
+  EXPECT_NEAR(space.ToUnit(0, 100.0), 0.5, 1e-15);
+  const ControllerConfig c = space.Apply(ControllerConfig{}, {0.5, 0.1, 0.2, 0.3, 0.4});
+  for (int ch = 0; ch < 4; ++ch) EXPECT_DOUBLE_EQ(c.adrc.eso[ch].gamma1, 100.0);
+  EXPECT_DOUBLE_EQ(c.adrc.feedback[2].b1, 15.0);
+}
+
+TEST(SearchSpace, ShippedDefaultSpacesLoadAndContainTheDefaults) {
+  for (std::size_t k = 0; k < kControllerNames.size(); ++k) {
+    const auto kind = static_cast<ControllerKind>(k);
+    const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(kind));
+    EXPECT_EQ(space.controller, kind);
+    EXPECT_EQ(ValidateSearchSpaceStart(space, ControllerConfig{}), "") << kControllerNames[k];
+  }
+}
+
+TEST(GainSetFile, RoundTripsUnchangedAndRefusesAnotherControllerOrVersion) {
+  GainSet g;
+  g.controller.kind = ControllerKind::kFuzzyAdrc;
+  g.controller.adrc.feedback[1].b1 = 123.456789012345678;
+  g.controller.adrc.fuzzy[3].kec = 0.1 + 0.2;
+  g.provenance = {{"note", "test"}};
+  const nlohmann::json j = GainSetToJson(g);
+  const GainSet back = GainSetFromJson(nlohmann::json::parse(j.dump()), "g.json");
+  EXPECT_EQ(GainSetToJson(back).dump(), j.dump());
+  EXPECT_EQ(back.controller.adrc.feedback[1].b1, g.controller.adrc.feedback[1].b1);
+
+  Scenario s = PaperScenario();
+  try {
+    ApplyGainSet(back, ControllerKind::kLadrc, &s);
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("for fuzzy-adrc, not for the requested controller \"ladrc\""),
+        std::string::npos)
+        << e.what();
+  }
+  nlohmann::json old = j;
+  old["schema"] = "adrc.gains/0";
+  try {
+    GainSetFromJson(old, "old.json");
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unsupported gain-set schema"), std::string::npos);
+  }
+}
+
+TEST(TuningObjective, AggregatesRobustlyAndPenalizesDivergence) {
+  ObjectiveOptions o;
+  const std::vector<double> c = {1, 2, 3, 4, 10};
+  EXPECT_DOUBLE_EQ(AggregateCosts(c, o), 4.0);
+  o.kind = ObjectiveKind::kWorst;
+  EXPECT_DOUBLE_EQ(AggregateCosts(c, o), 10.0);
+  o.kind = ObjectiveKind::kCvar;
+  o.alpha = 0.6;  // worst ⌈0.4·5⌉ = 2 runs
+  EXPECT_DOUBLE_EQ(AggregateCosts(c, o), 7.0);
+  o.kind = ObjectiveKind::kMeanStd;
+  o.k = 1.0;
+  EXPECT_NEAR(AggregateCosts(c, o), 4.0 + std::sqrt(12.5), 1e-12);
+  RunResult diverged;
+  diverged.status = RunStatus::kDiverged;
+  diverged.metrics.duration = 15.0;
+  const ObjectiveOptions d;
+  EXPECT_DOUBLE_EQ(RunCost(diverged, 60.0, d), 1000.0 * 1.75);
+}
+
+}  // namespace
+}  // namespace adrc
