@@ -12,7 +12,7 @@
 //
 // The micro-benchmarks cycle through states recorded from a real closed-loop run of the paper
 // scenario (kSamples consecutive control steps from t = 20 s, and, for the *AtSingularity
-// variants, centred on t = 5π s where the trajectory passes θ2 = 90°, so that about a third of
+// variants, centred on t = 5π s where the trajectory passes θ2 = 90°, so that about half of
 // the steps take the damped-least-squares branch), so that every iteration sees a different,
 // realistic input and nothing can be hoisted out of the loop. The closed-loop benchmark uses a new
 // seed on every iteration.

@@ -1,5 +1,5 @@
 #pragma once
-// Gain-set files ("adrc.gains/1", docs/gain-set-format.md): a controller's complete tuned
+// Gain-set files ("adrc.gains/1", docs/output-format.md): a controller's complete tuned
 // configuration plus where it came from, the hand-over format between `adrc tune`, `simulate`,
 // `compare`, `robustness` and `export`.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // trace.csv: one row per control step, every value printed so that it round-trips a double
-// (%.17g). Columns (docs/output-format.md):
+// (shortest round-trip form, std::to_chars). Columns (docs/output-format.md):
 //   t,
 //   q_xc, q_yc, q_phi, q_theta1, q_theta2,           true plant state q
 //   v_wl, v_wr, v_j1, v_j2,                          true plant state v

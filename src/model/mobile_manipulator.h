@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "src/model/fast_sincos.h"
 #include "src/model/model_parameters.h"
 
 namespace adrc {
@@ -63,6 +64,17 @@ ConfigurationTrig<T> ComputeTrig(const Vec5<T>& q) {
   t.s1 = sin(q[kTheta1]);
   t.c2 = cos(q[kTheta2]);
   t.s2 = sin(q[kTheta2]);
+  t.cpsi = t.cphi * t.c1 - t.sphi * t.s1;
+  t.spsi = t.sphi * t.c1 + t.cphi * t.s1;
+  return t;
+}
+
+/// The double overload (preferred over the template): FastSinCos, about 1 ulp.
+inline ConfigurationTrig<double> ComputeTrig(const Vec5<double>& q) {
+  ConfigurationTrig<double> t;
+  FastSinCos(q[kPhi], &t.sphi, &t.cphi);
+  FastSinCos(q[kTheta1], &t.s1, &t.c1);
+  FastSinCos(q[kTheta2], &t.s2, &t.c2);
   t.cpsi = t.cphi * t.c1 - t.sphi * t.s1;
   t.spsi = t.sphi * t.c1 + t.cphi * t.s1;
   return t;

@@ -519,7 +519,7 @@ const BadCase kBadCases[] = {
     {"hold_interval_not_multiple.json",
      {"$.disturbance.hold_interval = 0.0025", "whole multiple", "$.simulation.plant_step"}},
     {"duration_not_multiple.json",
-     {"$.simulation.duration = 1.005", "whole multiple", "$.controller.sample_time = 0.01"}},
+     {"$.simulation.duration = 1.0005", "whole multiple", "$.controller.sample_time = 0.001"}},
     {"negative_noise_sigma.json", {"$.noise.v_sigma[3] = -0.1", "must be >= 0"}},
     {"negative_friction.json", {"$.plant.viscous[1] = -0.5", "must be >= 0"}},
     {"negative_disturbance_amplitude.json", {"$.disturbance.amplitude = -5", "must be >= 0"}},
