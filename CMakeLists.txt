@@ -47,6 +47,10 @@ target_link_libraries(adrc_core PUBLIC Eigen3::Eigen NLopt::nlopt Ceres::ceres T
 target_compile_options(adrc_core PRIVATE ${ADRC_WARNINGS})
 target_compile_definitions(adrc_core PUBLIC ADRC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The deployment controller (C++17, standard library only; docs/deployment.md).
+add_subdirectory(runtime)
+target_link_libraries(adrc_core PUBLIC adrc_runtime)
+
 add_executable(adrc src/cli/main.cc)
 target_link_libraries(adrc PRIVATE adrc_core)
 target_compile_options(adrc PRIVATE ${ADRC_WARNINGS})
@@ -57,6 +61,8 @@ if(ADRC_BUILD_TESTS)
   file(GLOB_RECURSE ADRC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cc)
   add_executable(adrc_tests ${ADRC_TEST_SOURCES})
   target_link_libraries(adrc_tests PRIVATE adrc_core GTest::gtest GTest::gtest_main)
+  find_package(yaml-cpp REQUIRED)  # tests only: reading back the ROS 2 parameter export
+  target_link_libraries(adrc_tests PRIVATE yaml-cpp)
   target_compile_options(adrc_tests PRIVATE ${ADRC_WARNINGS})
   target_compile_definitions(adrc_tests PRIVATE ADRC_BINARY="$<TARGET_FILE:adrc>")
   add_dependencies(adrc_tests adrc)

@@ -90,8 +90,8 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
             ApplyPerturbation(runs[i], &w.scenario);
             w.scenario.controller = configs[c];
             TraceSink* sink = options.trace ? options.trace(c, i) : nullptr;
-            results[c][i] = RunClosedLoop(w.scenario, *w.controllers[c], runs[i].seed, sink,
-                                          options.stop);
+            results[c][i] =
+                RunClosedLoop(w.scenario, *w.controllers[c], runs[i].seed, sink, options.stop);
             if (options.progress) {
               std::lock_guard<std::mutex> lock(progress_mutex);
               ++done;

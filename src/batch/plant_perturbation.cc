@@ -1,10 +1,10 @@
 #include "src/batch/plant_perturbation.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <sstream>
 
 #include "src/sim/counter_random.h"
 
@@ -47,18 +47,11 @@ std::size_t Distance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
+// The shortest text that reads back as x ("90", "0.005", "1e-07").
 std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  // Shortest form that still reads back: try fewer digits first.
-  for (int p = 1; p <= 17; ++p) {
-    std::ostringstream s;
-    s.precision(p);
-    s << x;
-    if (std::stod(s.str()) == x) return s.str();
-  }
-  return os.str();
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
 }
 
 bool IsWholeMultiple(double a, double b) {
@@ -158,8 +151,8 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
         }
       }
       std::string msg = field + ".name = \"" + p.name + "\": ";
-      msg += p.name == "g" ? "gravity is not a plant parameter to perturb"
-                           : "unknown plant parameter";
+      msg +=
+          p.name == "g" ? "gravity is not a plant parameter to perturb" : "unknown plant parameter";
       if (!best.empty() && p.name != "g") msg += " (did you mean \"" + best + "\"?)";
       msg += "; allowed:";
       for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
@@ -285,8 +278,7 @@ std::vector<PerturbationSample> SamplePerturbations(const PerturbationSpec& spec
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const ParameterPerturbation& p = spec.parameters[k];
     const int index = ParameterIndex(p.name);
-    const std::vector<double> u =
-        DimensionUniforms(DimensionKey(base_seed, p.name), n, sampling);
+    const std::vector<double> u = DimensionUniforms(DimensionKey(base_seed, p.name), n, sampling);
     for (int i = 0; i < n; ++i) {
       PerturbationSample& s = out[static_cast<std::size_t>(i)];
       const double delta = RelativeChange(p, u[static_cast<std::size_t>(i)]);

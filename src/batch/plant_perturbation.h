@@ -86,8 +86,7 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec);
 /// nominal value is 0 (a relative perturbation would do nothing), hold intervals that are not
 /// multiples of the plant step, a disturbance sweep on a scenario whose disturbance is off.
 /// Assumes ValidatePerturbationSpec passed.
-std::string ValidatePerturbationForScenario(const PerturbationSpec& spec,
-                                            const Scenario& scenario);
+std::string ValidatePerturbationForScenario(const PerturbationSpec& spec, const Scenario& scenario);
 
 /// One run's draw: everything that distinguishes it from the base scenario.
 struct PerturbationSample {
@@ -96,9 +95,9 @@ struct PerturbationSample {
   /// Per spec.parameters entry, in spec order: the relative change δ = p/p0 − 1 and the value p.
   std::vector<double> relative;
   std::vector<double> value;
-  ModelParams plant;                                  ///< the perturbed plant
+  ModelParams plant;                                           ///< the perturbed plant
   std::optional<std::array<double, 2>> disturbance_amplitude;  ///< [N] if swept
-  std::optional<double> hold_interval;                ///< [s] if swept
+  std::optional<double> hold_interval;                         ///< [s] if swept
 };
 
 /// Draws n_runs samples (see the header comment) around `nominal_plant` (the scenario's

@@ -126,9 +126,8 @@ double SpearmanCorrelation(std::span<const double> x, std::span<const double> y)
   return sxy / std::sqrt(sxx * syy);
 }
 
-PairedComparison ComparePaired(std::span<const double> candidate,
-                               std::span<const double> reference, std::uint64_t key,
-                               int resamples, double level) {
+PairedComparison ComparePaired(std::span<const double> candidate, std::span<const double> reference,
+                               std::uint64_t key, int resamples, double level) {
   PairedComparison out;
   const std::size_t n = std::min(candidate.size(), reference.size());
   std::vector<double> d;
@@ -153,8 +152,9 @@ PairedComparison ComparePaired(std::span<const double> candidate,
   out.n_pairs = static_cast<long>(d.size());
   out.mean_difference = Mean(d);
   out.ci = BootstrapMeanCi(d, key, resamples, level);
-  out.relative_difference =
-      d.empty() || ref_sum == 0.0 ? kNaN : out.mean_difference / (ref_sum / static_cast<double>(d.size()));
+  out.relative_difference = d.empty() || ref_sum == 0.0
+                                ? kNaN
+                                : out.mean_difference / (ref_sum / static_cast<double>(d.size()));
   out.win_fraction = out.n_decided == 0
                          ? kNaN
                          : (static_cast<double>(out.wins) + 0.5 * static_cast<double>(out.ties)) /

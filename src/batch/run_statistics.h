@@ -29,7 +29,7 @@
 namespace adrc {
 
 struct SummaryStatistics {
-  long n = 0;        ///< sample size (NaN statistics when 0)
+  long n = 0;  ///< sample size (NaN statistics when 0)
   double mean = 0.0;
   double std = 0.0;  ///< sample standard deviation (n − 1)
   double min = 0.0;
@@ -69,17 +69,16 @@ double SpearmanCorrelation(std::span<const double> x, std::span<const double> y)
 /// finite; wins over the runs where both are not NaN: the candidate wins if its value is lower
 /// (a completed run beats a diverged one); ties (equal values, or both diverged) count 1/2.
 struct PairedComparison {
-  long n_pairs = 0;           ///< runs with both finite (the differences)
-  double mean_difference = 0.0;  ///< mean d (negative: the candidate is better)
-  ConfidenceInterval ci;         ///< bootstrap interval of the mean d
+  long n_pairs = 0;                  ///< runs with both finite (the differences)
+  double mean_difference = 0.0;      ///< mean d (negative: the candidate is better)
+  ConfidenceInterval ci;             ///< bootstrap interval of the mean d
   double relative_difference = 0.0;  ///< mean d / mean reference (over the same pairs)
-  long n_decided = 0;         ///< runs where both finished (completed or diverged)
+  long n_decided = 0;                ///< runs where both finished (completed or diverged)
   long wins = 0, losses = 0, ties = 0;
   double win_fraction = 0.0;  ///< (wins + ties / 2) / n_decided
 };
 
-PairedComparison ComparePaired(std::span<const double> candidate,
-                               std::span<const double> reference, std::uint64_t key,
-                               int resamples = 2000, double level = 0.95);
+PairedComparison ComparePaired(std::span<const double> candidate, std::span<const double> reference,
+                               std::uint64_t key, int resamples = 2000, double level = 0.95);
 
 }  // namespace adrc

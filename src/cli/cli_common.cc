@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "src/io/gain_set_json.h"
+#include "src/io/identification_json.h"
 #include "src/io/input_error.h"
 #include "src/io/scenario_json.h"
 
@@ -33,6 +34,13 @@ Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::st
     throw InputError(path + ": " + err);
   }
   return s;
+}
+
+void ApplyModelFile(const std::string& path, Scenario* scenario) {
+  scenario->nominal = LoadModelFile(path);
+  if (const std::string err = ValidateScenario(*scenario); !err.empty()) {
+    throw InputError(path + " as the nominal model of \"" + scenario->name + "\": " + err);
+  }
 }
 
 std::vector<ControllerKind> ParseControllerList(const std::string& list) {

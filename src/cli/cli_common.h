@@ -17,6 +17,10 @@ namespace adrc::cli {
 Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller,
                             const std::optional<std::string>& gains = std::nullopt);
 
+/// Replaces the controller's nominal model (scenario.nominal) by a model file (an identified.json
+/// from `adrc identify`, or an adrc.model/1 file) and re-validates. Throws InputError.
+void ApplyModelFile(const std::string& path, Scenario* scenario);
+
 /// "fuzzy-adrc,adrc" → kinds; "all" → every controller. Throws InputError naming the bad name.
 std::vector<ControllerKind> ParseControllerList(const std::string& list);
 

@@ -9,6 +9,9 @@
 
 #include "adrc/version.h"
 #include "src/cli/compare_command.h"
+#include "src/cli/excite_command.h"
+#include "src/cli/export_command.h"
+#include "src/cli/identify_command.h"
 #include "src/cli/robustness_command.h"
 #include "src/cli/simulate_command.h"
 #include "src/cli/tune_command.h"
@@ -29,6 +32,12 @@ int main(int argc, char** argv) {
   adrc::cli::AddRobustnessCommand(app, &robustness);
   adrc::cli::TuneOptions tune;
   adrc::cli::AddTuneCommand(app, &tune);
+  adrc::cli::ExportOptions export_options;
+  adrc::cli::AddExportCommand(app, &export_options);
+  adrc::cli::IdentifyOptions identify;
+  adrc::cli::AddIdentifyCommand(app, &identify);
+  adrc::cli::ExciteOptions excite;
+  adrc::cli::AddExciteCommand(app, &excite);
   if (argc < 2) {  // no subcommand: the usage, on stderr
     std::fputs(app.help().c_str(), stderr);
     return 1;
@@ -44,6 +53,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("compare")) return adrc::cli::RunCompare(compare);
     if (app.got_subcommand("robustness")) return adrc::cli::RunRobustness(robustness);
     if (app.got_subcommand("tune")) return adrc::cli::RunTune(tune);
+    if (app.got_subcommand("export")) return adrc::cli::RunExport(export_options);
+    if (app.got_subcommand("identify")) return adrc::cli::RunIdentify(identify);
+    if (app.got_subcommand("excite")) return adrc::cli::RunExcite(excite);
   } catch (const adrc::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -6,6 +6,8 @@
 
 #include "src/cli/cli_common.h"
 #include "src/io/atomic_file.h"
+#include "src/io/input_error.h"
+#include "src/io/robustness_report.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/trace_csv.h"
@@ -17,22 +19,42 @@ namespace adrc::cli {
 void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Run one closed loop and write result.json, trace.csv and figures");
-  cmd->add_option("scenario", o->scenario, "Scenario JSON file (e.g. scenarios/paper.json)")
-      ->required();
+  cmd->add_option("scenario", o->scenario,
+                  "Scenario JSON file (e.g. scenarios/paper.json); not with --replay");
   cmd->add_option("--controller", o->controller,
                   "Controller to run instead of the scenario's: fuzzy-adrc, adrc, ladrc, ctc-pd");
   cmd->add_option("--gains", o->gains,
                   "Gain-set file (adrc.gains/1, e.g. from adrc tune) replacing the scenario's "
                   "controller configuration");
   cmd->add_option("--seed", o->seed, "Disturbance/noise seed (default: the scenario's seed)");
+  cmd->add_option("--replay", o->replay,
+                  "Re-run run K of an adrc robustness batch exactly: DIR/runs.json#K (with "
+                  "--controller NAME when the batch had several controllers)");
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv (nor the figures)");
   cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
 }
 
 int RunSimulate(const SimulateOptions& o) {
-  const Scenario scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
-  const std::uint64_t seed = o.seed.value_or(scenario.seed);
+  std::optional<ReplayRun> replay;
+  if (o.replay) {
+    if (!o.scenario.empty()) {
+      throw InputError("--replay takes the scenario from " + *o.replay +
+                       "; leave out the SCENARIO argument (" + o.scenario + ")");
+    }
+    if (o.gains) throw InputError("--replay takes the gains from the runs file; drop --gains");
+    if (o.seed) throw InputError("--replay takes the seed from the runs file; drop --seed");
+    replay = LoadReplayRun(*o.replay, o.controller);
+  } else if (o.scenario.empty()) {
+    // A usage error, as for a missing positional argument (exit code 1).
+    std::fprintf(stderr,
+                 "error: a scenario file is required (or --replay DIR/runs.json#K); see adrc "
+                 "simulate --help\n");
+    return 1;
+  }
+  const Scenario scenario =
+      replay ? replay->scenario : LoadScenarioForRun(o.scenario, o.controller, o.gains);
+  const std::uint64_t seed = replay ? replay->seed : o.seed.value_or(scenario.seed);
   const std::filesystem::path out(o.out);
   const std::string controller_name(ControllerName(scenario.controller.kind));
 
@@ -57,6 +79,15 @@ int RunSimulate(const SimulateOptions& o) {
                       {"gains_file", o.gains ? nlohmann::json(*o.gains) : nlohmann::json(nullptr)},
                       {"scenario_hash", ScenarioHash(scenario)}};
   j["run"] = RunResultToJson(result);
+  bool replay_matches = true;
+  if (replay) {
+    replay_matches = RunRecordJson(result) == replay->record;
+    j["scenario_file"] = replay->runs_file + "#" + std::to_string(replay->index);
+    j["replay"] = {{"runs_file", replay->runs_file},
+                   {"index", replay->index},
+                   {"controller", replay->controller},
+                   {"matches_record", replay_matches}};
+  }
   j["scenario"] = ScenarioToJson(scenario);
   WriteFileAtomically(out / "result.json", DumpJson(j));
 
@@ -77,6 +108,12 @@ int RunSimulate(const SimulateOptions& o) {
               m.sum.max_abs);
   std::printf("  control effort %.5g N²m²s, peak torque %.4g N·m, min σ(J) %.3g\n",
               m.control_effort, m.peak_torque, m.jacobian_sigma_min);
+  if (replay) {
+    std::printf("replay of run %zu (%s) from %s: %s\n", replay->index, replay->controller.c_str(),
+                replay->runs_file.c_str(),
+                replay_matches ? "reproduces its record exactly"
+                               : "DIFFERS from its record (different build or platform?)");
+  }
   std::printf("wrote %s\n", (out / "result.json").c_str());
   if (!o.no_trace) {
     std::printf("wrote %s\n", trace_path.c_str());
@@ -96,6 +133,7 @@ int RunSimulate(const SimulateOptions& o) {
                   ey.png.c_str());
     }
   }
+  if (!replay_matches) return 4;
   return result.status == RunStatus::kCompleted ? 0 : 3;
 }
 

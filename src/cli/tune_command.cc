@@ -54,6 +54,9 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--gains", o->gains, "Start from this gain set instead of the scenario's");
+  cmd->add_option("--model", o->model,
+                  "Controller's nominal model from a model file (e.g. identified.json from adrc "
+                  "identify) instead of the scenario's nominal_model");
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_option("--resume", o->resume, "Continue the interrupted job in this directory");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Checkpoint every N evaluations")
@@ -201,7 +204,8 @@ int RunTune(const TuneOptions& o) {
     if (!o.controller)
       throw InputError("tune: --controller is required (fuzzy-adrc, adrc, ladrc, ctc-pd)");
     const ControllerKind kind = ParseControllerOrThrow(*o.controller, "--controller");
-    const Scenario scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
+    Scenario scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
+    if (o.model) ApplyModelFile(*o.model, &scenario);
     job.scenario_file = o.scenario;
     job.scenario_json = ScenarioToJson(scenario);
     job.gains_file = o.gains.value_or("");

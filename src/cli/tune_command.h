@@ -2,7 +2,7 @@
 // `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
 //            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
 //            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--seed S] [--threads T]
-//            [--gains FILE] [--out DIR]`
+//            [--gains FILE] [--model FILE] [--out DIR]`
 // `adrc tune --resume DIR`
 // Searches the controller's gains with NLopt to minimize a robust ITAE objective over training
 // runs, then evaluates the start and the best gains on held-out validation runs. Writes
@@ -33,6 +33,7 @@ struct TuneOptions {
   std::uint64_t seed = 1;
   int threads = 0;
   std::optional<std::string> gains;
+  std::optional<std::string> model;
   std::string out = "out/tune";
   std::optional<std::string> resume;
   int checkpoint_every = 10;

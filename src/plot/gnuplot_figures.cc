@@ -531,6 +531,17 @@ FigureFiles PlotEnvelope(const std::vector<double>& time, const std::vector<Enve
                          const std::string& y_label, const std::string& out_stem,
                          const std::string& title, const std::string& x_label,
                          int max_points_per_line) {
+  FigureOptions o;
+  o.title = title;
+  o.x_label = x_label;
+  o.y_label = y_label;
+  o.max_points_per_line = max_points_per_line;
+  return PlotEnvelope(time, series, o, out_stem);
+}
+
+FigureFiles PlotEnvelope(const std::vector<double>& time, const std::vector<EnvelopeSeries>& series,
+                         const FigureOptions& o, const std::string& out_stem) {
+  const int max_points_per_line = o.max_points_per_line;
   if (series.empty()) Fail("PlotEnvelope: no series to plot for '" + out_stem + "'");
   if (time.empty()) Fail("PlotEnvelope: empty time vector for '" + out_stem + "'");
   std::vector<std::string> header = {"t"};
@@ -552,11 +563,6 @@ FigureFiles PlotEnvelope(const std::vector<double>& time, const std::vector<Enve
   const fs::path data = out.dir / (out.stem + ".data.csv");
   WriteDataFile(data, header, columns);
 
-  FigureOptions o;
-  o.title = title;
-  o.x_label = x_label;
-  o.y_label = y_label;
-  o.max_points_per_line = max_points_per_line;
   const std::string data_name = Quote(out.stem + ".data.csv");
   const std::string every = EveryClause(static_cast<long>(time.size()), max_points_per_line);
   std::string plot = "plot";

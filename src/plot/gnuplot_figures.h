@@ -114,6 +114,10 @@ FigureFiles PlotEnvelope(const std::vector<double>& time, const std::vector<Enve
                          const std::string& y_label, const std::string& out_stem,
                          const std::string& title, const std::string& x_label = "t [s]",
                          int max_points_per_line = 3000);
+/// As above with the whole layout given (title, labels, size, key, decimation, and
+/// extra_settings such as "set logscale y").
+FigureFiles PlotEnvelope(const std::vector<double>& time, const std::vector<EnvelopeSeries>& series,
+                         const FigureOptions& options, const std::string& out_stem);
 
 /// Absolute path of the gnuplot executable found on $PATH, or "" if there is none.
 std::string FindGnuplot();

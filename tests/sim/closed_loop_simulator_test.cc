@@ -64,7 +64,14 @@ INSTANTIATE_TEST_SUITE_P(
         TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kFuzzyAdrc, 1.5e-3, 2e-3},
         TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kAdrc, 1.5e-3, 2e-3},
         TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kLadrc, 1.5e-3, 2e-3},
-        TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kCtcPd, 5e-3, 3e-3}));
+        TrackingCase{"scenarios/paper-ahead.json", ControllerKind::kCtcPd, 5e-3, 3e-3}),
+    [](const ::testing::TestParamInfo<TrackingCase>& info) {
+      std::string name = std::string(info.param.scenario).find("ahead") != std::string::npos
+                             ? "PaperAhead_"
+                             : "Paper_";
+      for (char ch : ControllerName(info.param.kind)) name += ch == '-' ? '_' : ch;
+      return name;
+    });
 
 TEST(ClosedLoopSimulator, PaperTrajectoryMeetsTheSingularityAndPassesThroughIt) {
   const Scenario s = LoadScenarioFile("scenarios/paper.json");

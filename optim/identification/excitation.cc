@@ -1,0 +1,445 @@
+#include "optim/identification/excitation.h"
+
+#include <ceres/jet.h>
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+#include <numbers>
+#include <stdexcept>
+
+#include "optim/identification/identifiability.h"
+#include "optim/identification/identification_model.h"
+#include "optim/identification/identifier.h"
+#include "src/io/input_error.h"
+#include "src/io/json_reader.h"
+#include "src/sim/closed_loop_simulator.h"
+#include "src/sim/counter_random.h"
+
+namespace adrc {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Quintic smoothstep S(s) = 10s³ − 15s⁴ + 6s⁵ on [0, 1] and its first two derivatives in s.
+void Smoothstep(double s, double* e, double* de, double* dde) {
+  if (s <= 0.0) {
+    *e = *de = *dde = 0.0;
+    return;
+  }
+  if (s >= 1.0) {
+    *e = 1.0;
+    *de = *dde = 0.0;
+    return;
+  }
+  const double s2 = s * s, s3 = s2 * s;
+  *e = s3 * (10.0 - 15.0 * s + 6.0 * s2);
+  *de = 30.0 * s2 * (1.0 - 2.0 * s + s2);
+  *dde = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2);
+}
+
+// Envelope e(t) = S(t/T_r) S((T − t)/T_r) and its time derivatives.
+void Envelope(const ExcitationTrajectory& tr, double t, double* e, double* de, double* dde) {
+  if (tr.ramp <= 0.0) {
+    *e = 1.0;
+    *de = *dde = 0.0;
+    return;
+  }
+  double a, da, dda, b, db, ddb;
+  Smoothstep(t / tr.ramp, &a, &da, &dda);
+  Smoothstep((tr.duration - t) / tr.ramp, &b, &db, &ddb);
+  da /= tr.ramp;
+  dda /= tr.ramp * tr.ramp;
+  db = -db / tr.ramp;
+  ddb /= tr.ramp * tr.ramp;
+  *e = a * b;
+  *de = da * b + a * db;
+  *dde = dda * b + 2.0 * da * db + a * ddb;
+}
+
+}  // namespace
+
+ExcitationReference EvaluateExcitation(const ExcitationTrajectory& tr, const ModelParams& nominal,
+                                       double t, bool envelope) {
+  double e = 1.0, de = 0.0, dde = 0.0;
+  if (envelope) Envelope(tr, t, &e, &de, &dde);
+  const double omega = kTwoPi / tr.period;
+  double vel[2] = {0, 0}, acc[2] = {0, 0};  // V, ω
+  double pos[2] = {0, 0}, rate[2] = {0, 0}, accel[2] = {0, 0};  // θ1, θ2
+  for (int c = 0; c < 4; ++c) {
+    const FourierChannel& ch = tr.channel[static_cast<std::size_t>(c)];
+    double f = 0.0, df = 0.0, g = 0.0, dg = 0.0, ddg = 0.0;
+    for (int k = 1; k <= tr.harmonics && k <= static_cast<int>(ch.a.size()); ++k) {
+      const double w = k * omega;
+      const double s = std::sin(w * t), co = std::cos(w * t);
+      const double a = ch.a[static_cast<std::size_t>(k - 1)], b = ch.b[static_cast<std::size_t>(k - 1)];
+      f += a * s + b * co;
+      df += w * (a * co - b * s);
+      g += (a * s - b * co) / w;
+      dg += a * co + b * s;
+      ddg += w * (-a * s + b * co);
+    }
+    if (c < 2) {
+      vel[c] = e * f;
+      acc[c] = de * f + e * df;
+    } else {
+      pos[c - 2] = ch.center + e * g;
+      rate[c - 2] = de * g + e * dg;
+      accel[c - 2] = dde * g + 2.0 * de * dg + e * ddg;
+    }
+  }
+  ExcitationReference ref;
+  ref.speed = vel[0];
+  ref.yaw_rate = vel[1];
+  const double r = nominal.r, b = nominal.b;
+  ref.v << (vel[0] - b * vel[1]) / r, (vel[0] + b * vel[1]) / r, rate[0], rate[1];
+  ref.vdot << (acc[0] - b * acc[1]) / r, (acc[0] + b * acc[1]) / r, accel[0], accel[1];
+  ref.theta1 = pos[0];
+  ref.theta2 = pos[1];
+  return ref;
+}
+
+namespace {
+
+// Whitened regressor rows (4 per point) in scaled parameter units, by forward-mode Jets.
+template <int N>
+Eigen::MatrixXd RegressorT(const std::vector<EquationSample>& points, const ModelParams& nominal,
+                           const std::vector<int>& params, const std::array<double, 4>& row_scale) {
+  using J = ceres::Jet<double, N>;
+  IdentifiedParameters<double> base;
+  base.model = nominal;
+  IdentifiedParameters<J> p = base.Cast<J>();
+  const int np = static_cast<int>(params.size());
+  for (int i = 0; i < np; ++i) {
+    const int idx = params[static_cast<std::size_t>(i)];
+    double s = std::abs(IdentificationParameterValue(base, idx));
+    if (!(s > 0.0)) s = 0.1;
+    J theta(s);
+    theta.v[i] = s;  // ∂θ/∂x = s (x = θ/s)
+    IdentificationParameterByIndex(p, idx) = theta;
+  }
+  Eigen::MatrixXd W(4 * static_cast<Eigen::Index>(points.size()), np);
+  for (std::size_t m = 0; m < points.size(); ++m) {
+    const Vec4<J> r = PointDynamicsResidual(p, points[m].q, points[m].v, points[m].vdot,
+                                            Vec4<double>::Zero(), Vec2<double>::Zero(), 0.01);
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < np; ++j) {
+        W(static_cast<Eigen::Index>(4 * m) + i, j) = r[i].v[j] / row_scale[static_cast<std::size_t>(i)];
+      }
+    }
+  }
+  return W;
+}
+
+Eigen::MatrixXd Regressor(const std::vector<EquationSample>& points, const ModelParams& nominal,
+                          const std::vector<int>& params, const std::array<double, 4>& row_scale) {
+  const std::size_t n = params.size();
+  if (n <= 4) return RegressorT<4>(points, nominal, params, row_scale);
+  if (n <= 8) return RegressorT<8>(points, nominal, params, row_scale);
+  if (n <= 12) return RegressorT<12>(points, nominal, params, row_scale);
+  if (n <= 16) return RegressorT<16>(points, nominal, params, row_scale);
+  return RegressorT<20>(points, nominal, params, row_scale);
+}
+
+struct DesignPoints {
+  std::vector<EquationSample> samples;
+  double penalty = 0.0;
+  double max_violation = 0.0;
+};
+
+DesignPoints SamplePeriod(const ExcitationTrajectory& tr, const ModelParams& nominal,
+                          const ExcitationLimits& limits, int points) {
+  DesignPoints out;
+  out.samples.reserve(static_cast<std::size_t>(points));
+  double sum = 0.0;
+  auto violation = [&](double value, double limit) {
+    const double v = std::max(0.0, std::abs(value) / limit - 1.0);
+    sum += v * v;
+    out.max_violation = std::max(out.max_violation, v);
+  };
+  const double mid2 = 0.5 * (limits.theta2_min + limits.theta2_max);
+  const double half2 = 0.5 * (limits.theta2_max - limits.theta2_min);
+  for (int m = 0; m < points; ++m) {
+    const double t = tr.period * m / points;
+    const ExcitationReference ref = EvaluateExcitation(tr, nominal, t, false);
+    EquationSample s;
+    s.t = t;
+    s.q << 0.0, 0.0, 0.0, ref.theta1, ref.theta2;
+    s.v = ref.v;
+    s.vdot = ref.vdot;
+    const ReducedDynamics<double> dyn = ComputeReducedDynamics(nominal, s.q, s.v);
+    const Eigen::Vector4d tau = dyn.mass * s.vdot + dyn.bias;
+    violation(ref.speed, limits.max_speed);
+    violation(ref.yaw_rate, limits.max_yaw_rate);
+    violation(ref.v[2], limits.max_joint_rate);
+    violation(ref.v[3], limits.max_joint_rate);
+    violation(ref.theta1 - tr.channel[kExciteTheta1].center, limits.theta1_range);
+    violation(ref.theta2 - mid2, half2);
+    for (int i = 0; i < 4; ++i) violation(tau[i], limits.max_torque[static_cast<std::size_t>(i)]);
+    out.samples.push_back(s);
+  }
+  out.penalty = 1e3 * sum / points;
+  return out;
+}
+
+std::array<double, 4> RowScale(const ExcitationLimits& limits) {
+  return limits.max_torque;
+}
+
+// Packing of the design vector: channel-major, a then b.
+void Unpack(const std::vector<double>& x, const std::array<bool, 4>& enabled,
+            ExcitationTrajectory* tr) {
+  std::size_t k = 0;
+  for (int c = 0; c < 4; ++c) {
+    FourierChannel& ch = tr->channel[static_cast<std::size_t>(c)];
+    ch.a.assign(static_cast<std::size_t>(tr->harmonics), 0.0);
+    ch.b.assign(static_cast<std::size_t>(tr->harmonics), 0.0);
+    if (!enabled[static_cast<std::size_t>(c)]) continue;
+    for (int h = 0; h < tr->harmonics; ++h) ch.a[static_cast<std::size_t>(h)] = x[k++];
+    for (int h = 0; h < tr->harmonics; ++h) ch.b[static_cast<std::size_t>(h)] = x[k++];
+  }
+}
+
+double ChannelLimit(const ExcitationLimits& l, int c) {
+  switch (c) {
+    case kExciteSpeed:
+      return l.max_speed;
+    case kExciteYawRate:
+      return l.max_yaw_rate;
+    default:
+      return l.max_joint_rate;
+  }
+}
+
+}  // namespace
+
+ExcitationQuality EvaluateExcitationQuality(const ExcitationTrajectory& trajectory,
+                                            const ModelParams& nominal,
+                                            const ExcitationLimits& limits,
+                                            const std::vector<int>& parameters, int points) {
+  const DesignPoints dp = SamplePeriod(trajectory, nominal, limits, points);
+  const Eigen::MatrixXd W = Regressor(dp.samples, nominal, parameters, RowScale(limits));
+  ExcitationQuality q;
+  q.condition_number = EquilibratedConditionNumber(W);
+  q.max_violation = dp.max_violation;
+  q.penalty = dp.penalty;
+  return q;
+}
+
+ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLimits& limits,
+                                  const ExcitationDesignOptions& o) {
+  if (!(o.period > 0.0)) throw InputError("--period must be > 0");
+  if (o.harmonics < 1 || o.harmonics > 20) throw InputError("--harmonics must be in 1 … 20");
+  if (!(o.duration > 2.0 * o.ramp)) {
+    throw InputError("--duration = " + FormatNumber(o.duration) +
+                     " s must exceed twice the ramp (" + FormatNumber(2.0 * o.ramp) + " s)");
+  }
+  if (o.budget < 1) throw InputError("--budget must be >= 1");
+  if (o.points < 10) throw InputError("the design needs at least 10 points per period");
+  const std::vector<int> params = o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;
+
+  ExcitationDesign design;
+  ExcitationTrajectory tr;
+  tr.period = o.period;
+  tr.harmonics = o.harmonics;
+  tr.ramp = o.ramp;
+  tr.duration = o.duration;
+  tr.channel[kExciteTheta1].center = 0.0;
+  tr.channel[kExciteTheta2].center = 0.5 * (limits.theta2_min + limits.theta2_max);
+
+  int n = 0;
+  std::vector<double> lo, hi;
+  for (int c = 0; c < 4; ++c) {
+    if (!o.enabled[static_cast<std::size_t>(c)]) continue;
+    const double lim = ChannelLimit(limits, c);
+    for (int h = 0; h < 2 * o.harmonics; ++h) {
+      lo.push_back(-lim);
+      hi.push_back(lim);
+      ++n;
+    }
+  }
+  if (n == 0) throw InputError("the excitation has no enabled channel");
+
+  // Random starts: coefficients uniform in ±0.6 lim / N (so that the sum stays near the limit).
+  std::uint64_t key = Mix64(o.seed ^ 0x6578636974652121ULL);  // "excite!!"
+  std::uint64_t counter = 0;
+  auto random_start = [&]() {
+    std::vector<double> x(static_cast<std::size_t>(n));
+    std::size_t k = 0;
+    for (int c = 0; c < 4; ++c) {
+      if (!o.enabled[static_cast<std::size_t>(c)]) continue;
+      const double lim = ChannelLimit(limits, c);
+      for (int h = 0; h < 2 * o.harmonics; ++h) {
+        x[k++] = 0.6 * lim / o.harmonics * (2.0 * CounterUniform(key, counter++) - 1.0);
+      }
+    }
+    return x;
+  };
+
+  // The separable parameter set: drop the columns dependent for a random design.
+  std::vector<int> design_params = params;
+  {
+    std::vector<double> x = random_start();
+    Unpack(x, o.enabled, &tr);
+    const DesignPoints dp = SamplePeriod(tr, nominal, limits, o.points);
+    const Eigen::MatrixXd W = Regressor(dp.samples, nominal, params, RowScale(limits));
+    IdentifiabilityOptions io;
+    io.max_scaled_std = std::numeric_limits<double>::infinity();
+    const IdentifiabilityAnalysis ia = AnalyzeIdentifiability(W, 1.0, io);
+    design_params.clear();
+    for (int col : ia.base) design_params.push_back(params[static_cast<std::size_t>(col)]);
+    for (int col : ia.dependent) {
+      design.inseparable_parameters.emplace_back(
+          kIdentificationParameterNames[static_cast<std::size_t>(params[static_cast<std::size_t>(col)])]);
+    }
+    for (int idx : design_params) {
+      design.design_parameters.emplace_back(kIdentificationParameterNames[static_cast<std::size_t>(idx)]);
+    }
+  }
+  if (design_params.empty()) throw InputError("no parameter can be excited with these channels");
+
+  int evaluations = 0;
+  auto objective = [&](const std::vector<double>& x) {
+    ++evaluations;
+    Unpack(x, o.enabled, &tr);
+    const DesignPoints dp = SamplePeriod(tr, nominal, limits, o.points);
+    const Eigen::MatrixXd W = Regressor(dp.samples, nominal, design_params, RowScale(limits));
+    const double kappa = EquilibratedConditionNumber(W);
+    const double f = std::isfinite(kappa) ? std::log10(kappa) : 20.0;
+    return f + dp.penalty;
+  };
+  struct Data {
+    decltype(objective)* f;
+  } data{&objective};
+  auto trampoline = [](const std::vector<double>& x, std::vector<double>&, void* d) -> double {
+    return (*static_cast<Data*>(d)->f)(x);
+  };
+
+  const int starts = std::max(1, o.starts);
+  const int per_start = std::max(2 * n + 2, o.budget / starts);
+  double best_f = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+  double best_initial = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < starts; ++s) {
+    std::vector<double> x = random_start();
+    const double f0 = objective(x);
+    best_initial = std::min(best_initial, f0);
+    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_min_objective(trampoline, &data);
+    opt.set_maxeval(per_start);
+    opt.set_xtol_rel(1e-6);
+    std::vector<double> step(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) step[static_cast<std::size_t>(i)] = 0.1 * hi[static_cast<std::size_t>(i)];
+    opt.set_initial_step(step);
+    double f = f0;
+    try {
+      const nlopt::result res = opt.optimize(x, f);
+      design.nlopt_result = res == nlopt::MAXEVAL_REACHED ? "MAXEVAL_REACHED"
+                            : res == nlopt::XTOL_REACHED  ? "XTOL_REACHED"
+                            : res == nlopt::FTOL_REACHED  ? "FTOL_REACHED"
+                                                          : "SUCCESS";
+    } catch (const std::exception& e) {
+      design.nlopt_result = std::string("stopped: ") + e.what();
+    }
+    if (f < best_f) {
+      best_f = f;
+      best_x = x;
+    }
+  }
+  design.evaluations = evaluations;
+  Unpack(best_x, o.enabled, &tr);
+  design.trajectory = tr;
+  const ExcitationQuality q = EvaluateExcitationQuality(tr, nominal, limits, design_params, o.points);
+  design.condition_number = q.condition_number;
+  design.max_violation = q.max_violation;
+  design.initial_condition_number = std::pow(10.0, std::min(best_initial, 300.0));
+  return design;
+}
+
+std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
+                                          const ExcitationTrajectory& trajectory,
+                                          const ExcitationLimits& limits, std::uint64_t seed,
+                                          ExcitationRunStats* stats, double natural_frequency) {
+  const double hp = scenario.simulation.plant_step;
+  const double hc = scenario.controller.sample_time;
+  const long substeps = std::max(1L, std::lround(hc / hp));
+  const long steps = std::lround(trajectory.duration / hc) + 1;
+  const DisturbanceConfig& dist = scenario.disturbance;
+  const long hold_steps = std::max(1L, std::lround(dist.hold_interval / hp));
+  const std::uint64_t dist_key = Mix64(seed ^ kDisturbanceStream);
+  const std::uint64_t noise_key = Mix64(seed ^ kNoiseStream);
+  const MeasurementNoiseConfig& noise = scenario.noise;
+  auto force_at = [&](long plant_step) -> Eigen::Vector2d {
+    if (!dist.enabled) return Eigen::Vector2d::Zero();
+    const auto k = static_cast<std::uint64_t>(plant_step / hold_steps);
+    return Eigen::Vector2d(dist.amplitude[0] * (2.0 * CounterUniform(dist_key, 2 * k) - 1.0),
+                           dist.amplitude[1] * (2.0 * CounterUniform(dist_key, 2 * k + 1) - 1.0));
+  };
+  const double kp = natural_frequency * natural_frequency, kd = 2.0 * natural_frequency;
+  std::array<double, 4> tau_max;
+  for (int i = 0; i < 4; ++i) tau_max[static_cast<std::size_t>(i)] = 1.5 * limits.max_torque[static_cast<std::size_t>(i)];
+
+  PlantState x;
+  x.q << 0.0, 0.0, 0.0, trajectory.channel[kExciteTheta1].center,
+      trajectory.channel[kExciteTheta2].center;
+  x.v.setZero();
+  Eigen::Vector2d wheel_error = Eigen::Vector2d::Zero();  // ∫ (v_r − v) for the wheels
+  std::vector<LogSample> log;
+  log.reserve(static_cast<std::size_t>(steps));
+  ExcitationRunStats local;
+  ExcitationRunStats& st = stats != nullptr ? *stats : local;
+  st = ExcitationRunStats{};
+  double sq[4] = {0, 0, 0, 0};
+  for (long k = 0; k < steps; ++k) {
+    const double t = static_cast<double>(k) * hc;
+    LogSample s;
+    s.t = t;
+    s.q = x.q;
+    s.v = x.v;
+    if (noise.enabled) {
+      const auto base = static_cast<std::uint64_t>(k) * 9;
+      for (int j = 0; j < 5; ++j)
+        s.q[j] += noise.q_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + static_cast<std::uint64_t>(j));
+      for (int j = 0; j < 4; ++j)
+        s.v[j] += noise.v_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + 5 + static_cast<std::uint64_t>(j));
+    }
+    const ExcitationReference ref = EvaluateExcitation(trajectory, scenario.nominal, t);
+    const Eigen::Vector4d ev = ref.v - s.v;
+    Eigen::Vector4d ep;
+    ep << wheel_error[0], wheel_error[1], ref.theta1 - s.q[kTheta1], ref.theta2 - s.q[kTheta2];
+    const Eigen::Vector4d a = ref.vdot + kd * ev + kp * ep;
+    const ReducedDynamics<double> dyn = ComputeReducedDynamics(scenario.nominal, s.q, s.v);
+    Eigen::Vector4d tau = dyn.mass * a + dyn.bias;
+    bool saturated = false;
+    for (int i = 0; i < 4; ++i) {
+      const double lim = tau_max[static_cast<std::size_t>(i)];
+      if (std::abs(tau[i]) > lim) {
+        tau[i] = std::copysign(lim, tau[i]);
+        saturated = true;
+      }
+      st.peak_torque[i] = std::max(st.peak_torque[i], std::abs(tau[i]));
+      sq[i] += ev[i] * ev[i];
+    }
+    if (saturated) ++st.saturated_steps;
+    s.tau = tau;
+    s.force = force_at(k * substeps);
+    log.push_back(s);
+    wheel_error += hc * ev.head<2>();
+    for (long j = 0; j < substeps; ++j) {
+      Rk4Step(scenario.plant, hp, tau, force_at(k * substeps + j), &x);
+    }
+    if (!x.q.allFinite() || !x.v.allFinite()) {
+      throw std::runtime_error("the excitation simulation diverged at t = " + FormatNumber(t) +
+                               " s (lower the limits or the disturbance)");
+    }
+  }
+  for (int i = 0; i < 4; ++i) st.rms_tracking_error[i] = std::sqrt(sq[i] / static_cast<double>(steps));
+  return log;
+}
+
+}  // namespace adrc

@@ -1,0 +1,199 @@
+#include "optim/identification/identifiability.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace adrc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::MatrixXd Columns(const Eigen::MatrixXd& J, const std::vector<int>& cols) {
+  Eigen::MatrixXd out(J.rows(), static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < cols.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = J.col(cols[i]);
+  return out;
+}
+
+// Upper-triangular R of a thin QR of J (same singular values as J).
+Eigen::MatrixXd TriangularFactor(const Eigen::MatrixXd& J) {
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::Index p = J.cols();
+  const Eigen::Index rows = std::min(J.rows(), p);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(p, p);
+  R.topRows(rows) = qr.matrixQR().topRows(rows).triangularView<Eigen::Upper>();
+  return R;
+}
+
+// Scaled standard deviations σ √diag((JᵀJ)⁻¹) of a full-rank J.
+Eigen::VectorXd ScaledStd(const Eigen::MatrixXd& J, double sigma2) {
+  const Eigen::MatrixXd R = TriangularFactor(J);
+  const Eigen::Index p = R.cols();
+  const Eigen::MatrixXd Rinv =
+      R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
+  Eigen::VectorXd out(p);
+  for (Eigen::Index i = 0; i < p; ++i) {
+    out[i] = std::sqrt(sigma2 * Rinv.row(i).squaredNorm());
+    if (!std::isfinite(out[i])) out[i] = kInf;
+  }
+  return out;
+}
+
+}  // namespace
+
+double EquilibratedConditionNumber(const Eigen::MatrixXd& jacobian,
+                                   std::vector<double>* singular_values) {
+  const Eigen::Index p = jacobian.cols();
+  if (singular_values != nullptr) singular_values->clear();
+  if (p == 0) return 1.0;
+  Eigen::MatrixXd Je = jacobian;
+  bool zero_column = false;
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double n = Je.col(j).norm();
+    if (n > 0.0) {
+      Je.col(j) /= n;
+    } else {
+      zero_column = true;
+    }
+  }
+  const Eigen::MatrixXd R = TriangularFactor(Je);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R);
+  const Eigen::VectorXd s = svd.singularValues();
+  if (singular_values != nullptr) singular_values->assign(s.data(), s.data() + s.size());
+  if (zero_column) return kInf;
+  const double smin = s[s.size() - 1];
+  if (!(smin > s[0] * 1e-15)) return kInf;
+  return s[0] / smin;
+}
+
+IdentifiabilityAnalysis AnalyzeIdentifiability(const Eigen::MatrixXd& J, double sigma2,
+                                               const IdentifiabilityOptions& options,
+                                               const Eigen::MatrixXd* noise) {
+  IdentifiabilityAnalysis out;
+  const int p = static_cast<int>(J.cols());
+  out.condition_all = EquilibratedConditionNumber(J, &out.singular_values);
+  out.noise_fraction.assign(static_cast<std::size_t>(p), 0.0);
+  if (noise != nullptr) {
+    for (int j = 0; j < p; ++j) {
+      const double jj = J.col(j).squaredNorm();
+      out.noise_fraction[static_cast<std::size_t>(j)] =
+          jj > 0.0 ? noise->col(j).squaredNorm() / jj : 0.0;
+    }
+  }
+
+  // 1. Columns without effect.
+  std::vector<double> norms(static_cast<std::size_t>(p));
+  double max_norm = 0.0;
+  for (int j = 0; j < p; ++j) {
+    norms[static_cast<std::size_t>(j)] = J.col(j).norm();
+    max_norm = std::max(max_norm, norms[static_cast<std::size_t>(j)]);
+  }
+  std::vector<int> candidates;
+  std::vector<std::pair<int, DependenceKind>> dependent;
+  for (int j = 0; j < p; ++j) {
+    if (!(norms[static_cast<std::size_t>(j)] > options.zero_column_tolerance * max_norm)) {
+      dependent.emplace_back(j, DependenceKind::kNotExcited);
+    } else if (out.noise_fraction[static_cast<std::size_t>(j)] > options.max_noise_fraction) {
+      dependent.emplace_back(j, DependenceKind::kNoiseDominated);
+    } else {
+      candidates.push_back(j);
+    }
+  }
+
+  // 2. Rank-revealing QR of the remaining columns.
+  std::vector<int> base;
+  if (!candidates.empty()) {
+    const Eigen::MatrixXd Jc = Columns(J, candidates);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Jc);
+    qr.setThreshold(options.rank_tolerance);
+    out.numerical_rank = static_cast<int>(qr.rank());
+    const auto& perm = qr.colsPermutation().indices();
+    for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+      const int col = candidates[static_cast<std::size_t>(perm[i])];
+      if (i < out.numerical_rank) {
+        base.push_back(col);
+      } else {
+        dependent.emplace_back(col, DependenceKind::kLinearlyDependent);
+      }
+    }
+  }
+
+  // 3. Drop the worst-determined parameter while any exceeds the threshold; 3b. drop the
+  // parameter that contributes most to a noise-dominated direction.
+  while (!base.empty()) {
+    std::sort(base.begin(), base.end());
+    const Eigen::MatrixXd JB = Columns(J, base);
+    const Eigen::VectorXd std = ScaledStd(JB, sigma2);
+    Eigen::Index worst = 0;
+    const double max_std = std.maxCoeff(&worst);
+    if (max_std > options.max_scaled_std) {
+      dependent.emplace_back(base[static_cast<std::size_t>(worst)], DependenceKind::kPoorlyExcited);
+      base.erase(base.begin() + worst);
+      continue;
+    }
+    if (noise == nullptr) break;
+    // Generalized eigenproblem N_BᵀN_B u = λ J_BᵀJ_B u via R (J_B = QR): C = R⁻ᵀ N_BᵀN_B R⁻¹.
+    const Eigen::MatrixXd R = TriangularFactor(JB);
+    const Eigen::MatrixXd NR =
+        R.transpose().triangularView<Eigen::Lower>().solve(
+            (Columns(*noise, base).transpose() * Columns(*noise, base)).eval());
+    const Eigen::MatrixXd C = R.transpose().triangularView<Eigen::Lower>().solve(NR.transpose());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (C + C.transpose()));
+    const Eigen::Index last = eig.eigenvalues().size() - 1;
+    if (!(eig.eigenvalues()[last] > options.max_noise_fraction)) break;
+    // The direction in parameter space x = R⁻¹ u; its largest contribution ‖J_j‖ |x_j|.
+    const Eigen::VectorXd x =
+        R.triangularView<Eigen::Upper>().solve(eig.eigenvectors().col(last));
+    Eigen::Index culprit = 0;
+    double largest = -1.0;
+    for (Eigen::Index j = 0; j < x.size(); ++j) {
+      const double c = std::abs(x[j]) * JB.col(j).norm();
+      if (c > largest) {
+        largest = c;
+        culprit = j;
+      }
+    }
+    dependent.emplace_back(base[static_cast<std::size_t>(culprit)], DependenceKind::kNoiseDominated);
+    base.erase(base.begin() + culprit);
+  }
+  std::sort(base.begin(), base.end());
+  std::sort(dependent.begin(), dependent.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.base = base;
+  for (const auto& [col, kind] : dependent) {
+    out.dependent.push_back(col);
+    out.dependence.push_back(kind);
+  }
+
+  // 4. β and the standard deviation each dependent parameter would have.
+  const Eigen::MatrixXd JB = Columns(J, out.base);
+  if (!out.base.empty() && !out.dependent.empty()) {
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(JB);
+    out.beta = qr.solve(Columns(J, out.dependent));
+  } else {
+    out.beta = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(out.base.size()),
+                                     static_cast<Eigen::Index>(out.dependent.size()));
+  }
+  for (std::size_t k = 0; k < out.dependent.size(); ++k) {
+    if (out.dependence[k] == DependenceKind::kNotExcited) {
+      out.dependent_scaled_std.push_back(kInf);
+      continue;
+    }
+    std::vector<int> cols = out.base;
+    cols.push_back(out.dependent[k]);
+    const Eigen::MatrixXd R = TriangularFactor(Columns(J, cols));
+    const double rkk = std::abs(R(R.rows() - 1, R.cols() - 1));
+    const double s = rkk > 0.0 ? std::sqrt(sigma2) / rkk : kInf;
+    out.dependent_scaled_std.push_back(std::isfinite(s) ? s : kInf);
+  }
+
+  // 5. Conditioning of what is identified.
+  out.condition_base = EquilibratedConditionNumber(JB);
+  return out;
+}
+
+}  // namespace adrc

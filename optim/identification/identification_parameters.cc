@@ -1,0 +1,90 @@
+#include "optim/identification/identification_parameters.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "src/io/input_error.h"
+#include "src/io/json_reader.h"
+
+namespace adrc {
+
+int IdentificationParameterIndex(std::string_view name) {
+  for (int i = 0; i < kNumIdentificationParameters; ++i) {
+    if (kIdentificationParameterNames[static_cast<std::size_t>(i)] == name) return i;
+  }
+  return -1;
+}
+
+namespace {
+
+std::vector<std::string> GroupMembers(std::string_view name) {
+  if (name == "masses") return {"m0", "m1", "m2"};
+  if (name == "inertias") return {"J0", "J1", "J2"};
+  if (name == "viscous") return {"viscous_l", "viscous_r", "viscous_1", "viscous_2"};
+  if (name == "coulomb") return {"coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
+  if (name == "geometry") return {"l2", "r", "b", "d"};
+  if (name == "default") {
+    return {"m0", "m1", "m2", "J0", "J1", "J2", "viscous_l", "viscous_r", "viscous_1",
+            "viscous_2"};
+  }
+  if (name == "all") {
+    std::vector<std::string> all;
+    for (int i = 0; i < kNumIdentificationParameters; ++i) {
+      if (i != kGravityIndex) all.emplace_back(kIdentificationParameterNames[i]);
+    }
+    return all;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<int> ParseIdentificationParameterList(const std::string& list) {
+  std::vector<std::string> candidates;
+  for (std::string_view n : kIdentificationParameterNames) candidates.emplace_back(n);
+  for (const char* g : {"masses", "inertias", "viscous", "coulomb", "geometry", "default", "all"}) {
+    candidates.emplace_back(g);
+  }
+  std::vector<char> chosen(kNumIdentificationParameters, 0);
+  std::size_t start = 0;
+  bool any = false;
+  while (start <= list.size()) {
+    std::size_t comma = list.find(',', start);
+    if (comma == std::string::npos) comma = list.size();
+    std::string item = list.substr(start, comma - start);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    start = comma + 1;
+    if (item.empty()) continue;
+    std::vector<std::string> members = GroupMembers(item);
+    if (members.empty()) {
+      if (item == "g") {
+        throw InputError(
+            "--params: g is known (the scenario's value, 9.81 m/s^2 by default) and is not "
+            "identified; remove it from the list");
+      }
+      if (IdentificationParameterIndex(item) < 0) {
+        std::ostringstream os;
+        os << "--params: unknown parameter \"" << item << "\"";
+        const std::string near = ClosestMatch(item, candidates);
+        if (!near.empty()) os << " (did you mean \"" << near << "\"?)";
+        os << "; allowed:";
+        for (const std::string& c : candidates) {
+          if (c != "g") os << " " << c;
+        }
+        throw InputError(os.str());
+      }
+      members = {item};
+    }
+    for (const std::string& m : members) chosen[static_cast<std::size_t>(IdentificationParameterIndex(m))] = 1;
+    any = true;
+  }
+  if (!any) throw InputError("--params: empty parameter list");
+  std::vector<int> out;
+  for (int i = 0; i < kNumIdentificationParameters; ++i) {
+    if (chosen[static_cast<std::size_t>(i)]) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace adrc

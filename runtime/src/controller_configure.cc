@@ -1,0 +1,229 @@
+// adrc_runtime::Controller::Configure(): validation and the precomputation Step() relies on
+// (observer gains, fal slopes, fuzzy centres and consequent tables). Not real-time critical,
+// but still noexcept and allocation-free.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "adrc_runtime/controller.h"
+
+namespace adrc_runtime {
+
+namespace {
+
+bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
+bool NonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
+bool OpenUnit(double x) { return std::isfinite(x) && x > 0.0 && x < 1.0; }
+
+// Schur–Cohn/Jury test: all roots of z³ + a2 z² + a1 z + a0 strictly inside the unit circle.
+bool CubicIsSchurStable(double a2, double a1, double a0) {
+  const double p_plus = 1.0 + a2 + a1 + a0;    // p(1)
+  const double p_minus = -1.0 + a2 - a1 + a0;  // p(−1)
+  return p_plus > 0.0 && p_minus < 0.0 && std::abs(a0) < 1.0 &&
+         std::abs(a0 * a0 - 1.0) > std::abs(a0 * a2 - a1);
+}
+
+// The discrete ESO error dynamics e ← (I − L_d C) A_d e converge (the workbench checks the
+// same with an eigenvalue solver: spectral radius < 1).
+bool EsoIsStable(const double L[3][2], double h) {
+  const double Ad[3][3] = {{1.0, h, 0.5 * h * h}, {0.0, 1.0, h}, {0.0, 0.0, 1.0}};
+  double E[3][3];
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      // (I − L C)_ik with C = [1 0 0; 0 1 0]: column k < 2 subtracts L(i, k).
+      double s = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const double m = (i == k ? 1.0 : 0.0) - (k < 2 ? L[i][k] : 0.0);
+        s += m * Ad[k][j];
+      }
+      E[i][j] = s;
+    }
+  }
+  const double trace = E[0][0] + E[1][1] + E[2][2];
+  const double minors = E[0][0] * E[1][1] - E[0][1] * E[1][0] + E[0][0] * E[2][2] -
+                        E[0][2] * E[2][0] + E[1][1] * E[2][2] - E[1][2] * E[2][1];
+  const double det = E[0][0] * (E[1][1] * E[2][2] - E[1][2] * E[2][1]) -
+                     E[0][1] * (E[1][0] * E[2][2] - E[1][2] * E[2][0]) +
+                     E[0][2] * (E[1][0] * E[2][1] - E[1][1] * E[2][0]);
+  // det(zI − E) = z³ − tr z² + minors z − det.
+  return CubicIsSchurStable(-trace, minors, -det);
+}
+
+// sgn(j)·(|j|/3)^shape, j in −3…3 (FuzzyGainScheduler::TermValue).
+double TermValue(int j, double shape) {
+  if (j == 0) return 0.0;
+  const double magnitude = (j == 3 || j == -3) ? 1.0 : std::pow(std::abs(j) / 3.0, shape);
+  return j > 0 ? magnitude : -magnitude;
+}
+
+Status Validate(const Gains& g, const ModelParams& p) {
+  const int kind = static_cast<int>(g.kind);
+  if (kind < 0 || kind > 3) return Status::kBadKind;
+  if (!Positive(g.sample_time)) return Status::kBadSampleTime;
+  const Linearization& lin = g.linearization;
+  if (!NonNegative(lin.dls_threshold) || !NonNegative(lin.dls_max_damping))
+    return Status::kBadLinearization;
+  for (double lim : lin.torque_limit) {
+    if (!(lim > 0.0)) return Status::kBadLinearization;  // +inf allowed (no limit)
+  }
+  for (std::size_t i = 0; i < 4; ++i) {
+    const EsoGains& e = g.eso[i];
+    if (!Positive(e.gamma1) || !Positive(e.gamma2) || !Positive(e.gamma3) || !NonNegative(e.eta1) ||
+        !NonNegative(e.eta2) || !(e.eta1 > 0.0 || e.eta2 > 0.0))
+      return Status::kBadEso;
+    const FeedbackGains& f = g.feedback[i];
+    if (!NonNegative(f.b1) || !NonNegative(f.b2) || !OpenUnit(f.theta1) || !OpenUnit(f.theta2) ||
+        !Positive(f.delta1) || !Positive(f.delta2))
+      return Status::kBadFeedback;
+    const FuzzyParams& z = g.fuzzy[i];
+    if (!Positive(z.ke) || !Positive(z.kec) || !Positive(z.input_shape) ||
+        !Positive(z.output_shape) || !NonNegative(z.kb1) || !NonNegative(z.kb2))
+      return Status::kBadFuzzy;
+    const LadrcGains& l = g.ladrc[i];
+    if (!Positive(l.omega_o) || !Positive(l.omega_c) || !Positive(l.b0)) return Status::kBadLadrc;
+    const CtcPdGains& c = g.ctc_pd[i];
+    if (!NonNegative(c.kp) || !NonNegative(c.kd)) return Status::kBadCtcPd;
+  }
+  for (const RuleTable* t : {&g.rules_delta_b1, &g.rules_delta_b2}) {
+    for (const auto& row : *t) {
+      for (int v : row) {
+        if (v < -3 || v > 3) return Status::kBadRules;
+      }
+    }
+  }
+  const double positive[] = {p.m0, p.m1, p.m2, p.l2, p.J0, p.J1, p.J2, p.r, p.b, p.d};
+  for (double x : positive) {
+    if (!Positive(x)) return Status::kBadModel;
+  }
+  if (!NonNegative(p.l1) || !NonNegative(p.g)) return Status::kBadModel;
+  for (double x : p.viscous) {
+    if (!NonNegative(x)) return Status::kBadModel;
+  }
+  return Status::kOk;
+}
+
+}  // namespace
+
+const char* StatusMessage(Status status) noexcept {
+  switch (status) {
+    case Status::kOk:
+      return "ok";
+    case Status::kNotConfigured:
+      return "not configured";
+    case Status::kBadKind:
+      return "unknown controller kind";
+    case Status::kBadSampleTime:
+      return "sample_time must be finite and > 0";
+    case Status::kBadLinearization:
+      return "linearization: dls_threshold and dls_max_damping must be finite and >= 0, "
+             "torque_limit > 0 (+inf = no limit)";
+    case Status::kBadEso:
+      return "eso: gamma1..3 must be > 0, eta1, eta2 >= 0 and not both 0, and the discrete "
+             "observer must be stable at this sample_time";
+    case Status::kBadFeedback:
+      return "feedback: b1, b2 must be >= 0, theta1, theta2 in (0, 1), delta1, delta2 > 0";
+    case Status::kBadFuzzy:
+      return "fuzzy: ke, kec, input_shape, output_shape must be > 0, kb1, kb2 >= 0";
+    case Status::kBadRules:
+      return "rules: every entry must be a term index in -3..3";
+    case Status::kBadLadrc:
+      return "ladrc: omega_o, omega_c, b0 must be > 0";
+    case Status::kBadCtcPd:
+      return "ctc_pd: kp, kd must be >= 0";
+    case Status::kBadModel:
+      return "model: masses, l2, inertias, r, b, d must be > 0; l1, g, viscous >= 0";
+  }
+  return "unknown status";
+}
+
+Status Controller::Configure(const Gains& gains, const ModelParams& nominal) noexcept {
+  status_ = Status::kNotConfigured;
+  reset_ = false;
+  Status s = Validate(gains, nominal);
+  if (s != Status::kOk) {
+    status_ = s;
+    return s;
+  }
+  const double h = gains.sample_time;
+  for (std::size_t i = 0; i < 4; ++i) {
+    Channel& c = channels_[i];
+    c = Channel{};
+    switch (gains.kind) {
+      case ControllerKind::kFuzzyAdrc:
+      case ControllerKind::kAdrc: {
+        // L_d = L h, L = [γ1 0; 0 γ2; γ3η1 γ3η2] (ExtendedStateObserver::PaperGain).
+        const EsoGains& e = gains.eso[i];
+        c.gain[0][0] = e.gamma1 * h;
+        c.gain[0][1] = 0.0 * h;
+        c.gain[1][0] = 0.0 * h;
+        c.gain[1][1] = e.gamma2 * h;
+        c.gain[2][0] = e.gamma3 * e.eta1 * h;
+        c.gain[2][1] = e.gamma3 * e.eta2 * h;
+        c.b0 = 1.0;
+        if (!EsoIsStable(c.gain, h)) s = Status::kBadEso;
+        const FeedbackGains& f = gains.feedback[i];
+        c.fal1_theta = f.theta1;
+        c.fal1_delta = f.delta1;
+        c.fal1_slope = std::pow(f.delta1, f.theta1 - 1.0);
+        c.fal2_theta = f.theta2;
+        c.fal2_delta = f.delta2;
+        c.fal2_slope = std::pow(f.delta2, f.theta2 - 1.0);
+        c.b1 = f.b1;
+        c.b2 = f.b2;
+        // Fuzzy scheduler tables (FuzzyGainScheduler::Configure).
+        const FuzzyParams& z = gains.fuzzy[i];
+        c.ke = z.ke;
+        c.kec = z.kec;
+        double singleton[7] = {};
+        for (int j = 1; j <= 3; ++j) {
+          const double cj = TermValue(j, z.input_shape);
+          const double oj = TermValue(j, z.output_shape);
+          c.centre[j + 3] = cj;
+          c.centre[-j + 3] = -cj;
+          singleton[j + 3] = oj;
+          singleton[-j + 3] = -oj;
+        }
+        for (int w = 0; w < 6; ++w) c.inv_width[w] = 1.0 / (c.centre[w + 1] - c.centre[w]);
+        for (std::size_t a = 0; a < 7; ++a) {
+          for (std::size_t b = 0; b < 7; ++b) {
+            const int m1 = std::clamp(gains.rules_delta_b1[a][b], -3, 3);
+            const int m2 = std::clamp(gains.rules_delta_b2[a][b], -3, 3);
+            c.table_b1[a][b] = z.kb1 * singleton[m1 + 3];
+            c.table_b2[a][b] = z.kb2 * singleton[m2 + 3];
+          }
+        }
+        break;
+      }
+      case ControllerKind::kLadrc: {
+        // Discrete poles at β = e^{−ω_o h} (ExtendedStateObserver::BandwidthGain).
+        const LadrcGains& l = gains.ladrc[i];
+        const double beta = std::exp(-l.omega_o * h);
+        const double a = 1.0 - beta;
+        c.gain[0][0] = 1.0 - beta * beta * beta;
+        c.gain[1][0] = 1.5 * a * a * (1.0 + beta) / h;
+        c.gain[2][0] = a * a * a / (h * h);
+        c.b0 = l.b0;
+        if (!EsoIsStable(c.gain, h)) s = Status::kBadEso;
+        c.b1 = l.omega_c * l.omega_c;
+        c.b2 = 2.0 * l.omega_c;
+        break;
+      }
+      case ControllerKind::kCtcPd:
+        c.b1 = gains.ctc_pd[i].kp;
+        c.b2 = gains.ctc_pd[i].kd;
+        break;
+    }
+  }
+  if (s != Status::kOk) {
+    status_ = s;
+    return s;
+  }
+  gains_ = gains;
+  model_ = nominal;
+  for (double& u : last_u_applied_) u = 0.0;
+  status_ = Status::kOk;
+  return status_;
+}
+
+}  // namespace adrc_runtime

@@ -1,0 +1,182 @@
+#include "src/batch/robustness_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "src/model/mobile_manipulator.h"
+#include "src/sim/counter_random.h"
+
+namespace adrc {
+
+namespace {
+constexpr std::uint64_t kBootstrapStream = 0x626f6f7473747270ULL;  // "bootstrp"
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+std::string_view ReportChannelName(int channel) {
+  return channel < 4 ? std::string_view(kChannelNames[channel]) : std::string_view("sum");
+}
+
+double MetricValue(const RunMetrics& m, TrackingMetric metric, int channel) {
+  const ChannelMetrics& c = channel < 4 ? m.channel[static_cast<std::size_t>(channel)] : m.sum;
+  switch (metric) {
+    case TrackingMetric::kItae:
+      return c.itae;
+    case TrackingMetric::kIae:
+      return c.iae;
+    case TrackingMetric::kRms:
+      return c.rms;
+    case TrackingMetric::kMaxAbs:
+      return c.max_abs;
+  }
+  return kNaN;
+}
+
+std::vector<std::string> PerturbationDimensions(const PerturbationSpec& spec) {
+  std::vector<std::string> d;
+  for (const ParameterPerturbation& p : spec.parameters) d.push_back(p.name);
+  if (spec.disturbance.amplitude) d.emplace_back("disturbance.amplitude");
+  if (!spec.disturbance.hold_intervals.empty()) d.emplace_back("disturbance.hold_interval");
+  return d;
+}
+
+std::vector<double> DimensionValues(const PerturbationSpec& spec, const PerturbationSample& s) {
+  std::vector<double> v(s.relative.begin(), s.relative.end());
+  if (spec.disturbance.amplitude) {
+    v.push_back(s.disturbance_amplitude ? (*s.disturbance_amplitude)[0] : kNaN);
+  }
+  if (!spec.disturbance.hold_intervals.empty()) v.push_back(s.hold_interval.value_or(kNaN));
+  return v;
+}
+
+std::vector<ControllerRobustness> AnalyzeRobustness(
+    const std::vector<std::vector<RunResult>>& results, std::span<const PerturbationSample> samples,
+    const PerturbationSpec& spec, const RobustnessAnalysisOptions& options) {
+  const std::size_t n_ctrl = results.size();
+  const std::size_t n = samples.size();
+  const std::vector<std::string> dims = PerturbationDimensions(spec);
+  std::vector<std::vector<double>> dim_values(n);
+  for (std::size_t i = 0; i < n; ++i) dim_values[i] = DimensionValues(spec, samples[i]);
+
+  // Per controller: ITAE per channel with +inf for diverged and NaN for unfinished runs.
+  std::vector<std::array<std::vector<double>, kReportChannels>> paired(n_ctrl);
+  std::vector<ControllerRobustness> out(n_ctrl);
+  for (std::size_t c = 0; c < n_ctrl; ++c) {
+    ControllerRobustness& r = out[c];
+    const std::vector<RunResult>& runs = results[c];
+    std::vector<const RunResult*> completed;
+    std::vector<std::size_t> completed_pos;
+    for (int ch = 0; ch < kReportChannels; ++ch) paired[c][ch].assign(n, kNaN);
+    for (std::size_t i = 0; i < n && i < runs.size(); ++i) {
+      const RunResult& run = runs[i];
+      if (run.status == RunStatus::kInterrupted) continue;
+      ++r.finished;
+      if (run.status == RunStatus::kDiverged) {
+        ++r.diverged;
+        for (int ch = 0; ch < kReportChannels; ++ch) paired[c][ch][i] = kInf;
+        continue;
+      }
+      ++r.completed;
+      completed.push_back(&run);
+      completed_pos.push_back(i);
+      for (int ch = 0; ch < kReportChannels; ++ch) {
+        paired[c][ch][i] = MetricValue(run.metrics, TrackingMetric::kItae, ch);
+      }
+    }
+    std::vector<double> x(completed.size());
+    for (int ch = 0; ch < kReportChannels; ++ch) {
+      for (int m = 0; m < 4; ++m) {
+        for (std::size_t k = 0; k < completed.size(); ++k) {
+          x[k] = MetricValue(completed[k]->metrics, static_cast<TrackingMetric>(m), ch);
+        }
+        r.metrics[static_cast<std::size_t>(ch)][static_cast<std::size_t>(m)] = Summarize(x);
+      }
+    }
+    for (std::size_t k = 0; k < completed.size(); ++k) x[k] = completed[k]->metrics.control_effort;
+    r.control_effort = Summarize(x);
+    for (std::size_t k = 0; k < completed.size(); ++k) x[k] = completed[k]->metrics.peak_torque;
+    r.peak_torque = Summarize(x);
+
+    // Worst runs.
+    std::vector<WorstRun> all;
+    for (std::size_t i = 0; i < n && i < runs.size(); ++i) {
+      if (runs[i].status == RunStatus::kInterrupted) continue;
+      all.push_back({i, runs[i].status, runs[i].metrics.sum.itae, runs[i].steps});
+    }
+    std::sort(all.begin(), all.end(), [](const WorstRun& a, const WorstRun& b) {
+      const bool ad = a.status == RunStatus::kDiverged, bd = b.status == RunStatus::kDiverged;
+      if (ad != bd) return ad;
+      if (ad && a.steps != b.steps) return a.steps < b.steps;
+      if (!ad && a.itae_sum != b.itae_sum) return a.itae_sum > b.itae_sum;
+      return a.position < b.position;
+    });
+    all.resize(std::min(all.size(), static_cast<std::size_t>(std::max(0, options.worst_runs))));
+    r.worst = std::move(all);
+
+    // Sensitivity: Spearman ρ of each dimension with the ITAE sum.
+    std::vector<double> itae(completed.size()), dim(completed.size());
+    for (std::size_t k = 0; k < completed.size(); ++k) itae[k] = completed[k]->metrics.sum.itae;
+    for (std::size_t d = 0; d < dims.size(); ++d) {
+      for (std::size_t k = 0; k < completed.size(); ++k) dim[k] = dim_values[completed_pos[k]][d];
+      r.sensitivity.push_back({dims[d], SpearmanCorrelation(dim, itae)});
+    }
+  }
+
+  // Paired comparison with the reference.
+  const std::size_t ref = std::min(options.reference, n_ctrl == 0 ? 0 : n_ctrl - 1);
+  for (std::size_t c = 0; c < n_ctrl; ++c) {
+    for (int ch = 0; ch < kReportChannels; ++ch) {
+      const std::uint64_t key =
+          Mix64(options.bootstrap_seed ^ kBootstrapStream ^
+                Mix64(static_cast<std::uint64_t>(c) * 16 + static_cast<std::uint64_t>(ch) + 1));
+      out[c].itae_vs_reference[static_cast<std::size_t>(ch)] =
+          ComparePaired(paired[c][ch], paired[ref][ch], key, options.bootstrap_resamples);
+    }
+  }
+  return out;
+}
+
+ErrorNormTrace::ErrorNormTrace(int every, std::size_t expected_rows) : every_(std::max(1, every)) {
+  time_.reserve(expected_rows);
+  ee_.reserve(expected_rows);
+  platform_.reserve(expected_rows);
+}
+
+void ErrorNormTrace::Append(const TraceRow& row) {
+  if (count_++ % every_ != 0) return;
+  time_.push_back(row.time);
+  ee_.push_back(std::hypot(row.error[0], row.error[1]));
+  platform_.push_back(std::hypot(row.error[2], row.error[3]));
+}
+
+PercentileEnvelope EndEffectorEnvelope(std::span<const ErrorNormTrace* const> traces) {
+  PercentileEnvelope env;
+  env.traces = static_cast<long>(traces.size());
+  const ErrorNormTrace* longest = nullptr;
+  for (const ErrorNormTrace* t : traces) {
+    if (longest == nullptr || t->time().size() > longest->time().size()) longest = t;
+  }
+  if (longest == nullptr) return env;
+  const std::size_t m = longest->time().size();
+  env.time = longest->time();
+  env.p5.resize(m);
+  env.p50.resize(m);
+  env.p95.resize(m);
+  std::vector<double> column;
+  column.reserve(traces.size());
+  for (std::size_t k = 0; k < m; ++k) {
+    column.clear();
+    for (const ErrorNormTrace* t : traces) {
+      if (k < t->end_effector().size()) column.push_back(t->end_effector()[k]);
+    }
+    std::sort(column.begin(), column.end());
+    env.p5[k] = PercentileOfSorted(column, 5);
+    env.p50[k] = PercentileOfSorted(column, 50);
+    env.p95[k] = PercentileOfSorted(column, 95);
+  }
+  return env;
+}
+
+}  // namespace adrc

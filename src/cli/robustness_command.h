@@ -1,0 +1,41 @@
+#pragma once
+// `adrc robustness SCENARIO [--controllers LIST] [--runs N] [--perturb SPEC]
+//                           [--sampling lhs|random] [--threads T] [--seed S] [--gains FILE]...
+//                           [--reference NAME] [--worst K] [--envelope-runs M] [--no-figures]
+//                           [--out DIR]`
+// Monte Carlo robustness study (docs/robustness.md): every controller runs the same N runs,
+// run k with disturbance seed S + k and plant perturbation k (sampled from SPEC), in parallel
+// on T threads. Writes DIR/report.json, DIR/runs.json, DIR/report.md and DIR/figures/, prints a
+// summary table; progress on stderr. Ctrl-C stops and writes a partial report (exit 130).
+// Exit codes: 0, 2 bad input (before any work), 3 some run diverged, 130 interrupted.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace adrc::cli {
+
+struct RobustnessOptions {
+  std::string scenario;
+  std::optional<std::string> controllers;  ///< default: the scenario's robustness section, or all
+  std::optional<int> runs;                 ///< default: the scenario's, or 100
+  std::optional<std::string> perturb;      ///< default: the scenario's, or none
+  std::optional<std::string> sampling;     ///< default: the scenario's, or lhs
+  std::optional<int> threads;              ///< default: all cores
+  std::optional<std::uint64_t> seed;       ///< default: the section's, or the scenario's seed
+  std::vector<std::string> gains;
+  std::optional<std::string> reference;  ///< default: the first controller
+  int worst = 5;
+  int envelope_runs = 100;
+  int bootstrap = 2000;
+  bool no_figures = false;
+  bool quiet = false;  ///< no progress line
+  std::string out = "out/robustness";
+};
+
+void AddRobustnessCommand(CLI::App& app, RobustnessOptions* options);
+int RunRobustness(const RobustnessOptions& options);
+
+}  // namespace adrc::cli

@@ -1,0 +1,309 @@
+#include "src/io/identification_json.h"
+
+#include <cmath>
+
+#include "src/io/input_error.h"
+#include "src/io/json_reader.h"
+#include "src/io/run_result_json.h"
+
+namespace adrc {
+
+using nlohmann::json;
+
+namespace {
+
+json Finite(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
+
+ModelParams ReadFullModel(const JsonNode& node) {
+  JsonObjectReader obj(node);
+  ModelParams p;
+  const NumberRange positive = NumberRange::Positive();
+  const NumberRange non_negative = NumberRange::NonNegative();
+  const std::string hint = "a model lists every plant parameter (m0, m1, m2, l1, l2, J0, J1, J2, "
+                           "r, b, d, g, viscous)";
+  auto number = [&](const char* key, double* out, const NumberRange& range) {
+    *out = obj.Required(key, hint).Number(range);
+  };
+  number("m0", &p.m0, positive);
+  number("m1", &p.m1, positive);
+  number("m2", &p.m2, positive);
+  number("l1", &p.l1, non_negative);
+  number("l2", &p.l2, positive);
+  number("J0", &p.J0, positive);
+  number("J1", &p.J1, positive);
+  number("J2", &p.J2, positive);
+  number("r", &p.r, positive);
+  number("b", &p.b, positive);
+  number("d", &p.d, positive);
+  number("g", &p.g, non_negative);
+  p.viscous = obj.Required("viscous", hint).Numbers<4>(non_negative, ArrayForm::kScalarOrArray);
+  obj.Finish();
+  if (const std::string err = ValidateModelParameters(p); !err.empty()) {
+    throw InputError(Prefix(node.source()) + node.path() + "." + err);
+  }
+  return p;
+}
+
+}  // namespace
+
+json ModelParamsToJson(const ModelParams& p) {
+  return json{{"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2}, {"l1", p.l1}, {"l2", p.l2},
+              {"J0", p.J0}, {"J1", p.J1}, {"J2", p.J2}, {"r", p.r},   {"b", p.b},
+              {"d", p.d},   {"g", p.g},   {"viscous", p.viscous}};
+}
+
+ModelParams ModelFileFromJson(const json& j, const std::string& source) {
+  const JsonNode root_node(j, "$", source);
+  JsonObjectReader root(root_node);
+  std::string schema;
+  if (const auto s = root.Get("schema")) {
+    if (!s->value().is_string()) s->Fail("must be a string");
+    schema = s->String();
+    if (schema != kIdentificationSchema && schema != kModelSchema) {
+      s->Fail(std::string("unsupported schema; a model file is \"") + kModelSchema +
+              "\" or an identified.json (\"" + kIdentificationSchema + "\")");
+    }
+  }
+  const JsonNode model = root.Required("model", "the identified or nominal model parameters");
+  if (schema == kIdentificationSchema) return ReadFullModel(model);
+  root.Allow("description");
+  root.Finish();
+  return ReadFullModel(model);
+}
+
+ModelParams LoadModelFile(const std::string& path) {
+  const std::string text = ReadTextFile(path, "model file");
+  const json j = ParseJsonStrict(text, path);
+  return ModelFileFromJson(j, path);
+}
+
+namespace {
+
+json CeresJson(const CeresRunSummary& s) {
+  return json{{"stage", s.stage},
+              {"termination", s.termination},
+              {"message", s.message},
+              {"usable", s.usable},
+              {"iterations", s.iterations},
+              {"initial_cost", Finite(s.initial_cost)},
+              {"final_cost", Finite(s.final_cost)},
+              {"residual_blocks", s.num_residual_blocks},
+              {"residuals", s.num_residuals},
+              {"parameters", s.num_parameters}};
+}
+
+json FitJson(const std::vector<CoordinateFit>& fit) {
+  json out = json::object();
+  for (const CoordinateFit& f : fit) {
+    out[f.name] = {{"unit", f.unit},
+                   {"count", f.count},
+                   {"rms", Finite(f.rms)},
+                   {"r2", Finite(f.r2)},
+                   {"mean", Finite(f.mean)},
+                   {"max_abs", Finite(f.max_abs)},
+                   {"whitening_std", Finite(f.whitening_std)},
+                   {"lag1_autocorrelation", Finite(f.lag1_autocorrelation)}};
+  }
+  return out;
+}
+
+const char* DependenceName(DependenceKind k) {
+  switch (k) {
+    case DependenceKind::kNotExcited:
+      return "not_excited";
+    case DependenceKind::kLinearlyDependent:
+      return "linearly_dependent";
+    case DependenceKind::kPoorlyExcited:
+      return "poorly_excited";
+    case DependenceKind::kNoiseDominated:
+      return "noise_dominated";
+  }
+  return "unknown";
+}
+
+// value and delta-method std of a derived quantity f(θ) with gradient entries per index.
+json Derived(const IdentificationResult& r, const std::string& expression, double value,
+             const std::vector<std::pair<int, double>>& gradient) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.identified.size()));
+  bool any = false;
+  for (std::size_t b = 0; b < r.identified.size(); ++b) {
+    const int index = r.parameters[static_cast<std::size_t>(r.identified[b])].index;
+    for (const auto& [i, d] : gradient) {
+      if (i == index) {
+        g[static_cast<Eigen::Index>(b)] = d;
+        any = true;
+      }
+    }
+  }
+  const double var = any ? g.dot(r.covariance * g) : std::nan("");
+  return json{{"expression", expression},
+              {"value", value},
+              {"std", any ? Finite(std::sqrt(std::max(0.0, var))) : json(nullptr)}};
+}
+
+}  // namespace
+
+json IdentificationResultToJson(const IdentificationResult& r, const IdentificationReportInput& in) {
+  json j;
+  j["schema"] = kIdentificationSchema;
+  j["program"] = ProgramInfoJson();
+  j["method"] = IdentificationMethodName(r.method);
+  if (in.log != nullptr) {
+    const IdentificationLog& log = *in.log;
+    json skipped = json::array();
+    for (std::size_t i = 0; i < log.skipped.size() && i < 50; ++i) skipped.push_back(log.skipped[i]);
+    j["log"] = {{"file", in.log_file},
+                {"data_rows", log.data_rows},
+                {"samples", log.size()},
+                {"skipped_rows", log.data_rows - log.size()},
+                {"skipped", skipped},
+                {"segments", log.segment_starts.size()},
+                {"duration", log.samples.back().t - log.samples.front().t},
+                {"median_step", log.median_step},
+                {"min_step", log.min_step},
+                {"max_step", log.max_step},
+                {"has_force", log.has_force},
+                {"ignored_columns", log.ignored_columns}};
+  }
+  j["prior"] = {{"source", in.prior_source.empty() ? json("paper defaults (ModelParameters)")
+                                                    : json(in.prior_source)},
+                {"model", ModelParamsToJson(r.prior.model)}};
+  if (in.options != nullptr) {
+    const IdentificationOptions& o = *in.options;
+    json names = json::array();
+    for (const ParameterEstimate& e : r.parameters) names.push_back(e.name);
+    j["settings"] = {
+        {"parameters", names},
+        {"loss", o.loss.ToString()},
+        {"differentiator",
+         {{"type", "savitzky-golay"},
+          {"order", o.differentiator.order},
+          {"window_samples", 2 * r.equations.half_width + 1},
+          {"window_seconds", r.equations.window_seconds},
+          {"stride", r.equations.stride},
+          {"input_hold", o.differentiator.hold == InputHold::kZeroOrderHold ? "zoh" : "linear"}}},
+        {"max_relative_std", o.identifiability.max_scaled_std},
+        {"rank_tolerance", o.identifiability.rank_tolerance},
+        {"coulomb_velocity", o.coulomb_velocity},
+        {"kinematic_residuals", r.kinematics},
+        {"jacobian", r.affine_regressor
+                         ? "ceres::Jet autodiff; residual affine in the free parameters, so the "
+                           "regressor is evaluated once and reused"
+                         : "ceres::Jet autodiff at every iteration (nonlinear in the free "
+                           "parameters)"}};
+    if (r.method == IdentificationMethod::kOutputError) {
+      j["settings"]["segment_duration"] = o.segment_duration;
+    }
+  }
+
+  json params = json::object();
+  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
+    const ParameterEstimate& e = r.parameters[k];
+    const bool ok = e.status == EstimateStatus::kIdentified;
+    json p = {{"estimate", e.estimate},
+              {"std", ok ? Finite(e.std) : json(nullptr)},
+              {"relative_std",
+               ok && e.estimate != 0.0 ? Finite(e.std / std::abs(e.estimate)) : json(nullptr)},
+              {"prior", e.prior},
+              {"unit", std::string(kIdentificationParameterUnits[static_cast<std::size_t>(e.index)])},
+              {"identifiable", ok},
+              {"status", ok ? "identified" : "not_identifiable"},
+              {"at_bound", e.at_bound},
+              {"noise_fraction", k < r.identifiability.noise_fraction.size()
+                                     ? Finite(r.identifiability.noise_fraction[k])
+                                     : json(nullptr)}};
+    if (!ok) p["reason"] = e.reason;
+    params[e.name] = p;
+  }
+  j["parameters"] = params;
+
+  json names = json::array();
+  for (int b : r.identified) names.push_back(r.parameters[static_cast<std::size_t>(b)].name);
+  json matrix = json::array();
+  for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
+    json row = json::array();
+    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b) row.push_back(Finite(r.correlation(a, b)));
+    matrix.push_back(row);
+  }
+  json cov = json::array();
+  for (Eigen::Index a = 0; a < r.covariance.rows(); ++a) {
+    json row = json::array();
+    for (Eigen::Index b = 0; b < r.covariance.cols(); ++b) row.push_back(Finite(r.covariance(a, b)));
+    cov.push_back(row);
+  }
+  j["correlation"] = {{"parameters", names}, {"matrix", matrix}};
+  j["covariance"] = {{"parameters", names}, {"matrix", cov}};
+
+  const IdentifiabilityAnalysis& ia = r.identifiability;
+  json combos = json::array();
+  for (const IdentifiedCombination& c : r.combinations) {
+    json terms = json::object();
+    for (const CombinationTerm& t : c.terms) {
+      terms[std::string(kIdentificationParameterNames[static_cast<std::size_t>(t.index)])] = t.coefficient;
+    }
+    combos.push_back({{"expression", c.expression},
+                      {"terms", terms},
+                      {"value", c.value},
+                      {"std", Finite(c.std)},
+                      {"note", "the estimate of " + std::string(kIdentificationParameterNames[static_cast<std::size_t>(c.terms.front().index)]) +
+                                   " stands for this combination, the others held at their prior values"}});
+  }
+  json unident = json::array();
+  for (std::size_t k = 0; k < ia.dependent.size(); ++k) {
+    const ParameterEstimate& e = r.parameters[static_cast<std::size_t>(ia.dependent[k])];
+    unident.push_back({{"parameter", e.name},
+                       {"kind", DependenceName(ia.dependence[k])},
+                       {"relative_std_if_identified", Finite(ia.dependent_scaled_std[k])},
+                       {"reason", e.reason}});
+  }
+  j["identifiability"] = {{"requested", r.parameters.size()},
+                          {"identified", r.identified.size()},
+                          {"numerical_rank", ia.numerical_rank},
+                          {"condition_number", Finite(ia.condition_base)},
+                          {"condition_number_all_requested", Finite(ia.condition_all)},
+                          {"singular_values", ia.singular_values},
+                          {"combinations", combos},
+                          {"not_identifiable", unident}};
+
+  const ModelParams& m = r.estimate.model;
+  j["derived"] = {
+      {"total_mass", Derived(r, "m0 + m1 + m2", m.m0 + m.m1 + m.m2, {{0, 1.0}, {1, 1.0}, {2, 1.0}})},
+      {"K", Derived(r, "m2 l2 / 2", m.m2 * m.l2 / 2, {{2, m.l2 / 2}, {4, m.m2 / 2}})},
+      {"I2", Derived(r, "J2 + m2 l2^2 / 4", m.J2 + m.m2 * m.l2 * m.l2 / 4,
+                     {{7, 1.0}, {2, m.l2 * m.l2 / 4}, {4, m.m2 * m.l2 / 2}})}};
+
+  json excitation = json::array();
+  for (const MotionExcitation& e : r.excitation) {
+    excitation.push_back({{"motion", e.name},
+                          {"unit", e.unit},
+                          {"rms_velocity", e.rms_velocity},
+                          {"rms_acceleration", e.rms_acceleration},
+                          {"moving", e.moving}});
+  }
+  j["excitation"] = excitation;
+  j["residuals"] = {{"equations", r.num_equations},
+                    {"components_per_equation", r.kinematics ? 7 : 4},
+                    {"variance_factor", Finite(r.residual_variance_factor)},
+                    {"downweighted_equations", r.num_downweighted},
+                    {"coordinates", FitJson(r.fit)}};
+  if (r.method == IdentificationMethod::kOutputError) {
+    j["output_error"] = {{"segments", r.output_error_segments}, {"channels", FitJson(r.output_fit)}};
+  }
+  json ceres = json::array();
+  for (const CeresRunSummary& s : r.ceres) ceres.push_back(CeresJson(s));
+  j["ceres"] = ceres;
+  if (r.estimate.coulomb[0] != 0.0 || r.estimate.coulomb[1] != 0.0 ||
+      r.estimate.coulomb[2] != 0.0 || r.estimate.coulomb[3] != 0.0) {
+    j["coulomb_friction"] = {
+        {"values", r.estimate.coulomb},
+        {"note", "not part of the controller model format: \"model\" leaves Coulomb friction out"}};
+  }
+  j["figure"] = in.figure.empty() ? json(nullptr) : json(in.figure);
+  j["warnings"] = r.warnings;
+  j["model"] = ModelParamsToJson(r.estimate.model);
+  return j;
+}
+
+}  // namespace adrc

@@ -1,0 +1,63 @@
+#pragma once
+// Reading and writing perturbation specs (src/batch/plant_perturbation.h) and the Monte Carlo
+// settings of `adrc robustness` (docs/robustness.md):
+//
+//   in a scenario file, the optional top-level section
+//     "robustness": {
+//       "runs": 500, "sampling": "lhs", "seed": 1,
+//       "controllers": ["fuzzy-adrc", "adrc", "ladrc", "ctc-pd"],
+//       "perturbation": {
+//         "parameters": [{"name": "masses", "kind": "uniform", "percent": 20},
+//                        {"name": "J0", "kind": "normal", "percent": 5}],
+//         "disturbance": {"amplitude": {"min": 2, "max": 8}, "hold_interval": [0.005, 0.01]}}}
+//   on the command line (--perturb), the same as a comma-separated list:
+//     masses=20%,J0=normal:5%,amplitude=2..8,hold=0.005/0.01
+//     NAME=[uniform:|normal:]P[%]   (uniform ±P %, or normal with σ = P %)
+//     amplitude=MIN..MAX            (disturbance amplitude [N], both axes)
+//     hold=H1/H2/…                  (disturbance hold intervals [s])
+//   "masses", "inertias" and "viscous" stand for their parameters (ExpandParameterGroup).
+//
+// Every error is an InputError naming the JSON path or the --perturb item, with a did-you-mean
+// for misspelt names.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/batch/plant_perturbation.h"
+#include "src/io/input_error.h"
+#include "src/io/json_reader.h"
+
+namespace adrc {
+
+/// The scenario file's "robustness" section; absent keys stay empty.
+struct RobustnessSettings {
+  std::optional<int> runs;
+  std::optional<SamplingMethod> sampling;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::vector<std::string>> controllers;
+  std::optional<PerturbationSpec> perturbation;
+};
+
+/// Upper bound on the number of runs accepted anywhere.
+inline constexpr long long kMaxRobustnessRuns = 10'000'000;
+
+/// Reads a "perturbation" object (see above). Throws InputError.
+PerturbationSpec PerturbationSpecFromJson(const JsonNode& node);
+/// The spec in the same JSON form (groups expanded).
+nlohmann::json PerturbationSpecToJson(const PerturbationSpec& spec);
+/// Parses the --perturb text form. `what` names the option in messages. Throws InputError.
+PerturbationSpec ParsePerturbationText(const std::string& text,
+                                       const std::string& what = "--perturb");
+/// The text form of a spec (ParsePerturbationText(PerturbationSpecToText(s)) == s).
+std::string PerturbationSpecToText(const PerturbationSpec& spec);
+
+/// Reads the "robustness" section of a scenario file, if any (the rest of the file is not
+/// checked here; LoadScenarioFile does that). Throws InputError.
+RobustnessSettings LoadRobustnessSettings(const std::string& scenario_path);
+RobustnessSettings RobustnessSettingsFromJson(const nlohmann::json& scenario_json,
+                                              const std::string& source);
+
+}  // namespace adrc

@@ -1,0 +1,249 @@
+// The batch runner: results in run order and equal to a direct RunClosedLoop of each run,
+// bitwise the same for 1 and 2 threads; several configurations on the same runs; the stop
+// flag, progress and trace callbacks; a deliberately unstable gain set gives diverged runs and
+// the batch completes; the analysis' statistics match a direct computation on a small batch.
+#include "src/batch/batch_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "src/batch/robustness_analysis.h"
+#include "src/batch/run_statistics.h"
+#include "src/io/scenario_json.h"
+
+namespace adrc {
+namespace {
+
+Scenario ShortScenario(double duration = 2.0) {
+  Scenario s = LoadScenarioFile("scenarios/paper.json");
+  s.simulation.duration = duration;
+  return s;
+}
+
+PerturbationSpec MassesAndInertias() {
+  PerturbationSpec spec;
+  for (const char* n : {"m0", "m1", "m2", "J0", "J1", "J2"}) {
+    spec.parameters.push_back({n, PerturbationKind::kUniform, 20.0});
+  }
+  return spec;
+}
+
+void ExpectSameResult(const RunResult& a, const RunResult& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.seed, b.seed);
+  for (int ch = 0; ch < 4; ++ch) {
+    EXPECT_EQ(a.metrics.channel[static_cast<std::size_t>(ch)].itae,
+              b.metrics.channel[static_cast<std::size_t>(ch)].itae);
+    EXPECT_EQ(a.metrics.channel[static_cast<std::size_t>(ch)].max_abs,
+              b.metrics.channel[static_cast<std::size_t>(ch)].max_abs);
+  }
+  EXPECT_EQ(a.metrics.control_effort, b.metrics.control_effort);
+  EXPECT_EQ(a.final_state.q, b.final_state.q);
+}
+
+TEST(BatchRunner, ResultsAreInRunOrderAndEqualToDirectRunsWhateverTheThreads) {
+  const Scenario base = ShortScenario();
+  const auto runs =
+      SamplePerturbations(MassesAndInertias(), base.plant, 6, 21, SamplingMethod::kLhs);
+  BatchOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const std::vector<RunResult> r1 = RunBatch(base, base.controller, runs, one);
+  const std::vector<RunResult> r2 = RunBatch(base, base.controller, runs, two);
+  ASSERT_EQ(r1.size(), runs.size());
+  ASSERT_EQ(r2.size(), runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    SCOPED_TRACE(i);
+    ExpectSameResult(r1[i], r2[i]);
+    EXPECT_EQ(r1[i].seed, runs[i].seed);
+    Scenario s = ApplyPerturbation(base, runs[i]);
+    auto c = MakeController(s.controller, s.nominal);
+    ExpectSameResult(r1[i], RunClosedLoop(s, *c, runs[i].seed));
+  }
+  EXPECT_NE(r1[0].metrics.sum.itae, r1[1].metrics.sum.itae);
+}
+
+TEST(BatchRunner, SeveralConfigurationsShareTheRunsAndReportProgress) {
+  const Scenario base = ShortScenario(1.0);
+  const auto runs =
+      SamplePerturbations(MassesAndInertias(), base.plant, 5, 1, SamplingMethod::kRandom);
+  std::vector<ControllerConfig> configs(2, base.controller);
+  configs[1].kind = ControllerKind::kLadrc;
+  std::vector<long> done;
+  std::vector<int> traced_rows(runs.size() * 2, 0);
+  struct Counter final : TraceSink {
+    int* rows;
+    void Append(const TraceRow&) override { ++*rows; }
+  };
+  std::vector<Counter> counters(runs.size() * 2);
+  BatchOptions options;
+  options.threads = 2;
+  options.progress = [&](const BatchProgress& p) {
+    EXPECT_EQ(p.total, 10);
+    done.push_back(p.done);
+  };
+  options.trace = [&](std::size_t c, std::size_t i) -> TraceSink* {
+    if (i != 3) return nullptr;
+    counters[c * runs.size() + i].rows = &traced_rows[c * runs.size() + i];
+    return &counters[c * runs.size() + i];
+  };
+  BatchRunner runner(2);
+  EXPECT_EQ(runner.threads(), 2);
+  const auto results = runner.Run(base, configs, runs, options);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(done.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+  EXPECT_EQ(done.back(), 10);
+  EXPECT_EQ(traced_rows[3], 1000);
+  EXPECT_EQ(traced_rows[runs.size() + 3], 1000);
+  EXPECT_EQ(traced_rows[0], 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    ExpectSameResult(results[0][i], runner.Run(base, configs[0], std::span(&runs[i], 1))[0]);
+    EXPECT_NE(results[0][i].metrics.sum.itae, results[1][i].metrics.sum.itae);
+  }
+}
+
+TEST(BatchRunner, AStopFlagLeavesRunsInterrupted) {
+  const Scenario base = ShortScenario(1.0);
+  const auto runs = SamplePerturbations({}, base.plant, 4, 1, SamplingMethod::kLhs);
+  const volatile bool stop = true;
+  BatchOptions options;
+  options.threads = 2;
+  options.stop = &stop;
+  const auto results = RunBatch(base, base.controller, runs, options);
+  ASSERT_EQ(results.size(), 4u);
+  for (const RunResult& r : results) {
+    EXPECT_EQ(r.status, RunStatus::kInterrupted);
+    EXPECT_FALSE(IsFinished(r));
+    EXPECT_EQ(r.steps, 0);
+  }
+}
+
+TEST(BatchRunner, AnUnstableGainSetDivergesAndTheBatchCompletes) {
+  const Scenario base = ShortScenario();
+  ControllerConfig unstable = base.controller;
+  unstable.kind = ControllerKind::kCtcPd;
+  for (auto& g : unstable.ctc_pd) {
+    g.kp = 4.0e6;
+    g.kd = 4.0e3;
+  }
+  const auto runs =
+      SamplePerturbations(MassesAndInertias(), base.plant, 4, 1, SamplingMethod::kLhs);
+  const std::vector<ControllerConfig> configs = {base.controller, unstable};
+  const auto results = BatchRunner(2).Run(base, configs, runs);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(results[0][i].status, RunStatus::kCompleted);
+    EXPECT_EQ(results[1][i].status, RunStatus::kDiverged);
+    EXPECT_TRUE(IsFinished(results[1][i]));
+  }
+  RobustnessAnalysisOptions o;
+  const auto analysis = AnalyzeRobustness(results, runs, MassesAndInertias(), o);
+  EXPECT_EQ(analysis[1].diverged, 4);
+  EXPECT_EQ(analysis[1].completed, 0);
+  EXPECT_EQ(analysis[1].metrics[4][0].n, 0);
+  EXPECT_EQ(analysis[1].itae_vs_reference[4].losses, 4);
+  EXPECT_DOUBLE_EQ(analysis[1].itae_vs_reference[4].win_fraction, 0.0);
+  ASSERT_FALSE(analysis[1].worst.empty());
+  EXPECT_EQ(analysis[1].worst.front().status, RunStatus::kDiverged);
+}
+
+TEST(BatchRunner, AnalysisStatisticsMatchADirectComputation) {
+  const Scenario base = ShortScenario(1.0);
+  const PerturbationSpec spec = MassesAndInertias();
+  const auto runs = SamplePerturbations(spec, base.plant, 12, 5, SamplingMethod::kLhs);
+  std::vector<ControllerConfig> configs(2, base.controller);
+  configs[1].kind = ControllerKind::kAdrc;
+  const auto results = BatchRunner(2).Run(base, configs, runs);
+  RobustnessAnalysisOptions o;
+  o.worst_runs = 3;
+  const auto analysis = AnalyzeRobustness(results, runs, spec, o);
+  ASSERT_EQ(analysis.size(), 2u);
+
+  // Direct computation for controller 1, channel y_a, ITAE.
+  std::vector<double> x;
+  for (const RunResult& r : results[1]) x.push_back(r.metrics.channel[1].itae);
+  const double n = static_cast<double>(x.size());
+  const double mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
+  double ss = 0;
+  for (double v : x) ss += (v - mean) * (v - mean);
+  std::vector<double> sorted = x;
+  std::sort(sorted.begin(), sorted.end());
+  const auto pct = [&](double p) {  // type 7, written out
+    const double h = (n - 1) * p;
+    const int lo = static_cast<int>(std::floor(h));
+    return sorted[static_cast<std::size_t>(lo)] +
+           (h - lo) * (sorted[static_cast<std::size_t>(std::min(lo + 1, 11))] -
+                       sorted[static_cast<std::size_t>(lo)]);
+  };
+  const SummaryStatistics& s = analysis[1].metrics[1][0];
+  EXPECT_EQ(s.n, 12);
+  EXPECT_NEAR(s.mean, mean, 1e-15 * mean);
+  EXPECT_NEAR(s.std, std::sqrt(ss / (n - 1)), 1e-12 * mean);
+  EXPECT_DOUBLE_EQ(s.p5, pct(0.05));
+  EXPECT_DOUBLE_EQ(s.p50, pct(0.50));
+  EXPECT_DOUBLE_EQ(s.p95, pct(0.95));
+  EXPECT_DOUBLE_EQ(s.max, sorted.back());
+  EXPECT_DOUBLE_EQ(s.cvar95, sorted.back());  // m = 0.6 < 1
+
+  // Paired differences against the reference (controller 0) on the ITAE sum.
+  double dsum = 0;
+  int wins = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const double d = results[1][i].metrics.sum.itae - results[0][i].metrics.sum.itae;
+    dsum += d;
+    wins += d < 0;
+  }
+  const PairedComparison& p = analysis[1].itae_vs_reference[4];
+  EXPECT_EQ(p.n_pairs, 12);
+  EXPECT_NEAR(p.mean_difference, dsum / 12.0, 1e-15);
+  EXPECT_EQ(p.wins, wins);
+  EXPECT_LE(p.ci.low, p.mean_difference);
+  EXPECT_GE(p.ci.high, p.mean_difference);
+  EXPECT_EQ(analysis[0].itae_vs_reference[4].mean_difference, 0.0);
+
+  // Worst runs: the largest ITAE sums, in decreasing order.
+  std::vector<double> itae;
+  for (const RunResult& r : results[0]) itae.push_back(r.metrics.sum.itae);
+  std::vector<double> top = itae;
+  std::sort(top.rbegin(), top.rend());
+  ASSERT_EQ(analysis[0].worst.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(analysis[0].worst[k].itae_sum, top[k]);
+
+  // Sensitivity: Spearman of m0's relative change with the ITAE sum.
+  std::vector<double> m0;
+  for (const auto& r : runs) m0.push_back(r.relative[0]);
+  ASSERT_EQ(analysis[0].sensitivity.size(), 6u);
+  EXPECT_EQ(analysis[0].sensitivity[0].dimension, "m0");
+  EXPECT_DOUBLE_EQ(analysis[0].sensitivity[0].spearman_itae, SpearmanCorrelation(m0, itae));
+}
+
+TEST(BatchRunner, EnvelopeIsThePointwisePercentileOfTheTraces) {
+  const Scenario base = ShortScenario(1.0);
+  const auto runs =
+      SamplePerturbations(MassesAndInertias(), base.plant, 5, 1, SamplingMethod::kLhs);
+  std::vector<ErrorNormTrace> traces;
+  for (std::size_t i = 0; i < runs.size(); ++i) traces.emplace_back(10);
+  BatchOptions options;
+  options.trace = [&](std::size_t, std::size_t i) -> TraceSink* { return &traces[i]; };
+  RunBatch(base, base.controller, runs, options);
+  std::vector<const ErrorNormTrace*> ptrs;
+  for (const auto& t : traces) ptrs.push_back(&t);
+  const PercentileEnvelope env = EndEffectorEnvelope(ptrs);
+  ASSERT_EQ(env.time.size(), 100u);  // 1000 steps, every 10th
+  EXPECT_DOUBLE_EQ(env.time[1], 0.01);
+  for (std::size_t k = 0; k < env.time.size(); k += 17) {
+    std::vector<double> col;
+    for (const auto& t : traces) col.push_back(t.end_effector()[k]);
+    std::sort(col.begin(), col.end());
+    EXPECT_DOUBLE_EQ(env.p50[k], col[2]);
+    EXPECT_DOUBLE_EQ(env.p5[k], col[0] + 0.2 * (col[1] - col[0]));
+    EXPECT_LE(env.p5[k], env.p95[k]);
+  }
+}
+
+}  // namespace
+}  // namespace adrc

@@ -1,0 +1,373 @@
+// End-to-end tests of `adrc robustness` and `adrc simulate --replay` through the built binary
+// (ADRC_BINARY): byte-identical report.json and runs.json for --threads 1 and 2; a replayed run
+// reproduces its record exactly; the scenario's "robustness" section; a deliberately unstable
+// gain set gives diverged runs, exit code 3 and a complete report; SIGINT gives a partial
+// report; every bad input is refused with exit code 2, a message naming it and no output.
+//
+// Fast: scenarios/paper.json shortened to 2 s, a few runs, --no-figures (except one test).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace adrc {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("adrc_robustness_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs `[prefix] adrc <args>` with stdout/stderr captured.
+Result Adrc(const ScratchDir& dir, const std::string& args, const std::string& prefix = "") {
+  static int counter = 0;
+  const std::string tag = std::to_string(counter++);
+  const fs::path out = dir / ("stdout." + tag), err = dir / ("stderr." + tag);
+  const std::string cmd = prefix + Quote(ADRC_BINARY) + " " + args + " >" + Quote(out.string()) +
+                          " 2>" + Quote(err.string());
+  const int status = std::system(cmd.c_str());
+  Result r;
+  if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  return r;
+}
+
+json ReadJson(const fs::path& p) { return json::parse(ReadFile(p)); }
+
+// scenarios/paper.json shortened to `duration` seconds, with `edit` applied.
+template <typename Edit>
+std::string Scenario(const ScratchDir& dir, double duration, Edit edit) {
+  json j = ReadJson(fs::path(ADRC_SOURCE_DIR) / "scenarios/paper.json");
+  j["simulation"]["duration"] = duration;
+  j["name"] = "short";
+  edit(j);
+  const fs::path p = dir / "short.json";
+  WriteFile(p, j.dump(2));
+  return Quote(p.string());
+}
+std::string Scenario(const ScratchDir& dir, double duration = 2.0) {
+  return Scenario(dir, duration, [](json&) {});
+}
+
+::testing::AssertionResult Contains(const std::string& text,
+                                    std::initializer_list<const char*> parts) {
+  for (const char* p : parts) {
+    if (text.find(p) == std::string::npos) {
+      return ::testing::AssertionFailure() << "\"" << p << "\" not in:\n" << text;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(RobustnessCli, ReportAndRunsAreByteIdenticalForOneAndTwoThreads) {
+  ScratchDir dir;
+  const std::string scenario = Scenario(dir);
+  const std::string out = Quote((dir / "out").string());
+  const std::string args = "robustness " + scenario +
+                           " --controllers fuzzy-adrc,ladrc --runs 6 --perturb "
+                           "masses=20%,inertias=normal:5%,amplitude=2..8,hold=0.005/0.01 "
+                           "--no-figures --out " +
+                           out;
+  const Result one = Adrc(dir, args + " --threads 1");
+  ASSERT_EQ(one.exit_code, 0) << one.err << one.out;
+  const std::string report1 = ReadFile(dir / "out/report.json");
+  const std::string runs1 = ReadFile(dir / "out/runs.json");
+  const Result two = Adrc(dir, args + " --threads 2");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(report1, ReadFile(dir / "out/report.json"));
+  EXPECT_EQ(runs1, ReadFile(dir / "out/runs.json"));
+  EXPECT_TRUE(Contains(one.out, {"fuzzy-adrc", "ladrc", "runs/s", "1 threads"}));
+  EXPECT_TRUE(Contains(two.out, {"2 threads"}));
+
+  const json report = json::parse(report1);
+  EXPECT_EQ(report["schema"], "adrc.robustness/1");
+  EXPECT_EQ(report["partial"], false);
+  EXPECT_EQ(report["reference"], "fuzzy-adrc");
+  ASSERT_EQ(report["controllers"].size(), 2u);
+  const json& c = report["controllers"][1];
+  EXPECT_EQ(c["completed"], 6);
+  for (const char* m : {"itae", "iae", "rms", "max_abs"}) {
+    for (const char* ch : {"x_a", "y_a", "x_c", "y_c", "sum"}) {
+      for (const char* f : {"mean", "std", "p5", "p50", "p95", "p99", "max", "cvar95"}) {
+        EXPECT_TRUE(c["metrics"][m][ch][f].is_number()) << m << ch << f;
+      }
+    }
+  }
+  EXPECT_TRUE(c["itae_vs_reference"]["sum"]["ci95"].is_array());
+  EXPECT_EQ(c["worst_runs"].size(), 5u);
+  EXPECT_EQ(c["sensitivity"].size(), 8u);  // 6 parameters, amplitude, hold
+  const json runs = json::parse(runs1);
+  ASSERT_EQ(runs["runs"].size(), 6u);
+  EXPECT_EQ(runs["runs"][4]["seed"], 5);  // base seed 1 + index
+  EXPECT_TRUE(fs::exists(dir / "out/report.md"));
+}
+
+TEST(RobustnessCli, AReplayedRunReproducesItsRecordExactly) {
+  ScratchDir dir;
+  const std::string out = (dir / "out").string();
+  const Result r = Adrc(dir, "robustness " + Scenario(dir) +
+                                 " --controllers adrc,ctc-pd --runs 5 --seed 40 --perturb "
+                                 "masses=20%,inertias=20%,amplitude=1..9 --no-figures --out " +
+                                 Quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = ReadJson(dir / "out/report.json");
+  const std::string command = report["controllers"][1]["worst_runs"][0]["replay"];
+  EXPECT_TRUE(Contains(command, {"adrc simulate --replay ", "runs.json#", "--controller ctc-pd"}));
+  const std::size_t hash = command.find('#');
+  const int k = std::stoi(command.substr(hash + 1));
+  // The report's command, with the built binary and a scratch output directory.
+  const std::string args = command.substr(std::string("adrc ").size());
+  const Result replay = Adrc(dir, args + " --no-trace --out " + Quote((dir / "replay").string()));
+  ASSERT_EQ(replay.exit_code, 0) << replay.err << replay.out;
+  EXPECT_TRUE(Contains(replay.out, {"reproduces its record exactly"}));
+  const json result = ReadJson(dir / "replay/result.json");
+  EXPECT_EQ(result["replay"]["matches_record"], true);
+  const json runs = ReadJson(dir / "out/runs.json");
+  json record;
+  for (const json& run : runs["runs"]) {
+    if (run["index"] == k) record = run;
+  }
+  ASSERT_FALSE(record.is_null());
+  EXPECT_EQ(result["run"]["seed"], record["seed"]);
+  const json& rec = record["results"]["ctc-pd"];
+  const json& m = result["run"]["metrics"];
+  const char* channels[] = {"x_a", "y_a", "x_c", "y_c"};
+  for (int ch = 0; ch < 4; ++ch) {
+    EXPECT_EQ(m["channels"][channels[ch]]["itae"].get<double>(), rec["itae"][ch].get<double>());
+    EXPECT_EQ(m["channels"][channels[ch]]["max_abs"].get<double>(),
+              rec["max_abs"][ch].get<double>());
+  }
+  EXPECT_EQ(m["control_effort"].get<double>(), rec["control_effort"].get<double>());
+  EXPECT_EQ(result["run"]["steps"], rec["steps"]);
+  // The perturbed plant is the recorded one; the nominal model is the scenario's.
+  EXPECT_EQ(result["scenario"]["plant"]["m0"].get<double>(), record["value"][0].get<double>());
+  EXPECT_EQ(result["scenario"]["nominal_model"]["m0"].get<double>(), 22.0);
+  const json& amplitude = result["scenario"]["disturbance"]["amplitude"];  // scalar: both axes
+  EXPECT_EQ((amplitude.is_array() ? amplitude[0] : amplitude).get<double>(),
+            record["disturbance_amplitude"].get<double>());
+
+  // Replay needs --controller when the batch had several; refuses SCENARIO and --seed.
+  const std::string runs_arg = Quote(out + "/runs.json#" + std::to_string(k));
+  Result bad = Adrc(dir, "simulate --replay " + runs_arg);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, {"several controllers", "adrc, ctc-pd"}));
+  bad = Adrc(dir, "simulate --replay " + runs_arg + " --controller ladrc");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, {"ladrc", "not in the batch"}));
+  bad = Adrc(dir, "simulate --replay " + Quote(out + "/runs.json#99") + " --controller adrc");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, {"no run with index 99"}));
+  bad = Adrc(dir, "simulate --replay " + Quote(out + "/runs.json") + " --controller adrc");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, {"runs.json#K"}));
+  bad = Adrc(dir, "simulate --replay " + runs_arg + " --controller adrc --seed 3");
+  EXPECT_EQ(bad.exit_code, 2);
+  bad = Adrc(dir, "simulate --replay " + runs_arg + " --controller adrc " + Scenario(dir));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, {"leave out the SCENARIO"}));
+  bad = Adrc(dir, "simulate");  // neither a scenario nor --replay: a usage error
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_TRUE(Contains(bad.err, {"scenario file is required"}));
+}
+
+TEST(RobustnessCli, TheScenarioSectionGivesTheDefaults) {
+  ScratchDir dir;
+  const std::string scenario = Scenario(dir, 1.0, [](json& j) {
+    j["robustness"] = {
+        {"runs", 3},
+        {"sampling", "random"},
+        {"seed", 9},
+        {"controllers", {"ladrc"}},
+        {"perturbation",
+         {{"parameters", {{{"name", "inertias"}, {"kind", "normal"}, {"percent", 10}}}},
+          {"disturbance", {{"hold_interval", {0.01, 0.02}}}}}}};
+  });
+  const Result r = Adrc(dir, "robustness " + scenario + " --no-figures --quiet --out " +
+                                 Quote((dir / "out").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = ReadJson(dir / "out/report.json");
+  EXPECT_EQ(report["runs_requested"], 3);
+  EXPECT_EQ(report["sampling"], "random");
+  EXPECT_EQ(report["base_seed"], 9);
+  EXPECT_EQ(report["perturbation_text"],
+            "J0=normal:10%,J1=normal:10%,J2=normal:10%,hold=0.01/0.02");
+  ASSERT_EQ(report["controllers"].size(), 1u);
+  EXPECT_EQ(report["controllers"][0]["controller"], "ladrc");
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet: no progress line
+
+  // A bad section is refused with its JSON path.
+  const std::string bad = Scenario(dir, 1.0, [](json& j) {
+    j["robustness"] = {{"perturbation", {{"parameters", {{{"name", "J3"}, {"percent", 10}}}}}}};
+  });
+  const Result e = Adrc(dir, "robustness " + bad + " --out " + Quote((dir / "bad").string()));
+  EXPECT_EQ(e.exit_code, 2);
+  EXPECT_TRUE(
+      Contains(e.err, {"$.robustness.perturbation.parameters[0].name", "\"J3\"", "did you mean"}));
+}
+
+TEST(RobustnessCli, AnUnstableGainSetReportsDivergedRunsAndCompletes) {
+  ScratchDir dir;
+  WriteFile(dir / "unstable.json",
+            R"({"schema": "adrc.gains/1",
+                "controller": {"name": "ctc-pd", "ctc_pd": {"kp": 4e6, "kd": 4e3}},
+                "provenance": {"note": "deliberately unstable: kp h^2 >> 1"}})");
+  const Result r = Adrc(dir, "robustness " + Scenario(dir) +
+                                 " --controllers fuzzy-adrc,ctc-pd --runs 4 --perturb masses=10% "
+                                 "--gains " +
+                                 Quote((dir / "unstable.json").string()) + " --out " +
+                                 Quote((dir / "out").string()));
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const json report = ReadJson(dir / "out/report.json");
+  const json& c = report["controllers"][1];
+  EXPECT_EQ(c["controller"], "ctc-pd");
+  EXPECT_EQ(c["diverged"], 4);
+  EXPECT_EQ(c["completed"], 0);
+  EXPECT_TRUE(c["metrics"]["itae"]["sum"]["mean"].is_null());  // no completed run
+  EXPECT_EQ(c["worst_runs"][0]["status"], "diverged");
+  EXPECT_EQ(c["itae_vs_reference"]["sum"]["win_fraction"], 0.0);
+  EXPECT_EQ(report["controllers"][0]["completed"], 4);
+  EXPECT_TRUE(c["gains_file"].get<std::string>().find("unstable.json") != std::string::npos);
+  const std::string md = ReadFile(dir / "out/report.md");
+  EXPECT_TRUE(Contains(md, {"# Robustness report", "diverged", "--replay", "![ITAE distribution]",
+                            "![Error envelope]"}));
+  EXPECT_TRUE(fs::exists(dir / "out/figures/itae-distribution.png"));
+  EXPECT_TRUE(fs::exists(dir / "out/figures/error-envelope.svg"));
+}
+
+TEST(RobustnessCli, SigintWritesAPartialReport) {
+  ScratchDir dir;
+  const Result r = Adrc(dir,
+                        "robustness " + Scenario(dir, 10.0) +
+                            " --controllers adrc --runs 100000 --threads 2 --no-figures --out " +
+                            Quote((dir / "out").string()),
+                        "timeout --preserve-status -s INT 1.5 ");
+  EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
+  const json report = ReadJson(dir / "out/report.json");
+  EXPECT_EQ(report["partial"], true);
+  const long finished = report["controllers"][0]["runs_finished"];
+  EXPECT_GT(finished, 0);
+  EXPECT_LT(finished, 100000);
+  const json runs = ReadJson(dir / "out/runs.json");
+  EXPECT_EQ(runs["partial"], true);
+  EXPECT_EQ(static_cast<long>(runs["runs"].size()), finished);
+  EXPECT_TRUE(Contains(ReadFile(dir / "out/report.md"), {"Partial report"}));
+}
+
+struct BadInput {
+  const char* name;
+  const char* args;        // after "robustness SCENARIO"
+  const char* message[3];  // parts expected in stderr
+};
+
+class RobustnessBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(RobustnessBadInput, IsRefusedBeforeAnyWork) {
+  ScratchDir dir;
+  WriteFile(dir / "garbage.json", "{ not json");
+  WriteFile(dir / "ladrc-gains.json",
+            R"({"schema": "adrc.gains/1", "controller": {"name": "ladrc"}})");
+  std::string args = GetParam().args;
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"@GARBAGE@", (dir / "garbage.json").string()},
+        {"@LADRC@", (dir / "ladrc-gains.json").string()},
+        {"@MISSING@", (dir / "missing.json").string()}}) {
+    const std::size_t at = args.find(key);
+    if (at != std::string::npos) args.replace(at, key.size(), Quote(value));
+  }
+  const Result r = Adrc(
+      dir, "robustness " + Scenario(dir) + " " + args + " --out " + Quote((dir / "out").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  for (const char* part : GetParam().message) {
+    if (part != nullptr) {
+      EXPECT_TRUE(Contains(r.err, {part}));
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir / "out/report.json"));
+  EXPECT_EQ(r.out, "");  // nothing started
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, RobustnessBadInput,
+    ::testing::Values(
+        BadInput{"UnknownParameter",
+                 "--perturb m3=10%",
+                 {"--perturb \"m3=10%\"", "unknown plant parameter", "did you mean \"m0\""}},
+        BadInput{
+            "MisspeltGroup", "--perturb masess=10%", {"did you mean \"masses\"", nullptr, nullptr}},
+        BadInput{
+            "NegativePercent", "--perturb m0=-10%", {"m0=-10%", "must be in (0, 90]", nullptr}},
+        BadInput{"AbsurdPercent", "--perturb masses=95%", {"95", "must be in (0, 90]", "negative"}},
+        BadInput{"AbsurdSigma", "--perturb J0=normal:50%", {"(0, 30]", nullptr, nullptr}},
+        BadInput{
+            "UnknownDistribution", "--perturb J0=gauss:5", {"uniform, normal", nullptr, nullptr}},
+        BadInput{"FrictionOfZero", "--perturb viscous=10%", {"nominal value", "is 0", nullptr}},
+        BadInput{"HoldNotAMultiple", "--perturb hold=0.0015", {"multiple", nullptr, nullptr}},
+        BadInput{"Gravity", "--perturb g=1%", {"gravity", nullptr, nullptr}},
+        BadInput{"ZeroRuns", "--runs 0", {"--runs = 0", "must be in [1,", nullptr}},
+        BadInput{"ZeroThreads", "--threads 0", {"--threads = 0", "must be >= 1", nullptr}},
+        BadInput{"NegativeThreads", "--threads -2", {"--threads = -2", nullptr, nullptr}},
+        BadInput{"BadSampling", "--sampling sobol", {"--sampling", "lhs or random", nullptr}},
+        BadInput{
+            "UnknownController", "--controllers adrc,pid", {"pid", "unknown controller", nullptr}},
+        BadInput{"ReferenceNotInList",
+                 "--controllers adrc,ladrc --reference ctc-pd",
+                 {"--reference ctc-pd", "not among", nullptr}},
+        BadInput{"UnreadableGains", "--gains @MISSING@", {"missing.json", "cannot read", nullptr}},
+        BadInput{
+            "InvalidGains", "--gains @GARBAGE@", {"garbage.json", "JSON syntax error", nullptr}},
+        BadInput{"GainsForAnotherController",
+                 "--controllers adrc --gains @LADRC@",
+                 {"ladrc", "not among", nullptr}}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace adrc

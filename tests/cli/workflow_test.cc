@@ -1,0 +1,203 @@
+// End-to-end tests of `adrc excite` and `adrc identify` through the built binary (ADRC_BINARY),
+// and of the README walk-through scripts/workflow.sh (--quick): log of an off-nominal robot →
+// identify → tune → robustness → export → the identified nominal model lowers the ITAE.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "src/io/identification_json.h"
+#include "src/plot/gnuplot_figures.h"
+
+namespace adrc {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("adrc_workflow_test_" + std::to_string(::getpid()) + "_" +
+                                         info->test_suite_name() + "_" + info->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct ShellRun {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `command` (a shell command line) with stdout/stderr captured.
+ShellRun Shell(const std::string& command, const TempDir& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string line = command + " >" + Quote(out.string()) + " 2>" + Quote(err.string());
+  const int status = std::system(line.c_str());
+  ShellRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  return r;
+}
+
+std::string Adrc() { return Quote(ADRC_BINARY); }
+
+// A 12 s exciting log of the off-nominal robot (m2 +30 %, J0 −20 %) with the paper as nominal.
+void WriteScenario(const fs::path& path) {
+  json s = json::parse(ReadFile(fs::path(ADRC_SOURCE_DIR) / "scenarios/paper-ahead.json"));
+  s["plant"]["m2"] = 5.2;
+  s["plant"]["J0"] = 0.92;
+  s["plant"]["viscous"] = {0.05, 0.05, 0.02, 0.03};
+  s["nominal_model"] = {{"m2", 4}, {"J0", 1.15}, {"viscous", 0}};
+  s["simulation"]["duration"] = 5;
+  std::ofstream(path) << s.dump(2);
+}
+
+TEST(IdentifyCli, ExciteThenIdentifyWritesTheReportAndTheModel) {
+  TempDir dir;
+  WriteScenario(dir / "robot.json");
+  const ShellRun ex = Shell(Adrc() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
+                           Quote((dir / "log.csv").string()) +
+                           " --duration 12 --period 5 --harmonics 4 --budget 200",
+                       dir);
+  ASSERT_EQ(ex.code, 0) << ex.out << ex.err;
+  EXPECT_NE(ex.out.find("inseparable by any trajectory: m1"), std::string::npos) << ex.out;
+  const ShellRun id = Shell(Adrc() + " identify --log " + Quote((dir / "log.csv").string()) +
+                           " --scenario " + Quote((dir / "robot.json").string()) + " --out " +
+                           Quote((dir / "id").string()),
+                       dir);
+  ASSERT_EQ(id.code, 0) << id.out << id.err;
+  EXPECT_NE(id.err.find("warning: m1 is not identifiable"), std::string::npos) << id.err;
+  EXPECT_NE(id.out.find("identifiable combination: m0 + m1"), std::string::npos) << id.out;
+
+  const json j = json::parse(ReadFile(dir / "id/identified.json"));
+  EXPECT_EQ(j["schema"], "adrc.identification/1");
+  EXPECT_EQ(j["method"], "equation-error");
+  EXPECT_EQ(j["parameters"]["m1"]["identifiable"], false);
+  EXPECT_TRUE(j["parameters"]["m1"]["std"].is_null());
+  EXPECT_NEAR(j["parameters"]["m2"]["estimate"].get<double>(), 5.2, 5.2e-4);
+  EXPECT_NEAR(j["parameters"]["J0"]["estimate"].get<double>(), 0.92, 0.92e-3);
+  EXPECT_GT(j["parameters"]["J0"]["std"].get<double>(), 0.0);
+  EXPECT_EQ(j["identifiability"]["combinations"][0]["expression"], "m0 + m1");
+  EXPECT_GT(j["identifiability"]["condition_number"].get<double>(), 1.0);
+  EXPECT_TRUE(j["identifiability"]["condition_number_all_requested"].is_null());  // rank deficient
+  EXPECT_EQ(j["correlation"]["parameters"].size(), 9u);
+  EXPECT_EQ(j["correlation"]["matrix"].size(), 9u);
+  for (const char* c : {"tau_l", "tau_r", "tau_1", "tau_2"}) {
+    EXPECT_GT(j["residuals"]["coordinates"][c]["r2"].get<double>(), 0.999) << c;
+    EXPECT_TRUE(j["residuals"]["coordinates"][c].contains("rms")) << c;
+  }
+  ASSERT_EQ(j["ceres"].size(), 2u);
+  EXPECT_EQ(j["ceres"][1]["termination"], "CONVERGENCE");
+  EXPECT_TRUE(j["ceres"][1].contains("message"));
+  EXPECT_TRUE(j["ceres"][1].contains("iterations"));
+  EXPECT_TRUE(j["ceres"][1].contains("final_cost"));
+  EXPECT_EQ(j["model"].size(), 13u);
+  // The model file and identified.json give the same nominal model.
+  const ModelParams a = LoadModelFile((dir / "id/identified.json").string());
+  const ModelParams b = LoadModelFile((dir / "id/model.json").string());
+  EXPECT_EQ(a.m2, j["model"]["m2"].get<double>());
+  EXPECT_EQ(a.J0, b.J0);
+  EXPECT_EQ(a.viscous, b.viscous);
+  if (GnuplotAvailable()) {
+    EXPECT_TRUE(fs::exists(dir / "id/figures/torques.png"));
+    EXPECT_TRUE(fs::exists(dir / "id/figures/torques.svg"));
+  }
+}
+
+TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
+  TempDir dir;
+  const std::string out = " --out " + Quote((dir / "out").string());
+  std::ofstream(dir / "nan.csv") << "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,v_j2,tau_l,"
+                                    "tau_r,tau_1,tau_2\n0,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+                                    "0.001,0,0,0,0,0,0,0,nan,0,0,0,0,0\n";
+  const std::map<std::string, std::string> cases = {
+      {" identify --log " + Quote((dir / "nan.csv").string()) + " --params m3" + out,
+       "unknown parameter \"m3\" (did you mean \"m0\"?)"},
+      {" identify --log " + Quote((dir / "missing.csv").string()) + out, "cannot read log"},
+      {" identify --log " + Quote((dir / "nan.csv").string()) + out, "nan.csv:3: v_j1 = nan"},
+      {" identify --log " + Quote((dir / "nan.csv").string()) + " --loss huber" + out,
+       "the scale K is missing"},
+      {" identify --log " + Quote((dir / "nan.csv").string()) + " --method ee" + out,
+       "unknown method"},
+      {" excite " + Quote((dir / "none.json").string()) + " --out " + Quote((dir / "x.csv").string()),
+       "none.json"},
+  };
+  for (const auto& [args, message] : cases) {
+    const ShellRun r = Shell(Adrc() + args, dir);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << args;
+  }
+  WriteScenario(dir / "robot.json");
+  const ShellRun r = Shell(Adrc() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
+                          Quote((dir / "x.csv").string()) + " --channels V,omga",
+                      dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("did you mean \"omega\"?"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+TEST(Workflow, IdentifiedNominalModelLowersTheItaeOnAnOffNominalRobot) {
+  TempDir dir;
+  const std::string script = (fs::path(ADRC_SOURCE_DIR) / "scripts/workflow.sh").string();
+  const ShellRun r = Shell("ADRC=" + Adrc() + " OUT=" + Quote((dir / "wf").string()) + " " +
+                          Quote(script) + " --quick",
+                      dir);
+  ASSERT_EQ(r.code, 0) << r.out << "\n" << r.err;
+  for (const char* step : {"== 1. log", "== 2. identify", "== 3. tune", "== 4. robustness",
+                           "== 5. export", "== 6. compare"}) {
+    EXPECT_NE(r.out.find(step), std::string::npos) << step;
+  }
+  EXPECT_TRUE(fs::exists(dir / "wf/identify/identified.json"));
+  int results = 0;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("RESULT ", 0) != 0) continue;
+    ++results;
+    const auto value = [&](const std::string& key) {
+      const std::size_t p = line.find(key + "=");
+      return std::stod(line.substr(p + key.size() + 1));
+    };
+    const double paper = value("itae_paper_nominal");
+    const double identified = value("itae_identified_nominal");
+    EXPECT_LT(identified, paper) << line;
+  }
+  EXPECT_EQ(results, 2) << r.out;
+}
+
+}  // namespace
+}  // namespace adrc
