@@ -172,6 +172,7 @@ struct EquationContext {
   std::vector<double> scale;           // θ = scale · x
   std::array<double, 7> weight{};      // per residual component
   const EquationData* data = nullptr;
+  double coulomb_velocity = 0.01;
   bool kinematics = false;
   int components() const { return kinematics ? 7 : 4; }
 };
@@ -206,9 +207,33 @@ ceres::CostFunction* MakeAutodiffEquationCost(const EquationSample* s, const Equ
   return cost;
 }
 
-// The regressor r_k(x) = A_k x + c_k of every equation (unweighted), from the autodiff cost
-// function's Jacobian at x0; `affine` tells whether the residual really is affine in x
-// (checked at a second point on a sample of equations).
+// One interval's model torque Mr a + h − J_aᵀF + F_c ⊙ tanh(v/v_ε), for the per-interval
+// regressor (ceres::DynamicAutoDiffCostFunction, 4 derivatives per pass).
+struct IntervalFunctor {
+  const IntervalSample* sample;
+  const EquationContext* ctx;
+
+  template <typename T>
+  bool operator()(T const* const* parameters, T* r) const {
+    const T* x = parameters[0];
+    IdentifiedParameters<T> p = ctx->fixed.template Cast<T>();
+    for (std::size_t i = 0; i < ctx->free.size(); ++i) {
+      IdentificationParameterByIndex(p, ctx->free[i]) = x[i] * T(ctx->scale[i]);
+    }
+    const Vec4<T> t = IntervalModelTorque(p, *sample);
+    for (int i = 0; i < 4; ++i) {
+      r[i] = t[i] + p.coulomb[static_cast<std::size_t>(i)] *
+                        T(std::tanh(sample->v[i] / ctx->coulomb_velocity));
+    }
+    return true;
+  }
+};
+
+// The regressor r_k(x) = A_k x + c_k of every equation (unweighted), from Ceres autodiff at x0;
+// `affine` tells whether the residual really is affine in x (checked at a second point on a
+// sample of equations). Without kinematic residuals the Jacobian of each log interval is
+// computed once and the equations' rows are their kernel-weighted sums (exact when affine), so
+// overlapping windows (small strides) cost no more autodiff than disjoint ones.
 struct Regressor {
   int m = 0, p = 0;
   std::vector<double> A;  // per equation m × p, row-major
@@ -224,6 +249,50 @@ Regressor ComputeRegressor(const std::vector<EquationSample>& eq, const Equation
   const std::size_t m = static_cast<std::size_t>(reg.m), p = static_cast<std::size_t>(reg.p);
   reg.A.assign(eq.size() * m * p, 0.0);
   reg.c.assign(eq.size() * m, 0.0);
+  tbb::task_arena arena(std::max(1, threads));
+  if (!ctx.kinematics) {
+    const EquationData& data = *ctx.data;
+    const std::size_t n = data.intervals.size();
+    std::vector<char> used(n, 0);
+    for (const EquationSample& e : eq) {
+      for (int j = 0; j < e.count; ++j) used[e.first + static_cast<std::size_t>(j)] = 1;
+    }
+    std::vector<double> phi(n * 4 * p, 0.0), phi0(n * 4, 0.0);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
+        double r[4];
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          if (!used[i]) continue;
+          ceres::DynamicAutoDiffCostFunction<IntervalFunctor, 4> cost(
+              new IntervalFunctor{&data.intervals[i], &ctx});
+          cost.AddParameterBlock(reg.p);
+          cost.SetNumResiduals(4);
+          const double* params[1] = {x0.data()};
+          double* jac[1] = {phi.data() + i * 4 * p};
+          cost.Evaluate(params, r, jac);
+          for (std::size_t c = 0; c < 4; ++c) {
+            double ax = 0.0;
+            for (std::size_t j = 0; j < p; ++j) ax += phi[(i * 4 + c) * p + j] * x0[j];
+            phi0[i * 4 + c] = r[c] - ax;
+          }
+        }
+      });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eq.size(), 64), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t k = range.begin(); k < range.end(); ++k) {
+          const EquationSample& e = eq[k];
+          double* A = reg.A.data() + k * 4 * p;
+          double* c = reg.c.data() + k * 4;
+          for (int j = 0; j < e.count; ++j) {
+            const double w = data.weights[e.weight_offset + static_cast<std::size_t>(j)];
+            const std::size_t i = e.first + static_cast<std::size_t>(j);
+            for (std::size_t a = 0; a < 4 * p; ++a) A[a] += w * phi[i * 4 * p + a];
+            for (std::size_t a = 0; a < 4; ++a) c[a] += w * phi0[i * 4 + a];
+          }
+          for (int a = 0; a < 4; ++a) c[a] -= e.tau[a];
+        }
+      });
+    });
+  } else {
   auto work = [&](std::size_t begin, std::size_t end) {
     std::unique_ptr<ceres::CostFunction> cost;
     std::vector<double> r(m);
@@ -239,11 +308,11 @@ Regressor ComputeRegressor(const std::vector<EquationSample>& eq, const Equation
       }
     }
   };
-  tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eq.size(), 64),
                       [&](const tbb::blocked_range<std::size_t>& range) { work(range.begin(), range.end()); });
   });
+  }
   // Affine check at x1 on up to 16 equations.
   std::vector<double> x1(p);
   for (std::size_t j = 0; j < p; ++j) {
@@ -592,6 +661,7 @@ IdentificationResult Identify(const IdentificationLog& log,
   ctx1.free = requested;
   ctx1.scale = scale;
   ctx1.data = &result.equations.data;
+  ctx1.coulomb_velocity = options.coulomb_velocity;
   ctx1.kinematics = kinematics;
   {
     std::array<double, 7> ss{};
@@ -678,8 +748,20 @@ IdentificationResult Identify(const IdentificationLog& log,
         BuildEquationSamples(noisy, options.differentiator, options.coulomb_velocity);
     EquationContext ctxn = ctx1;
     ctxn.data = &perturbed.data;
-    EquationProblem pn(perturbed.data.equations, ctxn, nullptr, pass1.values(), lower, LossSpec{});
-    EvaluateDense(pn.problem(), options.threads, &noise_jacobian, nullptr);
+    if (full.affine && perturbed.data.equations.size() == eq.size()) {
+      ctxn.weight.fill(1.0);
+      const Regressor rn = ComputeRegressor(perturbed.data.equations, ctxn, pass1.values(), options.threads);
+      noise_jacobian.resize(static_cast<Eigen::Index>(eq.size()) * m, p);
+      for (Eigen::Index row = 0; row < noise_jacobian.rows(); ++row) {
+        const double w = ctx1.weight[static_cast<std::size_t>(row % m)];
+        for (int j = 0; j < p; ++j) {
+          noise_jacobian(row, j) = w * rn.A[static_cast<std::size_t>(row) * static_cast<std::size_t>(p) + static_cast<std::size_t>(j)];
+        }
+      }
+    } else {
+      EquationProblem pn(perturbed.data.equations, ctxn, nullptr, pass1.values(), lower, LossSpec{});
+      EvaluateDense(pn.problem(), options.threads, &noise_jacobian, nullptr);
+    }
     if (noise_jacobian.rows() == J.rows()) {
       for (Eigen::Index row = 0; row < noise_jacobian.rows(); ++row) {
         const std::size_t i = static_cast<std::size_t>(row % m);
@@ -780,6 +862,7 @@ IdentificationResult Identify(const IdentificationLog& log,
   EquationContext ctx2;
   ctx2.fixed = prior;
   ctx2.data = &result.equations.data;
+  ctx2.coulomb_velocity = options.coulomb_velocity;
   ctx2.kinematics = kinematics;
   for (int i = 0; i < 7; ++i) ctx2.weight[static_cast<std::size_t>(i)] = 1.0 / std::max(sigma[static_cast<std::size_t>(i)], 1e-300);
   std::vector<double> x2, lower2;

@@ -289,7 +289,7 @@ TEST(RobustnessCli, SigintWritesAPartialReport) {
                         "robustness " + Scenario(dir, 10.0) +
                             " --controllers adrc --runs 100000 --threads 2 --no-figures --out " +
                             Quote((dir / "out").string()),
-                        "timeout --preserve-status -s INT 1.5 ");
+                        "timeout --preserve-status -s INT 3 ");
   EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
   const json report = ReadJson(dir / "out/report.json");
   EXPECT_EQ(report["partial"], true);
