@@ -83,7 +83,9 @@ void BM_IdentificationEquationError60sEverySample(benchmark::State& state) {
   o.differentiator.stride = 1;
   Run(state, o, Log());
 }
-BENCHMARK(BM_IdentificationEquationError60sEverySample)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_IdentificationEquationError60sEverySample)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_IdentificationEquationError60sHuber(benchmark::State& state) {
   IdentificationOptions o;
@@ -97,7 +99,9 @@ void BM_IdentificationEquationError60sWithGeometry(benchmark::State& state) {
   o.parameters = ParseIdentificationParameterList("default,geometry");
   Run(state, o, Log());
 }
-BENCHMARK(BM_IdentificationEquationError60sWithGeometry)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_IdentificationEquationError60sWithGeometry)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_IdentificationParseCsv60s(benchmark::State& state) {
   for (auto _ : state) {
@@ -117,7 +121,10 @@ void BM_IdentificationOutputError10s(benchmark::State& state) {
   o.method = IdentificationMethod::kOutputError;
   Run(state, o, log);
 }
-BENCHMARK(BM_IdentificationOutputError10s)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_IdentificationOutputError10s)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 
 }  // namespace
 }  // namespace adrc

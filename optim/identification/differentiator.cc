@@ -93,8 +93,8 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
   }
   EquationSampleSet out;
   const int min_half = (options.order + 2) / 2;  // 2L + 1 ≥ order + 2
-  const int L = std::max(min_half, static_cast<int>(std::lround(
-                                       options.window / (2.0 * log.median_step))));
+  const int L =
+      std::max(min_half, static_cast<int>(std::lround(options.window / (2.0 * log.median_step))));
   out.half_width = L;
   out.stride = options.stride > 0 ? options.stride : 2 * L + 1;
   out.window_seconds = 2.0 * L * log.median_step;
@@ -119,15 +119,18 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
       s.accel = (x1.v - x0.v) / dt;
       s.platform_rate = (q[i + 1].head<3>() - q[i].head<3>()) / dt;
       s.trig = ComputeTrig(s.q);
+      for (int c = 0; c < 4; ++c) s.coulomb_sign[c] = std::tanh(s.v[c] / coulomb_velocity);
       interval_tau[i] = zoh ? x0.tau : Vec4<double>(0.5 * (x0.tau + x1.tau));
       interval_force[i] = zoh ? x0.force : Vec2<double>(0.5 * (x0.force + x1.force));
       const Vec2<double>& f = interval_force[i];
-      s.force_body << s.trig.cphi * f[0] + s.trig.sphi * f[1], -s.trig.sphi * f[0] + s.trig.cphi * f[1];
+      s.force_body << s.trig.cphi * f[0] + s.trig.sphi * f[1],
+          -s.trig.sphi * f[0] + s.trig.cphi * f[1];
     }
   }
 
   std::vector<double> times(static_cast<std::size_t>(n)), d(static_cast<std::size_t>(n)),
-      smooth(static_cast<std::size_t>(n));
+      smooth(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n));
+  bool have_cached = false;
   std::array<std::vector<double>, 7> noise;
   std::size_t longest = 0;
   for (std::size_t seg = 0; seg < log.segment_starts.size(); ++seg) {
@@ -140,7 +143,20 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
       for (int i = 0; i < n; ++i) {
         times[static_cast<std::size_t>(i)] = log.samples[first + static_cast<std::size_t>(i)].t;
       }
-      SavitzkyGolayWeights(times.data(), L, options.order, d.data(), smooth.data());
+      // The weights depend only on the time offsets: reuse them while the steps repeat.
+      bool same = have_cached;
+      for (int i = 0; i < n && same; ++i) {
+        same = std::abs((times[static_cast<std::size_t>(i)] - times[static_cast<std::size_t>(L)]) -
+                        offsets[static_cast<std::size_t>(i)]) <= 1e-9 * log.median_step;
+      }
+      if (!same) {
+        SavitzkyGolayWeights(times.data(), L, options.order, d.data(), smooth.data());
+        for (int i = 0; i < n; ++i) {
+          offsets[static_cast<std::size_t>(i)] =
+              times[static_cast<std::size_t>(i)] - times[static_cast<std::size_t>(L)];
+        }
+        have_cached = true;
+      }
       EquationSample s;
       s.t = log.samples[k].t;
       s.row = k;
@@ -151,7 +167,8 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
       for (int j = 0; j < n - 1; ++j) {
         const std::size_t a = first + static_cast<std::size_t>(j);
         cumulative += d[static_cast<std::size_t>(j)];
-        const double wj = -cumulative * (times[static_cast<std::size_t>(j + 1)] - times[static_cast<std::size_t>(j)]);
+        const double wj = -cumulative * (times[static_cast<std::size_t>(j + 1)] -
+                                         times[static_cast<std::size_t>(j)]);
         data.weights.push_back(wj);
         const IntervalSample& iv = data.intervals[a];
         s.q += wj * iv.q;
@@ -160,13 +177,15 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
         s.platform_rate += wj * iv.platform_rate;
         s.tau += wj * interval_tau[a];
         s.force += wj * interval_force[a];
-        for (int c = 0; c < 4; ++c) s.coulomb_basis[c] += wj * std::tanh(iv.v[c] / coulomb_velocity);
+        s.coulomb_basis += wj * iv.coulomb_sign;
       }
       {
         double gv = 0.0, gd = 0.0;
         for (int i = 0; i < n; ++i) {
-          const double wl = i > 0 ? data.weights[s.weight_offset + static_cast<std::size_t>(i - 1)] : 0.0;
-          const double wr = i < n - 1 ? data.weights[s.weight_offset + static_cast<std::size_t>(i)] : 0.0;
+          const double wl =
+              i > 0 ? data.weights[s.weight_offset + static_cast<std::size_t>(i - 1)] : 0.0;
+          const double wr =
+              i < n - 1 ? data.weights[s.weight_offset + static_cast<std::size_t>(i)] : 0.0;
           gv += 0.25 * (wl + wr) * (wl + wr);
           gd += d[static_cast<std::size_t>(i)] * d[static_cast<std::size_t>(i)];
         }
@@ -178,10 +197,10 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
   }
   if (data.equations.empty()) {
     throw InputError(log.source + ": too few samples: the differentiator window needs " +
-                     std::to_string(n) + " consecutive samples (" + FormatNumber(out.window_seconds) +
-                     " s at the median step " + FormatNumber(log.median_step) +
-                     " s) and the longest contiguous run has " + std::to_string(longest) +
-                     " (shorten --window or supply a longer log)");
+                     std::to_string(n) + " consecutive samples (" +
+                     FormatNumber(out.window_seconds) + " s at the median step " +
+                     FormatNumber(log.median_step) + " s) and the longest contiguous run has " +
+                     std::to_string(longest) + " (shorten --window or supply a longer log)");
   }
   // White measurement noise from second differences, robustly: Δ²x_k = x_{k+1} − 2x_k + x_{k−1}
   // has variance 6σ² for white noise and is O(ẍ Δt²) for the motion (at 1 kHz, far below any

@@ -51,13 +51,13 @@ enum class InputHold { kZeroOrderHold, kLinear };
 
 struct DifferentiatorOptions {
   double window = 0.1;  ///< window length [s]: L = round(window / (2 × median step))
-  int order = 2;         ///< polynomial degree n (1 … 4)
-  int stride = 0;        ///< samples between equations; 0 = the window length (disjoint windows)
+  int order = 2;        ///< polynomial degree n (1 … 4)
+  int stride = 0;       ///< samples between equations; 0 = the window length (disjoint windows)
   InputHold hold = InputHold::kZeroOrderHold;
 };
 
 struct EquationSampleSet {
-  EquationData data;  ///< intervals, weights and the equations
+  EquationData data;   ///< intervals, weights and the equations
   int half_width = 0;  ///< L
   int stride = 0;
   double window_seconds = 0.0;  ///< (2L) × median step

@@ -67,7 +67,7 @@ ExcitationReference EvaluateExcitation(const ExcitationTrajectory& tr, const Mod
   double e = 1.0, de = 0.0, dde = 0.0;
   if (envelope) Envelope(tr, t, &e, &de, &dde);
   const double omega = kTwoPi / tr.period;
-  double vel[2] = {0, 0}, acc[2] = {0, 0};  // V, ω
+  double vel[2] = {0, 0}, acc[2] = {0, 0};                      // V, ω
   double pos[2] = {0, 0}, rate[2] = {0, 0}, accel[2] = {0, 0};  // θ1, θ2
   for (int c = 0; c < 4; ++c) {
     const FourierChannel& ch = tr.channel[static_cast<std::size_t>(c)];
@@ -75,7 +75,8 @@ ExcitationReference EvaluateExcitation(const ExcitationTrajectory& tr, const Mod
     for (int k = 1; k <= tr.harmonics && k <= static_cast<int>(ch.a.size()); ++k) {
       const double w = k * omega;
       const double s = std::sin(w * t), co = std::cos(w * t);
-      const double a = ch.a[static_cast<std::size_t>(k - 1)], b = ch.b[static_cast<std::size_t>(k - 1)];
+      const double a = ch.a[static_cast<std::size_t>(k - 1)],
+                   b = ch.b[static_cast<std::size_t>(k - 1)];
       f += a * s + b * co;
       df += w * (a * co - b * s);
       g += (a * s - b * co) / w;
@@ -127,7 +128,8 @@ Eigen::MatrixXd RegressorT(const std::vector<EquationSample>& points, const Mode
                                             Vec4<double>::Zero(), Vec2<double>::Zero(), 0.01);
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < np; ++j) {
-        W(static_cast<Eigen::Index>(4 * m) + i, j) = r[i].v[j] / row_scale[static_cast<std::size_t>(i)];
+        W(static_cast<Eigen::Index>(4 * m) + i, j) =
+            r[i].v[j] / row_scale[static_cast<std::size_t>(i)];
       }
     }
   }
@@ -185,9 +187,7 @@ DesignPoints SamplePeriod(const ExcitationTrajectory& tr, const ModelParams& nom
   return out;
 }
 
-std::array<double, 4> RowScale(const ExcitationLimits& limits) {
-  return limits.max_torque;
-}
+std::array<double, 4> RowScale(const ExcitationLimits& limits) { return limits.max_torque; }
 
 // Packing of the design vector: channel-major, a then b.
 void Unpack(const std::vector<double>& x, const std::array<bool, 4>& enabled,
@@ -239,7 +239,8 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
   }
   if (o.budget < 1) throw InputError("--budget must be >= 1");
   if (o.points < 10) throw InputError("the design needs at least 10 points per period");
-  const std::vector<int> params = o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;
+  const std::vector<int> params =
+      o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;
 
   ExcitationDesign design;
   ExcitationTrajectory tr;
@@ -293,10 +294,12 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
     for (int col : ia.base) design_params.push_back(params[static_cast<std::size_t>(col)]);
     for (int col : ia.dependent) {
       design.inseparable_parameters.emplace_back(
-          kIdentificationParameterNames[static_cast<std::size_t>(params[static_cast<std::size_t>(col)])]);
+          kIdentificationParameterNames[static_cast<std::size_t>(
+              params[static_cast<std::size_t>(col)])]);
     }
     for (int idx : design_params) {
-      design.design_parameters.emplace_back(kIdentificationParameterNames[static_cast<std::size_t>(idx)]);
+      design.design_parameters.emplace_back(
+          kIdentificationParameterNames[static_cast<std::size_t>(idx)]);
     }
   }
   if (design_params.empty()) throw InputError("no parameter can be excited with these channels");
@@ -334,7 +337,8 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
     opt.set_maxeval(per_start);
     opt.set_xtol_rel(1e-6);
     std::vector<double> step(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) step[static_cast<std::size_t>(i)] = 0.1 * hi[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      step[static_cast<std::size_t>(i)] = 0.1 * hi[static_cast<std::size_t>(i)];
     opt.set_initial_step(step);
     double f = f0;
     try {
@@ -354,7 +358,8 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
   design.evaluations = evaluations;
   Unpack(best_x, o.enabled, &tr);
   design.trajectory = tr;
-  const ExcitationQuality q = EvaluateExcitationQuality(tr, nominal, limits, design_params, o.points);
+  const ExcitationQuality q =
+      EvaluateExcitationQuality(tr, nominal, limits, design_params, o.points);
   design.condition_number = q.condition_number;
   design.max_violation = q.max_violation;
   design.initial_condition_number = std::pow(10.0, std::min(best_initial, 300.0));
@@ -382,7 +387,8 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
   };
   const double kp = natural_frequency * natural_frequency, kd = 2.0 * natural_frequency;
   std::array<double, 4> tau_max;
-  for (int i = 0; i < 4; ++i) tau_max[static_cast<std::size_t>(i)] = 1.5 * limits.max_torque[static_cast<std::size_t>(i)];
+  for (int i = 0; i < 4; ++i)
+    tau_max[static_cast<std::size_t>(i)] = 1.5 * limits.max_torque[static_cast<std::size_t>(i)];
 
   PlantState x;
   x.q << 0.0, 0.0, 0.0, trajectory.channel[kExciteTheta1].center,
@@ -404,9 +410,11 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
     if (noise.enabled) {
       const auto base = static_cast<std::uint64_t>(k) * 9;
       for (int j = 0; j < 5; ++j)
-        s.q[j] += noise.q_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + static_cast<std::uint64_t>(j));
+        s.q[j] += noise.q_sigma[static_cast<std::size_t>(j)] *
+                  CounterNormal(noise_key, base + static_cast<std::uint64_t>(j));
       for (int j = 0; j < 4; ++j)
-        s.v[j] += noise.v_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + 5 + static_cast<std::uint64_t>(j));
+        s.v[j] += noise.v_sigma[static_cast<std::size_t>(j)] *
+                  CounterNormal(noise_key, base + 5 + static_cast<std::uint64_t>(j));
     }
     const ExcitationReference ref = EvaluateExcitation(trajectory, scenario.nominal, t);
     const Eigen::Vector4d ev = ref.v - s.v;
@@ -438,7 +446,8 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
                                " s (lower the limits or the disturbance)");
     }
   }
-  for (int i = 0; i < 4; ++i) st.rms_tracking_error[i] = std::sqrt(sq[i] / static_cast<double>(steps));
+  for (int i = 0; i < 4; ++i)
+    st.rms_tracking_error[i] = std::sqrt(sq[i] / static_cast<double>(steps));
   return log;
 }
 

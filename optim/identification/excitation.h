@@ -49,7 +49,12 @@ struct FourierChannel {
   std::vector<double> b;  ///< cosine coefficients, size N
 };
 
-enum ExcitationChannel { kExciteSpeed = 0, kExciteYawRate = 1, kExciteTheta1 = 2, kExciteTheta2 = 3 };
+enum ExcitationChannel {
+  kExciteSpeed = 0,
+  kExciteYawRate = 1,
+  kExciteTheta1 = 2,
+  kExciteTheta2 = 3
+};
 inline constexpr const char* kExcitationChannelNames[4] = {"V", "omega", "theta1", "theta2"};
 
 struct ExcitationTrajectory {
@@ -62,7 +67,7 @@ struct ExcitationTrajectory {
 
 /// Reference motion at time t.
 struct ExcitationReference {
-  Eigen::Vector4d v = Eigen::Vector4d::Zero();     ///< [θ̇_l, θ̇_r, θ̇1, θ̇2]
+  Eigen::Vector4d v = Eigen::Vector4d::Zero();  ///< [θ̇_l, θ̇_r, θ̇1, θ̇2]
   Eigen::Vector4d vdot = Eigen::Vector4d::Zero();
   double theta1 = 0.0, theta2 = 0.0;
   double speed = 0.0, yaw_rate = 0.0;  ///< V, ω
@@ -70,16 +75,15 @@ struct ExcitationReference {
 
 /// `envelope` false evaluates the steady periodic part (e ≡ 1).
 ExcitationReference EvaluateExcitation(const ExcitationTrajectory& trajectory,
-                                       const ModelParams& nominal, double t,
-                                       bool envelope = true);
+                                       const ModelParams& nominal, double t, bool envelope = true);
 
 struct ExcitationLimits {
-  double max_speed = 0.4;        ///< |V| [m/s]
-  double max_yaw_rate = 1.2;     ///< |ω| [rad/s]
-  double max_joint_rate = 1.5;   ///< |θ̇1|, |θ̇2| [rad/s]
-  double theta1_range = 1.5;     ///< |θ1 − c1| [rad]
-  double theta2_min = -0.35;     ///< [rad]
-  double theta2_max = 1.2;       ///< [rad]
+  double max_speed = 0.4;                                    ///< |V| [m/s]
+  double max_yaw_rate = 1.2;                                 ///< |ω| [rad/s]
+  double max_joint_rate = 1.5;                               ///< |θ̇1|, |θ̇2| [rad/s]
+  double theta1_range = 1.5;                                 ///< |θ1 − c1| [rad]
+  double theta2_min = -0.35;                                 ///< [rad]
+  double theta2_max = 1.2;                                   ///< [rad]
   std::array<double, 4> max_torque = {6.0, 6.0, 6.0, 14.0};  ///< nominal |τ_i| [N·m]
 };
 
@@ -90,7 +94,7 @@ struct ExcitationDesignOptions {
   double ramp = 1.0;
   int budget = 1500;  ///< objective evaluations in total
   int starts = 3;
-  int points = 200;   ///< M
+  int points = 200;  ///< M
   std::uint64_t seed = 1;
   std::vector<int> parameters;  ///< design set; empty = the default identification set
   /// Channels to excite (false: held at zero / the centre). All true by default.
@@ -104,7 +108,7 @@ struct ExcitationDesign {
   double max_violation = 0.0;             ///< largest relative limit excess (0: feasible)
   int evaluations = 0;
   std::string nlopt_result;
-  std::vector<std::string> design_parameters;    ///< separable set used in κ
+  std::vector<std::string> design_parameters;       ///< separable set used in κ
   std::vector<std::string> inseparable_parameters;  ///< left out of κ (dependent for any design)
 };
 

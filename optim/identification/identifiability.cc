@@ -15,7 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Eigen::MatrixXd Columns(const Eigen::MatrixXd& J, const std::vector<int>& cols) {
   Eigen::MatrixXd out(J.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t i = 0; i < cols.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = J.col(cols[i]);
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    out.col(static_cast<Eigen::Index>(i)) = J.col(cols[i]);
   return out;
 }
 
@@ -138,16 +139,14 @@ IdentifiabilityAnalysis AnalyzeIdentifiability(const Eigen::MatrixXd& J, double 
     if (noise == nullptr) break;
     // Generalized eigenproblem N_BᵀN_B u = λ J_BᵀJ_B u via R (J_B = QR): C = R⁻ᵀ N_BᵀN_B R⁻¹.
     const Eigen::MatrixXd R = TriangularFactor(JB);
-    const Eigen::MatrixXd NR =
-        R.transpose().triangularView<Eigen::Lower>().solve(
-            (Columns(*noise, base).transpose() * Columns(*noise, base)).eval());
+    const Eigen::MatrixXd NR = R.transpose().triangularView<Eigen::Lower>().solve(
+        (Columns(*noise, base).transpose() * Columns(*noise, base)).eval());
     const Eigen::MatrixXd C = R.transpose().triangularView<Eigen::Lower>().solve(NR.transpose());
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (C + C.transpose()));
     const Eigen::Index last = eig.eigenvalues().size() - 1;
     if (!(eig.eigenvalues()[last] > options.max_noise_fraction)) break;
     // The direction in parameter space x = R⁻¹ u; its largest contribution ‖J_j‖ |x_j|.
-    const Eigen::VectorXd x =
-        R.triangularView<Eigen::Upper>().solve(eig.eigenvectors().col(last));
+    const Eigen::VectorXd x = R.triangularView<Eigen::Upper>().solve(eig.eigenvectors().col(last));
     Eigen::Index culprit = 0;
     double largest = -1.0;
     for (Eigen::Index j = 0; j < x.size(); ++j) {
@@ -157,7 +156,8 @@ IdentifiabilityAnalysis AnalyzeIdentifiability(const Eigen::MatrixXd& J, double 
         culprit = j;
       }
     }
-    dependent.emplace_back(base[static_cast<std::size_t>(culprit)], DependenceKind::kNoiseDominated);
+    dependent.emplace_back(base[static_cast<std::size_t>(culprit)],
+                           DependenceKind::kNoiseDominated);
     base.erase(base.begin() + culprit);
   }
   std::sort(base.begin(), base.end());

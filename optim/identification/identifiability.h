@@ -38,7 +38,7 @@
 namespace adrc {
 
 enum class DependenceKind {
-  kNotExcited,   ///< the column is (numerically) zero
+  kNotExcited,         ///< the column is (numerically) zero
   kLinearlyDependent,  ///< beyond the numerical rank of J
   kPoorlyExcited,      ///< standard deviation above the threshold
   kNoiseDominated,     ///< regressor dominated by measurement noise (errors in variables)
@@ -52,14 +52,14 @@ struct IdentifiabilityOptions {
 };
 
 struct IdentifiabilityAnalysis {
-  std::vector<int> base;       ///< columns of J, in column order
-  std::vector<int> dependent;  ///< columns of J, in column order
-  std::vector<DependenceKind> dependence;  ///< per dependent column
+  std::vector<int> base;                     ///< columns of J, in column order
+  std::vector<int> dependent;                ///< columns of J, in column order
+  std::vector<DependenceKind> dependence;    ///< per dependent column
   std::vector<double> dependent_scaled_std;  ///< std it would have in B (∞ if not excited)
-  Eigen::MatrixXd beta;  ///< |B| × |D|, scaled units: J_D ≈ J_B β
+  Eigen::MatrixXd beta;                      ///< |B| × |D|, scaled units: J_D ≈ J_B β
   int numerical_rank = 0;
-  double condition_all = 0.0;   ///< κ of all columns, equilibrated (∞ if rank deficient)
-  double condition_base = 0.0;  ///< κ of the base columns, equilibrated
+  double condition_all = 0.0;           ///< κ of all columns, equilibrated (∞ if rank deficient)
+  double condition_base = 0.0;          ///< κ of the base columns, equilibrated
   std::vector<double> singular_values;  ///< of the equilibrated J (all columns), descending
   /// λ(e_j) per column of J (0 without a noise Jacobian): the errors-in-variables attenuation
   /// of parameter j's estimate towards zero if it were identified alone.

@@ -39,30 +39,31 @@ namespace adrc {
 
 /// One log interval [t_i, t_{i+1}] as the equation-error residual uses it (midpoint values).
 struct IntervalSample {
-  ConfigurationTrig<double> trig;                 ///< of q_mid
-  Vec5<double> q = Vec5<double>::Zero();          ///< (q_i + q_{i+1}) / 2, angles unwrapped
-  Vec4<double> v = Vec4<double>::Zero();          ///< (v_i + v_{i+1}) / 2
-  Vec4<double> accel = Vec4<double>::Zero();      ///< (v_{i+1} − v_i) / (t_{i+1} − t_i)
-  Vec2<double> force_body = Vec2<double>::Zero(); ///< F on the interval in the platform frame
+  ConfigurationTrig<double> trig;                  ///< of q_mid
+  Vec5<double> q = Vec5<double>::Zero();           ///< (q_i + q_{i+1}) / 2, angles unwrapped
+  Vec4<double> v = Vec4<double>::Zero();           ///< (v_i + v_{i+1}) / 2
+  Vec4<double> accel = Vec4<double>::Zero();       ///< (v_{i+1} − v_i) / (t_{i+1} − t_i)
+  Vec2<double> force_body = Vec2<double>::Zero();  ///< F on the interval in the platform frame
   Eigen::Vector3d platform_rate = Eigen::Vector3d::Zero();  ///< Δ(x_c, y_c, φ) / Δt
+  Vec4<double> coulomb_sign = Vec4<double>::Zero();         ///< tanh(v / v_ε)
 };
 
 /// One equation of the equation-error problem (built by BuildEquationSamples): the dynamics
 /// filtered by the kernel weights w_j over the intervals [first, first + count).
 struct EquationSample {
-  double t = 0.0;        ///< centre time [s]
-  std::size_t row = 0;   ///< log sample index of the centre
-  std::size_t first = 0; ///< first interval (index into the interval table)
-  int count = 0;         ///< number of intervals
+  double t = 0.0;                 ///< centre time [s]
+  std::size_t row = 0;            ///< log sample index of the centre
+  std::size_t first = 0;          ///< first interval (index into the interval table)
+  int count = 0;                  ///< number of intervals
   std::size_t weight_offset = 0;  ///< offset of w_first … into the weight table
   // Kernel averages (Σ_j w_j x_j): the measured side and the values for reports.
-  Vec5<double> q = Vec5<double>::Zero();     ///< q̄
-  Vec4<double> v = Vec4<double>::Zero();     ///< v̄
-  Vec4<double> vdot = Vec4<double>::Zero();  ///< v̇ estimate (Savitzky–Golay)
+  Vec5<double> q = Vec5<double>::Zero();                    ///< q̄
+  Vec4<double> v = Vec4<double>::Zero();                    ///< v̄
+  Vec4<double> vdot = Vec4<double>::Zero();                 ///< v̇ estimate (Savitzky–Golay)
   Eigen::Vector3d platform_rate = Eigen::Vector3d::Zero();  ///< (ẋ_c, ẏ_c, φ̇) estimate
-  Vec4<double> tau = Vec4<double>::Zero();   ///< τ̄
-  Vec2<double> force = Vec2<double>::Zero(); ///< F̄ (world frame)
-  Vec4<double> coulomb_basis = Vec4<double>::Zero();  ///< Σ_j w_j tanh(v_j / v_ε)
+  Vec4<double> tau = Vec4<double>::Zero();                  ///< τ̄
+  Vec2<double> force = Vec2<double>::Zero();                ///< F̄ (world frame)
+  Vec4<double> coulomb_basis = Vec4<double>::Zero();        ///< Σ_j w_j tanh(v_j / v_ε)
 };
 
 /// The interval and weight tables the equations point into.
@@ -75,7 +76,7 @@ struct EquationData {
 /// sin/cos of a data configuration, as scalars of type T (no Jet trigonometry needed).
 template <typename T>
 ConfigurationTrig<T> CastTrig(const ConfigurationTrig<double>& d) {
-  return ConfigurationTrig<T>{T(d.cphi), T(d.sphi), T(d.c1), T(d.s1),
+  return ConfigurationTrig<T>{T(d.cphi), T(d.sphi), T(d.c1),   T(d.s1),
                               T(d.c2),   T(d.s2),   T(d.cpsi), T(d.spsi)};
 }
 
@@ -90,8 +91,8 @@ Vec4<T> IntervalModelTorque(const IdentifiedParameters<T>& p, const IntervalSamp
   return dyn.mass * s.accel.template cast<T>() + dyn.bias - force_torque;
 }
 
-/// The model-predicted filtered torque Σ_j w_j (Mr a_j + h_j − J_aᵀF_j) + F_c ⊙ Σ_j w_j tanh(v_j/v_ε)
-/// of equation `e` (what τ̄ should be).
+/// The model-predicted filtered torque Σ_j w_j (Mr a_j + h_j − J_aᵀF_j) + F_c ⊙ Σ_j w_j
+/// tanh(v_j/v_ε) of equation `e` (what τ̄ should be).
 template <typename T>
 Vec4<T> PredictedTorque(const IdentifiedParameters<T>& p, const EquationData& data,
                         const EquationSample& e) {
@@ -100,7 +101,8 @@ Vec4<T> PredictedTorque(const IdentifiedParameters<T>& p, const EquationData& da
     const double w = data.weights[e.weight_offset + static_cast<std::size_t>(j)];
     sum += T(w) * IntervalModelTorque(p, data.intervals[e.first + static_cast<std::size_t>(j)]);
   }
-  for (int i = 0; i < 4; ++i) sum[i] += p.coulomb[static_cast<std::size_t>(i)] * T(e.coulomb_basis[i]);
+  for (int i = 0; i < 4; ++i)
+    sum[i] += p.coulomb[static_cast<std::size_t>(i)] * T(e.coulomb_basis[i]);
   return sum;
 }
 
@@ -175,8 +177,8 @@ ReducedState<T> ReducedDerivative(const IdentifiedParameters<T>& p, const Reduce
   const Vec2<T> force_body(trig.cphi * force[0] + trig.sphi * force[1],
                            -trig.sphi * force[0] + trig.cphi * force[1]);
   Vec4<T> force_torque;
-  const ReducedDynamics<T> dyn = ComputeReducedDynamics(p.model, trig, v, &force_body,
-                                                        &force_torque);
+  const ReducedDynamics<T> dyn =
+      ComputeReducedDynamics(p.model, trig, v, &force_body, &force_torque);
   Vec4<T> rhs = tau + force_torque - dyn.bias;
   for (int i = 0; i < 4; ++i) {
     rhs[i] -= p.coulomb[static_cast<std::size_t>(i)] * tanh(v[i] / T(coulomb_velocity));

@@ -24,8 +24,7 @@ std::vector<std::string> GroupMembers(std::string_view name) {
   if (name == "coulomb") return {"coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
   if (name == "geometry") return {"l2", "r", "b", "d"};
   if (name == "default") {
-    return {"m0", "m1", "m2", "J0", "J1", "J2", "viscous_l", "viscous_r", "viscous_1",
-            "viscous_2"};
+    return {"m0", "m1", "m2", "J0", "J1", "J2", "viscous_l", "viscous_r", "viscous_1", "viscous_2"};
   }
   if (name == "all") {
     std::vector<std::string> all;
@@ -76,7 +75,8 @@ std::vector<int> ParseIdentificationParameterList(const std::string& list) {
       }
       members = {item};
     }
-    for (const std::string& m : members) chosen[static_cast<std::size_t>(IdentificationParameterIndex(m))] = 1;
+    for (const std::string& m : members)
+      chosen[static_cast<std::size_t>(IdentificationParameterIndex(m))] = 1;
     any = true;
   }
   if (!any) throw InputError("--params: empty parameter list");

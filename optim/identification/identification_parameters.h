@@ -24,16 +24,16 @@ inline constexpr int kGravityIndex = 11;
 
 inline constexpr std::array<std::string_view, kNumIdentificationParameters>
     kIdentificationParameterNames = {
-        "m0", "m1", "m2", "l1", "l2",        "J0",        "J1",        "J2",        "r",
-        "b",  "d",  "g",  "viscous_l",       "viscous_r", "viscous_1", "viscous_2", "coulomb_l",
-        "coulomb_r",      "coulomb_1",       "coulomb_2"};
+        "m0",        "m1",        "m2",        "l1",        "l2",        "J0",        "J1",
+        "J2",        "r",         "b",         "d",         "g",         "viscous_l", "viscous_r",
+        "viscous_1", "viscous_2", "coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
 
 /// Units of each parameter, in index order (for reports).
 inline constexpr std::array<std::string_view, kNumIdentificationParameters>
-    kIdentificationParameterUnits = {
-        "kg",        "kg",        "kg",        "m",         "m",     "kg m^2", "kg m^2",
-        "kg m^2",    "m",         "m",         "m",         "m/s^2", "N m s/rad", "N m s/rad",
-        "N m s/rad", "N m s/rad", "N m",       "N m",       "N m",   "N m"};
+    kIdentificationParameterUnits = {"kg",        "kg",     "kg",        "m",         "m",
+                                     "kg m^2",    "kg m^2", "kg m^2",    "m",         "m",
+                                     "m",         "m/s^2",  "N m s/rad", "N m s/rad", "N m s/rad",
+                                     "N m s/rad", "N m",    "N m",       "N m",       "N m"};
 
 template <typename T>
 struct IdentifiedParameters {
@@ -78,8 +78,6 @@ inline bool IsKinematicParameter(int index) { return index == 8 || index == 9 ||
 
 /// True for parameters that must stay > 0 (masses, lengths, inertias, r, b, d); viscous and
 /// Coulomb coefficients must be ≥ 0 and l1 ≥ 0.
-inline bool IsStrictlyPositiveParameter(int index) {
-  return index <= 10 && index != 3;
-}
+inline bool IsStrictlyPositiveParameter(int index) { return index <= 10 && index != 3; }
 
 }  // namespace adrc

@@ -20,7 +20,6 @@
 
 namespace adrc {
 
-
 const char* IdentificationMethodName(IdentificationMethod method) {
   return method == IdentificationMethod::kEquationError ? "equation-error" : "output-error";
 }
@@ -51,8 +50,9 @@ LossSpec ParseLossSpec(const std::string& text) {
   if (text == "none") return spec;
   const std::size_t colon = text.find(':');
   const std::string kind = text.substr(0, colon);
-  const char* forms = "; allowed: none, huber:K, cauchy:K (K > 0, in units of the whitened "
-                      "residual, e.g. huber:1.5)";
+  const char* forms =
+      "; allowed: none, huber:K, cauchy:K (K > 0, in units of the whitened "
+      "residual, e.g. huber:1.5)";
   if (kind == "huber") {
     spec.kind = LossKind::kHuber;
   } else if (kind == "cauchy") {
@@ -143,12 +143,15 @@ void EvaluateDense(ceres::Problem* problem, int threads, Eigen::MatrixXd* jacobi
   std::vector<double> r;
   ceres::CRSMatrix crs;
   problem->Evaluate(eo, &cost, &r, nullptr, jacobian != nullptr ? &crs : nullptr);
-  if (residuals != nullptr) *residuals = Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+  if (residuals != nullptr)
+    *residuals = Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
   if (jacobian != nullptr) {
     *jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
     for (int i = 0; i < crs.num_rows; ++i) {
-      for (int k = crs.rows[static_cast<std::size_t>(i)]; k < crs.rows[static_cast<std::size_t>(i) + 1]; ++k) {
-        (*jacobian)(i, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
+      for (int k = crs.rows[static_cast<std::size_t>(i)];
+           k < crs.rows[static_cast<std::size_t>(i) + 1]; ++k) {
+        (*jacobian)(i, crs.cols[static_cast<std::size_t>(k)]) =
+            crs.values[static_cast<std::size_t>(k)];
       }
     }
   }
@@ -201,7 +204,8 @@ struct EquationFunctor {
 };
 
 ceres::CostFunction* MakeAutodiffEquationCost(const EquationSample* s, const EquationContext* ctx) {
-  auto* cost = new ceres::DynamicAutoDiffCostFunction<EquationFunctor, 4>(new EquationFunctor{s, ctx});
+  auto* cost =
+      new ceres::DynamicAutoDiffCostFunction<EquationFunctor, 4>(new EquationFunctor{s, ctx});
   cost->AddParameterBlock(static_cast<int>(ctx->free.size()));
   cost->SetNumResiduals(ctx->components());
   return cost;
@@ -222,8 +226,7 @@ struct IntervalFunctor {
     }
     const Vec4<T> t = IntervalModelTorque(p, *sample);
     for (int i = 0; i < 4; ++i) {
-      r[i] = t[i] + p.coulomb[static_cast<std::size_t>(i)] *
-                        T(std::tanh(sample->v[i] / ctx->coulomb_velocity));
+      r[i] = t[i] + p.coulomb[static_cast<std::size_t>(i)] * T(sample->coulomb_sign[i]);
     }
     return true;
   }
@@ -259,64 +262,71 @@ Regressor ComputeRegressor(const std::vector<EquationSample>& eq, const Equation
     }
     std::vector<double> phi(n * 4 * p, 0.0), phi0(n * 4, 0.0);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-        double r[4];
-        for (std::size_t i = range.begin(); i < range.end(); ++i) {
-          if (!used[i]) continue;
-          ceres::DynamicAutoDiffCostFunction<IntervalFunctor, 4> cost(
-              new IntervalFunctor{&data.intervals[i], &ctx});
-          cost.AddParameterBlock(reg.p);
-          cost.SetNumResiduals(4);
-          const double* params[1] = {x0.data()};
-          double* jac[1] = {phi.data() + i * 4 * p};
-          cost.Evaluate(params, r, jac);
-          for (std::size_t c = 0; c < 4; ++c) {
-            double ax = 0.0;
-            for (std::size_t j = 0; j < p; ++j) ax += phi[(i * 4 + c) * p + j] * x0[j];
-            phi0[i * 4 + c] = r[c] - ax;
-          }
-        }
-      });
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eq.size(), 64), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t k = range.begin(); k < range.end(); ++k) {
-          const EquationSample& e = eq[k];
-          double* A = reg.A.data() + k * 4 * p;
-          double* c = reg.c.data() + k * 4;
-          for (int j = 0; j < e.count; ++j) {
-            const double w = data.weights[e.weight_offset + static_cast<std::size_t>(j)];
-            const std::size_t i = e.first + static_cast<std::size_t>(j);
-            for (std::size_t a = 0; a < 4 * p; ++a) A[a] += w * phi[i * 4 * p + a];
-            for (std::size_t a = 0; a < 4; ++a) c[a] += w * phi0[i * 4 + a];
-          }
-          for (int a = 0; a < 4; ++a) c[a] -= e.tau[a];
-        }
-      });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          double r[4];
+                          for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                            if (!used[i]) continue;
+                            ceres::DynamicAutoDiffCostFunction<IntervalFunctor, 4> cost(
+                                new IntervalFunctor{&data.intervals[i], &ctx});
+                            cost.AddParameterBlock(reg.p);
+                            cost.SetNumResiduals(4);
+                            const double* params[1] = {x0.data()};
+                            double* jac[1] = {phi.data() + i * 4 * p};
+                            cost.Evaluate(params, r, jac);
+                            for (std::size_t c = 0; c < 4; ++c) {
+                              double ax = 0.0;
+                              for (std::size_t j = 0; j < p; ++j)
+                                ax += phi[(i * 4 + c) * p + j] * x0[j];
+                              phi0[i * 4 + c] = r[c] - ax;
+                            }
+                          }
+                        });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eq.size(), 64),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t k = range.begin(); k < range.end(); ++k) {
+                            const EquationSample& e = eq[k];
+                            double* A = reg.A.data() + k * 4 * p;
+                            double* c = reg.c.data() + k * 4;
+                            for (int j = 0; j < e.count; ++j) {
+                              const double w =
+                                  data.weights[e.weight_offset + static_cast<std::size_t>(j)];
+                              const std::size_t i = e.first + static_cast<std::size_t>(j);
+                              for (std::size_t a = 0; a < 4 * p; ++a)
+                                A[a] += w * phi[i * 4 * p + a];
+                              for (std::size_t a = 0; a < 4; ++a) c[a] += w * phi0[i * 4 + a];
+                            }
+                            for (int a = 0; a < 4; ++a) c[a] -= e.tau[a];
+                          }
+                        });
     });
   } else {
-  auto work = [&](std::size_t begin, std::size_t end) {
-    std::unique_ptr<ceres::CostFunction> cost;
-    std::vector<double> r(m);
-    for (std::size_t k = begin; k < end; ++k) {
-      cost.reset(MakeAutodiffEquationCost(&eq[k], &ctx));
-      const double* params[1] = {x0.data()};
-      double* jac[1] = {reg.A.data() + k * m * p};
-      cost->Evaluate(params, r.data(), jac);
-      for (std::size_t i = 0; i < m; ++i) {
-        double ax = 0.0;
-        for (std::size_t j = 0; j < p; ++j) ax += reg.A[(k * m + i) * p + j] * x0[j];
-        reg.c[k * m + i] = r[i] - ax;
+    auto work = [&](std::size_t begin, std::size_t end) {
+      std::unique_ptr<ceres::CostFunction> cost;
+      std::vector<double> r(m);
+      for (std::size_t k = begin; k < end; ++k) {
+        cost.reset(MakeAutodiffEquationCost(&eq[k], &ctx));
+        const double* params[1] = {x0.data()};
+        double* jac[1] = {reg.A.data() + k * m * p};
+        cost->Evaluate(params, r.data(), jac);
+        for (std::size_t i = 0; i < m; ++i) {
+          double ax = 0.0;
+          for (std::size_t j = 0; j < p; ++j) ax += reg.A[(k * m + i) * p + j] * x0[j];
+          reg.c[k * m + i] = r[i] - ax;
+        }
       }
-    }
-  };
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, eq.size(), 64),
-                      [&](const tbb::blocked_range<std::size_t>& range) { work(range.begin(), range.end()); });
-  });
+    };
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, eq.size(), 64),
+          [&](const tbb::blocked_range<std::size_t>& range) { work(range.begin(), range.end()); });
+    });
   }
   // Affine check at x1 on up to 16 equations.
   std::vector<double> x1(p);
   for (std::size_t j = 0; j < p; ++j) {
-    x1[j] = x0[j] + 0.1 * (1.0 + std::abs(x0[j])) * ((j % 2) ? 1.0 : -1.0) * (1.0 + 0.07 * static_cast<double>(j));
+    x1[j] = x0[j] + 0.1 * (1.0 + std::abs(x0[j])) * ((j % 2) ? 1.0 : -1.0) *
+                        (1.0 + 0.07 * static_cast<double>(j));
   }
   reg.affine = true;
   const std::size_t checks = std::min<std::size_t>(16, eq.size());
@@ -581,14 +591,15 @@ IdentificationResult Identify(const IdentificationLog& log,
   result.equations = BuildEquationSamples(log, options.differentiator, options.coulomb_velocity);
   const std::vector<EquationSample>& eq = result.equations.data.equations;
   result.num_equations = eq.size();
-  const std::size_t needed = std::max<std::size_t>(10, static_cast<std::size_t>((5 * p + m - 1) / m));
+  const std::size_t needed =
+      std::max<std::size_t>(10, static_cast<std::size_t>((5 * p + m - 1) / m));
   if (eq.size() < needed) {
     throw InputError(log.source + ": too few samples: " + std::to_string(log.size()) +
                      " rows give " + std::to_string(eq.size()) + " equations (one every " +
                      std::to_string(result.equations.stride) + " samples, window " +
                      std::to_string(2 * result.equations.half_width + 1) +
-                     " samples); identifying " + std::to_string(p) +
-                     " parameters needs at least " + std::to_string(needed) +
+                     " samples); identifying " + std::to_string(p) + " parameters needs at least " +
+                     std::to_string(needed) +
                      " (supply a longer log, or a smaller --stride or --window)");
   }
   if (result.equations.stride < 2 * result.equations.half_width + 1) {
@@ -629,8 +640,10 @@ IdentificationResult Identify(const IdentificationLog& log,
       e.unit = units[i];
       e.rms_velocity = std::sqrt(acc[i].v2 / static_cast<double>(eq.size()));
       e.rms_acceleration = std::sqrt(acc[i].a2 / static_cast<double>(eq.size()));
-      e.moving = e.rms_velocity > std::max(1e-9, 5.0 * motion_noise[i] * result.equations.value_noise_gain) ||
-                 e.rms_acceleration > std::max(1e-9, 5.0 * motion_noise[i] * result.equations.derivative_noise_gain);
+      e.moving = e.rms_velocity >
+                     std::max(1e-9, 5.0 * motion_noise[i] * result.equations.value_noise_gain) ||
+                 e.rms_acceleration >
+                     std::max(1e-9, 5.0 * motion_noise[i] * result.equations.derivative_noise_gain);
       result.excitation.push_back(e);
     }
   }
@@ -667,27 +680,30 @@ IdentificationResult Identify(const IdentificationLog& log,
     std::array<double, 7> ss{};
     for (const EquationSample& s : eq) {
       for (int i = 0; i < 4; ++i) ss[static_cast<std::size_t>(i)] += s.tau[i] * s.tau[i];
-      for (int i = 0; i < 3; ++i) ss[static_cast<std::size_t>(4 + i)] += s.platform_rate[i] * s.platform_rate[i];
+      for (int i = 0; i < 3; ++i)
+        ss[static_cast<std::size_t>(4 + i)] += s.platform_rate[i] * s.platform_rate[i];
     }
     for (int i = 0; i < 7; ++i) {
-      const double rms = std::sqrt(ss[static_cast<std::size_t>(i)] / static_cast<double>(eq.size()));
+      const double rms =
+          std::sqrt(ss[static_cast<std::size_t>(i)] / static_cast<double>(eq.size()));
       ctx1.weight[static_cast<std::size_t>(i)] = rms > 0.0 ? 1.0 / rms : 1.0;
     }
   }
   std::vector<double> x0(static_cast<std::size_t>(p));
   for (int j = 0; j < p; ++j) {
-    x0[static_cast<std::size_t>(j)] = std::max(
-        lower[static_cast<std::size_t>(j)],
-        IdentificationParameterValue(prior, requested[static_cast<std::size_t>(j)]) / scale[static_cast<std::size_t>(j)]);
+    x0[static_cast<std::size_t>(j)] =
+        std::max(lower[static_cast<std::size_t>(j)],
+                 IdentificationParameterValue(prior, requested[static_cast<std::size_t>(j)]) /
+                     scale[static_cast<std::size_t>(j)]);
   }
   EquationContext ctx_unweighted = ctx1;
   ctx_unweighted.weight.fill(1.0);
   const Regressor full = ComputeRegressor(eq, ctx_unweighted, x0, options.threads);
   result.affine_regressor = full.affine;
   EquationProblem pass1(eq, ctx1, full.affine ? &full : nullptr, x0, lower, LossSpec{});
-  result.ceres.push_back(SolveProblem(pass1.problem(),
-                                      DefaultSolverOptions(options.max_iterations, options.threads),
-                                      "equation-error pass 1 (all requested parameters, unwhitened)", p));
+  result.ceres.push_back(
+      SolveProblem(pass1.problem(), DefaultSolverOptions(options.max_iterations, options.threads),
+                   "equation-error pass 1 (all requested parameters, unwhitened)", p));
 
   // Whitening from the pass-1 residuals.
   Eigen::MatrixXd J;
@@ -698,8 +714,9 @@ IdentificationResult Identify(const IdentificationLog& log,
     std::vector<std::vector<double>> comp(static_cast<std::size_t>(m));
     for (std::size_t k = 0; k < eq.size(); ++k) {
       for (int i = 0; i < m; ++i) {
-        comp[static_cast<std::size_t>(i)].push_back(r1[static_cast<Eigen::Index>(k * static_cast<std::size_t>(m)) + i] /
-                                                    ctx1.weight[static_cast<std::size_t>(i)]);
+        comp[static_cast<std::size_t>(i)].push_back(
+            r1[static_cast<Eigen::Index>(k * static_cast<std::size_t>(m)) + i] /
+            ctx1.weight[static_cast<std::size_t>(i)]);
       }
     }
     for (int i = 0; i < m; ++i) {
@@ -708,8 +725,8 @@ IdentificationResult Identify(const IdentificationLog& log,
       // Floors: relative (round-off of the measured quantity) and absolute (no torque is
       // measured better than 1e-6 N m, no rate better than 1e-9), so that exactly-fitting data
       // (noise-free, or a robot at rest) do not fake infinite information.
-      const double floor = std::max(1e-12 / ctx1.weight[static_cast<std::size_t>(i)],
-                                    i < 4 ? 1e-6 : 1e-9);
+      const double floor =
+          std::max(1e-12 / ctx1.weight[static_cast<std::size_t>(i)], i < 4 ? 1e-6 : 1e-9);
       if (!(s > floor)) s = std::max(Rms(c), floor);
       sigma[static_cast<std::size_t>(i)] = s;
     }
@@ -741,8 +758,10 @@ IdentificationResult Identify(const IdentificationLog& log,
     const std::uint64_t key = Mix64(0x6569762d6e6f6973ULL);  // "eiv-nois"
     std::uint64_t n = 0;
     for (LogSample& sample : noisy.samples) {
-      for (int a = 0; a < 3; ++a) sample.q[2 + a] += ns[static_cast<std::size_t>(a)] * CounterNormal(key, n++);
-      for (int i = 0; i < 4; ++i) sample.v[i] += ns[static_cast<std::size_t>(3 + i)] * CounterNormal(key, n++);
+      for (int a = 0; a < 3; ++a)
+        sample.q[2 + a] += ns[static_cast<std::size_t>(a)] * CounterNormal(key, n++);
+      for (int i = 0; i < 4; ++i)
+        sample.v[i] += ns[static_cast<std::size_t>(3 + i)] * CounterNormal(key, n++);
     }
     const EquationSampleSet perturbed =
         BuildEquationSamples(noisy, options.differentiator, options.coulomb_velocity);
@@ -750,16 +769,20 @@ IdentificationResult Identify(const IdentificationLog& log,
     ctxn.data = &perturbed.data;
     if (full.affine && perturbed.data.equations.size() == eq.size()) {
       ctxn.weight.fill(1.0);
-      const Regressor rn = ComputeRegressor(perturbed.data.equations, ctxn, pass1.values(), options.threads);
+      const Regressor rn =
+          ComputeRegressor(perturbed.data.equations, ctxn, pass1.values(), options.threads);
       noise_jacobian.resize(static_cast<Eigen::Index>(eq.size()) * m, p);
       for (Eigen::Index row = 0; row < noise_jacobian.rows(); ++row) {
         const double w = ctx1.weight[static_cast<std::size_t>(row % m)];
         for (int j = 0; j < p; ++j) {
-          noise_jacobian(row, j) = w * rn.A[static_cast<std::size_t>(row) * static_cast<std::size_t>(p) + static_cast<std::size_t>(j)];
+          noise_jacobian(row, j) =
+              w * rn.A[static_cast<std::size_t>(row) * static_cast<std::size_t>(p) +
+                       static_cast<std::size_t>(j)];
         }
       }
     } else {
-      EquationProblem pn(perturbed.data.equations, ctxn, nullptr, pass1.values(), lower, LossSpec{});
+      EquationProblem pn(perturbed.data.equations, ctxn, nullptr, pass1.values(), lower,
+                         LossSpec{});
       EvaluateDense(pn.problem(), options.threads, &noise_jacobian, nullptr);
     }
     if (noise_jacobian.rows() == J.rows()) {
@@ -774,9 +797,9 @@ IdentificationResult Identify(const IdentificationLog& log,
   }
 
   // Identifiability.
-  result.identifiability = AnalyzeIdentifiability(
-      J, sigma2_analysis, options.identifiability,
-      noise_jacobian.rows() == J.rows() ? &noise_jacobian : nullptr);
+  result.identifiability =
+      AnalyzeIdentifiability(J, sigma2_analysis, options.identifiability,
+                             noise_jacobian.rows() == J.rows() ? &noise_jacobian : nullptr);
   const IdentifiabilityAnalysis& ia = result.identifiability;
   const IdentifiedParameters<double> pass1_params = pass1.Parameters();
   for (int j = 0; j < p; ++j) {
@@ -810,7 +833,8 @@ IdentificationResult Identify(const IdentificationLog& log,
       case DependenceKind::kLinearlyDependent: {
         std::vector<std::string> partners;
         for (std::size_t b = 0; b < ia.base.size(); ++b) {
-          if (std::abs(ia.beta(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(k))) > 1e-3) {
+          if (std::abs(ia.beta(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(k))) >
+              1e-3) {
             partners.push_back(result.parameters[static_cast<std::size_t>(ia.base[b])].name);
           }
         }
@@ -843,9 +867,9 @@ IdentificationResult Identify(const IdentificationLog& log,
   }
   for (const MotionExcitation& e : result.excitation) {
     if (!e.moving) {
-      result.warnings.push_back("the log does not excite the " + e.name + " (rms " +
-                                FormatNumber(e.rms_velocity) + " " + e.unit + ", rms acceleration " +
-                                FormatNumber(e.rms_acceleration) + " " + e.unit + "/s)");
+      result.warnings.push_back(
+          "the log does not excite the " + e.name + " (rms " + FormatNumber(e.rms_velocity) + " " +
+          e.unit + ", rms acceleration " + FormatNumber(e.rms_acceleration) + " " + e.unit + "/s)");
     }
   }
   if (options.strict && !ia.dependent.empty()) {
@@ -864,7 +888,9 @@ IdentificationResult Identify(const IdentificationLog& log,
   ctx2.data = &result.equations.data;
   ctx2.coulomb_velocity = options.coulomb_velocity;
   ctx2.kinematics = kinematics;
-  for (int i = 0; i < 7; ++i) ctx2.weight[static_cast<std::size_t>(i)] = 1.0 / std::max(sigma[static_cast<std::size_t>(i)], 1e-300);
+  for (int i = 0; i < 7; ++i)
+    ctx2.weight[static_cast<std::size_t>(i)] =
+        1.0 / std::max(sigma[static_cast<std::size_t>(i)], 1e-300);
   std::vector<double> x2, lower2;
   for (int col : ia.base) {
     ctx2.free.push_back(requested[static_cast<std::size_t>(col)]);
@@ -884,11 +910,11 @@ IdentificationResult Identify(const IdentificationLog& log,
     subset = SubsetRegressor(full, ia.base, x_all);
   }
   EquationProblem pass2(eq, ctx2, full.affine ? &subset : nullptr, x2, lower2, options.loss);
-  result.ceres.push_back(SolveProblem(pass2.problem(),
-                                      DefaultSolverOptions(options.max_iterations, options.threads),
-                                      "equation-error pass 2 (identifiable parameters, whitened, loss " +
-                                          options.loss.ToString() + ")",
-                                      pb));
+  result.ceres.push_back(
+      SolveProblem(pass2.problem(), DefaultSolverOptions(options.max_iterations, options.threads),
+                   "equation-error pass 2 (identifiable parameters, whitened, loss " +
+                       options.loss.ToString() + ")",
+                   pb));
   result.estimate = pass2.Parameters();
   (void)pass1_params;
 
@@ -897,7 +923,8 @@ IdentificationResult Identify(const IdentificationLog& log,
   EvaluateDense(pass2.problem(), options.threads, nullptr, &r2);
   double num = 0.0, den = 0.0;
   for (std::size_t k = 0; k < eq.size(); ++k) {
-    const double s = r2.segment(static_cast<Eigen::Index>(k * static_cast<std::size_t>(m)), m).squaredNorm();
+    const double s =
+        r2.segment(static_cast<Eigen::Index>(k * static_cast<std::size_t>(m)), m).squaredNorm();
     double w = 1.0;
     if (pass2.loss() != nullptr) {
       double rho[3];
@@ -931,7 +958,8 @@ IdentificationResult Identify(const IdentificationLog& log,
     for (int a = 0; a < pb; ++a) {
       for (int b = 0; b < pb; ++b) {
         result.covariance(a, b) = result.residual_variance_factor * cov(a, b) *
-                                  ctx2.scale[static_cast<std::size_t>(a)] * ctx2.scale[static_cast<std::size_t>(b)];
+                                  ctx2.scale[static_cast<std::size_t>(a)] *
+                                  ctx2.scale[static_cast<std::size_t>(b)];
       }
     }
     result.correlation = Eigen::MatrixXd(pb, pb);
@@ -943,14 +971,17 @@ IdentificationResult Identify(const IdentificationLog& log,
     }
   }
   for (int b = 0; b < pb; ++b) {
-    ParameterEstimate& e = result.parameters[static_cast<std::size_t>(ia.base[static_cast<std::size_t>(b)])];
+    ParameterEstimate& e =
+        result.parameters[static_cast<std::size_t>(ia.base[static_cast<std::size_t>(b)])];
     e.estimate = IdentificationParameterValue(result.estimate, e.index);
     e.std = std::sqrt(std::max(0.0, result.covariance(b, b)));
-    e.at_bound = pass2.values()[static_cast<std::size_t>(b)] <= lower2[static_cast<std::size_t>(b)] * (1.0 + 1e-9) + 1e-15;
+    e.at_bound = pass2.values()[static_cast<std::size_t>(b)] <=
+                 lower2[static_cast<std::size_t>(b)] * (1.0 + 1e-9) + 1e-15;
     if (e.at_bound) {
-      result.warnings.push_back(e.name + " = " + FormatNumber(e.estimate) +
-                                " sits on its lower bound: the data push it below the physically "
-                                "allowed range (model error or outliers?); its std is not meaningful");
+      result.warnings.push_back(
+          e.name + " = " + FormatNumber(e.estimate) +
+          " sits on its lower bound (the unconstrained fit would go below it: the true "
+          "value is at or near the bound, or the model is wrong); its std is not meaningful");
     }
   }
 
@@ -1001,8 +1032,7 @@ IdentificationResult Identify(const IdentificationLog& log,
   if (options.method == IdentificationMethod::kOutputError) {
     identification_internal::RefineByOutputError(log, options, &result);
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result;
 }
 

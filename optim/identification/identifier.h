@@ -102,8 +102,8 @@ struct ParameterEstimate {
   double estimate = 0.0;
   double std = 0.0;  ///< NaN unless identified
   EstimateStatus status = EstimateStatus::kIdentified;
-  std::string reason;    ///< why not identifiable
-  bool at_bound = false; ///< the estimate sits on its lower bound
+  std::string reason;     ///< why not identifiable
+  bool at_bound = false;  ///< the estimate sits on its lower bound
 };
 
 struct CombinationTerm {
@@ -123,9 +123,9 @@ struct CoordinateFit {
   std::string name;
   std::string unit;
   std::size_t count = 0;
-  double rms = 0.0;       ///< RMS residual
-  double r2 = 0.0;        ///< 1 − SS_res / SS_tot of the measured quantity
-  double mean = 0.0;      ///< mean residual
+  double rms = 0.0;   ///< RMS residual
+  double r2 = 0.0;    ///< 1 − SS_res / SS_tot of the measured quantity
+  double mean = 0.0;  ///< mean residual
   double max_abs = 0.0;
   double whitening_std = 0.0;  ///< σ_i used to whiten
   double lag1_autocorrelation = 0.0;
@@ -142,10 +142,10 @@ struct MotionExcitation {
 
 struct IdentificationResult {
   IdentifiedParameters<double> prior;
-  IdentifiedParameters<double> estimate;  ///< dependent parameters at their prior values
+  IdentifiedParameters<double> estimate;      ///< dependent parameters at their prior values
   std::vector<ParameterEstimate> parameters;  ///< requested ones, index order
-  std::vector<int> identified;  ///< positions in `parameters` of the base set
-  Eigen::MatrixXd covariance;   ///< over `identified`, parameter units
+  std::vector<int> identified;                ///< positions in `parameters` of the base set
+  Eigen::MatrixXd covariance;                 ///< over `identified`, parameter units
   Eigen::MatrixXd covariance_iid_unscaled;  ///< (JᵀJ)⁻¹ before σ̂² (scaled units), for tests
   Eigen::MatrixXd correlation;
   std::vector<IdentifiedCombination> combinations;
@@ -157,7 +157,7 @@ struct IdentificationResult {
   /// The residual is affine in the free parameters (masses, inertias, friction): the
   /// regressor was computed once by autodiff and reused (else: autodiff at every iteration).
   bool affine_regressor = false;
-  std::vector<CoordinateFit> fit;    ///< τ_l, τ_r, τ_1, τ_2 (+ ẋ_c, ẏ_c, φ̇)
+  std::vector<CoordinateFit> fit;         ///< τ_l, τ_r, τ_1, τ_2 (+ ẋ_c, ẏ_c, φ̇)
   std::vector<CoordinateFit> output_fit;  ///< output error: φ, θ1, θ2, v (empty otherwise)
   std::vector<MotionExcitation> excitation;
   std::vector<CeresRunSummary> ceres;

@@ -226,7 +226,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
       for (int i = p; i < n; ++i) constant.push_back(i);
       problem.SetManifold(x.data(), new ceres::SubsetManifold(n, constant));
     }
-    for (int i = 0; i < p; ++i) problem.SetParameterLowerBound(x.data(), i, lower[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < p; ++i)
+      problem.SetParameterLowerBound(x.data(), i, lower[static_cast<std::size_t>(i)]);
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
     num_residuals = 0;
     for (std::size_t s = 0; s < segments.size(); ++s) {
@@ -245,7 +246,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
       num_residuals += static_cast<std::size_t>(size);
     }
     ordering->AddElementToGroup(x.data(), 1);
-    ceres::Solver::Options so = DefaultSolverOptions(options.output_error_iterations, options.threads);
+    ceres::Solver::Options so =
+        DefaultSolverOptions(options.output_error_iterations, options.threads);
     so.linear_solver_type = ceres::DENSE_SCHUR;
     so.linear_solver_ordering = ordering;
     so.function_tolerance = 1e-10;
@@ -257,7 +259,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
         p + 7 * static_cast<int>(segments.size())));
     if (pass == 2) {
       sigma2 = 2.0 * result->ceres.back().final_cost /
-               std::max(1.0, static_cast<double>(num_residuals) - p - 7.0 * static_cast<double>(segments.size()));
+               std::max(1.0, static_cast<double>(num_residuals) - p -
+                                 7.0 * static_cast<double>(segments.size()));
       ceres::Covariance::Options co;
       co.algorithm_type = ceres::SPARSE_QR;
       co.num_threads = std::max(1, options.threads);
@@ -282,7 +285,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
       }
     }
   }
-  for (int c = 0; c < 7; ++c) sigma[static_cast<std::size_t>(c)] = 1.0 / ctx.weight[static_cast<std::size_t>(c)];
+  for (int c = 0; c < 7; ++c)
+    sigma[static_cast<std::size_t>(c)] = 1.0 / ctx.weight[static_cast<std::size_t>(c)];
 
   // Results.
   IdentifiedParameters<double> params = ctx.fixed;
@@ -299,10 +303,13 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
     }
   }
   for (int b = 0; b < p; ++b) {
-    ParameterEstimate& e = result->parameters[static_cast<std::size_t>(result->identified[static_cast<std::size_t>(b)])];
+    ParameterEstimate& e =
+        result
+            ->parameters[static_cast<std::size_t>(result->identified[static_cast<std::size_t>(b)])];
     e.estimate = IdentificationParameterValue(params, e.index);
     e.std = std::sqrt(std::max(0.0, result->covariance(b, b)));
-    e.at_bound = x[static_cast<std::size_t>(b)] <= lower[static_cast<std::size_t>(b)] * (1.0 + 1e-9) + 1e-15;
+    e.at_bound =
+        x[static_cast<std::size_t>(b)] <= lower[static_cast<std::size_t>(b)] * (1.0 + 1e-9) + 1e-15;
   }
   for (IdentifiedCombination& c : result->combinations) {
     c.value = 0.0;
@@ -328,7 +335,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
     SimulateSegment(ctx, params, z, segments[s].begin, segments[s].end, r.data());
     for (std::size_t k = 0; k < r.size(); ++k) {
       res[k % 7].push_back(r[k] / ctx.weight[k % 7]);
-      meas[k % 7].push_back(Measured(ctx, segments[s].begin + k / 7)[static_cast<Eigen::Index>(k % 7)]);
+      meas[k % 7].push_back(
+          Measured(ctx, segments[s].begin + k / 7)[static_cast<Eigen::Index>(k % 7)]);
     }
   }
   result->output_fit.clear();

@@ -21,28 +21,33 @@ void AddExciteCommand(CLI::App& app, ExciteOptions* o) {
       "excite",
       "Design an exciting trajectory for identification (NLopt, minimum condition number "
       "within limits), simulate it on the scenario's plant and write the log");
-  cmd->add_option("scenario", o->scenario, "Scenario JSON (plant, nominal model, disturbance, noise)")
+  cmd->add_option("scenario", o->scenario,
+                  "Scenario JSON (plant, nominal model, disturbance, noise)")
       ->required();
   cmd->add_option("--out", o->out, "Log CSV to write")->required();
   cmd->add_option("--duration", o->duration, "Log length [s]")->capture_default_str();
   cmd->add_option("--period", o->period, "Period of the Fourier series [s]")->capture_default_str();
   cmd->add_option("--harmonics", o->harmonics, "Harmonics per motion")->capture_default_str();
-  cmd->add_option("--budget", o->budget, "Objective evaluations of the design")->capture_default_str();
+  cmd->add_option("--budget", o->budget, "Objective evaluations of the design")
+      ->capture_default_str();
   cmd->add_option("--starts", o->starts, "Random starts of the design")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the design and of the disturbance (default: the scenario's)");
+  cmd->add_option("--seed", o->seed,
+                  "Seed of the design and of the disturbance (default: the scenario's)");
   cmd->add_option("--channels", o->channels,
                   "Motions to excite: V (platform speed), omega (yaw rate), theta1, theta2")
       ->capture_default_str();
   cmd->add_option("--max-speed", o->max_speed, "|V| limit [m/s] (default 0.4)");
   cmd->add_option("--max-yaw-rate", o->max_yaw_rate, "|omega| limit [rad/s] (default 1.2)");
-  cmd->add_option("--max-joint-rate", o->max_joint_rate, "|theta1_dot|, |theta2_dot| limit [rad/s] (default 1.5)");
+  cmd->add_option("--max-joint-rate", o->max_joint_rate,
+                  "|theta1_dot|, |theta2_dot| limit [rad/s] (default 1.5)");
   cmd->add_option("--max-torque", o->max_torque,
                   "Nominal torque limits of the design, one value or tau_l,tau_r,tau_1,tau_2 "
                   "[N m] (default 6,6,6,14; the tracking controller clips at 1.5x)");
   cmd->add_option("--theta2-range", o->theta2_range, "Pitch range LO,HI [rad] (default -0.35,1.2)");
   cmd->add_option("--gain", o->gain, "Natural frequency of the tracking controller [rad/s]")
       ->capture_default_str();
-  cmd->add_flag("--no-force", o->no_force, "Leave the F_x, F_y columns out (unmeasured disturbance)");
+  cmd->add_flag("--no-force", o->no_force,
+                "Leave the F_x, F_y columns out (unmeasured disturbance)");
   cmd->add_option("--design", o->design, "Also write the design (coefficients, quality) as JSON");
 }
 
@@ -84,12 +89,15 @@ int RunExcite(const ExciteOptions& o) {
   if (o.max_torque) {
     const std::vector<double> t = ParseNumbers("--max-torque", *o.max_torque);
     if (t.size() != 1 && t.size() != 4) throw InputError("--max-torque: give 1 or 4 numbers");
-    for (int i = 0; i < 4; ++i) limits.max_torque[static_cast<std::size_t>(i)] = t.size() == 1 ? t[0] : t[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 4; ++i)
+      limits.max_torque[static_cast<std::size_t>(i)] =
+          t.size() == 1 ? t[0] : t[static_cast<std::size_t>(i)];
     for (double v : limits.max_torque) Positive("--max-torque", v);
   }
   if (o.theta2_range) {
     const std::vector<double> r = ParseNumbers("--theta2-range", *o.theta2_range);
-    if (r.size() != 2 || !(r[0] < r[1])) throw InputError("--theta2-range: give LO,HI with LO < HI");
+    if (r.size() != 2 || !(r[0] < r[1]))
+      throw InputError("--theta2-range: give LO,HI with LO < HI");
     limits.theta2_min = r[0];
     limits.theta2_max = r[1];
   }
@@ -133,21 +141,23 @@ int RunExcite(const ExciteOptions& o) {
 
   std::printf("excitation for %s: %zu rows, %.4g s at %.4g s\n", scenario.name.c_str(), rows.size(),
               o.duration, scenario.controller.sample_time);
-  std::printf("  design: condition number %.4g (best random start) -> %.4g after %d evaluations "
-              "(%s, %.2f s); limit excess %.3g\n",
-              design.initial_condition_number, design.condition_number, design.evaluations,
-              design.nlopt_result.c_str(), design_seconds, design.max_violation);
+  std::printf(
+      "  design: condition number %.4g (best random start) -> %.4g after %d evaluations "
+      "(%s, %.2f s); limit excess %.3g\n",
+      design.initial_condition_number, design.condition_number, design.evaluations,
+      design.nlopt_result.c_str(), design_seconds, design.max_violation);
   std::printf("  design parameters:");
   for (const std::string& n : design.design_parameters) std::printf(" %s", n.c_str());
   if (!design.inseparable_parameters.empty()) {
     std::printf("; inseparable by any trajectory:");
     for (const std::string& n : design.inseparable_parameters) std::printf(" %s", n.c_str());
   }
-  std::printf("\n  peak torque %.3g %.3g %.3g %.3g N m, saturated steps %d, rms velocity tracking "
-              "error %.3g %.3g %.3g %.3g rad/s\n",
-              stats.peak_torque[0], stats.peak_torque[1], stats.peak_torque[2], stats.peak_torque[3],
-              stats.saturated_steps, stats.rms_tracking_error[0], stats.rms_tracking_error[1],
-              stats.rms_tracking_error[2], stats.rms_tracking_error[3]);
+  std::printf(
+      "\n  peak torque %.3g %.3g %.3g %.3g N m, saturated steps %d, rms velocity tracking "
+      "error %.3g %.3g %.3g %.3g rad/s\n",
+      stats.peak_torque[0], stats.peak_torque[1], stats.peak_torque[2], stats.peak_torque[3],
+      stats.saturated_steps, stats.rms_tracking_error[0], stats.rms_tracking_error[1],
+      stats.rms_tracking_error[2], stats.rms_tracking_error[3]);
   std::printf("wrote %s\n", o.out.c_str());
   if (o.design) {
     nlohmann::json channels = nlohmann::json::object();
@@ -155,29 +165,28 @@ int RunExcite(const ExciteOptions& o) {
       const FourierChannel& ch = design.trajectory.channel[static_cast<std::size_t>(c)];
       channels[kExcitationChannelNames[c]] = {{"center", ch.center}, {"a", ch.a}, {"b", ch.b}};
     }
-    const nlohmann::json j = {
-        {"schema", "adrc.excitation/1"},
-        {"program", ProgramInfoJson()},
-        {"scenario_file", o.scenario},
-        {"log", o.out},
-        {"period", design.trajectory.period},
-        {"harmonics", design.trajectory.harmonics},
-        {"ramp", design.trajectory.ramp},
-        {"duration", design.trajectory.duration},
-        {"channels", channels},
-        {"limits",
-         {{"max_speed", limits.max_speed},
-          {"max_yaw_rate", limits.max_yaw_rate},
-          {"max_joint_rate", limits.max_joint_rate},
-          {"theta2_range", {limits.theta2_min, limits.theta2_max}},
-          {"max_torque", limits.max_torque}}},
-        {"condition_number", design.condition_number},
-        {"initial_condition_number", design.initial_condition_number},
-        {"max_violation", design.max_violation},
-        {"evaluations", design.evaluations},
-        {"design_parameters", design.design_parameters},
-        {"inseparable_parameters", design.inseparable_parameters},
-        {"seed", d.seed}};
+    const nlohmann::json j = {{"schema", "adrc.excitation/1"},
+                              {"program", ProgramInfoJson()},
+                              {"scenario_file", o.scenario},
+                              {"log", o.out},
+                              {"period", design.trajectory.period},
+                              {"harmonics", design.trajectory.harmonics},
+                              {"ramp", design.trajectory.ramp},
+                              {"duration", design.trajectory.duration},
+                              {"channels", channels},
+                              {"limits",
+                               {{"max_speed", limits.max_speed},
+                                {"max_yaw_rate", limits.max_yaw_rate},
+                                {"max_joint_rate", limits.max_joint_rate},
+                                {"theta2_range", {limits.theta2_min, limits.theta2_max}},
+                                {"max_torque", limits.max_torque}}},
+                              {"condition_number", design.condition_number},
+                              {"initial_condition_number", design.initial_condition_number},
+                              {"max_violation", design.max_violation},
+                              {"evaluations", design.evaluations},
+                              {"design_parameters", design.design_parameters},
+                              {"inseparable_parameters", design.inseparable_parameters},
+                              {"seed", d.seed}};
     WriteFileAtomically(*o.design, DumpJson(j));
     std::printf("wrote %s\n", o.design->c_str());
   }

@@ -102,7 +102,8 @@ int RunIdentify(const IdentifyOptions& o) {
   CheckPositive("--max-relative-std", o.max_relative_std);
   CheckPositive("--segment", o.segment);
   CheckPositive("--coulomb-velocity", o.coulomb_velocity);
-  if (o.order < 1 || o.order > 4) throw InputError("--order = " + std::to_string(o.order) + ": must be in 1 … 4");
+  if (o.order < 1 || o.order > 4)
+    throw InputError("--order = " + std::to_string(o.order) + ": must be in 1 … 4");
   if (o.stride < 0) throw InputError("--stride = " + std::to_string(o.stride) + ": must be >= 0");
   if (o.threads < 0) throw InputError("--threads must be >= 0");
   if (o.input_hold == "zoh") {
@@ -166,7 +167,8 @@ int RunIdentify(const IdentifyOptions& o) {
                        "lines lt " + std::to_string(i + 1) + " dt 2 lw 1.5" + axes});
     }
     FigureOptions fo;
-    fo.title = "Measured vs model-predicted torques (" + std::string(IdentificationMethodName(r.method)) +
+    fo.title = "Measured vs model-predicted torques (" +
+               std::string(IdentificationMethodName(r.method)) +
                ", filtered with the differentiator kernel)";
     fo.x_label = "t [s]";
     fo.y_label = "wheel and turret torque [N m]";
@@ -186,30 +188,31 @@ int RunIdentify(const IdentifyOptions& o) {
   WriteFileAtomically(out / "identified.json", DumpJson(IdentificationResultToJson(r, in)));
   // The model alone (adrc.model/1, LoadModelFile reads it too), the object on one line so that
   // shell scripts can splice it into a scenario's "nominal_model".
-  WriteFileAtomically(out / "model.json",
-                      std::string("{\n  \"schema\": \"") + kModelSchema +
-                          "\",\n  \"description\": " +
-                          nlohmann::json("identified by adrc identify (" +
-                                         std::string(IdentificationMethodName(r.method)) +
-                                         ") from " + o.log)
-                              .dump() +
-                          ",\n  \"model\": " + ModelParamsToJson(r.estimate.model).dump() + "\n}\n");
+  WriteFileAtomically(
+      out / "model.json",
+      std::string("{\n  \"schema\": \"") + kModelSchema + "\",\n  \"description\": " +
+          nlohmann::json("identified by adrc identify (" +
+                         std::string(IdentificationMethodName(r.method)) + ") from " + o.log)
+              .dump() +
+          ",\n  \"model\": " + ModelParamsToJson(r.estimate.model).dump() + "\n}\n");
 
   // Summary.
-  std::printf("%s identification from %s: %zu samples, %zu equations (window %d samples = %.3g s, "
-              "stride %d), %.3f s\n",
-              IdentificationMethodName(r.method), o.log.c_str(), log.size(), r.num_equations,
-              2 * r.equations.half_width + 1, r.equations.window_seconds, r.equations.stride,
-              r.seconds);
+  std::printf(
+      "%s identification from %s: %zu samples, %zu equations (window %d samples = %.3g s, "
+      "stride %d), %.3f s\n",
+      IdentificationMethodName(r.method), o.log.c_str(), log.size(), r.num_equations,
+      2 * r.equations.half_width + 1, r.equations.window_seconds, r.equations.stride, r.seconds);
   std::printf("  %-10s %14s %12s %9s %12s  %s\n", "parameter", "estimate", "std", "rel.std",
               "prior", "status");
   for (const ParameterEstimate& e : r.parameters) {
     const bool ok = e.status == EstimateStatus::kIdentified;
-    std::printf("  %-10s %14s %12s %9s %12s  %s\n", e.name.c_str(), Sci(e.estimate, 7).c_str(),
-                ok ? Sci(e.std, 3).c_str() : "-",
-                ok && e.estimate != 0 ? (Sci(100.0 * e.std / std::abs(e.estimate), 2) + "%").c_str() : "-",
-                Sci(e.prior, 6).c_str(), ok ? (e.at_bound ? "identified (at bound)" : "identified")
-                                            : "NOT identifiable (held at prior)");
+    std::printf(
+        "  %-10s %14s %12s %9s %12s  %s\n", e.name.c_str(), Sci(e.estimate, 7).c_str(),
+        ok ? Sci(e.std, 3).c_str() : "-",
+        ok && e.estimate != 0 ? (Sci(100.0 * e.std / std::abs(e.estimate), 2) + "%").c_str() : "-",
+        Sci(e.prior, 6).c_str(),
+        ok ? (e.at_bound ? "identified (at bound)" : "identified")
+           : "NOT identifiable (held at prior)");
   }
   for (const IdentifiedCombination& c : r.combinations) {
     std::printf("  identifiable combination: %s = %s +- %s\n", c.expression.c_str(),
@@ -217,15 +220,17 @@ int RunIdentify(const IdentifyOptions& o) {
   }
   std::printf("  condition number %s (identified parameters), %s (all requested); sigma^2 = %.4g\n",
               Sci(r.identifiability.condition_base).c_str(),
-              std::isfinite(r.identifiability.condition_all) ? Sci(r.identifiability.condition_all).c_str() : "inf",
+              std::isfinite(r.identifiability.condition_all)
+                  ? Sci(r.identifiability.condition_all).c_str()
+                  : "inf",
               r.residual_variance_factor);
   for (const CoordinateFit& f : r.fit) {
     std::printf("  fit %-7s RMS %-10s %-5s R^2 %.6f\n", f.name.c_str(), Sci(f.rms, 3).c_str(),
                 f.unit.c_str(), f.r2);
   }
   for (const CoordinateFit& f : r.output_fit) {
-    std::printf("  output fit %-7s RMS %-10s %-5s R^2 %.6f\n", f.name.c_str(), Sci(f.rms, 3).c_str(),
-                f.unit.c_str(), f.r2);
+    std::printf("  output fit %-7s RMS %-10s %-5s R^2 %.6f\n", f.name.c_str(),
+                Sci(f.rms, 3).c_str(), f.unit.c_str(), f.r2);
   }
   for (const CeresRunSummary& s : r.ceres) {
     std::printf("  ceres [%s]: %s after %d iterations, cost %.6g -> %.6g\n", s.stage.c_str(),

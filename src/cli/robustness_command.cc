@@ -45,9 +45,11 @@ class ProgressLine {
     if (tty_ && final) std::fputc('\n', stderr);
     std::fflush(stderr);
     printed_ = true;
+    ended_ = final;
   }
+  /// Ends an in-place line that did not reach 100 % (an interrupted batch).
   void Finish() {
-    if (enabled_ && tty_ && printed_) {
+    if (enabled_ && tty_ && printed_ && !ended_) {
       std::fputc('\n', stderr);
       std::fflush(stderr);
     }
@@ -68,6 +70,7 @@ class ProgressLine {
   bool enabled_, tty_;
   Clock::time_point start_, last_;
   bool printed_ = false;
+  bool ended_ = false;
 };
 
 }  // namespace
@@ -243,6 +246,9 @@ int RunRobustness(const RobustnessOptions& o) {
   std::vector<ControllerConfig> configs;
   for (const RobustnessController& c : controllers) configs.push_back(c.config);
 
+  // Ctrl-C from here on: running simulations stop at their next control step, the rest are
+  // not started, and the report covers the finished runs.
+  const volatile bool* stop = InstallInterruptHandler();
   std::printf("robustness: %s, %zu controllers x %d runs (%s, perturbation: %s), %d threads\n",
               o.scenario.c_str(), controllers.size(), n_runs,
               std::string(SamplingMethodName(sampling)).c_str(),
@@ -252,8 +258,6 @@ int RunRobustness(const RobustnessOptions& o) {
   ProgressLine progress(!o.quiet);
   BatchOptions options;
   options.threads = threads;
-  // Ctrl-C: running simulations stop at their next control step, the rest are not started.
-  const volatile bool* stop = InstallInterruptHandler();
   options.stop = stop;
   options.progress = [&](const BatchProgress& p) { progress.Update(p); };
   options.trace = [&](std::size_t c, std::size_t i) -> TraceSink* {

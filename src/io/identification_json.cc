@@ -21,8 +21,9 @@ ModelParams ReadFullModel(const JsonNode& node) {
   ModelParams p;
   const NumberRange positive = NumberRange::Positive();
   const NumberRange non_negative = NumberRange::NonNegative();
-  const std::string hint = "a model lists every plant parameter (m0, m1, m2, l1, l2, J0, J1, J2, "
-                           "r, b, d, g, viscous)";
+  const std::string hint =
+      "a model lists every plant parameter (m0, m1, m2, l1, l2, J0, J1, J2, "
+      "r, b, d, g, viscous)";
   auto number = [&](const char* key, double* out, const NumberRange& range) {
     *out = obj.Required(key, hint).Number(range);
   };
@@ -49,8 +50,8 @@ ModelParams ReadFullModel(const JsonNode& node) {
 }  // namespace
 
 json ModelParamsToJson(const ModelParams& p) {
-  return json{{"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2}, {"l1", p.l1}, {"l2", p.l2},
-              {"J0", p.J0}, {"J1", p.J1}, {"J2", p.J2}, {"r", p.r},   {"b", p.b},
+  return json{{"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2},          {"l1", p.l1}, {"l2", p.l2},
+              {"J0", p.J0}, {"J1", p.J1}, {"J2", p.J2},          {"r", p.r},   {"b", p.b},
               {"d", p.d},   {"g", p.g},   {"viscous", p.viscous}};
 }
 
@@ -145,7 +146,8 @@ json Derived(const IdentificationResult& r, const std::string& expression, doubl
 
 }  // namespace
 
-json IdentificationResultToJson(const IdentificationResult& r, const IdentificationReportInput& in) {
+json IdentificationResultToJson(const IdentificationResult& r,
+                                const IdentificationReportInput& in) {
   json j;
   j["schema"] = kIdentificationSchema;
   j["program"] = ProgramInfoJson();
@@ -153,7 +155,8 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
   if (in.log != nullptr) {
     const IdentificationLog& log = *in.log;
     json skipped = json::array();
-    for (std::size_t i = 0; i < log.skipped.size() && i < 50; ++i) skipped.push_back(log.skipped[i]);
+    for (std::size_t i = 0; i < log.skipped.size() && i < 50; ++i)
+      skipped.push_back(log.skipped[i]);
     j["log"] = {{"file", in.log_file},
                 {"data_rows", log.data_rows},
                 {"samples", log.size()},
@@ -168,7 +171,7 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
                 {"ignored_columns", log.ignored_columns}};
   }
   j["prior"] = {{"source", in.prior_source.empty() ? json("paper defaults (ModelParameters)")
-                                                    : json(in.prior_source)},
+                                                   : json(in.prior_source)},
                 {"model", ModelParamsToJson(r.prior.model)}};
   if (in.options != nullptr) {
     const IdentificationOptions& o = *in.options;
@@ -202,19 +205,23 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
   for (std::size_t k = 0; k < r.parameters.size(); ++k) {
     const ParameterEstimate& e = r.parameters[k];
     const bool ok = e.status == EstimateStatus::kIdentified;
-    json p = {{"estimate", e.estimate},
-              {"std", ok ? Finite(e.std) : json(nullptr)},
-              {"relative_std",
-               ok && e.estimate != 0.0 ? Finite(e.std / std::abs(e.estimate)) : json(nullptr)},
-              {"prior", e.prior},
-              {"unit", std::string(kIdentificationParameterUnits[static_cast<std::size_t>(e.index)])},
-              {"identifiable", ok},
-              {"status", ok ? "identified" : "not_identifiable"},
-              {"at_bound", e.at_bound},
-              {"noise_fraction", k < r.identifiability.noise_fraction.size()
-                                     ? Finite(r.identifiability.noise_fraction[k])
-                                     : json(nullptr)}};
+    json p = {
+        {"estimate", e.estimate},
+        {"std", ok ? Finite(e.std) : json(nullptr)},
+        {"relative_std",
+         ok && e.estimate != 0.0 ? Finite(e.std / std::abs(e.estimate)) : json(nullptr)},
+        {"prior", e.prior},
+        {"unit", std::string(kIdentificationParameterUnits[static_cast<std::size_t>(e.index)])},
+        {"identifiable", ok},
+        {"status", ok ? "identified" : "not_identifiable"},
+        {"at_bound", e.at_bound},
+        {"noise_fraction", k < r.identifiability.noise_fraction.size()
+                               ? Finite(r.identifiability.noise_fraction[k])
+                               : json(nullptr)}};
     if (!ok) p["reason"] = e.reason;
+    for (const IdentifiedCombination& c : r.combinations) {
+      if (c.terms.front().index == e.index) p["stands_for"] = c.expression;
+    }
     params[e.name] = p;
   }
   j["parameters"] = params;
@@ -224,13 +231,15 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
   json matrix = json::array();
   for (Eigen::Index a = 0; a < r.correlation.rows(); ++a) {
     json row = json::array();
-    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b) row.push_back(Finite(r.correlation(a, b)));
+    for (Eigen::Index b = 0; b < r.correlation.cols(); ++b)
+      row.push_back(Finite(r.correlation(a, b)));
     matrix.push_back(row);
   }
   json cov = json::array();
   for (Eigen::Index a = 0; a < r.covariance.rows(); ++a) {
     json row = json::array();
-    for (Eigen::Index b = 0; b < r.covariance.cols(); ++b) row.push_back(Finite(r.covariance(a, b)));
+    for (Eigen::Index b = 0; b < r.covariance.cols(); ++b)
+      row.push_back(Finite(r.covariance(a, b)));
     cov.push_back(row);
   }
   j["correlation"] = {{"parameters", names}, {"matrix", matrix}};
@@ -241,14 +250,19 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
   for (const IdentifiedCombination& c : r.combinations) {
     json terms = json::object();
     for (const CombinationTerm& t : c.terms) {
-      terms[std::string(kIdentificationParameterNames[static_cast<std::size_t>(t.index)])] = t.coefficient;
+      terms[std::string(kIdentificationParameterNames[static_cast<std::size_t>(t.index)])] =
+          t.coefficient;
     }
-    combos.push_back({{"expression", c.expression},
-                      {"terms", terms},
-                      {"value", c.value},
-                      {"std", Finite(c.std)},
-                      {"note", "the estimate of " + std::string(kIdentificationParameterNames[static_cast<std::size_t>(c.terms.front().index)]) +
-                                   " stands for this combination, the others held at their prior values"}});
+    combos.push_back(
+        {{"expression", c.expression},
+         {"terms", terms},
+         {"value", c.value},
+         {"std", Finite(c.std)},
+         {"note",
+          "the estimate of " +
+              std::string(
+                  kIdentificationParameterNames[static_cast<std::size_t>(c.terms.front().index)]) +
+              " stands for this combination, the others held at their prior values"}});
   }
   json unident = json::array();
   for (std::size_t k = 0; k < ia.dependent.size(); ++k) {
@@ -268,11 +282,11 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
                           {"not_identifiable", unident}};
 
   const ModelParams& m = r.estimate.model;
-  j["derived"] = {
-      {"total_mass", Derived(r, "m0 + m1 + m2", m.m0 + m.m1 + m.m2, {{0, 1.0}, {1, 1.0}, {2, 1.0}})},
-      {"K", Derived(r, "m2 l2 / 2", m.m2 * m.l2 / 2, {{2, m.l2 / 2}, {4, m.m2 / 2}})},
-      {"I2", Derived(r, "J2 + m2 l2^2 / 4", m.J2 + m.m2 * m.l2 * m.l2 / 4,
-                     {{7, 1.0}, {2, m.l2 * m.l2 / 4}, {4, m.m2 * m.l2 / 2}})}};
+  j["derived"] = {{"total_mass",
+                   Derived(r, "m0 + m1 + m2", m.m0 + m.m1 + m.m2, {{0, 1.0}, {1, 1.0}, {2, 1.0}})},
+                  {"K", Derived(r, "m2 l2 / 2", m.m2 * m.l2 / 2, {{2, m.l2 / 2}, {4, m.m2 / 2}})},
+                  {"I2", Derived(r, "J2 + m2 l2^2 / 4", m.J2 + m.m2 * m.l2 * m.l2 / 4,
+                                 {{7, 1.0}, {2, m.l2 * m.l2 / 4}, {4, m.m2 * m.l2 / 2}})}};
 
   json excitation = json::array();
   for (const MotionExcitation& e : r.excitation) {
@@ -289,7 +303,8 @@ json IdentificationResultToJson(const IdentificationResult& r, const Identificat
                     {"downweighted_equations", r.num_downweighted},
                     {"coordinates", FitJson(r.fit)}};
   if (r.method == IdentificationMethod::kOutputError) {
-    j["output_error"] = {{"segments", r.output_error_segments}, {"channels", FitJson(r.output_fit)}};
+    j["output_error"] = {{"segments", r.output_error_segments},
+                         {"channels", FitJson(r.output_fit)}};
   }
   json ceres = json::array();
   for (const CeresRunSummary& s : r.ceres) ceres.push_back(CeresJson(s));

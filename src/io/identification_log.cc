@@ -16,7 +16,8 @@ namespace {
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -51,9 +52,9 @@ std::string Shorten(std::string_view s) {
 }  // namespace
 
 const std::vector<std::string>& RequiredLogColumns() {
-  static const std::vector<std::string> names = {
-      "t",    "q_xc", "q_yc", "q_phi", "q_theta1", "q_theta2", "v_wl",
-      "v_wr", "v_j1", "v_j2", "tau_l", "tau_r",    "tau_1",    "tau_2"};
+  static const std::vector<std::string> names = {"t",        "q_xc",  "q_yc",  "q_phi", "q_theta1",
+                                                 "q_theta2", "v_wl",  "v_wr",  "v_j1",  "v_j2",
+                                                 "tau_l",    "tau_r", "tau_1", "tau_2"};
   return names;
 }
 
@@ -121,7 +122,8 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
       os << (i ? ", " : "") << missing[i];
       std::vector<std::string> present;  // columns that are not required: possible typos
       for (const auto& [name, unused] : column) {
-        if (std::find(required.begin(), required.end(), name) == required.end()) present.push_back(name);
+        if (std::find(required.begin(), required.end(), name) == required.end())
+          present.push_back(name);
       }
       const std::string near = ClosestMatch(missing[i], present);
       if (!near.empty()) os << " (is \"" << near << "\" meant?)";
@@ -142,7 +144,8 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
     index.push_back(column.find("F_y")->second);
   }
   for (const auto& [name, i] : column) {
-    if (std::find(index.begin(), index.end(), i) == index.end()) log.ignored_columns.push_back(name);
+    if (std::find(index.begin(), index.end(), i) == index.end())
+      log.ignored_columns.push_back(name);
   }
 
   // Rows.
@@ -157,8 +160,8 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
     SplitFields(line, &fields);
     std::string problem;
     if (fields.size() != num_fields) {
-      problem = std::to_string(fields.size()) + " fields, the header has " +
-                std::to_string(num_fields);
+      problem =
+          std::to_string(fields.size()) + " fields, the header has " + std::to_string(num_fields);
     } else {
       for (std::size_t k = 0; k < n_values; ++k) {
         const std::string_view f = fields[index[k]];
@@ -188,10 +191,10 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
     for (int i = 0; i < 4; ++i) s.tau[i] = values[static_cast<std::size_t>(10 + i)];
     if (log.has_force) s.force << values[14], values[15];
     if (!log.samples.empty() && !(s.t > log.samples.back().t)) {
-      throw InputError(where + ":" + std::to_string(line_no) + ": t = " + FormatNumber(s.t) +
-                       ": must be greater than the previous t = " +
-                       FormatNumber(log.samples.back().t) + " (line " +
-                       std::to_string(log.lines.back()) + "): time must be strictly increasing");
+      throw InputError(
+          where + ":" + std::to_string(line_no) + ": t = " + FormatNumber(s.t) +
+          ": must be greater than the previous t = " + FormatNumber(log.samples.back().t) +
+          " (line " + std::to_string(log.lines.back()) + "): time must be strictly increasing");
     }
     if (log.samples.empty() || break_pending) log.segment_starts.push_back(log.samples.size());
     break_pending = false;
@@ -200,8 +203,8 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
   }
   if (log.samples.size() < std::max<std::size_t>(options.min_samples, 2)) {
     throw InputError(where + ": too few samples: " + std::to_string(log.samples.size()) +
-                     " usable data row" + (log.samples.size() == 1 ? "" : "s") +
-                     " (at least " + std::to_string(std::max<std::size_t>(options.min_samples, 2)) +
+                     " usable data row" + (log.samples.size() == 1 ? "" : "s") + " (at least " +
+                     std::to_string(std::max<std::size_t>(options.min_samples, 2)) +
                      " are needed)");
   }
 
@@ -230,9 +233,9 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
     if (dt > gap) {
       std::ostringstream os;
       os << "t = " << FormatNumber(log.samples[k].t) << ": gap of " << FormatNumber(dt)
-         << " s after t = " << FormatNumber(log.samples[k - 1].t) << " (line "
-         << log.lines[k - 1] << "), more than " << FormatNumber(options.max_gap_factor)
-         << " x the median step " << FormatNumber(log.median_step) << " s";
+         << " s after t = " << FormatNumber(log.samples[k - 1].t) << " (line " << log.lines[k - 1]
+         << "), more than " << FormatNumber(options.max_gap_factor) << " x the median step "
+         << FormatNumber(log.median_step) << " s";
       if (!options.skip_bad_rows) {
         throw InputError(where + ":" + std::to_string(log.lines[k]) + ": " + os.str() +
                          " (--skip-bad-rows splits the log at gaps)");

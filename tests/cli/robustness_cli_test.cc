@@ -285,12 +285,19 @@ TEST(RobustnessCli, AnUnstableGainSetReportsDivergedRunsAndCompletes) {
 
 TEST(RobustnessCli, SigintWritesAPartialReport) {
   ScratchDir dir;
-  const Result r = Adrc(dir,
-                        "robustness " + Scenario(dir, 10.0) +
-                            " --controllers adrc --runs 100000 --threads 2 --no-figures --out " +
-                            Quote((dir / "out").string()),
-                        "timeout --preserve-status -s INT 3 ");
-  EXPECT_EQ(r.exit_code, 130) << r.err << r.out;
+  // Start the batch in the background, wait for its first line on stdout (printed once the
+  // input is checked and the Ctrl-C handler is installed), let it run a little, then SIGINT.
+  const std::string out = (dir / "bg.out").string(), rc = (dir / "bg.rc").string();
+  const std::string script =
+      Quote(ADRC_BINARY) + " robustness " + Scenario(dir, 10.0) +
+      " --controllers adrc --runs 100000 --threads 2 --no-figures --out " +
+      Quote((dir / "out").string()) + " >" + Quote(out) + " 2>/dev/null & pid=$!; " +
+      "for i in $(seq 1 600); do grep -q threads " + Quote(out) +
+      " 2>/dev/null && break; sleep 0.05; done; sleep 0.5; kill -INT $pid; wait $pid; echo $? >" +
+      Quote(rc);
+  ASSERT_EQ(std::system(("sh -c " + Quote(script)).c_str()), 0);
+  EXPECT_EQ(ReadFile(rc), "130\n") << ReadFile(out);
+  EXPECT_TRUE(Contains(ReadFile(out), {"interrupted: partial report"}));
   const json report = ReadJson(dir / "out/report.json");
   EXPECT_EQ(report["partial"], true);
   const long finished = report["controllers"][0]["runs_finished"];

@@ -90,15 +90,15 @@ TEST(IdentifyCli, ExciteThenIdentifyWritesTheReportAndTheModel) {
   TempDir dir;
   WriteScenario(dir / "robot.json");
   const ShellRun ex = Shell(Adrc() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
-                           Quote((dir / "log.csv").string()) +
-                           " --duration 12 --period 5 --harmonics 4 --budget 200",
-                       dir);
+                                Quote((dir / "log.csv").string()) +
+                                " --duration 12 --period 5 --harmonics 4 --budget 200",
+                            dir);
   ASSERT_EQ(ex.code, 0) << ex.out << ex.err;
   EXPECT_NE(ex.out.find("inseparable by any trajectory: m1"), std::string::npos) << ex.out;
-  const ShellRun id = Shell(Adrc() + " identify --log " + Quote((dir / "log.csv").string()) +
-                           " --scenario " + Quote((dir / "robot.json").string()) + " --out " +
-                           Quote((dir / "id").string()),
-                       dir);
+  const ShellRun id =
+      Shell(Adrc() + " identify --log " + Quote((dir / "log.csv").string()) + " --scenario " +
+                Quote((dir / "robot.json").string()) + " --out " + Quote((dir / "id").string()),
+            dir);
   ASSERT_EQ(id.code, 0) << id.out << id.err;
   EXPECT_NE(id.err.find("warning: m1 is not identifiable"), std::string::npos) << id.err;
   EXPECT_NE(id.out.find("identifiable combination: m0 + m1"), std::string::npos) << id.out;
@@ -153,7 +153,8 @@ TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
        "the scale K is missing"},
       {" identify --log " + Quote((dir / "nan.csv").string()) + " --method ee" + out,
        "unknown method"},
-      {" excite " + Quote((dir / "none.json").string()) + " --out " + Quote((dir / "x.csv").string()),
+      {" excite " + Quote((dir / "none.json").string()) + " --out " +
+           Quote((dir / "x.csv").string()),
        "none.json"},
   };
   for (const auto& [args, message] : cases) {
@@ -164,8 +165,8 @@ TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
   }
   WriteScenario(dir / "robot.json");
   const ShellRun r = Shell(Adrc() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
-                          Quote((dir / "x.csv").string()) + " --channels V,omga",
-                      dir);
+                               Quote((dir / "x.csv").string()) + " --channels V,omga",
+                           dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("did you mean \"omega\"?"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "x.csv"));
@@ -174,9 +175,9 @@ TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
 TEST(Workflow, IdentifiedNominalModelLowersTheItaeOnAnOffNominalRobot) {
   TempDir dir;
   const std::string script = (fs::path(ADRC_SOURCE_DIR) / "scripts/workflow.sh").string();
-  const ShellRun r = Shell("ADRC=" + Adrc() + " OUT=" + Quote((dir / "wf").string()) + " " +
-                          Quote(script) + " --quick",
-                      dir);
+  const ShellRun r = Shell(
+      "ADRC=" + Adrc() + " OUT=" + Quote((dir / "wf").string()) + " " + Quote(script) + " --quick",
+      dir);
   ASSERT_EQ(r.code, 0) << r.out << "\n" << r.err;
   for (const char* step : {"== 1. log", "== 2. identify", "== 3. tune", "== 4. robustness",
                            "== 5. export", "== 6. compare"}) {

@@ -68,10 +68,11 @@ std::string Line(const std::string& text, int line) {
 }
 
 TEST(IdentificationLogInput, AcceptsTheSimulatorTraceColumnsInAnyOrder) {
-  const std::string text = "saturated,tau_2,tau_1,tau_r,tau_l,v_j2,v_j1,v_wr,v_wl,q_theta2,q_theta1,"
-                           "q_phi,q_yc,q_xc,t,e_xa\n"
-                           "0,6,3,2,1,0.4,0.3,0.2,0.1,0.5,0.4,0.3,0.2,0.1,0,x\n"
-                           "0,6,3,2,1,0.4,0.3,0.2,0.1,0.5,0.4,0.3,0.2,0.1,0.001,not-a-number\n";
+  const std::string text =
+      "saturated,tau_2,tau_1,tau_r,tau_l,v_j2,v_j1,v_wr,v_wl,q_theta2,q_theta1,"
+      "q_phi,q_yc,q_xc,t,e_xa\n"
+      "0,6,3,2,1,0.4,0.3,0.2,0.1,0.5,0.4,0.3,0.2,0.1,0,x\n"
+      "0,6,3,2,1,0.4,0.3,0.2,0.1,0.5,0.4,0.3,0.2,0.1,0.001,not-a-number\n";
   LogReadOptions o;
   o.min_samples = 2;
   const IdentificationLog log = ParseIdentificationLog(text, "trace.csv", o);
@@ -84,15 +85,18 @@ TEST(IdentificationLogInput, AcceptsTheSimulatorTraceColumnsInAnyOrder) {
 }
 
 // Disabled: fails with the current identification code (issue 5 is open; see its note).
-TEST(IdentificationLogInput, DISABLED_MissingColumnsAreNamed) {
+TEST(IdentificationLogInput, MissingColumnsAreNamed) {
   const std::string text = "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,tau_l,tau_r,tau_1\n";
   const std::string msg = ErrorOf([&] { ParseIdentificationLog(text, "log.csv", {}); });
   EXPECT_HAS(msg, "log.csv: missing required columns v_j2, tau_2");
   const std::string one_force = LogText(20, true);
-  const std::string no_fy = ReplaceLine(one_force, 1, Line(one_force, 1).substr(0, Line(one_force, 1).size() - 4));
+  const std::string no_fy =
+      ReplaceLine(one_force, 1, Line(one_force, 1).substr(0, Line(one_force, 1).size() - 4));
   EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog(no_fy, "log.csv", {}); }), "F_x without F_y");
-  const std::string typo = "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,v_j2,tau_l,tau_r,tau_1,tau2\n";
-  EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog(typo, "log.csv", {}); }), "tau_2 (is \"tau2\" meant?)");
+  const std::string typo =
+      "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,v_j2,tau_l,tau_r,tau_1,tau2\n";
+  EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog(typo, "log.csv", {}); }),
+             "tau_2 (is \"tau2\" meant?)");
 }
 
 TEST(IdentificationLogInput, NonMonotonicTimeGivesTheLine) {
@@ -158,7 +162,8 @@ TEST(IdentificationLogInput, GapsAreRejectedOrSplitTheLog) {
 TEST(IdentificationLogInput, TooFewSamples) {
   EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog(LogText(5), "log.csv", {}); }),
              "log.csv: too few samples: 5 usable data rows (at least 10 are needed)");
-  EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog("t,q_xc\n", "log.csv", {}); }), "missing required");
+  EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog("t,q_xc\n", "log.csv", {}); }),
+             "missing required");
   EXPECT_HAS(ErrorOf([&] { ParseIdentificationLog("", "log.csv", {}); }), "empty log");
   // Enough rows to read, too few for the differentiator window / the parameters.
   const IdentificationLog shortlog = ParseIdentificationLog(LogText(80), "log.csv", {});
@@ -189,7 +194,7 @@ TEST(IdentificationOptionsInput, UnknownParameterNamesSuggestTheNearestOne) {
 }
 
 // Disabled: fails with the current identification code (issue 5 is open; see its note).
-TEST(IdentificationExcitation, DISABLED_ARobotAtRestIsAnErrorOrAWarningNamingEveryParameter) {
+TEST(IdentificationExcitation, ARobotAtRestIsAnErrorOrAWarningNamingEveryParameter) {
   // Standing still with the arm vertical: nothing can be identified.
   std::vector<LogSample> rows(3000);
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -210,7 +215,8 @@ TEST(IdentificationExcitation, DISABLED_ARobotAtRestIsAnErrorOrAWarningNamingEve
   EXPECT_EQ(r.parameters[static_cast<std::size_t>(r.identified[0])].name, "m2");
   EXPECT_NEAR(r.estimate.model.m2, 4.0, 1e-9);
   int named = 0;
-  for (const std::string& w : r.warnings) named += w.find("is not identifiable") != std::string::npos;
+  for (const std::string& w : r.warnings)
+    named += w.find("is not identifiable") != std::string::npos;
   EXPECT_EQ(named, 9);
   IdentificationOptions strict;
   strict.strict = true;
@@ -227,8 +233,9 @@ class ModelFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("adrc_model_file_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("adrc_model_file_test_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -245,7 +252,8 @@ TEST_F(ModelFileTest, ReadsIdentifiedJsonAndPlainModelFilesExactly) {
   m.m0 = 23.123456789012345;
   m.J1 = 0.0412345678901234;
   m.viscous = {0.01, 0.02, 0.03, 0.04};
-  nlohmann::json report = {{"schema", kIdentificationSchema}, {"parameters", {{"m0", 1}}},
+  nlohmann::json report = {{"schema", kIdentificationSchema},
+                           {"parameters", {{"m0", 1}}},
                            {"model", ModelParamsToJson(m)}};
   const ModelParams a = LoadModelFile(Write("identified.json", DumpJson(report)));
   EXPECT_EQ(a.m0, m.m0);
@@ -268,7 +276,8 @@ TEST_F(ModelFileTest, RejectsIncompleteOrInvalidModels) {
   model["J3"] = 1;
   path = Write("c.json", nlohmann::json{{"model", model}}.dump());
   EXPECT_HAS(ErrorOf([&] { LoadModelFile(path); }), "$.model.J3 = 1: unknown key (did you mean");
-  path = Write("d.json", nlohmann::json{{"model", ModelParamsToJson(ModelParams{})}, {"extra", 1}}.dump());
+  path = Write("d.json",
+               nlohmann::json{{"model", ModelParamsToJson(ModelParams{})}, {"extra", 1}}.dump());
   EXPECT_HAS(ErrorOf([&] { LoadModelFile(path); }), "$.extra = 1: unknown key");
   path = Write("e.json", nlohmann::json{{"schema", "adrc.scenario/1"}, {"model", {}}}.dump());
   EXPECT_HAS(ErrorOf([&] { LoadModelFile(path); }), "unsupported schema");

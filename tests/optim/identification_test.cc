@@ -102,7 +102,8 @@ TEST(IdentificationModel, JetAndDoubleModelsGiveTheSameResiduals) {
                           s.trig.sphi * s.force_body[0] + s.trig.cphi * s.force_body[1]);
     const Vec4<double> ft = EndEffectorForceToJointTorque(TaskJacobian(p.model, s.q), fw);
     const Vec4<double> expected = ref.mass * s.accel + ref.bias - ft;
-    for (int c = 0; c < 4; ++c) EXPECT_NEAR(rd[c], expected[c], 1e-10 * (1.0 + std::abs(expected[c])));
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(rd[c], expected[c], 1e-10 * (1.0 + std::abs(expected[c])));
   }
 }
 
@@ -240,8 +241,10 @@ TEST(Identification, ReportedStandardDeviationsAreHonest) {
       var += std::pow(est[static_cast<std::size_t>(k)][j] - mean, 2);
     }
     const double spread = std::sqrt(var / (kRepeats - 1));
-    EXPECT_GT(spread / reported, 0.5) << names[j] << ": spread " << spread << ", reported " << reported;
-    EXPECT_LT(spread / reported, 2.0) << names[j] << ": spread " << spread << ", reported " << reported;
+    EXPECT_GT(spread / reported, 0.5)
+        << names[j] << ": spread " << spread << ", reported " << reported;
+    EXPECT_LT(spread / reported, 2.0)
+        << names[j] << ": spread " << spread << ", reported " << reported;
   }
 }
 
@@ -283,7 +286,8 @@ TEST(Identification, HandlesIrregularTimeSteps) {
     const double h = 1e-3 * jitter(rng);
     const ExcitationReference ref = EvaluateExcitation(tr, nominal, t);
     const Eigen::Vector4d ev = ref.v - x.v;
-    const Eigen::Vector4d ep(wheel_error[0], wheel_error[1], ref.theta1 - x.q[3], ref.theta2 - x.q[4]);
+    const Eigen::Vector4d ep(wheel_error[0], wheel_error[1], ref.theta1 - x.q[3],
+                             ref.theta2 - x.q[4]);
     const ReducedDynamics<double> dyn = ComputeReducedDynamics(nominal, x.q, x.v);
     LogSample s;
     s.t = t;
@@ -382,11 +386,12 @@ TEST(Identification, ReportsParametersWithoutEffectAndInseparableCombinations) {
 const NoiseLevels kSensorNoise{1e-3, 0.01, 0.02, 0.0};
 
 // Disabled: fails with the current identification code (issue 5 is open; see its note).
-TEST(Identification, DISABLED_PlatformThatNeverMovesLeavesItsParametersUnidentified) {
+TEST(Identification, PlatformThatNeverMovesLeavesItsParametersUnidentified) {
   const Scenario s = TestScenario(PerturbedTruth(), false);
-  const std::vector<LogSample> rows = AddNoise(
-      SimulateExcitation(s, TestTrajectory(10.0, {false, false, true, true}), ExcitationLimits{}, 1),
-      kSensorNoise, 4);
+  const std::vector<LogSample> rows =
+      AddNoise(SimulateExcitation(s, TestTrajectory(10.0, {false, false, true, true}),
+                                  ExcitationLimits{}, 1),
+               kSensorNoise, 4);
   const IdentificationResult r = Identify(MakeLog(rows, false), PaperPrior(), {});
   for (const char* name : {"m0", "m1", "J0", "viscous_l", "viscous_r"}) {
     const ParameterEstimate& e = Find(r, name);
@@ -421,13 +426,13 @@ TEST(Identification, DISABLED_PlatformThatNeverMovesLeavesItsParametersUnidentif
 }
 
 // Disabled: fails with the current identification code (issue 5 is open; see its note).
-TEST(Identification, DISABLED_ArmThatNeverMovesLeavesItsFrictionUnidentified) {
+TEST(Identification, ArmThatNeverMovesLeavesItsFrictionUnidentified) {
   // Joints held stiffly (a 40 rad/s tracking loop) while the platform drives and turns.
   const Scenario s = TestScenario(PerturbedTruth(), false);
-  const std::vector<LogSample> rows = AddNoise(
-      SimulateExcitation(s, TestTrajectory(10.0, {true, true, false, false}), ExcitationLimits{}, 1,
-                         nullptr, 40.0),
-      kSensorNoise, 5);
+  const std::vector<LogSample> rows =
+      AddNoise(SimulateExcitation(s, TestTrajectory(10.0, {true, true, false, false}),
+                                  ExcitationLimits{}, 1, nullptr, 40.0),
+               kSensorNoise, 5);
   const IdentificationResult r = Identify(MakeLog(rows, false), PaperPrior(), {});
   for (const char* name : {"viscous_1", "viscous_2"}) {
     EXPECT_EQ(Find(r, name).status, EstimateStatus::kNotIdentifiable) << name;
@@ -470,7 +475,8 @@ TEST(ExcitationDesign, LowersTheConditionNumberWithinTheLimits) {
   const std::vector<LogSample> rows =
       SimulateExcitation(TestScenario(ModelParams{}), d.trajectory, limits, 1, &stats);
   EXPECT_EQ(rows.size(), 10001u);
-  for (int i = 0; i < 4; ++i) EXPECT_LE(stats.peak_torque[i], 1.5 * limits.max_torque[static_cast<std::size_t>(i)] + 1e-9);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LE(stats.peak_torque[i], 1.5 * limits.max_torque[static_cast<std::size_t>(i)] + 1e-9);
 }
 
 }  // namespace
