@@ -17,12 +17,15 @@ set linetype 8 lc rgb '#f0e442' lw 1.5 dt solid
 set linetype cycle 8
 set title 'Worst run per controller (paper, 500 runs)'
 set xlabel 't [s]'
-set ylabel 'end-effector error ‖e_a‖ [mm]'
+set ylabel 'end-effector error ‖e_a‖ [mm] (log scale)'
 set grid xtics ytics mxtics mytics lt 0 lw 1 lc rgb '#c0c0c0'
 set mxtics
 set mytics
 set bmargin 6.9
 set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 2 box opaque samplen 3
+set logscale y
+set format y '%g'
+set yrange [0.001:*]
 
 set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
 set output png_out
