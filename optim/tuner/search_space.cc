@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/closest_match.h"
 #include "src/model/mobile_manipulator.h"
 
 namespace adrc {
@@ -73,19 +74,6 @@ const Entry* Find(std::string_view name) {
     if (e.info.name == name) return &e;
   }
   return nullptr;
-}
-
-std::size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 std::string Num(double x) {
@@ -192,18 +180,14 @@ std::string ValidateSearchSpace(const SearchSpace& space) {
     const SearchDimension& dim = space.dimensions[d];
     const std::string at = "dimensions[" + std::to_string(d) + "]";
     if (Find(dim.parameter) == nullptr) {
-      std::string best;
-      std::size_t best_dist = 3;
+      std::vector<std::string> names;
       std::string all;
       for (const TunableParameter& p : TunableParameters()) {
-        const std::size_t dist = EditDistance(dim.parameter, p.name);
-        if (dist < best_dist) {
-          best_dist = dist;
-          best = std::string(p.name);
-        }
+        names.emplace_back(p.name);
         if (ParameterUsedBy(p.name, space.controller))
           all += (all.empty() ? "" : ", ") + std::string(p.name);
       }
+      const std::string best = ClosestMatch(dim.parameter, names);
       return at + ".parameter = \"" + dim.parameter + "\": unknown parameter" +
              (best.empty() ? "" : " (did you mean \"" + best + "\"?)") + "; allowed for " +
              std::string(ControllerName(space.controller)) + ": " + all;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 
+#include "src/common/closest_match.h"
 #include "src/sim/counter_random.h"
 
 namespace adrc {
@@ -27,24 +28,6 @@ std::uint64_t Fnv1a64(std::string_view text) {
 
 std::uint64_t DimensionKey(std::uint64_t base_seed, std::string_view name) {
   return Mix64(base_seed ^ kPerturbationStream ^ Mix64(Fnv1a64(name)));
-}
-
-// Optimal-string-alignment distance, for the did-you-mean of unknown names.
-std::size_t Distance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[n][m];
 }
 
 // The shortest text that reads back as x ("90", "0.005", "1e-07").
@@ -136,20 +119,12 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
     const std::string field = "parameters[" + std::to_string(k) + "]";
     const int index = ParameterIndex(p.name);
     if (index < 0 || p.name == "g") {
-      std::string best;
-      std::size_t best_d = 3;
       std::vector<std::string> allowed;
       for (std::string_view n : kModelParameterNames) {
         if (n != "g") allowed.emplace_back(n);
       }
       for (const char* g : {"masses", "inertias", "viscous"}) allowed.emplace_back(g);
-      for (const std::string& n : allowed) {
-        const std::size_t d = Distance(p.name, n);
-        if (d < best_d) {
-          best_d = d;
-          best = n;
-        }
-      }
+      const std::string best = ClosestMatch(p.name, allowed);
       std::string msg = field + ".name = \"" + p.name + "\": ";
       msg +=
           p.name == "g" ? "gravity is not a plant parameter to perturb" : "unknown plant parameter";

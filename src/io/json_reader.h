@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "src/common/closest_match.h"  // EditDistance, ClosestMatch
 #include "src/io/input_error.h"
 
 namespace adrc {
@@ -65,11 +66,6 @@ std::string FormatNumber(double x);
 std::string FormatJsonForMessage(const nlohmann::json& value);
 /// "$.a.b" for an identifier key, "$.a[\"odd key\"]" otherwise.
 std::string JsonKeyPath(const std::string& parent, std::string_view key);
-
-/// Optimal-string-alignment distance (Levenshtein plus adjacent transpositions).
-std::size_t EditDistance(std::string_view a, std::string_view b);
-/// The closest of `candidates` within edit distance 2 (ties: the first), or "" if none.
-std::string ClosestMatch(std::string_view word, const std::vector<std::string>& candidates);
 
 /// 1-based line and column of the byte at 1-based position `byte` of `text` (a parse error's
 /// position as nlohmann::json::parse_error::byte gives it).
