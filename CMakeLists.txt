@@ -23,16 +23,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Version and git commit, stamped into every result file.
-execute_process(
-  COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE ADRC_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ADRC_GIT_COMMIT)
-  set(ADRC_GIT_COMMIT "unknown")
-endif()
-configure_file(src/common/version.h.in ${CMAKE_BINARY_DIR}/generated/adrc/version.h @ONLY)
+# Version and git commit, stamped into every result file; re-stamped at every build.
+set(ADRC_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/adrc/version.h)
+add_custom_target(adrc_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DINPUT=${CMAKE_SOURCE_DIR}/src/common/version.h.in -DOUTPUT=${ADRC_VERSION_HEADER}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/stamp_version.cmake
+  BYPRODUCTS ${ADRC_VERSION_HEADER}
+  COMMENT "Stamping the version and git commit"
+  VERBATIM)
 
 set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 
@@ -46,6 +45,7 @@ target_link_libraries(adrc_core PUBLIC Eigen3::Eigen NLopt::nlopt Ceres::ceres T
                                         nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 target_compile_options(adrc_core PRIVATE ${ADRC_WARNINGS})
 target_compile_definitions(adrc_core PUBLIC ADRC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(adrc_core adrc_version)
 
 # The deployment controller (C++17, standard library only; docs/deployment.md).
 add_subdirectory(runtime)

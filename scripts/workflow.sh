@@ -5,9 +5,8 @@
 #                m0 +10 %, J2 +25 %, viscous friction) is driven along an exciting trajectory
 #                (adrc excite) and logged;
 #   2. identify  adrc identify estimates the model from the log, starting from the paper's values;
-#   3. tune      adrc tune on a scenario whose nominal model is the identified one
-#                (with --model identify/identified.json where the subcommand supports it);
-#   4. robustness / 5. export  of the tuned gains (skipped when the subcommand does not exist);
+#   3. tune      adrc tune --model identify/identified.json (the identified nominal model);
+#   4. robustness --model of the tuned gains; 5. export them (cpp-header) with that model;
 #   6. compare   the ITAE of the controllers with the paper's nominal model against the same
 #                controllers with the identified nominal model, on the off-nominal plant.
 #
@@ -34,9 +33,6 @@ else
   LOG_S=30 SIM_S=60 BUDGET=200 TRAIN=4 VALIDATE=8 RUNS=50 SEEDS=4 DESIGN=1500
 fi
 mkdir -p "$OUT"
-help="$("$ADRC" --help 2>&1 || true)"
-has_command() { grep -qE "^  $1 " <<<"$help"; }
-has_model_flag() { "$ADRC" "$1" --help 2>&1 | grep -q -- "--model"; }
 
 # A scenario: the paper-ahead trajectory (scenarios/paper-ahead.json), plant $2, nominal $3.
 write_scenario() {
@@ -76,54 +72,30 @@ echo "== 1. log: adrc excite (the robot's true parameters are unknown to everyth
 echo "== 2. identify: adrc identify, prior = the paper's values"
 "$ADRC" identify --log "$OUT/log.csv" --scenario "$OUT/off-nominal-paper-model.json" \
   --out "$OUT/identify" --loss huber:2
-identified="$(sed -n 's/^  "model": //p' "$OUT/identify/model.json")"
-write_scenario "$OUT/off-nominal-identified-model.json" "$robot" "$identified" \
-  off-nominal-identified-model "identified by adrc identify from log.csv"
+model="$OUT/identify/identified.json"
 
-gains_args=()
-if has_command tune; then
-  echo "== 3. tune: adrc tune with the identified nominal model (short budget)"
-  model_args=()
-  tune_scenario="$OUT/off-nominal-identified-model.json"
-  if has_model_flag tune; then
-    model_args=(--model "$OUT/identify/identified.json")
-    tune_scenario="$OUT/off-nominal-paper-model.json"
-  fi
-  "$ADRC" tune "$tune_scenario" "${model_args[@]}" --controller fuzzy-adrc --budget "$BUDGET" \
-    --train-seeds "$TRAIN" --validate-seeds "$VALIDATE" --perturb none --out "$OUT/tune"
-  gains_args=(--gains "$OUT/tune/gains.json")
-else
-  echo "== 3. tune: skipped (this adrc has no tune subcommand)"
-fi
+echo "== 3. tune: adrc tune --model (the identified nominal model), short budget"
+"$ADRC" tune "$OUT/off-nominal-paper-model.json" --model "$model" --controller fuzzy-adrc \
+  --budget "$BUDGET" --train-seeds "$TRAIN" --validate-seeds "$VALIDATE" --perturb none \
+  --out "$OUT/tune"
 
-if has_command robustness; then
-  echo "== 4. robustness: adrc robustness of the identified-model controller"
-  model_args=()
-  rob_scenario="$OUT/off-nominal-identified-model.json"
-  if has_model_flag robustness; then
-    model_args=(--model "$OUT/identify/identified.json")
-    rob_scenario="$OUT/off-nominal-paper-model.json"
-  fi
-  "$ADRC" robustness "$rob_scenario" "${model_args[@]}" --controllers fuzzy-adrc \
-    "${gains_args[@]}" --runs "$RUNS" --perturb masses=10%,inertias=10% --threads 2 --quiet \
-    --no-figures --out "$OUT/robustness"
-else
-  echo "== 4. robustness: skipped (this adrc has no robustness subcommand)"
-fi
+echo "== 4. robustness: adrc robustness --model of the tuned gains"
+"$ADRC" robustness "$OUT/off-nominal-paper-model.json" --model "$model" --controllers fuzzy-adrc \
+  --gains "$OUT/tune/gains.json" --runs "$RUNS" --perturb masses=10%,inertias=10% --threads 2 \
+  --quiet --no-figures --out "$OUT/robustness"
 
-if has_command export && [[ ${#gains_args[@]} -gt 0 ]]; then
-  echo "== 5. export: adrc export of the tuned gains with the identified nominal model"
-  "$ADRC" export "$OUT/tune/gains.json" --format cpp-header \
-    --scenario "$OUT/off-nominal-identified-model.json" --out "$OUT/export/adrc_gains.h" --force
-else
-  echo "== 5. export: skipped (no export subcommand or no tuned gains)"
-fi
+echo "== 5. export: adrc export of the tuned gains with the identified nominal model"
+"$ADRC" export "$OUT/tune/gains.json" --format cpp-header --model "$model" \
+  --out "$OUT/export/adrc_gains.h" --force
 
 echo "== 6. compare: ITAE on the off-nominal robot, paper nominal model vs identified"
 # Same controller gains (the scenario's defaults) in both, seeds 1 .. SEEDS; the sum of the
 # four channels' ITAE from adrc simulate's summary line.
-itae() {  # scenario controller seed
-  "$ADRC" simulate "$1" --controller "$2" --seed "$3" --no-trace --out "$OUT/compare/$2-$(basename "$1" .json)-$3" |
+itae() {  # controller seed [--model FILE]
+  local controller="$1" seed="$2"
+  shift 2
+  "$ADRC" simulate "$OUT/off-nominal-paper-model.json" "$@" --controller "$controller" \
+    --seed "$seed" --no-trace --out "$OUT/compare/$controller-$seed${1:+-identified}" |
     awk '$1 == "sum" { print $2 }'
 }
 printf '%-12s %22s %22s %10s\n' controller "ITAE paper nominal" "ITAE identified" change
@@ -131,8 +103,8 @@ results=()
 for controller in fuzzy-adrc ctc-pd; do
   a=0 b=0
   for seed in $(seq 1 "$SEEDS"); do
-    a="$(awk -v s="$a" -v x="$(itae "$OUT/off-nominal-paper-model.json" "$controller" "$seed")" 'BEGIN { print s + x }')"
-    b="$(awk -v s="$b" -v x="$(itae "$OUT/off-nominal-identified-model.json" "$controller" "$seed")" 'BEGIN { print s + x }')"
+    a="$(awk -v s="$a" -v x="$(itae "$controller" "$seed")" 'BEGIN { print s + x }')"
+    b="$(awk -v s="$b" -v x="$(itae "$controller" "$seed" --model "$model")" 'BEGIN { print s + x }')"
   done
   a="$(awk -v s="$a" -v n="$SEEDS" 'BEGIN { printf "%.6g", s / n }')"
   b="$(awk -v s="$b" -v n="$SEEDS" 'BEGIN { printf "%.6g", s / n }')"

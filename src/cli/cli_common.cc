@@ -43,6 +43,12 @@ void ApplyModelFile(const std::string& path, Scenario* scenario) {
   }
 }
 
+void AddModelOption(CLI::App* cmd, std::optional<std::string>* model) {
+  cmd->add_option("--model", *model,
+                  "Controller's nominal model from a model file (identified.json from adrc "
+                  "identify, or an adrc.model/1 file) instead of the scenario's nominal_model");
+}
+
 std::vector<ControllerKind> ParseControllerList(const std::string& list) {
   std::vector<ControllerKind> kinds;
   if (list == "all") {

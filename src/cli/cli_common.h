@@ -2,6 +2,7 @@
 // Pieces shared by the subcommands: loading a scenario with command-line overrides, parsing
 // controller lists, decimated traces, and the output directory.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,6 +21,9 @@ Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::st
 /// Replaces the controller's nominal model (scenario.nominal) by a model file (an identified.json
 /// from `adrc identify`, or an adrc.model/1 file) and re-validates. Throws InputError.
 void ApplyModelFile(const std::string& path, Scenario* scenario);
+
+/// Adds `--model FILE` (the controller's nominal model from a model file) to a subcommand.
+void AddModelOption(CLI::App* cmd, std::optional<std::string>* model);
 
 /// "fuzzy-adrc,adrc" → kinds; "all" → every controller. Throws InputError naming the bad name.
 std::vector<ControllerKind> ParseControllerList(const std::string& list);

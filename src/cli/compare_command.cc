@@ -35,6 +35,7 @@ void AddCompareCommand(CLI::App& app, CompareOptions* o) {
   cmd->add_option("--gains", o->gains,
                   "Gain-set file for one of the controllers (repeatable); the others keep the "
                   "scenario's gains");
+  AddModelOption(cmd, &o->model);
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
@@ -65,7 +66,8 @@ int RunCompare(const CompareOptions& o) {
   if (o.seeds < 1) throw InputError("--seeds = " + std::to_string(o.seeds) + ": must be >= 1");
   if (o.threads < 0)
     throw InputError("--threads = " + std::to_string(o.threads) + ": must be >= 1 (or 0 = all)");
-  const Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
+  Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
+  if (o.model) ApplyModelFile(*o.model, &base);
   const std::vector<ControllerKind> kinds = ParseControllerList(o.controllers);
   std::vector<std::optional<GainSet>> gain_sets(kinds.size());
   for (const std::string& file : o.gains) {
@@ -170,6 +172,7 @@ int RunCompare(const CompareOptions& o) {
   nlohmann::json j = {{"schema", "adrc.compare/1"},
                       {"program", ProgramInfoJson()},
                       {"scenario_file", o.scenario},
+                      {"model_file", o.model ? nlohmann::json(*o.model) : nlohmann::json(nullptr)},
                       {"scenario_hash", ScenarioHash(base)},
                       {"seeds", seeds},
                       {"metric", "ITAE [m·s²] per channel, mean and sample std over the seeds"},

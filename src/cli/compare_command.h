@@ -1,5 +1,6 @@
 #pragma once
-// `adrc compare SCENARIO [--seeds N] [--seed S] [--controllers LIST] [--gains FILE]...
+// `adrc compare SCENARIO [--seeds N] [--seed S] [--controllers LIST] [--gains FILE]... [--model
+// FILE]
 //                        [--threads T] [--out DIR]`
 // Runs every controller on the same seeds S, S+1, …, S+N−1 (paired comparison), prints a table
 // of ITAE per channel (mean ± std, the best marked with *) and writes DIR/compare.json, the
@@ -19,8 +20,9 @@ struct CompareOptions {
   int seeds = 8;
   std::optional<std::uint64_t> seed;
   std::string controllers = "all";
-  std::vector<std::string> gains;  ///< gain-set files, each for one of the controllers
-  int threads = 0;                 ///< 0 = all cores
+  std::vector<std::string> gains;    ///< gain-set files, each for one of the controllers
+  std::optional<std::string> model;  ///< nominal model file for every controller
+  int threads = 0;                   ///< 0 = all cores
   std::string out = "out/compare";
   bool no_figures = false;
 };

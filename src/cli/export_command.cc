@@ -5,8 +5,10 @@
 #include <utility>
 #include <vector>
 
+#include "src/cli/cli_common.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gain_export.h"
+#include "src/io/identification_json.h"
 #include "src/io/input_error.h"
 #include "src/io/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
@@ -33,6 +35,7 @@ void AddExportCommand(CLI::App& app, ExportOptions* o) {
   cmd->add_option("--scenario", o->scenario,
                   "Take the nominal model (cpp-header, ros2-yaml) from this scenario's "
                   "nominal_model (default: the built-in paper robot)");
+  AddModelOption(cmd, &o->model);
   cmd->add_option("--node-name", o->node_name, "ros2-yaml: the node the parameters are for")
       ->capture_default_str();
   cmd->add_option("--namespace", o->cpp_namespace, "cpp-header: C++ namespace of the constants")
@@ -91,6 +94,10 @@ int RunExport(const ExportOptions& o) {
     options.nominal = s.nominal;
     options.nominal_source =
         "nominal_model of " + *o.scenario + " (scenario hash " + ScenarioHash(s) + ")";
+  }
+  if (o.model) {
+    options.nominal = LoadModelFile(*o.model);
+    options.nominal_source = "model file " + *o.model;
   }
 
   // Everything is generated (and so checked) before anything is written.

@@ -1,5 +1,5 @@
 #pragma once
-// `adrc export GAINS.json --format FORMAT [--out PATH] [--force] [--scenario FILE]
+// `adrc export GAINS.json --format FORMAT [--out PATH] [--force] [--scenario FILE] [--model FILE]
 //              [--node-name NAME] [--namespace NS] [--channel NAME|all]`
 // Writes a tuned gain set (adrc.gains/1) in a deployment format (docs/deployment.md):
 //   json        the canonical gain set (every field, schema, provenance + export record)
@@ -13,7 +13,8 @@
 // fis/fll with all channels write PATH's stem + "_<channel>" + extension per channel (e.g.
 // out/g.fll → out/g_x_a.fll, out/g_y_a.fll, out/g_x_c.fll, out/g_y_c.fll), after checking
 // that none exists. --scenario takes the nominal model (cpp-header, ros2-yaml) from a scenario
-// file's nominal_model; default: the built-in paper robot.
+// file's nominal_model, --model from a model file (identified.json of adrc identify, or an
+// adrc.model/1 file; it wins over --scenario); default: the built-in paper robot.
 // Exit codes: 0 written; 1 usage error; 2 bad input (gain file, scenario, option value) or an
 // output file that exists without --force.
 
@@ -29,6 +30,7 @@ struct ExportOptions {
   std::optional<std::string> out;
   bool force = false;
   std::optional<std::string> scenario;
+  std::optional<std::string> model;
   std::string node_name = "adrc_controller";
   std::string cpp_namespace = "adrc_gains";
   std::string channel = "all";

@@ -99,6 +99,7 @@ void AddRobustnessCommand(CLI::App& app, RobustnessOptions* o) {
   cmd->add_option("--gains", o->gains,
                   "Gain-set file for one of the controllers (repeatable); the others keep the "
                   "scenario's gains");
+  AddModelOption(cmd, &o->model);
   cmd->add_option("--reference", o->reference,
                   "Controller the others are compared with (default: the first)");
   cmd->add_option("--worst", o->worst, "Worst runs listed per controller")->capture_default_str();
@@ -142,7 +143,8 @@ int RunRobustness(const RobustnessOptions& o) {
     spec_option = *o.perturb == "none" ? PerturbationSpec{} : ParsePerturbationText(*o.perturb);
   }
 
-  const Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
+  Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
+  if (o.model) ApplyModelFile(*o.model, &base);
   const RobustnessSettings settings = LoadRobustnessSettings(o.scenario);
 
   std::string controller_list = o.controllers.value_or("");
@@ -220,6 +222,7 @@ int RunRobustness(const RobustnessOptions& o) {
   // ---- The batch. ----
   RobustnessBatch batch;
   batch.scenario_file = o.scenario;
+  batch.model_file = o.model.value_or("");
   batch.scenario = base;
   batch.scenario.controller = controllers.front().config;
   batch.spec = spec;

@@ -1,6 +1,7 @@
 #pragma once
 // `adrc robustness SCENARIO [--controllers LIST] [--runs N] [--perturb SPEC]
 //                           [--sampling lhs|random] [--threads T] [--seed S] [--gains FILE]...
+//                           [--model FILE]
 //                           [--reference NAME] [--worst K] [--envelope-runs M] [--no-figures]
 //                           [--out DIR]`
 // Monte Carlo robustness study (docs/robustness.md): every controller runs the same N runs,
@@ -26,6 +27,7 @@ struct RobustnessOptions {
   std::optional<int> threads;              ///< default: all cores
   std::optional<std::uint64_t> seed;       ///< default: the section's, or the scenario's seed
   std::vector<std::string> gains;
+  std::optional<std::string> model;      ///< nominal model file for every controller
   std::optional<std::string> reference;  ///< default: the first controller
   int worst = 5;
   int envelope_runs = 100;

@@ -26,6 +26,7 @@ void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
   cmd->add_option("--gains", o->gains,
                   "Gain-set file (adrc.gains/1, e.g. from adrc tune) replacing the scenario's "
                   "controller configuration");
+  AddModelOption(cmd, &o->model);
   cmd->add_option("--seed", o->seed, "Disturbance/noise seed (default: the scenario's seed)");
   cmd->add_option("--replay", o->replay,
                   "Re-run run K of an adrc robustness batch exactly: DIR/runs.json#K (with "
@@ -44,6 +45,9 @@ int RunSimulate(const SimulateOptions& o) {
     }
     if (o.gains) throw InputError("--replay takes the gains from the runs file; drop --gains");
     if (o.seed) throw InputError("--replay takes the seed from the runs file; drop --seed");
+    if (o.model) {
+      throw InputError("--replay takes the nominal model from the runs file; drop --model");
+    }
     replay = LoadReplayRun(*o.replay, o.controller);
   } else if (o.scenario.empty()) {
     // A usage error, as for a missing positional argument (exit code 1).
@@ -52,8 +56,9 @@ int RunSimulate(const SimulateOptions& o) {
                  "simulate --help\n");
     return 1;
   }
-  const Scenario scenario =
+  Scenario scenario =
       replay ? replay->scenario : LoadScenarioForRun(o.scenario, o.controller, o.gains);
+  if (o.model) ApplyModelFile(*o.model, &scenario);
   const std::uint64_t seed = replay ? replay->seed : o.seed.value_or(scenario.seed);
   const std::filesystem::path out(o.out);
   const std::string controller_name(ControllerName(scenario.controller.kind));
@@ -77,6 +82,7 @@ int RunSimulate(const SimulateOptions& o) {
                       {"controller", controller_name},
                       {"scenario_file", o.scenario},
                       {"gains_file", o.gains ? nlohmann::json(*o.gains) : nlohmann::json(nullptr)},
+                      {"model_file", o.model ? nlohmann::json(*o.model) : nlohmann::json(nullptr)},
                       {"scenario_hash", ScenarioHash(scenario)}};
   j["run"] = RunResultToJson(result);
   bool replay_matches = true;

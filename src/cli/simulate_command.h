@@ -1,5 +1,5 @@
 #pragma once
-// `adrc simulate SCENARIO [--controller NAME] [--gains FILE] [--seed N] [--out DIR]
+// `adrc simulate SCENARIO [--controller NAME] [--gains FILE] [--model FILE] [--seed N] [--out DIR]
 //                         [--no-trace] [--no-figures]`
 // `adrc simulate --replay DIR/runs.json#K [--controller NAME] [--out DIR] …`
 // One closed-loop run. Writes DIR/result.json (status, metrics, resolved configuration, seed,

@@ -54,9 +54,7 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--gains", o->gains, "Start from this gain set instead of the scenario's");
-  cmd->add_option("--model", o->model,
-                  "Controller's nominal model from a model file (e.g. identified.json from adrc "
-                  "identify) instead of the scenario's nominal_model");
+  AddModelOption(cmd, &o->model);
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_option("--resume", o->resume, "Continue the interrupted job in this directory");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Checkpoint every N evaluations")

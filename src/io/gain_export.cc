@@ -440,7 +440,8 @@ std::string ExportCppHeader(const GainSet& gains, const GainExportOptions& optio
       << "] = " << CppDouble(c.linearization.torque_limit[i]) << ";  // [N·m]\n";
   }
   for (std::size_t i = 0; i < 4; ++i) {
-    const std::string ch = "[" + std::to_string(i) + "]";
+    // (Built with append: `"[" + std::to_string(i)` trips GCC 12's false -Wrestrict.)
+    const std::string ch = std::string("[").append(std::to_string(i)).append("]");
     const EsoGains& e = c.adrc.eso[i];
     const NonlinearFeedbackGains& f = c.adrc.feedback[i];
     const FuzzyChannelParams& z = c.adrc.fuzzy[i];

@@ -140,6 +140,7 @@ ojson RobustnessReportJson(const RobustnessBatch& b) {
   j["program"] = ProgramInfoJson();
   j["partial"] = b.partial;
   j["scenario_file"] = b.scenario_file;
+  j["model_file"] = b.model_file.empty() ? ojson(nullptr) : ojson(b.model_file);
   j["scenario_name"] = b.scenario.name;
   j["scenario_hash"] = ScenarioHash(b.scenario);
   j["runs_requested"] = b.samples.size();
@@ -237,6 +238,7 @@ std::string RobustnessRunsJsonText(const RobustnessBatch& b) {
   h["program"] = ProgramInfoJson();
   h["partial"] = b.partial;
   h["scenario_file"] = b.scenario_file;
+  h["model_file"] = b.model_file.empty() ? ojson(nullptr) : ojson(b.model_file);
   h["base_seed"] = b.base_seed;
   h["sampling"] = SamplingMethodName(b.sampling);
   h["runs_requested"] = b.samples.size();
@@ -326,6 +328,10 @@ std::string RobustnessReportMarkdown(const RobustnessBatch& b, const RobustnessF
   md << "| setting | value |\n|---|---|\n";
   md << "| scenario | `" << b.scenario_file << "` (" << b.scenario.name << ", hash `"
      << ScenarioHash(b.scenario) << "`) |\n";
+  md << "| nominal model | "
+     << (b.model_file.empty() ? std::string("the scenario's nominal_model")
+                              : "`" + b.model_file + "` (--model)")
+     << " |\n";
   md << "| runs | " << b.samples.size() << " per controller, " << SamplingMethodName(b.sampling)
      << " sampling, base seed " << b.base_seed << " (run k: disturbance seed " << b.base_seed
      << " + k) |\n";
@@ -657,8 +663,9 @@ ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::st
   const json j = ParseJsonStrict(ReadTextFile(source, "runs file"), source);
   const JsonNode root(j, "$", source);
   JsonObjectReader obj = root.Object();
-  for (const char* key : {"program", "partial", "scenario_file", "base_seed", "sampling",
-                          "runs_requested", "perturbation", "nominal_values", "record_fields"}) {
+  for (const char* key :
+       {"program", "partial", "scenario_file", "model_file", "base_seed", "sampling",
+        "runs_requested", "perturbation", "nominal_values", "record_fields"}) {
     obj.Allow(key);
   }
   const JsonNode schema = obj.Required("schema");

@@ -37,7 +37,8 @@ struct RobustnessController {
 /// Everything a report is made of.
 struct RobustnessBatch {
   std::string scenario_file;
-  Scenario scenario;  ///< the base scenario (nominal plant)
+  std::string model_file;  ///< --model file of the nominal model; empty: the scenario's
+  Scenario scenario;       ///< the base scenario (nominal plant)
   PerturbationSpec spec;
   SamplingMethod sampling = SamplingMethod::kLhs;
   std::uint64_t base_seed = 1;

@@ -26,100 +26,14 @@
 #include "adrc/version.h"
 #include "src/io/scenario_json.h"
 #include "src/io/trace_csv.h"
+#include "tests/cli/cli_test_util.h"
 
 namespace adrc {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-fs::path SourceDir() { return fs::path(ADRC_SOURCE_DIR); }
-
-// A scratch directory under the system's temp directory, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("adrc_cli_test_" + std::to_string(::getpid()) + "_" +
-                                         info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
-
-// A shell word: single-quoted, with embedded single quotes escaped.
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-std::string Quote(const fs::path& p) { return Quote(p.string()); }
-
-struct CommandResult {
-  int exit_code = -1;  // the process's exit status; -1 if it did not exit normally
-  std::string out;
-  std::string err;
-};
-
-// Runs `adrc <args>` (args already shell-quoted as needed); stdout and stderr go to files in
-// `dir`.
-CommandResult RunAdrc(const TempDir& dir, const std::string& args) {
-  static int counter = 0;
-  const std::string tag = std::to_string(counter++);
-  const fs::path out = dir / ("stdout." + tag), err = dir / ("stderr." + tag);
-  const std::string command =
-      Quote(std::string(ADRC_BINARY)) + " " + args + " >" + Quote(out) + " 2>" + Quote(err);
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-::testing::AssertionResult Contains(const std::string& text,
-                                    std::initializer_list<const char*> parts) {
-  for (const char* p : parts) {
-    if (text.find(p) == std::string::npos) {
-      return ::testing::AssertionFailure() << "\"" << p << "\" not found in:\n" << text;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
-json ReadJson(const fs::path& path) { return json::parse(ReadFile(path)); }
+using namespace cli_test;  // NOLINT(build/namespaces)
 
 // scenarios/paper-ahead.json with `edit` applied, written to dir/name.
 template <typename Edit>
@@ -376,7 +290,7 @@ TEST(CliCompareTest, ThreadCountDoesNotChangeTheBytes) {
 // ---- bad input: exit code 2, a message naming what is wrong, and no output at all ----
 
 void ExpectRejected(const TempDir& dir, const std::string& args,
-                    std::initializer_list<const char*> message_parts) {
+                    std::initializer_list<std::string> message_parts) {
   const fs::path out = dir / "out";
   const CommandResult r = RunAdrc(dir, args + " --out " + Quote(out));
   EXPECT_EQ(r.exit_code, 2) << args << "\nstdout: " << r.out << "\nstderr: " << r.err;

@@ -36,92 +36,14 @@
 #include "src/io/gain_set_json.h"
 #include "src/io/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
+#include "tests/cli/cli_test_util.h"
 
 namespace adrc {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-fs::path SourceDir() { return fs::path(ADRC_SOURCE_DIR); }
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("adrc_export_test_" + std::to_string(::getpid()) + "_" +
-                                         info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    if (!::testing::Test::HasFailure()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-std::string Quote(const fs::path& p) { return Quote(p.string()); }
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CommandResult RunShell(const TempDir& dir, const std::string& command_line) {
-  static int counter = 0;
-  const std::string tag = std::to_string(counter++);
-  const fs::path out = dir / ("stdout." + tag), err = dir / ("stderr." + tag);
-  const std::string command = command_line + " >" + Quote(out) + " 2>" + Quote(err);
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-CommandResult RunAdrc(const TempDir& dir, const std::string& args) {
-  return RunShell(dir, Quote(std::string(ADRC_BINARY)) + " " + args);
-}
-
-::testing::AssertionResult Contains(const std::string& text,
-                                    std::initializer_list<std::string> parts) {
-  for (const std::string& p : parts) {
-    if (text.find(p) == std::string::npos) {
-      return ::testing::AssertionFailure() << "\"" << p << "\" not found in:\n" << text;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using namespace cli_test;  // NOLINT(build/namespaces)
 
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

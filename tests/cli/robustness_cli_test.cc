@@ -18,74 +18,18 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli/cli_test_util.h"
+
 namespace adrc {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("adrc_robustness_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs `[prefix] adrc <args>` with stdout/stderr captured.
-Result Adrc(const ScratchDir& dir, const std::string& args, const std::string& prefix = "") {
-  static int counter = 0;
-  const std::string tag = std::to_string(counter++);
-  const fs::path out = dir / ("stdout." + tag), err = dir / ("stderr." + tag);
-  const std::string cmd = prefix + Quote(ADRC_BINARY) + " " + args + " >" + Quote(out.string()) +
-                          " 2>" + Quote(err.string());
-  const int status = std::system(cmd.c_str());
-  Result r;
-  if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  return r;
-}
-
-json ReadJson(const fs::path& p) { return json::parse(ReadFile(p)); }
+using namespace cli_test;  // NOLINT(build/namespaces)
 
 // scenarios/paper.json shortened to `duration` seconds, with `edit` applied.
 template <typename Edit>
-std::string Scenario(const ScratchDir& dir, double duration, Edit edit) {
+std::string Scenario(const TempDir& dir, double duration, Edit edit) {
   json j = ReadJson(fs::path(ADRC_SOURCE_DIR) / "scenarios/paper.json");
   j["simulation"]["duration"] = duration;
   j["name"] = "short";
@@ -94,22 +38,12 @@ std::string Scenario(const ScratchDir& dir, double duration, Edit edit) {
   WriteFile(p, j.dump(2));
   return Quote(p.string());
 }
-std::string Scenario(const ScratchDir& dir, double duration = 2.0) {
+std::string Scenario(const TempDir& dir, double duration = 2.0) {
   return Scenario(dir, duration, [](json&) {});
 }
 
-::testing::AssertionResult Contains(const std::string& text,
-                                    std::initializer_list<const char*> parts) {
-  for (const char* p : parts) {
-    if (text.find(p) == std::string::npos) {
-      return ::testing::AssertionFailure() << "\"" << p << "\" not in:\n" << text;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
 TEST(RobustnessCli, ReportAndRunsAreByteIdenticalForOneAndTwoThreads) {
-  ScratchDir dir;
+  TempDir dir;
   const std::string scenario = Scenario(dir);
   const std::string out = Quote((dir / "out").string());
   const std::string args = "robustness " + scenario +
@@ -117,11 +51,11 @@ TEST(RobustnessCli, ReportAndRunsAreByteIdenticalForOneAndTwoThreads) {
                            "masses=20%,inertias=normal:5%,amplitude=2..8,hold=0.005/0.01 "
                            "--no-figures --out " +
                            out;
-  const Result one = Adrc(dir, args + " --threads 1");
+  const CommandResult one = RunAdrc(dir, args + " --threads 1");
   ASSERT_EQ(one.exit_code, 0) << one.err << one.out;
   const std::string report1 = ReadFile(dir / "out/report.json");
   const std::string runs1 = ReadFile(dir / "out/runs.json");
-  const Result two = Adrc(dir, args + " --threads 2");
+  const CommandResult two = RunAdrc(dir, args + " --threads 2");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(report1, ReadFile(dir / "out/report.json"));
   EXPECT_EQ(runs1, ReadFile(dir / "out/runs.json"));
@@ -152,12 +86,13 @@ TEST(RobustnessCli, ReportAndRunsAreByteIdenticalForOneAndTwoThreads) {
 }
 
 TEST(RobustnessCli, AReplayedRunReproducesItsRecordExactly) {
-  ScratchDir dir;
+  TempDir dir;
   const std::string out = (dir / "out").string();
-  const Result r = Adrc(dir, "robustness " + Scenario(dir) +
-                                 " --controllers adrc,ctc-pd --runs 5 --seed 40 --perturb "
-                                 "masses=20%,inertias=20%,amplitude=1..9 --no-figures --out " +
-                                 Quote(out));
+  const CommandResult r =
+      RunAdrc(dir, "robustness " + Scenario(dir) +
+                       " --controllers adrc,ctc-pd --runs 5 --seed 40 --perturb "
+                       "masses=20%,inertias=20%,amplitude=1..9 --no-figures --out " +
+                       Quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = ReadJson(dir / "out/report.json");
   const std::string command = report["controllers"][1]["worst_runs"][0]["replay"];
@@ -166,7 +101,8 @@ TEST(RobustnessCli, AReplayedRunReproducesItsRecordExactly) {
   const int k = std::stoi(command.substr(hash + 1));
   // The report's command, with the built binary and a scratch output directory.
   const std::string args = command.substr(std::string("adrc ").size());
-  const Result replay = Adrc(dir, args + " --no-trace --out " + Quote((dir / "replay").string()));
+  const CommandResult replay =
+      RunAdrc(dir, args + " --no-trace --out " + Quote((dir / "replay").string()));
   ASSERT_EQ(replay.exit_code, 0) << replay.err << replay.out;
   EXPECT_TRUE(Contains(replay.out, {"reproduces its record exactly"}));
   const json result = ReadJson(dir / "replay/result.json");
@@ -197,30 +133,30 @@ TEST(RobustnessCli, AReplayedRunReproducesItsRecordExactly) {
 
   // Replay needs --controller when the batch had several; refuses SCENARIO and --seed.
   const std::string runs_arg = Quote(out + "/runs.json#" + std::to_string(k));
-  Result bad = Adrc(dir, "simulate --replay " + runs_arg);
+  CommandResult bad = RunAdrc(dir, "simulate --replay " + runs_arg);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(Contains(bad.err, {"several controllers", "adrc, ctc-pd"}));
-  bad = Adrc(dir, "simulate --replay " + runs_arg + " --controller ladrc");
+  bad = RunAdrc(dir, "simulate --replay " + runs_arg + " --controller ladrc");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(Contains(bad.err, {"ladrc", "not in the batch"}));
-  bad = Adrc(dir, "simulate --replay " + Quote(out + "/runs.json#99") + " --controller adrc");
+  bad = RunAdrc(dir, "simulate --replay " + Quote(out + "/runs.json#99") + " --controller adrc");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(Contains(bad.err, {"no run with index 99"}));
-  bad = Adrc(dir, "simulate --replay " + Quote(out + "/runs.json") + " --controller adrc");
+  bad = RunAdrc(dir, "simulate --replay " + Quote(out + "/runs.json") + " --controller adrc");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(Contains(bad.err, {"runs.json#K"}));
-  bad = Adrc(dir, "simulate --replay " + runs_arg + " --controller adrc --seed 3");
+  bad = RunAdrc(dir, "simulate --replay " + runs_arg + " --controller adrc --seed 3");
   EXPECT_EQ(bad.exit_code, 2);
-  bad = Adrc(dir, "simulate --replay " + runs_arg + " --controller adrc " + Scenario(dir));
+  bad = RunAdrc(dir, "simulate --replay " + runs_arg + " --controller adrc " + Scenario(dir));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(Contains(bad.err, {"leave out the SCENARIO"}));
-  bad = Adrc(dir, "simulate");  // neither a scenario nor --replay: a usage error
+  bad = RunAdrc(dir, "simulate");  // neither a scenario nor --replay: a usage error
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_TRUE(Contains(bad.err, {"scenario file is required"}));
 }
 
 TEST(RobustnessCli, TheScenarioSectionGivesTheDefaults) {
-  ScratchDir dir;
+  TempDir dir;
   const std::string scenario = Scenario(dir, 1.0, [](json& j) {
     j["robustness"] = {
         {"runs", 3},
@@ -231,8 +167,8 @@ TEST(RobustnessCli, TheScenarioSectionGivesTheDefaults) {
          {{"parameters", {{{"name", "inertias"}, {"kind", "normal"}, {"percent", 10}}}},
           {"disturbance", {{"hold_interval", {0.01, 0.02}}}}}}};
   });
-  const Result r = Adrc(dir, "robustness " + scenario + " --no-figures --quiet --out " +
-                                 Quote((dir / "out").string()));
+  const CommandResult r = RunAdrc(dir, "robustness " + scenario + " --no-figures --quiet --out " +
+                                           Quote((dir / "out").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = ReadJson(dir / "out/report.json");
   EXPECT_EQ(report["runs_requested"], 3);
@@ -248,23 +184,24 @@ TEST(RobustnessCli, TheScenarioSectionGivesTheDefaults) {
   const std::string bad = Scenario(dir, 1.0, [](json& j) {
     j["robustness"] = {{"perturbation", {{"parameters", {{{"name", "J3"}, {"percent", 10}}}}}}};
   });
-  const Result e = Adrc(dir, "robustness " + bad + " --out " + Quote((dir / "bad").string()));
+  const CommandResult e =
+      RunAdrc(dir, "robustness " + bad + " --out " + Quote((dir / "bad").string()));
   EXPECT_EQ(e.exit_code, 2);
   EXPECT_TRUE(
       Contains(e.err, {"$.robustness.perturbation.parameters[0].name", "\"J3\"", "did you mean"}));
 }
 
 TEST(RobustnessCli, AnUnstableGainSetReportsDivergedRunsAndCompletes) {
-  ScratchDir dir;
+  TempDir dir;
   WriteFile(dir / "unstable.json",
             R"({"schema": "adrc.gains/1",
                 "controller": {"name": "ctc-pd", "ctc_pd": {"kp": 4e6, "kd": 4e3}},
                 "provenance": {"note": "deliberately unstable: kp h^2 >> 1"}})");
-  const Result r = Adrc(dir, "robustness " + Scenario(dir) +
-                                 " --controllers fuzzy-adrc,ctc-pd --runs 4 --perturb masses=10% "
-                                 "--gains " +
-                                 Quote((dir / "unstable.json").string()) + " --out " +
-                                 Quote((dir / "out").string()));
+  const CommandResult r = RunAdrc(
+      dir, "robustness " + Scenario(dir) +
+               " --controllers fuzzy-adrc,ctc-pd --runs 4 --perturb masses=10% "
+               "--gains " +
+               Quote((dir / "unstable.json").string()) + " --out " + Quote((dir / "out").string()));
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const json report = ReadJson(dir / "out/report.json");
   const json& c = report["controllers"][1];
@@ -284,12 +221,12 @@ TEST(RobustnessCli, AnUnstableGainSetReportsDivergedRunsAndCompletes) {
 }
 
 TEST(RobustnessCli, SigintWritesAPartialReport) {
-  ScratchDir dir;
+  TempDir dir;
   // Start the batch in the background, wait for its first line on stdout (printed once the
   // input is checked and the Ctrl-C handler is installed), let it run a little, then SIGINT.
   const std::string out = (dir / "bg.out").string(), rc = (dir / "bg.rc").string();
   const std::string script =
-      Quote(ADRC_BINARY) + " robustness " + Scenario(dir, 10.0) +
+      AdrcBinary() + " robustness " + Scenario(dir, 10.0) +
       " --controllers adrc --runs 100000 --threads 2 --no-figures --out " +
       Quote((dir / "out").string()) + " >" + Quote(out) + " 2>/dev/null & pid=$!; " +
       "for i in $(seq 1 600); do grep -q threads " + Quote(out) +
@@ -318,7 +255,7 @@ struct BadInput {
 class RobustnessBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(RobustnessBadInput, IsRefusedBeforeAnyWork) {
-  ScratchDir dir;
+  TempDir dir;
   WriteFile(dir / "garbage.json", "{ not json");
   WriteFile(dir / "ladrc-gains.json",
             R"({"schema": "adrc.gains/1", "controller": {"name": "ladrc"}})");
@@ -330,7 +267,7 @@ TEST_P(RobustnessBadInput, IsRefusedBeforeAnyWork) {
     const std::size_t at = args.find(key);
     if (at != std::string::npos) args.replace(at, key.size(), Quote(value));
   }
-  const Result r = Adrc(
+  const CommandResult r = RunAdrc(
       dir, "robustness " + Scenario(dir) + " " + args + " --out " + Quote((dir / "out").string()));
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
   for (const char* part : GetParam().message) {

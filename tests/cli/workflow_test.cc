@@ -16,64 +16,14 @@
 
 #include "src/io/identification_json.h"
 #include "src/plot/gnuplot_figures.h"
+#include "tests/cli/cli_test_util.h"
 
 namespace adrc {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("adrc_workflow_test_" + std::to_string(::getpid()) + "_" +
-                                         info->test_suite_name() + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct ShellRun {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `command` (a shell command line) with stdout/stderr captured.
-ShellRun Shell(const std::string& command, const TempDir& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string line = command + " >" + Quote(out.string()) + " 2>" + Quote(err.string());
-  const int status = std::system(line.c_str());
-  ShellRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  return r;
-}
-
-std::string Adrc() { return Quote(ADRC_BINARY); }
+using namespace cli_test;  // NOLINT(build/namespaces)
 
 // A 12 s exciting log of the off-nominal robot (m2 +30 %, J0 −20 %) with the paper as nominal.
 void WriteScenario(const fs::path& path) {
@@ -89,17 +39,16 @@ void WriteScenario(const fs::path& path) {
 TEST(IdentifyCli, ExciteThenIdentifyWritesTheReportAndTheModel) {
   TempDir dir;
   WriteScenario(dir / "robot.json");
-  const ShellRun ex = Shell(Adrc() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
-                                Quote((dir / "log.csv").string()) +
-                                " --duration 12 --period 5 --harmonics 4 --budget 200",
-                            dir);
-  ASSERT_EQ(ex.code, 0) << ex.out << ex.err;
+  const CommandResult ex =
+      RunShell(dir, AdrcBinary() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
+                        Quote((dir / "log.csv").string()) +
+                        " --duration 12 --period 5 --harmonics 4 --budget 200");
+  ASSERT_EQ(ex.exit_code, 0) << ex.out << ex.err;
   EXPECT_NE(ex.out.find("inseparable by any trajectory: m1"), std::string::npos) << ex.out;
-  const ShellRun id =
-      Shell(Adrc() + " identify --log " + Quote((dir / "log.csv").string()) + " --scenario " +
-                Quote((dir / "robot.json").string()) + " --out " + Quote((dir / "id").string()),
-            dir);
-  ASSERT_EQ(id.code, 0) << id.out << id.err;
+  const CommandResult id = RunShell(
+      dir, AdrcBinary() + " identify --log " + Quote((dir / "log.csv").string()) + " --scenario " +
+               Quote((dir / "robot.json").string()) + " --out " + Quote((dir / "id").string()));
+  ASSERT_EQ(id.exit_code, 0) << id.out << id.err;
   EXPECT_NE(id.err.find("warning: m1 is not identifiable"), std::string::npos) << id.err;
   EXPECT_NE(id.out.find("identifiable combination: m0 + m1"), std::string::npos) << id.out;
 
@@ -158,16 +107,16 @@ TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
        "none.json"},
   };
   for (const auto& [args, message] : cases) {
-    const ShellRun r = Shell(Adrc() + args, dir);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.out << r.err;
+    const CommandResult r = RunShell(dir, AdrcBinary() + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir / "out")) << args;
   }
   WriteScenario(dir / "robot.json");
-  const ShellRun r = Shell(Adrc() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
-                               Quote((dir / "x.csv").string()) + " --channels V,omga",
-                           dir);
-  EXPECT_EQ(r.code, 2);
+  const CommandResult r =
+      RunShell(dir, AdrcBinary() + " excite " + Quote((dir / "robot.json").string()) + " --out " +
+                        Quote((dir / "x.csv").string()) + " --channels V,omga");
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("did you mean \"omega\"?"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "x.csv"));
 }
@@ -175,10 +124,10 @@ TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
 TEST(Workflow, IdentifiedNominalModelLowersTheItaeOnAnOffNominalRobot) {
   TempDir dir;
   const std::string script = (fs::path(ADRC_SOURCE_DIR) / "scripts/workflow.sh").string();
-  const ShellRun r = Shell(
-      "ADRC=" + Adrc() + " OUT=" + Quote((dir / "wf").string()) + " " + Quote(script) + " --quick",
-      dir);
-  ASSERT_EQ(r.code, 0) << r.out << "\n" << r.err;
+  const CommandResult r =
+      RunShell(dir, "ADRC=" + AdrcBinary() + " OUT=" + Quote((dir / "wf").string()) + " " +
+                        Quote(script) + " --quick");
+  ASSERT_EQ(r.exit_code, 0) << r.out << "\n" << r.err;
   for (const char* step : {"== 1. log", "== 2. identify", "== 3. tune", "== 4. robustness",
                            "== 5. export", "== 6. compare"}) {
     EXPECT_NE(r.out.find(step), std::string::npos) << step;
