@@ -180,6 +180,16 @@ struct EquationContext {
   int components() const { return kinematics ? 7 : 4; }
 };
 
+// The parameters at the scaled free coordinates x (x_i · scale_i), the fixed ones as given.
+template <typename T>
+IdentifiedParameters<T> ParametersAt(const EquationContext& ctx, const T* x) {
+  IdentifiedParameters<T> p = ctx.fixed.template Cast<T>();
+  for (std::size_t i = 0; i < ctx.free.size(); ++i) {
+    IdentificationParameterByIndex(p, ctx.free[i]) = x[i] * T(ctx.scale[i]);
+  }
+  return p;
+}
+
 // The equation-error residual of one equation, for ceres::DynamicAutoDiffCostFunction: every
 // derivative is a ceres::Jet through the templated model (4 derivatives per pass).
 struct EquationFunctor {
@@ -188,11 +198,7 @@ struct EquationFunctor {
 
   template <typename T>
   bool operator()(T const* const* parameters, T* r) const {
-    const T* x = parameters[0];
-    IdentifiedParameters<T> p = ctx->fixed.template Cast<T>();
-    for (std::size_t i = 0; i < ctx->free.size(); ++i) {
-      IdentificationParameterByIndex(p, ctx->free[i]) = x[i] * T(ctx->scale[i]);
-    }
+    const IdentifiedParameters<T> p = ParametersAt(*ctx, parameters[0]);
     const Vec4<T> d = DynamicsResidual(p, *ctx->data, *sample);
     for (int i = 0; i < 4; ++i) r[i] = d[i] * T(ctx->weight[static_cast<std::size_t>(i)]);
     if (ctx->kinematics) {
@@ -219,11 +225,7 @@ struct IntervalFunctor {
 
   template <typename T>
   bool operator()(T const* const* parameters, T* r) const {
-    const T* x = parameters[0];
-    IdentifiedParameters<T> p = ctx->fixed.template Cast<T>();
-    for (std::size_t i = 0; i < ctx->free.size(); ++i) {
-      IdentificationParameterByIndex(p, ctx->free[i]) = x[i] * T(ctx->scale[i]);
-    }
+    const IdentifiedParameters<T> p = ParametersAt(*ctx, parameters[0]);
     const Vec4<T> t = IntervalModelTorque(p, *sample);
     for (int i = 0; i < 4; ++i) {
       r[i] = t[i] + p.coulomb[static_cast<std::size_t>(i)] * T(sample->coulomb_sign[i]);

@@ -152,8 +152,8 @@ TuningSummary GainTuner::Run(const std::vector<double>& x0) {
       const int used = static_cast<int>(history_.size());
       const int budget = st.name == "local" ? options_.budget - used : st.budget;
       if (st.algorithm == "none" || budget <= 0) continue;
-      nlopt::algorithm alg;
-      ParseAlgorithm(st.algorithm, &alg);
+      nlopt::algorithm alg = nlopt::LN_BOBYQA;  // validated in ValidateTunerOptions
+      if (!ParseAlgorithm(st.algorithm, &alg)) continue;
       nlopt::srand(options_.seed);
       nlopt::opt opt(alg, static_cast<unsigned>(n));
       opt.set_lower_bounds(std::vector<double>(static_cast<std::size_t>(n), 0.0));

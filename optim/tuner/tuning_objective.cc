@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace adrc {
@@ -132,19 +133,27 @@ TuningObjective::Evaluation TuningObjective::EvaluateConfig(const ControllerConf
     e.rejected = true;
     e.diverged = runs();
     e.objective = 2.0 * options_.diverged_penalty;
+    e.itae = e.objective;
     return e;
   }
   BatchOptions bo;
   bo.stop = stop;
   const std::vector<RunResult> results = runner_.Run(base_, config, runs_, bo);
-  std::vector<double> costs;
+  ObjectiveOptions unconstrained = options_;
+  unconstrained.peak_torque_limit = std::numeric_limits<double>::infinity();
+  unconstrained.effort_limit = std::numeric_limits<double>::infinity();
+  std::vector<double> costs, itae;
   costs.reserve(results.size());
+  itae.reserve(results.size());
   for (const RunResult& r : results) {
     if (r.status == RunStatus::kInterrupted) e.interrupted = true;
     if (r.status == RunStatus::kDiverged) ++e.diverged;
     costs.push_back(RunCost(r, base_.simulation.duration, options_));
+    itae.push_back(RunCost(r, base_.simulation.duration, unconstrained));
+    e.peak_torque = std::max(e.peak_torque, r.metrics.peak_torque);
   }
   e.objective = AggregateCosts(std::move(costs), options_);
+  e.itae = AggregateCosts(std::move(itae), unconstrained);
   return e;
 }
 

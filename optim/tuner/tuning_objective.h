@@ -62,8 +62,12 @@ class TuningObjective {
 
   struct Evaluation {
     double objective = 0.0;
-    int diverged = 0;       ///< runs that diverged (or all, for rejected gains)
-    bool rejected = false;  ///< the gains failed ValidateControllerConfig
+    /// The same aggregate without the constraint penalties (peak torque, effort): the ITAE
+    /// part alone, for reports (equal to `objective` when no limit is set).
+    double itae = 0.0;
+    double peak_torque = 0.0;  ///< the largest peak torque over the runs [N·m]
+    int diverged = 0;          ///< runs that diverged (or all, for rejected gains)
+    bool rejected = false;     ///< the gains failed ValidateControllerConfig
     bool interrupted = false;
   };
 

@@ -18,7 +18,9 @@
 #include <cmath>
 #include <limits>
 
+#include "adrc_runtime/characteristic_quartic.h"
 #include "adrc_runtime/controller.h"
+#include "adrc_runtime/fast_sincos.h"
 
 namespace adrc_runtime {
 
@@ -29,54 +31,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Sum of 4 terms in Eigen's transposed-product order.
 inline double SumPacketOrder(double p0, double p1, double p2, double p3) {
   return (p0 + p2) + (p1 + p3);
-}
-
-// sin and cos of one angle, the workbench's FastSinCos (src/model/fast_sincos.h, used by its
-// ComputeTrig): Cody–Waite reduction by π/2 and fdlibm's __kernel_sin / __kernel_cos
-// polynomials, about 1 ulp; pure double arithmetic, so independent of the platform's libm.
-// Beyond |x| = 1e5 rad it falls back to std::sin / std::cos.
-inline void SinCos(double x, double* s, double* c) {
-  if (!(std::abs(x) < 1e5)) {
-    *s = std::sin(x);
-    *c = std::cos(x);
-    return;
-  }
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kP1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
-  constexpr double kP1t = 6.07710050650619224932e-11;  // π/2 − kP1
-  const double kd = std::nearbyint(x * kTwoOverPi);
-  const double r = (x - kd * kP1) - kd * kP1t;
-  const double z = r * r;
-  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  const double sr = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-  const double sin_r = r + z * r * (S1 + z * sr);
-  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  const double cr = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  const double hz = 0.5 * z;
-  const double w = 1.0 - hz;
-  const double cos_r = w + (((1.0 - w) - hz) + z * cr);
-  switch (static_cast<long>(kd) & 3) {
-    case 0:
-      *s = sin_r;
-      *c = cos_r;
-      break;
-    case 1:
-      *s = cos_r;
-      *c = -sin_r;
-      break;
-    case 2:
-      *s = -sin_r;
-      *c = -cos_r;
-      break;
-    default:
-      *s = -cos_r;
-      *c = sin_r;
-      break;
-  }
 }
 
 // Han's fal (eq. 13) with the precomputed slope δ^(θ−1) (src/control/fal.h).
@@ -128,22 +82,7 @@ double SmallestSingularValue(const double J[4][4]) {
   const double d3_3 = det3(0, d2_12, 1, d2_02, 2, d2_01);
   const double det = (-J[0][3] * d3_0 + J[1][3] * d3_1) + (-J[2][3] * d3_2 + J[3][3] * d3_3);
   const double e4 = det * det;
-  if (e4 <= 0.0 || e3 <= 0.0) return 0.0;
-  double lambda = 0.0;
-  for (int it = 0; it < 20; ++it) {
-    const double f = (((lambda - e1) * lambda + e2) * lambda - e3) * lambda + e4;
-    if (f <= 0.0) break;
-    const double df = ((4.0 * lambda - 3.0 * e1) * lambda + 2.0 * e2) * lambda - e3;
-    const double ddf = (12.0 * lambda - 6.0 * e1) * lambda + 2.0 * e2;
-    const double g = df / f;
-    const double h = g * g - ddf / f;
-    const double root = std::sqrt(std::max(0.0, 3.0 * (4.0 * h - g * g)));
-    const double step = -4.0 / (g - root);
-    if (!(step > 0.0)) break;
-    lambda += step;
-    if (step <= 1e-15 * lambda) break;
-  }
-  return std::sqrt(std::max(lambda, 0.0));
+  return std::sqrt(std::max(SmallestRootOfCharacteristicQuartic(e1, e2, e3, e4), 0.0));
 }
 
 // Solves A x = b for the SPD A (lower triangle read) as Eigen's LLT<Matrix4d>::solve does:
@@ -222,9 +161,9 @@ void Controller::Prepare(const Measurement& m, Point* pt) const noexcept {
   const double* v = m.v.data();
   // ComputeTrig.
   double cphi, sphi, c1, s1, c2, s2;
-  SinCos(q[2], &sphi, &cphi);
-  SinCos(q[3], &s1, &c1);
-  SinCos(q[4], &s2, &c2);
+  FastSinCos(q[2], &sphi, &cphi);
+  FastSinCos(q[3], &s1, &c1);
+  FastSinCos(q[4], &s2, &c2);
   const double cp = cphi * c1 - sphi * s1;  // cos ψ, ψ = φ + θ1
   const double sp = sphi * c1 + cphi * s1;  // sin ψ
   // ComputeTaskKinematics: X, J, J̇ v.

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "src/common/closest_match.h"
 #include "src/io/gain_set_json.h"
 #include "src/io/identification_json.h"
 #include "src/io/input_error.h"
@@ -12,11 +13,14 @@ namespace adrc::cli {
 ControllerKind ParseControllerOrThrow(const std::string& name, const std::string& what) {
   ControllerKind kind;
   if (ParseControllerKind(name, &kind)) return kind;
+  const std::vector<std::string> names(kControllerNames.begin(), kControllerNames.end());
   std::ostringstream os;
-  os << what << " = \"" << name << "\": unknown controller; allowed: ";
-  for (std::size_t i = 0; i < kControllerNames.size(); ++i) {
-    os << (i ? ", " : "") << kControllerNames[i];
+  os << what << " = \"" << name << "\": unknown controller";
+  if (const std::string guess = ClosestMatch(name, names); !guess.empty()) {
+    os << " (did you mean \"" << guess << "\"?)";
   }
+  os << "; allowed: ";
+  for (std::size_t i = 0; i < names.size(); ++i) os << (i ? ", " : "") << names[i];
   throw InputError(os.str());
 }
 

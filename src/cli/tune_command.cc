@@ -363,6 +363,10 @@ int RunTune(const TuneOptions& o) {
                                   {"final_objective", val_best.objective},
                                   {"initial_diverged", val_start.diverged},
                                   {"final_diverged", val_best.diverged},
+                                  {"initial_itae", val_start.itae},
+                                  {"final_itae", val_best.itae},
+                                  {"initial_peak_torque", val_start.peak_torque},
+                                  {"final_peak_torque", val_best.peak_torque},
                                   {"improvement", 1.0 - val_best.objective / val_start.objective}};
   }
   WriteFileAtomically(out / "summary.json", DumpJson(summary_json));
@@ -404,6 +408,13 @@ int RunTune(const TuneOptions& o) {
     std::printf("  validation objective %.6g -> %.6g (%+.1f%%) on %d held-out runs\n",
                 val_start.objective, val_best.objective,
                 100.0 * (val_best.objective / val_start.objective - 1.0), job.validate_seeds);
+    if (val_best.itae != val_best.objective || val_start.itae != val_start.objective) {
+      std::printf(
+          "  validation ITAE      %.6g -> %.6g (%+.1f%%) without the constraint penalties\n",
+          val_start.itae, val_best.itae, 100.0 * (val_best.itae / val_start.itae - 1.0));
+    }
+    std::printf("  validation peak torque %.4g -> %.4g N·m (largest over the held-out runs)\n",
+                val_start.peak_torque, val_best.peak_torque);
   } else {
     std::printf("  interrupted: best-so-far gains written; continue with: adrc tune --resume %s\n",
                 out.c_str());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "adrc_runtime/characteristic_quartic.h"
 #include "src/model/small_linear_solve.h"
 
 namespace adrc {
@@ -19,25 +20,8 @@ double SmallestSingularValue(const Eigen::Matrix4d& J) {
   const double e3 = (e2 * p1 - e1 * p2 + p3) / 3.0;
   const double det = J.determinant();
   const double e4 = det * det;
-  if (e4 <= 0.0 || e3 <= 0.0) return 0.0;
-  // All roots are real and ≥ 0. Laguerre's method from λ = 0 converges monotonically (and
-  // cubically) to the smallest root of a real-rooted polynomial; 2–4 iterations in practice.
-  double lambda = 0.0;
-  for (int it = 0; it < 20; ++it) {
-    const double f = (((lambda - e1) * lambda + e2) * lambda - e3) * lambda + e4;
-    if (f <= 0.0) break;
-    const double df = ((4.0 * lambda - 3.0 * e1) * lambda + 2.0 * e2) * lambda - e3;
-    const double ddf = (12.0 * lambda - 6.0 * e1) * lambda + 2.0 * e2;
-    const double g = df / f;
-    const double h = g * g - ddf / f;
-    const double root = std::sqrt(std::max(0.0, 3.0 * (4.0 * h - g * g)));
-    // Step towards larger λ: g < 0 left of the smallest root, so use the denominator g − root.
-    const double step = -4.0 / (g - root);
-    if (!(step > 0.0)) break;
-    lambda += step;
-    if (step <= 1e-15 * lambda) break;
-  }
-  return std::sqrt(std::max(lambda, 0.0));
+  return std::sqrt(
+      std::max(adrc_runtime::SmallestRootOfCharacteristicQuartic(e1, e2, e3, e4), 0.0));
 }
 
 Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4d& b) {

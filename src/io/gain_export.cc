@@ -181,76 +181,6 @@ std::vector<double> RuleValues(const FuzzyRuleTable& t) {
   return v;
 }
 
-// SAX pass that tracks the JSON path and stops at the first parse error (used to locate a
-// number literal that overflows a double, which the DOM parser reports without a path).
-class PathTracker : public nlohmann::json_sax<json> {
- public:
-  bool null() override { return Value(); }
-  bool boolean(bool) override { return Value(); }
-  bool number_integer(number_integer_t) override { return Value(); }
-  bool number_unsigned(number_unsigned_t) override { return Value(); }
-  bool number_float(number_float_t, const string_t&) override { return Value(); }
-  bool string(string_t&) override { return Value(); }
-  bool binary(binary_t&) override { return Value(); }
-  bool start_object(std::size_t) override {
-    stack_.push_back({true, "", 0});
-    return true;
-  }
-  bool key(string_t& k) override {
-    stack_.back().key = k;
-    return true;
-  }
-  bool end_object() override {
-    stack_.pop_back();
-    return Value();
-  }
-  bool start_array(std::size_t) override {
-    stack_.push_back({false, "", 0});
-    return true;
-  }
-  bool end_array() override {
-    stack_.pop_back();
-    return Value();
-  }
-  bool parse_error(std::size_t, const std::string& last_token,
-                   const nlohmann::detail::exception&) override {
-    token_ = last_token;
-    failed_ = true;
-    return false;
-  }
-  std::string Path() const {
-    std::string path = "$";
-    for (const Frame& f : stack_) {
-      path = f.is_object ? JsonKeyPath(path, f.key) : path + "[" + std::to_string(f.index) + "]";
-    }
-    return path;
-  }
-  bool failed() const { return failed_; }
-  const std::string& token() const { return token_; }
-
- private:
-  struct Frame {
-    bool is_object;
-    std::string key;
-    std::size_t index;
-  };
-  bool Value() {
-    if (!stack_.empty() && !stack_.back().is_object) ++stack_.back().index;
-    return true;
-  }
-  std::vector<Frame> stack_;
-  std::string token_;
-  bool failed_ = false;
-};
-
-std::string DescribeNumberOverflow(const std::string& text, const std::string& what) {
-  PathTracker tracker;
-  json::sax_parse(text, &tracker);
-  if (!tracker.failed()) return what;
-  return tracker.Path() + " = " + tracker.token() +
-         ": must be a finite number (the literal is beyond the range of a double)";
-}
-
 std::string ProgramVersionText() {
   return std::string("adrc ") + kVersion + ", commit " + kGitCommit;
 }
@@ -294,15 +224,7 @@ GainSet GainSetFromJsonComplete(const json& j, const std::string& source) {
 
 GainSet LoadGainSetFileComplete(const std::string& path) {
   const std::string text = ReadTextFile(path, "gain-set file");
-  json j;
-  try {
-    j = ParseJsonStrict(text, path);
-  } catch (const json::out_of_range& e) {
-    // A number literal beyond the double range (1e999): nlohmann refuses it while parsing;
-    // find where, so that the message names the field like every other error.
-    throw InputError(Prefix(path) + DescribeNumberOverflow(text, e.what()));
-  }
-  return GainSetFromJsonComplete(j, path);
+  return GainSetFromJsonComplete(ParseJsonStrict(text, path), path);
 }
 
 std::string GainSetHash(const ControllerConfig& config) {

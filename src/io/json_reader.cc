@@ -183,6 +183,24 @@ nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source)
     const auto [line, column] = LineColumnOfByte(text, e.byte);
     throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": JSON syntax error: " + ParseErrorDetail(e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double (e.g. 1e999): the path of the value being read.
+    std::string path = "$";
+    if (!stack.empty()) {
+      const Frame& top = stack.back();
+      path = top.is_object ? JsonKeyPath(path_of_top(), top.key)
+                           : path_of_top() + "[" + std::to_string(top.index) + "]";
+    }
+    // nlohmann's message: "... number overflow parsing '1e999'".
+    const std::string what = e.what();
+    std::string literal = "the number";
+    if (const auto open = what.find("parsing '"); open != std::string::npos) {
+      const auto begin = open + 9;
+      const auto close = what.find('\'', begin);
+      if (close != std::string::npos) literal = what.substr(begin, close - begin);
+    }
+    throw InputError(Prefix(source) + path + " = " + literal +
+                     ": must be a finite number (the literal is beyond the range of a double)");
   }
 }
 

@@ -70,18 +70,6 @@ std::string RunsPath(const std::string& out_dir) {
   return (std::filesystem::path(out_dir) / "runs.json").generic_string();
 }
 
-const char* StatusText(RunStatus s) {
-  switch (s) {
-    case RunStatus::kCompleted:
-      return "completed";
-    case RunStatus::kDiverged:
-      return "diverged";
-    case RunStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "?";
-}
-
 // "m0 +12.3 %, J0 −4.1 %, amplitude 6.2 N".
 std::string PerturbationText(const RobustnessBatch& b, const PerturbationSample& s) {
   std::string out;
@@ -430,7 +418,7 @@ std::string RobustnessReportMarkdown(const RobustnessBatch& b, const RobustnessF
     for (const WorstRun& w : b.analysis[c].worst) {
       const PerturbationSample& s = b.samples[w.position];
       const RunResult& r = b.results[c][w.position];
-      std::string status = StatusText(r.status);
+      std::string status(RunStatusName(r.status));
       if (r.status == RunStatus::kDiverged) {
         status += " (" + std::string(DivergenceReasonName(r.divergence)) +
                   " at t = " + Fmt(r.metrics.duration, "%.3g") + " s)";

@@ -348,5 +348,85 @@ TEST(CliBadInputTest, BadGainSetFieldNamesThePath) {
                  {"bad-gains.json", "$.controller.adrc.feedback.theta1 = 1.5", "(0, 1)"});
 }
 
+// ---- --model: the controller's nominal model from a model file ----
+
+// An adrc.model/1 file: the paper's values with `m2` and `J0` as given.
+fs::path WriteModelFile(const TempDir& dir, const std::string& name, double m2, double J0) {
+  const json model = {{"m0", 22},
+                      {"m1", 8},
+                      {"m2", m2},
+                      {"l1", 0.5},
+                      {"l2", 0.35},
+                      {"J0", J0},
+                      {"J1", 0.04},
+                      {"J2", 0.03},
+                      {"r", 0.1},
+                      {"b", 0.25},
+                      {"d", 0.1},
+                      {"g", 9.81},
+                      {"viscous", {0, 0, 0, 0}}};
+  const fs::path path = dir / name;
+  WriteFile(path, json({{"schema", "adrc.model/1"}, {"model", model}}).dump(2));
+  return path;
+}
+
+double SumItae(const json& result) {
+  double sum = 0;
+  for (const auto& [name, channel] : result["run"]["metrics"]["channels"].items()) {
+    sum += channel["itae"].get<double>();
+  }
+  return sum;
+}
+
+TEST(CliModelTest, SimulateWithTheNominalValuesChangesNothingAndAnotherModelDoes) {
+  const TempDir dir;
+  const fs::path scenario = ShortScenario(dir);
+  const std::string base = "simulate " + Quote(scenario) + " --seed 3 --no-figures";
+  ASSERT_EQ(RunAdrc(dir, base + " --out " + Quote(dir / "plain")).exit_code, 0);
+  const fs::path same = WriteModelFile(dir, "same.json", 4, 1.15);
+  const fs::path heavy = WriteModelFile(dir, "heavy.json", 6, 1.5);
+  ASSERT_EQ(
+      RunAdrc(dir, base + " --model " + Quote(same) + " --out " + Quote(dir / "same")).exit_code,
+      0);
+  const CommandResult r =
+      RunAdrc(dir, base + " --model " + Quote(heavy) + " --out " + Quote(dir / "heavy"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile(dir / "plain/trace.csv"), ReadFile(dir / "same/trace.csv"));
+  const json plain = ReadJson(dir / "plain/result.json");
+  const json heavy_result = ReadJson(dir / "heavy/result.json");
+  EXPECT_TRUE(plain["model_file"].is_null());
+  EXPECT_EQ(heavy_result["model_file"], heavy.string());
+  EXPECT_EQ(heavy_result["scenario"]["nominal_model"]["m2"], 6);
+  EXPECT_EQ(heavy_result["scenario"]["plant"]["m2"], 4);  // the simulated robot is unchanged
+  EXPECT_NE(SumItae(plain), SumItae(heavy_result));
+}
+
+TEST(CliModelTest, CompareRecordsTheModelFile) {
+  const TempDir dir;
+  const fs::path heavy = WriteModelFile(dir, "heavy.json", 6, 1.5);
+  const CommandResult r =
+      RunAdrc(dir, "compare " + Quote(ShortScenario(dir)) + " --seeds 1 --controllers adrc " +
+                       "--no-figures --model " + Quote(heavy) + " --out " + Quote(dir / "c"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = ReadJson(dir / "c/compare.json");
+  EXPECT_EQ(j["model_file"], heavy.string());
+  EXPECT_EQ(j["scenario"]["nominal_model"]["J0"], 1.5);
+}
+
+TEST(CliBadInputTest, BadModelFileIsRefusedByEverySubcommandThatTakesIt) {
+  const TempDir dir;
+  const fs::path model = dir / "model.json";
+  WriteFile(model, R"({"schema": "adrc.model/1", "model": {"m0": 22}})");
+  const std::string s = Quote(ShortScenario(dir));
+  const std::string m = " --model " + Quote(model);
+  for (const std::string& args :
+       {"simulate " + s + m, "compare " + s + m, "robustness " + s + " --runs 2" + m,
+        "tune " + s + " --controller adrc --budget 2" + m}) {
+    ExpectRejected(dir, args, {"model.json", "$.model"});
+  }
+  ExpectRejected(dir, "simulate " + s + " --model " + Quote(dir / "missing.json"),
+                 {"missing.json"});
+}
+
 }  // namespace
 }  // namespace adrc

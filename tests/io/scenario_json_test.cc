@@ -670,6 +670,22 @@ TEST(ScenarioJsonReaderTest, DuplicateKeysInNestedArraysAreFoundWithTheirPath) {
       ParseJsonStrict(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 1}, {"x": 2}]})", "t.json"));
 }
 
+TEST(ScenarioJsonReaderTest, NumberOverflowIsAnInputErrorWithThePath) {
+  for (const auto& [text, path] :
+       {std::pair<std::string, std::string>{R"({"plant": {"m0": 1e999}})", "$.plant.m0 = 1e999"},
+        {R"({"a": [1, 2, -1e400]})", "$.a[2] = -1e400"}}) {
+    try {
+      ParseJsonStrict(text, "t.json");
+      FAIL() << "no error for " << text;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what,
+                "t.json: " + path +
+                    ": must be a finite number (the literal is beyond the range of a double)");
+    }
+  }
+}
+
 TEST(ScenarioJsonReaderTest, FormatNumberRoundTrips) {
   for (double x : {0.1, 1.0 / 3.0, 1e-300, 22.0, -3.0, 0.0015, 6.02214076e23}) {
     EXPECT_EQ(std::stod(FormatNumber(x)), x) << FormatNumber(x);

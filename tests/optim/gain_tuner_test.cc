@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "src/io/gain_set_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/search_space_json.h"
@@ -223,6 +225,32 @@ TEST(TuningObjective, AggregatesRobustlyAndPenalizesDivergence) {
   diverged.metrics.duration = 15.0;
   const ObjectiveOptions d;
   EXPECT_DOUBLE_EQ(RunCost(diverged, 60.0, d), 1000.0 * 1.75);
+}
+
+TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
+  Scenario s = LoadScenarioFile("scenarios/paper-ahead.json");
+  s.simulation.duration = 2.0;
+  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
+  const BatchRunner runner(2);
+  const auto runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
+  const ObjectiveOptions free_options;
+  const TuningObjective unconstrained(s, space, runs, free_options, runner);
+  const TuningObjective::Evaluation a = unconstrained.EvaluateConfig(s.controller);
+  EXPECT_EQ(a.itae, a.objective);
+  EXPECT_GT(a.peak_torque, 1.0);
+  // Per run the results are those of RunClosedLoop: the largest peak torque is one of them.
+  const std::vector<RunResult> results = runner.Run(s, s.controller, runs);
+  double peak = 0.0;
+  for (const RunResult& r : results) peak = std::max(peak, r.metrics.peak_torque);
+  EXPECT_EQ(a.peak_torque, peak);
+
+  ObjectiveOptions limited = free_options;
+  limited.peak_torque_limit = 0.5 * a.peak_torque;  // every run exceeds it by up to 2x
+  const TuningObjective constrained(s, space, runs, limited, runner);
+  const TuningObjective::Evaluation b = constrained.EvaluateConfig(s.controller);
+  EXPECT_EQ(b.itae, a.itae);            // the ITAE part is unchanged
+  EXPECT_GT(b.objective, a.objective);  // the penalty ρ·(peak/τ_max − 1) is added
+  EXPECT_LE(b.objective, a.objective + limited.constraint_penalty * 1.0 + 1e-12);
 }
 
 }  // namespace

@@ -126,7 +126,9 @@ TEST(ClosedLoopSimulator, DisturbanceIsPiecewiseConstantAndWithinItsAmplitude) {
   double max_abs = 0.0;
   for (std::size_t k = 0; k < trace.rows.size(); ++k) {
     max_abs = std::max(max_abs, trace.rows[k].disturbance.cwiseAbs().maxCoeff());
-    if (k % 10 != 0) EXPECT_EQ(trace.rows[k].disturbance, trace.rows[k - 1].disturbance);
+    if (k % 10 != 0) {
+      EXPECT_EQ(trace.rows[k].disturbance, trace.rows[k - 1].disturbance);
+    }
   }
   EXPECT_LE(max_abs, 5.0);
   EXPECT_GT(max_abs, 4.0);  // 100 uniform draws per axis

@@ -1,0 +1,85 @@
+// Throughput of the tuning objective (issue 4): evaluations per second of the default `adrc tune`
+// objective on the paper scenario (scenarios/paper.json, fuzzy-adrc, the shipped search space
+// optim/spaces/fuzzy-adrc.json, 8 training runs of 60 s with masses and inertias ±20 % by LHS,
+// mean ITAE), on 1 and 2 worker threads.
+//
+//   BM_TuningObjectivePaper/threads:T   one TuningObjective::Evaluate per iteration (wall time;
+//                                       items_per_second = evaluations/s); the points cycle
+//                                       through the start point and 15 fixed points of a
+//                                       scrambled grid of the unit cube, as a search visits
+//                                       both good and poor gains.
+//
+// Run: ./build/adrc_bench --benchmark_filter=TuningObjective --benchmark_min_time=10
+// (on an otherwise idle machine; a default tune of 1000 evaluations then takes about
+// 1000 / rate seconds plus the 16 held-out validation runs of the start and the best gains).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "optim/tuner/tuning_objective.h"
+#include "src/batch/batch_runner.h"
+#include "src/batch/plant_perturbation.h"
+#include "src/io/scenario_json.h"
+#include "src/io/search_space_json.h"
+
+namespace adrc {
+namespace {
+
+constexpr int kTrainingRuns = 8;
+
+// The start point, then points of a fixed low-discrepancy sequence (additive recurrence with
+// the golden ratio's generalization), kept near the start so that few candidates diverge.
+std::vector<std::vector<double>> BenchmarkPoints(const std::vector<double>& start) {
+  std::vector<std::vector<double>> points{start};
+  const double alpha = 0.7548776662466927;  // 1/plastic number
+  for (int k = 1; k < 16; ++k) {
+    std::vector<double> x = start;
+    for (std::size_t d = 0; d < x.size(); ++d) {
+      const double u = static_cast<double>(k) * alpha * static_cast<double>(d + 1);
+      const double frac = u - static_cast<double>(static_cast<std::int64_t>(u));
+      x[d] = std::min(1.0, std::max(0.0, x[d] + 0.3 * (frac - 0.5)));
+    }
+    points.push_back(std::move(x));
+  }
+  return points;
+}
+
+void BM_TuningObjectivePaper(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const Scenario base = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper.json");
+  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
+  PerturbationSpec spec;
+  for (const char* n : {"m0", "m1", "m2", "J0", "J1", "J2"}) {
+    spec.parameters.push_back({n, PerturbationKind::kUniform, 20.0});
+  }
+  const auto runs = SamplePerturbations(spec, base.plant, kTrainingRuns, 1, SamplingMethod::kLhs);
+  const BatchRunner runner(threads);
+  const TuningObjective objective(base, space, runs, ObjectiveOptions{}, runner);
+  const auto points = BenchmarkPoints(space.StartPoint(base.controller));
+  std::size_t k = 0;
+  long evaluations = 0, diverged = 0;
+  for (auto _ : state) {
+    const TuningObjective::Evaluation e = objective.Evaluate(points[k++ % points.size()]);
+    diverged += e.diverged;
+    ++evaluations;
+    benchmark::DoNotOptimize(e.objective);
+  }
+  state.SetItemsProcessed(evaluations);
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+  state.counters["diverged_runs"] = static_cast<double>(diverged);
+  state.counters["threads"] = threads;
+}
+BENCHMARK(BM_TuningObjectivePaper)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace adrc
