@@ -3,7 +3,8 @@
 #
 #   1. log       a robot whose masses and inertias are not the paper's (m2 +30 %, J0 -20 %,
 #                m0 +10 %, J2 +25 %, viscous friction) is driven along an exciting trajectory
-#                (adrc excite) and logged;
+#                (adrc excite) and logged with measurement noise (σ 0.1 mm and 0.1 mrad on q,
+#                1 mrad/s on v; the closed loops below see the same noise);
 #   2. identify  adrc identify estimates the model from the log, starting from the paper's values;
 #   3. tune      adrc tune --model identify/identified.json (the identified nominal model);
 #   4. robustness --model of the tuned gains; 5. export them (cpp-header) with that model;
@@ -40,7 +41,7 @@ write_scenario() {
 {
   "schema": "adrc.scenario/1",
   "name": "$4",
-  "description": "scripts/workflow.sh: the paper-ahead trajectory on an off-nominal robot (m2 +30 %, J0 -20 %, m0 +10 %, J2 +25 %, viscous friction); nominal model: $5.",
+  "description": "scripts/workflow.sh: the paper-ahead trajectory on an off-nominal robot (m2 +30 %, J0 -20 %, m0 +10 %, J2 +25 %, viscous friction), measurement noise; nominal model: $5.",
   "seed": 1,
   "plant": $2,
   "nominal_model": $3,
@@ -53,7 +54,7 @@ write_scenario() {
   },
   "initial_state": {"from_reference": true, "heading": null},
   "disturbance": {"enabled": true, "amplitude": [5, 5], "hold_interval": 0.01},
-  "noise": {"enabled": false, "q_sigma": 0, "v_sigma": 0},
+  "noise": {"enabled": true, "q_sigma": 0.0001, "v_sigma": 0.001},
   "simulation": {"duration": $SIM_S, "plant_step": 0.001, "divergence_bound": 5},
   "controller": {"name": "fuzzy-adrc", "sample_time": 0.001}
 }

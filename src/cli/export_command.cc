@@ -34,7 +34,8 @@ void AddExportCommand(CLI::App& app, ExportOptions* o) {
   cmd->add_flag("--force", o->force, "Replace existing output files");
   cmd->add_option("--scenario", o->scenario,
                   "Take the nominal model (cpp-header, ros2-yaml) from this scenario's "
-                  "nominal_model (default: the built-in paper robot)");
+                  "nominal_model (default: the gain set's provenance.nominal_model, written by "
+                  "adrc tune, else the built-in paper robot)");
   AddModelOption(cmd, &o->model);
   cmd->add_option("--node-name", o->node_name, "ros2-yaml: the node the parameters are for")
       ->capture_default_str();
@@ -89,6 +90,13 @@ int RunExport(const ExportOptions& o) {
   options.source = o.gains;
   options.node_name = o.node_name;
   options.cpp_namespace = o.cpp_namespace;
+  if (!o.scenario && !o.model && gains.provenance.contains("nominal_model")) {
+    // The model the gain set was tuned with (adrc tune writes it into the provenance).
+    options.nominal = ModelFileFromJson(gains.provenance.at("nominal_model"),
+                                        o.gains + " ($.provenance.nominal_model)");
+    options.nominal_source =
+        "the model the gains were tuned with ($.provenance.nominal_model of " + o.gains + ")";
+  }
   if (o.scenario) {
     const Scenario s = LoadScenarioFile(*o.scenario);
     options.nominal = s.nominal;

@@ -14,7 +14,8 @@
 // out/g.fll → out/g_x_a.fll, out/g_y_a.fll, out/g_x_c.fll, out/g_y_c.fll), after checking
 // that none exists. --scenario takes the nominal model (cpp-header, ros2-yaml) from a scenario
 // file's nominal_model, --model from a model file (identified.json of adrc identify, or an
-// adrc.model/1 file; it wins over --scenario); default: the built-in paper robot.
+// adrc.model/1 file; it wins over --scenario); default: the model the gains were tuned with
+// (provenance.nominal_model, written by adrc tune), else the built-in paper robot.
 // Exit codes: 0 written; 1 usage error; 2 bad input (gain file, scenario, option value) or an
 // output file that exists without --force.
 

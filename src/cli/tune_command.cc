@@ -14,6 +14,7 @@
 #include "src/cli/interrupt.h"
 #include "src/io/atomic_file.h"
 #include "src/io/gain_set_json.h"
+#include "src/io/identification_json.h"
 #include "src/io/input_error.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
@@ -379,6 +380,14 @@ int RunTune(const TuneOptions& o) {
                       {"scenario_hash", ScenarioHash(base)},
                       {"summary", summary_json}};
   gains.provenance["job"].erase("scenario");  // the hash identifies it; keep the file small
+  // The nominal model the gains were tuned with (an adrc.model/1 object): adrc export puts it
+  // into the deployment files unless told otherwise.
+  gains.provenance["nominal_model"] = {
+      {"schema", kModelSchema},
+      {"description",
+       "the nominal model " + std::string(ControllerName(space.controller)) + " was tuned with: " +
+           (o.model ? "model file " + *o.model : "nominal_model of " + job.scenario_file)},
+      {"model", ModelParamsToJson(base.nominal)}};
   WriteFileAtomically(out / "gains.json", DumpJson(GainSetToJson(gains)));
 
   try {

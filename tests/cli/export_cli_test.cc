@@ -347,6 +347,34 @@ TEST(ExportCliTest, CppHeaderTakesTheNominalModelFromAScenario) {
   EXPECT_TRUE(Contains(nested.out, {"namespace robot::gains {"}));
 }
 
+TEST(ExportCliTest, CppHeaderDefaultsToTheModelTheGainsWereTunedWith) {
+  const TempDir dir;
+  GainSet g;
+  g.controller = TunedConfig(ControllerKind::kAdrc);
+  json model = json::parse(ReadFile(SourceDir() / "scenarios/paper.json"))["plant"];
+  model["m2"] = 5.25;
+  model["viscous"] = {0.1, 0.1, 0.02, 0.03};
+  g.provenance = {{"tool", "adrc tune"},
+                  {"nominal_model", {{"schema", "adrc.model/1"}, {"model", model}}}};
+  const fs::path gains = dir / "g.json";
+  WriteFile(gains, GainSetToJson(g).dump(2));
+  const CommandResult r = RunAdrc(dir, "export " + Quote(gains) + " --format cpp-header");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {"m.m2 = 5.25;", "m.viscous[0] = 0.1;", "provenance.nominal_model"}));
+  // --model wins over the provenance.
+  const CommandResult paper =
+      RunAdrc(dir, "export " + Quote(gains) + " --format cpp-header --scenario " +
+                       Quote(SourceDir() / "scenarios/paper.json"));
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  EXPECT_TRUE(Contains(paper.out, {"m.m2 = 4.0;"}));
+  // A broken model in the provenance is refused with its path.
+  g.provenance["nominal_model"]["model"].erase("J1");
+  WriteFile(gains, GainSetToJson(g).dump(2));
+  const CommandResult bad = RunAdrc(dir, "export " + Quote(gains) + " --format cpp-header");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, {"$.provenance.nominal_model", "J1"})) << bad.err;
+}
+
 // ---- ros2-yaml ----
 
 std::vector<double> Doubles(const YAML::Node& node) {
