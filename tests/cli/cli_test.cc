@@ -428,5 +428,50 @@ TEST(CliBadInputTest, BadModelFileIsRefusedByEverySubcommandThatTakesIt) {
                  {"missing.json"});
 }
 
+// ---- tune: Ctrl-C writes the best-so-far and a resumable checkpoint ----
+
+// Runs `adrc <args>` in the background, waits until `file` exists (the job is under way), lets
+// it run `extra_s` more seconds, sends SIGINT and returns the exit status; stdout and stderr go
+// to dir/bg.out and dir/bg.err.
+int InterruptWhenExists(const TempDir& dir, const std::string& args, const fs::path& file,
+                        double extra_s) {
+  const std::string rc = (dir / "bg.rc").string();
+  const std::string script = AdrcBinary() + " " + args + " >" + Quote(dir / "bg.out") + " 2>" +
+                             Quote(dir / "bg.err") + " & pid=$!; for i in $(seq 1 1200); do [ -e " +
+                             Quote(file) + " ] && break; sleep 0.05; done; sleep " +
+                             std::to_string(extra_s) + "; kill -INT $pid; wait $pid; echo $? >" +
+                             Quote(rc);
+  EXPECT_EQ(std::system(("sh -c " + Quote(script)).c_str()), 0);
+  return std::stoi(ReadFile(rc));
+}
+
+TEST(CliTuneTest, SigintWritesTheBestSoFarAndResumeContinuesFromTheCheckpoint) {
+  const TempDir dir;
+  const fs::path out = dir / "tune";
+  const std::string job = "tune " + Quote(ShortScenario(dir)) +
+                          " --controller ladrc --budget 100000 --train-seeds 4 --validate-seeds 2 "
+                          "--threads 2 --checkpoint-every 5 --out " +
+                          Quote(out);
+  ASSERT_EQ(InterruptWhenExists(dir, job, out / "checkpoint.json", 0.3), 130)
+      << ReadFile(dir / "bg.err");
+  EXPECT_TRUE(Contains(ReadFile(dir / "bg.out"), {"interrupted", "adrc tune --resume"}));
+  const json summary = ReadJson(out / "summary.json");
+  EXPECT_EQ(summary["termination"], "interrupted");
+  EXPECT_FALSE(summary.contains("validation"));  // no validation of an unfinished search
+  const json gains = ReadJson(out / "gains.json");
+  EXPECT_EQ(gains["controller"]["name"], "ladrc");
+  const std::size_t done = ReadJson(out / "checkpoint.json")["history"].size();
+  EXPECT_GE(done, 5u);
+  EXPECT_LT(done, 100000u);
+
+  // Resume: the recorded evaluations are replayed, then new ones follow; interrupt again.
+  fs::remove(dir / "bg.rc");
+  ASSERT_EQ(InterruptWhenExists(dir, "tune --resume " + Quote(out), dir / "bg.err", 1.0), 130)
+      << ReadFile(dir / "bg.err");
+  EXPECT_TRUE(Contains(ReadFile(dir / "bg.err"),
+                       {"resuming, replaying " + std::to_string(done) + " evaluations"}));
+  EXPECT_GE(ReadJson(out / "checkpoint.json")["history"].size(), done);
+}
+
 }  // namespace
 }  // namespace adrc
