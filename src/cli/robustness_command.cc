@@ -111,6 +111,9 @@ void AddRobustnessCommand(CLI::App& app, RobustnessOptions* o) {
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
   cmd->add_flag("--quiet", o->quiet, "No progress line on stderr");
+  cmd->add_flag("--resume", o->resume,
+                "Continue the interrupted batch in --out: the runs its runs.json holds are kept, "
+                "the others simulated (give the same options as the first time)");
 }
 
 int RunRobustness(const RobustnessOptions& o) {
@@ -210,14 +213,6 @@ int RunRobustness(const RobustnessOptions& o) {
       sampling_option.value_or(settings.sampling.value_or(SamplingMethod::kLhs));
   const std::uint64_t base_seed = o.seed.value_or(settings.seed.value_or(base.seed));
   const int threads = ResolveThreadCount(o.threads.value_or(0));
-  {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec || !std::filesystem::is_directory(o.out)) {
-      throw InputError("--out " + o.out + ": cannot create the output directory" +
-                       (ec ? ": " + ec.message() : std::string()));
-    }
-  }
 
   // ---- The batch. ----
   RobustnessBatch batch;
@@ -233,6 +228,25 @@ int RunRobustness(const RobustnessOptions& o) {
   batch.bootstrap_resamples = o.bootstrap;
   batch.out_dir = o.out;
   batch.samples = SamplePerturbations(spec, base.plant, n_runs, base_seed, sampling);
+
+  // --resume: the runs an earlier batch of this job finished are taken from its runs.json.
+  std::vector<std::vector<RunResult>> previous;
+  if (o.resume) {
+    const std::string runs_file = (std::filesystem::path(o.out) / "runs.json").string();
+    if (!std::filesystem::exists(runs_file)) {
+      throw InputError("--resume: " + runs_file +
+                       " does not exist (no batch to continue there; run without --resume)");
+    }
+    previous = LoadFinishedRuns(runs_file, batch);
+  }
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec || !std::filesystem::is_directory(o.out)) {
+      throw InputError("--out " + o.out + ": cannot create the output directory" +
+                       (ec ? ": " + ec.message() : std::string()));
+    }
+  }
 
   // Decimated error traces of the first M runs of every controller, for the envelope.
   const long steps = std::lround(base.simulation.duration / base.controller.sample_time);
@@ -263,15 +277,63 @@ int RunRobustness(const RobustnessOptions& o) {
   options.threads = threads;
   options.stop = stop;
   options.progress = [&](const BatchProgress& p) { progress.Update(p); };
-  options.trace = [&](std::size_t c, std::size_t i) -> TraceSink* {
+  // The runs to simulate: all of them, or on --resume those not finished before plus the first
+  // M (their traces make the envelope; a run is a pure function of its inputs, so simulating
+  // them again reproduces their records).
+  std::vector<std::size_t> to_run;
+  for (std::size_t i = 0; i < batch.samples.size(); ++i) {
+    bool needed = previous.empty() || i < n_env;
+    for (std::size_t c = 0; c < previous.size() && !needed; ++c) {
+      needed = !IsFinished(previous[c][i]);
+    }
+    if (needed) to_run.push_back(i);
+  }
+  if (o.resume) {
+    std::size_t before = 0, again = 0;
+    for (std::size_t i = 0; i < batch.samples.size(); ++i) {
+      bool all = true;
+      for (const auto& per : previous) all = all && IsFinished(per[i]);
+      before += all;
+      again += all && i < n_env;
+    }
+    std::printf(
+        "resuming: %zu of %zu runs finished before; simulating %zu (%zu of them again, "
+        "for the error envelope)\n",
+        before, batch.samples.size(), to_run.size(), again);
+    std::fflush(stdout);
+  }
+  std::vector<PerturbationSample> run_samples;
+  run_samples.reserve(to_run.size());
+  for (std::size_t i : to_run) run_samples.push_back(batch.samples[i]);
+  options.trace = [&](std::size_t c, std::size_t j) -> TraceSink* {
+    const std::size_t i = to_run[j];
     return i < n_env ? &env_traces[c][i] : nullptr;
   };
   const auto t0 = std::chrono::steady_clock::now();
   bool interrupted = false;
+  long simulated = 0;
   {
     BatchRunner runner(threads);
-    batch.results = runner.Run(base, configs, batch.samples, options);
+    const auto fresh = runner.Run(base, configs, run_samples, options);
     interrupted = *stop;
+    if (previous.empty()) {
+      RunResult not_run;
+      not_run.status = RunStatus::kInterrupted;
+      batch.results.assign(controllers.size(),
+                           std::vector<RunResult>(batch.samples.size(), not_run));
+    } else {
+      batch.results = previous;
+    }
+    for (std::size_t c = 0; c < controllers.size(); ++c) {
+      for (std::size_t j = 0; j < to_run.size(); ++j) {
+        const RunResult& r = fresh[c][j];
+        if (IsFinished(r)) ++simulated;
+        // A run finished before keeps its record unless it was simulated to the end again.
+        if (IsFinished(r) || !IsFinished(batch.results[c][to_run[j]])) {
+          batch.results[c][to_run[j]] = r;
+        }
+      }
+    }
   }
   progress.Finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -326,10 +388,15 @@ int RunRobustness(const RobustnessOptions& o) {
 
   std::printf("%s", RobustnessSummaryText(batch).c_str());
   std::printf(
-      "%ld of %ld runs in %.2f s wall: %.1f runs/s on %d threads (%.1f ms per run-thread)\n",
-      finished, total, wall, wall > 0 ? static_cast<double>(finished) / wall : 0.0, threads,
-      finished > 0 ? 1000.0 * wall * threads / static_cast<double>(finished) : 0.0);
-  if (batch.partial) std::printf("interrupted: partial report of the finished runs\n");
+      "%ld of %ld runs finished; %ld simulated in %.2f s wall: %.1f runs/s on %d threads (%.1f ms "
+      "per run-thread)\n",
+      finished, total, simulated, wall, wall > 0 ? static_cast<double>(simulated) / wall : 0.0,
+      threads, simulated > 0 ? 1000.0 * wall * threads / static_cast<double>(simulated) : 0.0);
+  if (batch.partial) {
+    std::printf(
+        "interrupted: partial report of the finished runs; continue with the same "
+        "command and --resume\n");
+  }
   const std::filesystem::path out(o.out);
   std::printf("wrote %s, %s, %s\n", (out / "report.json").c_str(), (out / "runs.json").c_str(),
               (out / "report.md").c_str());

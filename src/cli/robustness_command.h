@@ -7,7 +7,10 @@
 // Monte Carlo robustness study (docs/robustness.md): every controller runs the same N runs,
 // run k with disturbance seed S + k and plant perturbation k (sampled from SPEC), in parallel
 // on T threads. Writes DIR/report.json, DIR/runs.json, DIR/report.md and DIR/figures/, prints a
-// summary table; progress on stderr. Ctrl-C stops and writes a partial report (exit 130).
+// summary table; progress on stderr. Ctrl-C stops and writes a partial report (exit 130);
+// the same command with --resume continues it: the finished runs are read back from
+// DIR/runs.json (refused if it was written by another job), the rest are simulated, and the
+// report is the same, byte for byte, as an uninterrupted batch's.
 // Exit codes: 0, 2 bad input (before any work), 3 some run diverged, 130 interrupted.
 
 #include <CLI/CLI.hpp>
@@ -33,7 +36,8 @@ struct RobustnessOptions {
   int envelope_runs = 100;
   int bootstrap = 2000;
   bool no_figures = false;
-  bool quiet = false;  ///< no progress line
+  bool quiet = false;   ///< no progress line
+  bool resume = false;  ///< continue the batch whose runs.json is in `out`
   std::string out = "out/robustness";
 };
 

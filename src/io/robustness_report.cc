@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "src/io/atomic_file.h"
 #include "src/io/json_reader.h"
@@ -220,7 +221,7 @@ ojson RobustnessReportJson(const RobustnessBatch& b) {
   return j;
 }
 
-std::string RobustnessRunsJsonText(const RobustnessBatch& b) {
+ojson RobustnessRunsHeaderJson(const RobustnessBatch& b) {
   ojson h;
   h["schema"] = kRobustnessRunsSchema;
   h["program"] = ProgramInfoJson();
@@ -253,6 +254,11 @@ std::string RobustnessRunsJsonText(const RobustnessBatch& b) {
       "parameter), disturbance_amplitude [N] and hold_interval [s] if swept, results per "
       "controller: status, steps, itae/iae/ise/rms/max_abs per channel [x_a, y_a, x_c, y_c], "
       "control_effort, peak_torque, jacobian_sigma_min, duration";
+  return h;
+}
+
+std::string RobustnessRunsJsonText(const RobustnessBatch& b) {
+  const ojson h = RobustnessRunsHeaderJson(b);
   std::string text = "{";
   for (const auto& item : h.items()) {
     text += (text.size() > 1 ? ",\n  " : "\n  ") + ojson(item.key()).dump() + ": " +
@@ -631,6 +637,128 @@ RobustnessFigures WriteRobustnessReport(const RobustnessBatch& b, bool figures) 
   }
   WriteFileAtomically(dir / "report.md", RobustnessReportMarkdown(b, fig));
   return fig;
+}
+
+namespace {
+
+// A record written with a non-finite number (JSON null: a diverged run's NaN or ±inf) cannot be
+// read back exactly; such a run is simulated again.
+struct NotExactlyRecorded {};
+
+double Number(const json& v) {
+  if (v.is_null()) throw NotExactlyRecorded{};
+  return v.get<double>();
+}
+
+// One record's results for one controller, back to a RunResult (the fields RunRecordJson writes;
+// the channel sums are recomputed as the simulator computes them).
+RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
+  RunResult out;
+  out.seed = seed;
+  const std::string status = r.at("status").get<std::string>();
+  if (status == RunStatusName(RunStatus::kCompleted)) {
+    out.status = RunStatus::kCompleted;
+  } else if (status == RunStatusName(RunStatus::kDiverged)) {
+    out.status = RunStatus::kDiverged;
+    const std::string reason = r.at("divergence_reason").get<std::string>();
+    for (DivergenceReason d : {DivergenceReason::kNonFiniteState, DivergenceReason::kErrorBound}) {
+      if (reason == DivergenceReasonName(d)) out.divergence = d;
+    }
+    if (out.divergence == DivergenceReason::kNone) {
+      throw std::invalid_argument("unknown divergence_reason \"" + reason + "\"");
+    }
+  } else {
+    throw std::invalid_argument("status \"" + status + "\" is not a finished run");
+  }
+  out.steps = r.at("steps").get<long>();
+  RunMetrics& m = out.metrics;
+  const auto read4 = [&r, &m](const char* key, double ChannelMetrics::*field) {
+    const json& a = r.at(key);
+    if (!a.is_array() || a.size() != 4)
+      throw std::invalid_argument(std::string(key) + ": not 4 numbers");
+    for (std::size_t i = 0; i < 4; ++i) m.channel[i].*field = Number(a[i]);
+  };
+  read4("itae", &ChannelMetrics::itae);
+  read4("iae", &ChannelMetrics::iae);
+  read4("ise", &ChannelMetrics::ise);
+  read4("rms", &ChannelMetrics::rms);
+  read4("max_abs", &ChannelMetrics::max_abs);
+  m.control_effort = Number(r.at("control_effort"));
+  m.peak_torque = Number(r.at("peak_torque"));
+  m.jacobian_sigma_min = Number(r.at("jacobian_sigma_min"));
+  m.duration = Number(r.at("duration"));
+  ComputeChannelSum(&m);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_file,
+                                                     const RobustnessBatch& batch) {
+  const std::string source = runs_file;
+  const json j = ParseJsonStrict(ReadTextFile(runs_file, "runs file"), source);
+  if (!j.is_object() || j.value("schema", json()) != kRobustnessRunsSchema) {
+    throw InputError(source + ": not a runs file of adrc robustness (expected \"schema\": \"" +
+                     std::string(kRobustnessRunsSchema) + "\")");
+  }
+  // The job must be this one. Paths may differ (the same scenario reached another way); the
+  // contents may not.
+  const json expected = json::parse(RobustnessRunsHeaderJson(batch).dump());
+  for (const auto& item : expected.items()) {
+    const std::string& key = item.key();
+    if (key == "program" || key == "partial" || key == "scenario_file" || key == "model_file") {
+      continue;
+    }
+    json want = item.value(), have = j.value(key, json());
+    if (key == "controllers" && have.is_array()) {  // compare names and configurations only
+      for (json* list : {&want, &have}) {
+        for (json& c : *list) {
+          if (c.is_object()) c.erase("gains_file");
+        }
+      }
+    }
+    if (want != have) {
+      const std::string shown = have.dump();
+      throw InputError("--resume: " + source + " was written by another job: $." + key +
+                       (key == "scenario" || key == "controllers"
+                            ? " differs"
+                            : " = " + shown.substr(0, 200) + ", this job has " + want.dump()) +
+                       "; run it with the options of the interrupted batch, or without --resume "
+                       "into another --out directory");
+    }
+  }
+  std::vector<std::vector<RunResult>> results(batch.controllers.size(),
+                                              std::vector<RunResult>(batch.samples.size()));
+  for (auto& per : results) {
+    for (RunResult& r : per) r.status = RunStatus::kInterrupted;
+  }
+  const json& runs = j.value("runs", json::array());
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::string where = source + ": $.runs[" + std::to_string(k) + "]";
+    try {
+      const json& rec = runs[k];
+      const long index = rec.at("index").get<long>();
+      if (index < 0 || static_cast<std::size_t>(index) >= batch.samples.size()) {
+        throw std::invalid_argument("index " + std::to_string(index) + " out of range");
+      }
+      const PerturbationSample& s = batch.samples[static_cast<std::size_t>(index)];
+      if (rec.at("seed").get<std::uint64_t>() != s.seed) {
+        throw std::invalid_argument("seed differs from this job's run " + std::to_string(index));
+      }
+      for (std::size_t c = 0; c < batch.controllers.size(); ++c) {
+        const auto it = rec.at("results").find(batch.controllers[c].name);
+        if (it == rec.at("results").end()) continue;
+        try {
+          results[c][static_cast<std::size_t>(index)] = RunResultFromRecord(*it, s.seed);
+        } catch (const NotExactlyRecorded&) {
+          // left kInterrupted: run again
+        }
+      }
+    } catch (const std::exception& e) {  // nlohmann type/out_of_range errors and ours
+      throw InputError(where + ": malformed run record (" + e.what() + ")");
+    }
+  }
+  return results;
 }
 
 ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::string>& controller) {

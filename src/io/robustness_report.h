@@ -64,6 +64,19 @@ nlohmann::json RunRecordJson(const RunResult& result);
 std::string ReplayCommand(const std::string& out_dir, std::size_t index,
                           const std::string& controller);
 
+/// The header of runs.json: every key but "runs" (program, the job: scenario, controllers and
+/// their configurations, seeds, sampling, perturbation), in file order.
+nlohmann::ordered_json RobustnessRunsHeaderJson(const RobustnessBatch& batch);
+
+/// For `adrc robustness --resume`: the finished runs recorded in `runs_file` (the runs.json of an
+/// earlier, possibly interrupted, batch of the same job) as results[controller][run], with
+/// status kInterrupted for the runs it does not hold. The metrics are read back exactly (the
+/// file's doubles round-trip), so a resumed report is byte-identical to an uninterrupted one.
+/// Throws InputError when the file cannot be read, is not a runs file, or belongs to another
+/// job (naming the first field that differs: scenario, controllers, seeds, sampling, …).
+std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_file,
+                                                     const RobustnessBatch& batch);
+
 /// report.json (keys in a fixed, readable order).
 nlohmann::ordered_json RobustnessReportJson(const RobustnessBatch& batch);
 /// runs.json text: pretty header, one compact line per run.

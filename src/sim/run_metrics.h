@@ -6,6 +6,7 @@
 // Per channel [x_a, y_a, x_c, y_c]; "sum" is the sum over channels (max: the largest).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,6 +28,19 @@ struct RunMetrics {
   double jacobian_sigma_min = std::numeric_limits<double>::infinity();  ///< min over the run
   double duration = 0.0;  ///< simulated time covered [s]
 };
+
+/// m->sum from the four channels: ITAE, IAE and ISE summed in channel order, the largest max |e|,
+/// RMS from the summed ISE. (Also used to rebuild a run's metrics from its record.)
+inline void ComputeChannelSum(RunMetrics* m) {
+  m->sum = ChannelMetrics{};
+  for (const ChannelMetrics& c : m->channel) {
+    m->sum.itae += c.itae;
+    m->sum.iae += c.iae;
+    m->sum.ise += c.ise;
+    m->sum.max_abs = std::max(m->sum.max_abs, c.max_abs);
+  }
+  m->sum.rms = m->duration > 0 ? std::sqrt(m->sum.ise / m->duration) : 0.0;
+}
 
 /// Accumulates RunMetrics step by step; no allocation.
 class MetricsAccumulator {
@@ -51,15 +65,8 @@ class MetricsAccumulator {
   /// Finalizes RMS and the channel sums.
   RunMetrics Finish() const {
     RunMetrics out = m_;
-    out.sum = ChannelMetrics{};
-    for (auto& c : out.channel) {
-      c.rms = out.duration > 0 ? std::sqrt(c.ise / out.duration) : 0.0;
-      out.sum.itae += c.itae;
-      out.sum.iae += c.iae;
-      out.sum.ise += c.ise;
-      out.sum.max_abs = std::max(out.sum.max_abs, c.max_abs);
-    }
-    out.sum.rms = out.duration > 0 ? std::sqrt(out.sum.ise / out.duration) : 0.0;
+    for (auto& c : out.channel) c.rms = out.duration > 0 ? std::sqrt(c.ise / out.duration) : 0.0;
+    ComputeChannelSum(&out);
     return out;
   }
 

@@ -246,6 +246,80 @@ TEST(RobustnessCli, SigintWritesAPartialReport) {
   EXPECT_TRUE(Contains(ReadFile(dir / "out/report.md"), {"Partial report"}));
 }
 
+// ---- --resume ----
+
+TEST(RobustnessCli, ResumingATruncatedBatchGivesTheSameBytesAsAnUninterruptedOne) {
+  TempDir dir;
+  WriteFile(dir / "unstable.json",
+            R"({"schema": "adrc.gains/1",
+                "controller": {"name": "ctc-pd", "ctc_pd": {"kp": 4e6, "kd": 4e3}}})");
+  const std::string out = Quote((dir / "out").string());
+  // ctc-pd diverges: its records hold non-finite numbers (null), which are simulated again.
+  const std::string args = "robustness " + Scenario(dir) +
+                           " --controllers fuzzy-adrc,ladrc,ctc-pd --runs 12 --envelope-runs 3 "
+                           "--perturb masses=20%,inertias=normal:5% --gains " +
+                           Quote((dir / "unstable.json").string()) + " --quiet --out " + out;
+  ASSERT_EQ(RunAdrc(dir, args).exit_code, 3);
+  const std::string report = ReadFile(dir / "out/report.json");
+  const std::string runs = ReadFile(dir / "out/runs.json");
+  const std::string md = ReadFile(dir / "out/report.md");
+
+  // An interrupted batch: runs 4, 5 and 9 missing, one controller missing from run 7, and a
+  // non-finite number (written as null, so not exactly recorded) in run 2.
+  json partial = json::parse(runs);
+  partial["partial"] = true;
+  json kept = json::array();
+  for (json& rec : partial["runs"]) {
+    const int k = rec["index"];
+    if (k == 4 || k == 5 || k == 9) continue;
+    if (k == 7) rec["results"].erase("ladrc");
+    if (k == 2) rec["results"]["fuzzy-adrc"]["itae"][1] = nullptr;
+    kept.push_back(rec);
+  }
+  partial["runs"] = kept;
+  WriteFile(dir / "out/runs.json", partial.dump());
+  fs::remove(dir / "out/report.json");
+  fs::remove(dir / "out/report.md");
+
+  const CommandResult resumed = RunAdrc(dir, args + " --resume");
+  EXPECT_EQ(resumed.exit_code, 3) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.out,
+                       {"resuming: 7 of 12 runs finished before; simulating 7 (2 of them again"}))
+      << resumed.out;
+  EXPECT_EQ(ReadFile(dir / "out/runs.json"), runs);
+  EXPECT_EQ(ReadFile(dir / "out/report.json"), report);
+  EXPECT_EQ(ReadFile(dir / "out/report.md"), md);
+}
+
+TEST(RobustnessCli, ResumeRefusesAnotherJobOrAMissingBatch) {
+  TempDir dir;
+  const std::string scenario = Scenario(dir);
+  const std::string common =
+      "robustness " + scenario + " --quiet --no-figures --out " + Quote((dir / "out").string());
+  const std::string job = " --controllers adrc --runs 3 --perturb masses=10% --seed 1";
+  ASSERT_EQ(RunAdrc(dir, common + job).exit_code, 0);
+  const std::string runs = ReadFile(dir / "out/runs.json");
+  for (const auto& [other, message] :
+       {std::pair<std::string, std::string>{" --controllers adrc --runs 3 --perturb masses=10% "
+                                            "--seed 9",
+                                            "$.base_seed = 1, this job has 9"},
+        {" --controllers adrc --runs 4 --perturb masses=10% --seed 1",
+         "$.runs_requested = 3, this job has 4"},
+        {" --controllers adrc --runs 3 --perturb masses=5% --seed 1", "$.perturbation"},
+        {" --controllers ladrc --runs 3 --perturb masses=10% --seed 1", "$.controllers differs"}}) {
+    const CommandResult r = RunAdrc(dir, common + other + " --resume");
+    EXPECT_EQ(r.exit_code, 2) << other << "\n" << r.err;
+    EXPECT_TRUE(Contains(r.err, {"--resume:", "runs.json was written by another job", message}))
+        << other;
+    EXPECT_EQ(ReadFile(dir / "out/runs.json"), runs) << other << ": the batch was touched";
+  }
+  const CommandResult none = RunAdrc(dir, "robustness " + scenario + " --runs 3 --out " +
+                                              Quote((dir / "new").string()) + " --resume");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_TRUE(Contains(none.err, {"does not exist", "run without --resume"}));
+  EXPECT_FALSE(fs::exists(dir / "new"));
+}
+
 struct BadInput {
   const char* name;
   const char* args;        // after "robustness SCENARIO"
