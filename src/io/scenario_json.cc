@@ -564,9 +564,9 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std:
   // Unknown top-level keys next (a misspelt section would otherwise be silently defaulted).
   // "robustness" (the Monte Carlo settings of `adrc robustness`, docs/robustness.md) is read
   // and checked by src/io/perturbation_json.h, not here.
-  for (const char* key : {"name", "description", "seed", "plant", "nominal_model", "trajectory",
-                          "initial_state", "disturbance", "noise", "simulation", "controller",
-                          "robustness"}) {
+  for (const char* key :
+       {"name", "description", "seed", "plant", "nominal_model", "trajectory", "initial_state",
+        "disturbance", "noise", "simulation", "controller", "robustness"}) {
     root.Allow(key);
   }
   root.Finish();
