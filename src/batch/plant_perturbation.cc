@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "src/common/closest_match.h"
+#include "src/common/fnv1a.h"
 #include "src/sim/counter_random.h"
 
 namespace adrc {
@@ -16,15 +17,6 @@ namespace {
 constexpr std::uint64_t kPerturbationStream = 0x7065727475726221ULL;  // "perturb!"
 constexpr const char* kAmplitudeDimension = "disturbance.amplitude";
 constexpr const char* kHoldDimension = "disturbance.hold_interval";
-
-std::uint64_t Fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 std::uint64_t DimensionKey(std::uint64_t base_seed, std::string_view name) {
   return Mix64(base_seed ^ kPerturbationStream ^ Mix64(Fnv1a64(name)));

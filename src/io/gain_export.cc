@@ -9,6 +9,7 @@
 
 #include "adrc/version.h"
 #include "adrc_runtime/gains.h"
+#include "src/common/fnv1a.h"
 #include "src/io/fuzzy_export.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
@@ -228,15 +229,7 @@ GainSet LoadGainSetFileComplete(const std::string& path) {
 }
 
 std::string GainSetHash(const ControllerConfig& config) {
-  const std::string text = ControllerToJson(config).dump();
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return Fnv1a64Hex(ControllerToJson(config).dump());
 }
 
 std::string FormatDouble(double x) {

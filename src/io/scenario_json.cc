@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/common/fnv1a.h"
 #include "src/io/json_reader.h"
 
 namespace adrc {
@@ -668,15 +669,7 @@ json ScenarioToJson(const Scenario& s) {
 }
 
 std::string ScenarioHash(const Scenario& scenario) {
-  const std::string text = ScenarioToJson(scenario).dump();
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return Fnv1a64Hex(ScenarioToJson(scenario).dump());
 }
 
 }  // namespace adrc
