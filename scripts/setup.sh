@@ -46,11 +46,13 @@ fi
 
 tune_dir="out/tune-paper"
 out_dir="out/paper"
-if [[ -f "$tune_dir/job.json" && ! -f "$tune_dir/summary.json" ]]; then
+if [[ -f "$tune_dir/job.json" ]] &&
+   { [[ ! -f "$tune_dir/summary.json" ]] ||
+     grep -q '"termination": "interrupted"' "$tune_dir/summary.json"; }; then
   # An earlier setup was interrupted in the middle of the tune: continue it.
   tune_args=(tune --resume "$tune_dir")
 else
-  tune_args=(tune scenarios/paper.json --controller fuzzy-adrc --out "$tune_dir")
+  tune_args=(tune scenarios/paper.json --controller fuzzy-adrc --out "$tune_dir" --force)
 fi
 echo "== [3/3] ./build/adrc ${tune_args[*]}"
 if ! ./build/adrc "${tune_args[@]}"; then

@@ -78,7 +78,7 @@ model="$OUT/identify/identified.json"
 echo "== 3. tune: adrc tune --model (the identified nominal model), short budget"
 "$ADRC" tune "$OUT/off-nominal-paper-model.json" --model "$model" --controller fuzzy-adrc \
   --budget "$BUDGET" --train-seeds "$TRAIN" --validate-seeds "$VALIDATE" --perturb none \
-  --out "$OUT/tune"
+  --out "$OUT/tune" --force
 
 echo "== 4. robustness: adrc robustness --model of the tuned gains"
 "$ADRC" robustness "$OUT/off-nominal-paper-model.json" --model "$model" --controllers fuzzy-adrc \

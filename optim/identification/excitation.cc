@@ -234,10 +234,13 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
   if (!(o.period > 0.0)) throw InputError("--period must be > 0");
   if (o.harmonics < 1 || o.harmonics > 20) throw InputError("--harmonics must be in 1 … 20");
   if (!(o.duration > 2.0 * o.ramp)) {
-    throw InputError("--duration = " + FormatNumber(o.duration) +
-                     " s must exceed twice the ramp (" + FormatNumber(2.0 * o.ramp) + " s)");
+    throw InputError("--duration = " + FormatNumber(o.duration) + " s: must be > " +
+                     FormatNumber(2.0 * o.ramp) + " s (the motion fades in over the first " +
+                     FormatNumber(o.ramp) + " s and out over the last " + FormatNumber(o.ramp) +
+                     " s)");
   }
   if (o.budget < 1) throw InputError("--budget must be >= 1");
+  if (o.starts < 1) throw InputError("--starts = " + std::to_string(o.starts) + ": must be >= 1");
   if (o.points < 10) throw InputError("the design needs at least 10 points per period");
   const std::vector<int> params =
       o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;

@@ -874,14 +874,22 @@ IdentificationResult Identify(const IdentificationLog& log,
           e.unit + ", rms acceleration " + FormatNumber(e.rms_acceleration) + " " + e.unit + "/s)");
     }
   }
-  if (options.strict && !ia.dependent.empty()) {
+  if (options.strict) {
+    // What the log failed to excite. Not counted: m1 next to m0, which no log can separate
+    // (both masses act only at C; the model sees m0 + m1), so --strict works with the default
+    // parameter list.
+    bool has_m0 = false;
+    for (const ParameterEstimate& e : result.parameters) has_m0 = has_m0 || e.name == "m0";
     std::ostringstream os;
-    os << log.source << ": --strict: ";
+    int failures = 0;
     for (std::size_t k = 0; k < ia.dependent.size(); ++k) {
       const ParameterEstimate& e = result.parameters[static_cast<std::size_t>(ia.dependent[k])];
-      os << (k ? "; " : "") << e.name << " " << e.reason;
+      if (e.name == "m1" && has_m0 && ia.dependence[k] == DependenceKind::kLinearlyDependent) {
+        continue;
+      }
+      os << (failures++ ? "; " : "") << e.name << " " << e.reason;
     }
-    throw InputError(os.str());
+    if (failures > 0) throw InputError(log.source + ": --strict: " + os.str());
   }
 
   // Pass 2: base parameters free, dependent ones at their prior values, whitened, robust.

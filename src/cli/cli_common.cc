@@ -47,6 +47,18 @@ void ApplyModelFile(const std::string& path, Scenario* scenario) {
   }
 }
 
+CLI::Validator SeedValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto first = text.find_first_not_of(" \t");
+        if (first != std::string::npos && text[first] == '-') {
+          return "seed = " + text + ": must be an integer in [0, 18446744073709551615]";
+        }
+        return std::string();
+      },
+      "SEED", "seed");
+}
+
 void AddModelOption(CLI::App* cmd, std::optional<std::string>* model) {
   cmd->add_option("--model", *model,
                   "Controller's nominal model from a model file (identified.json from adrc "

@@ -22,6 +22,10 @@ Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::st
 /// from `adrc identify`, or an adrc.model/1 file) and re-validates. Throws InputError.
 void ApplyModelFile(const std::string& path, Scenario* scenario);
 
+/// Validator for seed options (std::uint64_t): refuses a minus sign, which the conversion would
+/// otherwise wrap around to a huge seed.
+CLI::Validator SeedValidator();
+
 /// Adds `--model FILE` (the controller's nominal model from a model file) to a subcommand.
 void AddModelOption(CLI::App* cmd, std::optional<std::string>* model);
 

@@ -28,7 +28,8 @@ void AddCompareCommand(CLI::App& app, CompareOptions* o) {
   cmd->add_option("scenario", o->scenario, "Scenario JSON file")->required();
   cmd->add_option("--seeds", o->seeds, "Number of disturbance seeds per controller")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "First seed (default: the scenario's seed)");
+  cmd->add_option("--seed", o->seed, "First seed (default: the scenario's seed)")
+      ->check(SeedValidator());
   cmd->add_option("--controllers", o->controllers,
                   "Comma-separated controllers, or 'all' (fuzzy-adrc,adrc,ladrc,ctc-pd)")
       ->capture_default_str();
@@ -63,7 +64,9 @@ MeanStd Summarize(const std::vector<double>& x) {
 }  // namespace
 
 int RunCompare(const CompareOptions& o) {
-  if (o.seeds < 1) throw InputError("--seeds = " + std::to_string(o.seeds) + ": must be >= 1");
+  if (o.seeds < 1 || o.seeds > 100000) {
+    throw InputError("--seeds = " + std::to_string(o.seeds) + ": must be in [1, 100000]");
+  }
   if (o.threads < 0)
     throw InputError("--threads = " + std::to_string(o.threads) + ": must be >= 1 (or 0 = all)");
   Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);

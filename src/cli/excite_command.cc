@@ -2,11 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "optim/identification/excitation.h"
+#include "src/cli/cli_common.h"
 #include "src/io/atomic_file.h"
 #include "src/io/identification_log.h"
 #include "src/io/input_error.h"
@@ -32,7 +35,8 @@ void AddExciteCommand(CLI::App& app, ExciteOptions* o) {
       ->capture_default_str();
   cmd->add_option("--starts", o->starts, "Random starts of the design")->capture_default_str();
   cmd->add_option("--seed", o->seed,
-                  "Seed of the design and of the disturbance (default: the scenario's)");
+                  "Seed of the design and of the disturbance (default: the scenario's)")
+      ->check(SeedValidator());
   cmd->add_option("--channels", o->channels,
                   "Motions to excite: V (platform speed), omega (yaw rate), theta1, theta2")
       ->capture_default_str();
@@ -129,6 +133,18 @@ int RunExcite(const ExciteOptions& o) {
     }
   }
   Positive("--duration", o.duration);
+  // The output files' directories, before any work (the log would otherwise be lost to a
+  // design file that cannot be written, or the other way round).
+  for (const std::optional<std::string>& file : {std::optional<std::string>(o.out), o.design}) {
+    if (!file) continue;
+    const std::filesystem::path dir = std::filesystem::path(*file).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (!dir.empty() && (ec || !std::filesystem::is_directory(dir))) {
+      throw InputError(*file + ": cannot create its directory " + dir.string() +
+                       (ec ? ": " + ec.message() : std::string()));
+    }
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const ExcitationDesign design = DesignExcitation(scenario.nominal, limits, d);

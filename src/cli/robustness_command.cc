@@ -95,7 +95,8 @@ void AddRobustnessCommand(CLI::App& app, RobustnessOptions* o) {
                   "lhs (Latin hypercube) or random (default: the scenario's, or lhs)");
   cmd->add_option("--threads", o->threads, "Worker threads, >= 1 (default: all cores)");
   cmd->add_option("--seed", o->seed,
-                  "Base seed S: run k has disturbance seed S + k (default: the scenario's)");
+                  "Base seed S: run k has disturbance seed S + k (default: the scenario's)")
+      ->check(SeedValidator());
   cmd->add_option("--gains", o->gains,
                   "Gain-set file for one of the controllers (repeatable); the others keep the "
                   "scenario's gains");

@@ -27,7 +27,8 @@ void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
                   "Gain-set file (adrc.gains/1, e.g. from adrc tune) replacing the scenario's "
                   "controller configuration");
   AddModelOption(cmd, &o->model);
-  cmd->add_option("--seed", o->seed, "Disturbance/noise seed (default: the scenario's seed)");
+  cmd->add_option("--seed", o->seed, "Disturbance/noise seed (default: the scenario's seed)")
+      ->check(SeedValidator());
   cmd->add_option("--replay", o->replay,
                   "Re-run run K of an adrc robustness batch exactly: DIR/runs.json#K (with "
                   "--controller NAME when the batch had several controllers)");

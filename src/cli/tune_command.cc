@@ -52,7 +52,8 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
   cmd->add_option("--peak-torque", o->peak_torque,
                   "Soft limit on the peak torque [N·m] (penalty beyond it)");
   cmd->add_option("--seed", o->seed, "Seed of the training runs and of NLopt")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(SeedValidator());
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--gains", o->gains, "Start from this gain set instead of the scenario's");
   AddModelOption(cmd, &o->model);
@@ -60,6 +61,12 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
   cmd->add_option("--resume", o->resume, "Continue the interrupted job in this directory");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Checkpoint every N evaluations")
       ->capture_default_str();
+  cmd->add_flag("--force", o->force, "Replace a tune job that already is in --out");
+  cmd->final_callback([cmd, o]() {
+    for (const CLI::Option* opt : cmd->get_options()) {
+      if (opt->count() > 0) o->given.push_back(opt->get_name());
+    }
+  });
 }
 
 namespace {
@@ -181,6 +188,14 @@ int RunTune(const TuneOptions& o) {
   std::filesystem::path out(o.resume ? *o.resume : o.out);
   std::vector<TuningRecord> replay;
   if (o.resume) {
+    // The job is DIR/job.json; options that would change it are refused, not ignored.
+    for (const std::string& name : o.given) {
+      if (name == "--resume" || name == "--threads" || name == "--checkpoint-every") continue;
+      throw InputError("--resume continues the job as " + (out / "job.json").string() +
+                       " defines it; drop " + (name.rfind("-", 0) == 0 ? name : "SCENARIO") +
+                       " (only --threads and --checkpoint-every may be given; for another job, "
+                       "start a new one with --out)");
+    }
     const std::string job_path = (out / "job.json").string();
     job = JobFromJson(ParseJsonStrict(ReadTextFile(job_path, "tune job file"), job_path), job_path);
     const std::string ck_path = (out / "checkpoint.json").string();
@@ -200,6 +215,10 @@ int RunTune(const TuneOptions& o) {
     }
   } else {
     if (o.scenario.empty()) throw InputError("tune: give a SCENARIO file (or --resume DIR)");
+    if (!o.force && std::filesystem::exists(out / "job.json")) {
+      throw InputError("--out " + o.out + " already holds a tune job (job.json): continue it with "
+                       "--resume " + o.out + ", choose another --out, or pass --force to replace it");
+    }
     if (!o.controller)
       throw InputError("tune: --controller is required (fuzzy-adrc, adrc, ladrc, ctc-pd)");
     const ControllerKind kind = ParseControllerOrThrow(*o.controller, "--controller");
@@ -285,7 +304,7 @@ int RunTune(const TuneOptions& o) {
   };
   int new_evals = 0;
   tuner.SetObserver([&](const TuningRecord& r, const std::vector<TuningRecord>& history) {
-    if (history.size() == 1) first = r.objective;
+    first = history.front().objective;  // also after a resume, whose replay is not observed
     for (const TuningRecord& h : history) best = std::min(best, h.objective);
     ++new_evals;
     if (static_cast<int>(history.size()) % o.checkpoint_every == 0) write_checkpoint(history);
@@ -427,6 +446,13 @@ int RunTune(const TuneOptions& o) {
   } else {
     std::printf("  interrupted: best-so-far gains written; continue with: adrc tune --resume %s\n",
                 out.c_str());
+  }
+  if (summary.final_objective >= job.objective.diverged_penalty) {
+    std::fprintf(stderr,
+                 "warning: the best objective %.6g is a divergence penalty (diverged_penalty = "
+                 "%g, docs/tuning.md): runs diverged for every gain set tried; check the "
+                 "scenario (divergence_bound, initial state) and the search space\n",
+                 summary.final_objective, job.objective.diverged_penalty);
   }
   std::printf("wrote %s, %s, %s, %s\n", (out / "gains.json").c_str(),
               (out / "summary.json").c_str(), (out / "history.csv").c_str(),

@@ -2,8 +2,8 @@
 // `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
 //            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
 //            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--seed S] [--threads T]
-//            [--gains FILE] [--model FILE] [--out DIR]`
-// `adrc tune --resume DIR`
+//            [--gains FILE] [--model FILE] [--out DIR] [--force]`
+// `adrc tune --resume DIR [--threads T] [--checkpoint-every K]`
 // Searches the controller's gains with NLopt to minimize a robust ITAE objective over training
 // runs, then evaluates the start and the best gains on held-out validation runs. Writes
 // DIR/gains.json (adrc.gains/1 with provenance), DIR/history.csv, DIR/summary.json,
@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace adrc::cli {
 
@@ -37,6 +38,10 @@ struct TuneOptions {
   std::string out = "out/tune";
   std::optional<std::string> resume;
   int checkpoint_every = 10;
+  bool force = false;  ///< replace an existing job in `out`
+  /// The options given on the command line (filled after parsing), to refuse job-defining
+  /// options with --resume instead of ignoring them.
+  std::vector<std::string> given;
 };
 
 void AddTuneCommand(CLI::App& app, TuneOptions* options);

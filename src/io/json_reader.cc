@@ -283,7 +283,11 @@ long long JsonNode::Integer(long long lo, long long hi) const {
       "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (value_->is_number_unsigned()) {
     const std::uint64_t u = value_->get<std::uint64_t>();
-    if (hi < 0 || u > static_cast<std::uint64_t>(hi)) Fail(allowed);
+    // nlohmann stores every non-negative integer literal as unsigned: check both bounds here.
+    if (hi < 0 || u > static_cast<std::uint64_t>(hi) ||
+        (lo > 0 && u < static_cast<std::uint64_t>(lo))) {
+      Fail(allowed);
+    }
     return static_cast<long long>(u);
   }
   if (!value_->is_number_integer()) Fail(allowed);

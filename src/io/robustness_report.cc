@@ -703,13 +703,13 @@ std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_fil
   }
   // The job must be this one. Paths may differ (the same scenario reached another way); the
   // contents may not.
-  const json expected = json::parse(RobustnessRunsHeaderJson(batch).dump());
+  const ojson expected = RobustnessRunsHeaderJson(batch);  // in file order: the first difference
   for (const auto& item : expected.items()) {
     const std::string& key = item.key();
     if (key == "program" || key == "partial" || key == "scenario_file" || key == "model_file") {
       continue;
     }
-    json want = item.value(), have = j.value(key, json());
+    json want = json::parse(item.value().dump()), have = j.value(key, json());
     if (key == "controllers" && have.is_array()) {  // compare names and configurations only
       for (json* list : {&want, &have}) {
         for (json& c : *list) {

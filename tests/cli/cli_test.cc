@@ -473,5 +473,48 @@ TEST(CliTuneTest, SigintWritesTheBestSoFarAndResumeContinuesFromTheCheckpoint) {
   EXPECT_GE(ReadJson(out / "checkpoint.json")["history"].size(), done);
 }
 
+TEST(CliBadInputTest, SeedCountsAndSeedsAreBounded) {
+  const TempDir dir;
+  ExpectRejected(dir, "compare " + Quote(ShortScenario(dir)) + " --seeds 100000000",
+                 {"--seeds = 100000000", "[1, 100000]"});
+  // A minus sign would wrap around to a huge unsigned seed: a usage error for every command.
+  for (const std::string& cmd :
+       {"simulate " + Quote(ShortScenario(dir)), "compare " + Quote(ShortScenario(dir)),
+        "robustness " + Quote(ShortScenario(dir)),
+        "tune " + Quote(ShortScenario(dir)) + " --controller adrc",
+        "excite " + Quote(ShortScenario(dir)) + " --out " + Quote(dir / "x.csv")}) {
+    const CommandResult r = RunAdrc(dir, cmd + " --seed -1");
+    EXPECT_EQ(r.exit_code, 1) << cmd;
+    EXPECT_TRUE(
+        Contains(r.err, {"--seed", "-1", "must be an integer in [0, 18446744073709551615]"}))
+        << cmd;
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+TEST(CliTuneTest, AJobIsNotReplacedWithoutForceNorChangedOnResume) {
+  const TempDir dir;
+  const fs::path out = dir / "tune";
+  const std::string job = "tune " + Quote(ShortScenario(dir)) +
+                          " --controller ladrc --budget 3 --train-seeds 1 --validate-seeds 1 "
+                          "--out " +
+                          Quote(out);
+  ASSERT_EQ(RunAdrc(dir, job).exit_code, 0);
+  const std::string gains = ReadFile(out / "gains.json");
+  const CommandResult again = RunAdrc(dir, job);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_TRUE(Contains(again.err, {"already holds a tune job", "--resume", "--force"}));
+  EXPECT_EQ(ReadFile(out / "gains.json"), gains);
+  for (const std::string& extra : {" --budget 5", " --controller adrc", " --seed 2"}) {
+    const CommandResult r = RunAdrc(dir, "tune --resume " + Quote(out) + extra);
+    EXPECT_EQ(r.exit_code, 2) << extra;
+    EXPECT_TRUE(Contains(
+        r.err, {"--resume continues the job", "drop " + extra.substr(1, extra.find(' ', 1) - 1)}))
+        << r.err;
+  }
+  EXPECT_EQ(RunAdrc(dir, "tune --resume " + Quote(out) + " --threads 1").exit_code, 0);
+  EXPECT_EQ(RunAdrc(dir, job + " --force").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace adrc

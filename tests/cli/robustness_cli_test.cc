@@ -320,6 +320,22 @@ TEST(RobustnessCli, ResumeRefusesAnotherJobOrAMissingBatch) {
   EXPECT_FALSE(fs::exists(dir / "new"));
 }
 
+TEST(RobustnessCli, TheScenarioSectionIsCheckedLikeTheOptions) {
+  TempDir dir;
+  for (const auto& [runs, message] : {std::pair<json, std::string>{0, "$.robustness.runs = 0"},
+                                      {-3, "$.robustness.runs = -3"},
+                                      {2.5, "$.robustness.runs = 2.5"}}) {
+    const std::string scenario = Scenario(dir, 2.0, [&runs = runs](json& j) {
+      j["robustness"] = {{"runs", runs}};
+    });
+    const CommandResult r =
+        RunAdrc(dir, "robustness " + scenario + " --out " + Quote((dir / "out").string()));
+    EXPECT_EQ(r.exit_code, 2) << message;
+    EXPECT_TRUE(Contains(r.err, {message, "must be an integer in [1, 10000000]"})) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << message;
+  }
+}
+
 struct BadInput {
   const char* name;
   const char* args;        // after "robustness SCENARIO"

@@ -686,6 +686,26 @@ TEST(ScenarioJsonReaderTest, NumberOverflowIsAnInputErrorWithThePath) {
   }
 }
 
+TEST(ScenarioJsonReaderTest, IntegerChecksTheLowerBoundOfNonNegativeLiterals) {
+  // 0 and 3 are parsed as unsigned integers by nlohmann: the lower bound must still apply.
+  const std::string source = "t.json";  // JsonNode keeps a reference to it
+  const nlohmann::json j = ParseJsonStrict(R"({"runs": 0, "n": 3, "m": -2})", source);
+  const JsonNode root(j, "$", source);
+  JsonObjectReader obj = root.Object();
+  EXPECT_THROW(obj.Required("runs").Integer(1, 10), InputError);
+  EXPECT_EQ(obj.Required("n").Integer(1, 10), 3);
+  EXPECT_THROW(obj.Required("n").Integer(4, 10), InputError);
+  EXPECT_EQ(obj.Required("m").Integer(-5, 10), -2);
+  EXPECT_THROW(obj.Required("m").Integer(0, 10), InputError);
+  try {
+    obj.Required("runs").Integer(1, 10);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("$.runs = 0: must be an integer in [1, 10]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ScenarioJsonReaderTest, FormatNumberRoundTrips) {
   for (double x : {0.1, 1.0 / 3.0, 1e-300, 22.0, -3.0, 0.0015, 6.02214076e23}) {
     EXPECT_EQ(std::stod(FormatNumber(x)), x) << FormatNumber(x);

@@ -84,7 +84,6 @@ TEST(IdentificationLogInput, AcceptsTheSimulatorTraceColumnsInAnyOrder) {
   EXPECT_EQ(log.ignored_columns, (std::vector<std::string>{"e_xa", "saturated"}));
 }
 
-// Disabled: fails with the current identification code (issue 5 is open; see its note).
 TEST(IdentificationLogInput, MissingColumnsAreNamed) {
   const std::string text = "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,tau_l,tau_r,tau_1\n";
   const std::string msg = ErrorOf([&] { ParseIdentificationLog(text, "log.csv", {}); });
@@ -193,7 +192,6 @@ TEST(IdentificationOptionsInput, UnknownParameterNamesSuggestTheNearestOne) {
              "did you mean \"output-error\"?");
 }
 
-// Disabled: fails with the current identification code (issue 5 is open; see its note).
 TEST(IdentificationExcitation, ARobotAtRestIsAnErrorOrAWarningNamingEveryParameter) {
   // Standing still with the arm vertical: nothing can be identified.
   std::vector<LogSample> rows(3000);

@@ -385,7 +385,6 @@ TEST(Identification, ReportsParametersWithoutEffectAndInseparableCombinations) {
 // under the arm's reaction) would identify everything, correctly, from noise-free data.
 const NoiseLevels kSensorNoise{1e-3, 0.01, 0.02, 0.0};
 
-// Disabled: fails with the current identification code (issue 5 is open; see its note).
 TEST(Identification, PlatformThatNeverMovesLeavesItsParametersUnidentified) {
   const Scenario s = TestScenario(PerturbedTruth(), false);
   const std::vector<LogSample> rows =
@@ -425,7 +424,6 @@ TEST(Identification, PlatformThatNeverMovesLeavesItsParametersUnidentified) {
   }
 }
 
-// Disabled: fails with the current identification code (issue 5 is open; see its note).
 TEST(Identification, ArmThatNeverMovesLeavesItsFrictionUnidentified) {
   // Joints held stiffly (a 40 rad/s tracking loop) while the platform drives and turns.
   const Scenario s = TestScenario(PerturbedTruth(), false);
