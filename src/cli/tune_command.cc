@@ -216,8 +216,10 @@ int RunTune(const TuneOptions& o) {
   } else {
     if (o.scenario.empty()) throw InputError("tune: give a SCENARIO file (or --resume DIR)");
     if (!o.force && std::filesystem::exists(out / "job.json")) {
-      throw InputError("--out " + o.out + " already holds a tune job (job.json): continue it with "
-                       "--resume " + o.out + ", choose another --out, or pass --force to replace it");
+      throw InputError("--out " + o.out +
+                       " already holds a tune job (job.json): continue it with "
+                       "--resume " +
+                       o.out + ", choose another --out, or pass --force to replace it");
     }
     if (!o.controller)
       throw InputError("tune: --controller is required (fuzzy-adrc, adrc, ladrc, ctc-pd)");
