@@ -237,7 +237,7 @@ int RunTune(const TuneOptions& o) {
           "\": this search space is for another controller than --controller " + *o.controller);
     }
     if (const std::string e = ValidateSearchSpaceStart(space, scenario.controller); !e.empty()) {
-      throw InputError(job.space_file + ": " + e);
+      throw InputError(job.space_file + ": $." + e);
     }
     job.space_json = SearchSpaceToJson(space);
     const auto comma = o.algorithm.find(',');

@@ -61,7 +61,9 @@ SearchSpace SearchSpaceFromJson(const nlohmann::json& j, const std::string& sour
   }
   root.Finish();
   if (const std::string err = ValidateSearchSpace(space); !err.empty()) {
-    throw InputError((source.empty() ? "" : source + ": ") + err);
+    // ValidateSearchSpace names fields relative to the space ("dimensions[0].lower …"): as a
+    // JSON path in the file, like every other message.
+    throw InputError((source.empty() ? "" : source + ": ") + "$." + err);
   }
   return space;
 }
