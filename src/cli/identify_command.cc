@@ -202,17 +202,18 @@ int RunIdentify(const IdentifyOptions& o) {
       "stride %d), %.3f s\n",
       IdentificationMethodName(r.method), o.log.c_str(), log.size(), r.num_equations,
       2 * r.equations.half_width + 1, r.equations.window_seconds, r.equations.stride, r.seconds);
-  std::printf("  %-10s %14s %12s %9s %12s  %s\n", "parameter", "estimate", "std", "rel.std",
+  // std/scale is what the identifiability rule compares with --max-relative-std (the scale s_j
+  // is the prior's magnitude): unlike std/|estimate| it stays meaningful for estimates near 0.
+  std::printf("  %-10s %14s %12s %9s %12s  %s\n", "parameter", "estimate", "std", "std/scale",
               "prior", "status");
   for (const ParameterEstimate& e : r.parameters) {
     const bool ok = e.status == EstimateStatus::kIdentified;
-    std::printf(
-        "  %-10s %14s %12s %9s %12s  %s\n", e.name.c_str(), Sci(e.estimate, 7).c_str(),
-        ok ? Sci(e.std, 3).c_str() : "-",
-        ok && e.estimate != 0 ? (Sci(100.0 * e.std / std::abs(e.estimate), 2) + "%").c_str() : "-",
-        Sci(e.prior, 6).c_str(),
-        ok ? (e.at_bound ? "identified (at bound)" : "identified")
-           : "NOT identifiable (held at prior)");
+    std::printf("  %-10s %14s %12s %9s %12s  %s\n", e.name.c_str(), Sci(e.estimate, 7).c_str(),
+                ok ? Sci(e.std, 3).c_str() : "-",
+                ok && e.scale > 0 ? (Sci(100.0 * e.std / e.scale, 2) + "%").c_str() : "-",
+                Sci(e.prior, 6).c_str(),
+                ok ? (e.at_bound ? "identified (at bound)" : "identified")
+                   : "NOT identifiable (held at prior)");
   }
   for (const IdentifiedCombination& c : r.combinations) {
     std::printf("  identifiable combination: %s = %s +- %s\n", c.expression.c_str(),
