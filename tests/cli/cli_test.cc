@@ -445,13 +445,19 @@ int InterruptWhenExists(const TempDir& dir, const std::string& args, const fs::p
   return std::stoi(ReadFile(rc));
 }
 
+// `adrc tune` of ladrc on the 5 s scenario into `out`, with `settings`.
+std::string ShortTuneJob(const TempDir& dir, const fs::path& out, const std::string& settings) {
+  return "tune " + Quote(ShortScenario(dir)) + " --controller ladrc " + settings + " --out " +
+         Quote(out);
+}
+
 TEST(CliTuneTest, SigintWritesTheBestSoFarAndResumeContinuesFromTheCheckpoint) {
   const TempDir dir;
   const fs::path out = dir / "tune";
-  const std::string job = "tune " + Quote(ShortScenario(dir)) +
-                          " --controller ladrc --budget 100000 --train-seeds 4 --validate-seeds 2 "
-                          "--threads 2 --checkpoint-every 5 --out " +
-                          Quote(out);
+  const std::string job =
+      ShortTuneJob(dir, out,
+                   "--budget 100000 --train-seeds 4 --validate-seeds 2 --threads 2 "
+                   "--checkpoint-every 5");
   ASSERT_EQ(InterruptWhenExists(dir, job, out / "checkpoint.json", 0.3), 130)
       << ReadFile(dir / "bg.err");
   EXPECT_TRUE(Contains(ReadFile(dir / "bg.out"), {"interrupted", "adrc tune --resume"}));
@@ -495,10 +501,7 @@ TEST(CliBadInputTest, SeedCountsAndSeedsAreBounded) {
 TEST(CliTuneTest, AJobIsNotReplacedWithoutForceNorChangedOnResume) {
   const TempDir dir;
   const fs::path out = dir / "tune";
-  const std::string job = "tune " + Quote(ShortScenario(dir)) +
-                          " --controller ladrc --budget 3 --train-seeds 1 --validate-seeds 1 "
-                          "--out " +
-                          Quote(out);
+  const std::string job = ShortTuneJob(dir, out, "--budget 3 --train-seeds 1 --validate-seeds 1");
   ASSERT_EQ(RunAdrc(dir, job).exit_code, 0);
   const std::string gains = ReadFile(out / "gains.json");
   const CommandResult again = RunAdrc(dir, job);
