@@ -175,6 +175,28 @@ int RunExcite(const ExciteOptions& o) {
       stats.saturated_steps, stats.rms_tracking_error[0], stats.rms_tracking_error[1],
       stats.rms_tracking_error[2], stats.rms_tracking_error[3]);
   std::printf("wrote %s\n", o.out.c_str());
+  // A log is still written, but say when it is unlikely to serve (thresholds: a condition
+  // number far above the ≈ 1.1–3 of a good design, limits exceeded by more than 5 %, or a
+  // robot that could not follow the design).
+  if (!(design.condition_number < 100.0)) {
+    std::fprintf(stderr,
+                 "warning: the design is poorly conditioned (condition number %.3g; a good one is "
+                 "below about 10): lengthen --period, add --harmonics or --budget, or relax the "
+                 "limits\n",
+                 design.condition_number);
+  }
+  if (design.max_violation > 0.05) {
+    std::fprintf(stderr,
+                 "warning: the design exceeds the limits by %.0f %% (speed, joint range or "
+                 "torque): the robot cannot follow it as designed\n",
+                 100.0 * design.max_violation);
+  }
+  if (stats.saturated_steps > 0) {
+    std::fprintf(stderr,
+                 "warning: the torque saturated on %d control steps of the simulated log: "
+                 "the tracking there is not the design's\n",
+                 stats.saturated_steps);
+  }
   if (o.design) {
     nlohmann::json channels = nlohmann::json::object();
     for (int c = 0; c < 4; ++c) {

@@ -87,6 +87,18 @@ TEST(IdentifyCli, ExciteThenIdentifyWritesTheReportAndTheModel) {
   }
 }
 
+TEST(IdentifyCli, ExciteWarnsWhenTheDesignCannotBeFollowed) {
+  TempDir dir;
+  WriteScenario(dir / "robot.json");
+  // A period of 1 ms asks for absurd speeds: the log is written, with a warning that says so.
+  const CommandResult r =
+      RunShell(dir, AdrcBinary() + " excite " + Quote(dir / "robot.json") + " --out " +
+                        Quote(dir / "log.csv") + " --duration 3 --period 0.001 --budget 100");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the design exceeds the limits by"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "log.csv"));
+}
+
 TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
   TempDir dir;
   const std::string out = " --out " + Quote((dir / "out").string());
