@@ -61,6 +61,19 @@ T IdentificationParameterValue(const IdentifiedParameters<T>& p, int index) {
   return IdentificationParameterByIndex(const_cast<IdentifiedParameters<T>&>(p), index);
 }
 
+/// `fixed` with the free parameters taken from scaled coordinates: p[free_i] = x_i · scale_i
+/// (free: indices in kIdentificationParameterNames). T = double or ceres::Jet.
+template <typename T>
+IdentifiedParameters<T> WithFreeParameters(const IdentifiedParameters<double>& fixed,
+                                           const std::vector<int>& free,
+                                           const std::vector<double>& scale, const T* x) {
+  IdentifiedParameters<T> p = fixed.template Cast<T>();
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    IdentificationParameterByIndex(p, free[i]) = x[i] * T(scale[i]);
+  }
+  return p;
+}
+
 /// Index of a name in kIdentificationParameterNames, or -1.
 int IdentificationParameterIndex(std::string_view name);
 

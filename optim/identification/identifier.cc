@@ -180,16 +180,6 @@ struct EquationContext {
   int components() const { return kinematics ? 7 : 4; }
 };
 
-// The parameters at the scaled free coordinates x (x_i · scale_i), the fixed ones as given.
-template <typename T>
-IdentifiedParameters<T> ParametersAt(const EquationContext& ctx, const T* x) {
-  IdentifiedParameters<T> p = ctx.fixed.template Cast<T>();
-  for (std::size_t i = 0; i < ctx.free.size(); ++i) {
-    IdentificationParameterByIndex(p, ctx.free[i]) = x[i] * T(ctx.scale[i]);
-  }
-  return p;
-}
-
 // The equation-error residual of one equation, for ceres::DynamicAutoDiffCostFunction: every
 // derivative is a ceres::Jet through the templated model (4 derivatives per pass).
 struct EquationFunctor {
@@ -198,7 +188,8 @@ struct EquationFunctor {
 
   template <typename T>
   bool operator()(T const* const* parameters, T* r) const {
-    const IdentifiedParameters<T> p = ParametersAt(*ctx, parameters[0]);
+    const IdentifiedParameters<T> p =
+        WithFreeParameters(ctx->fixed, ctx->free, ctx->scale, parameters[0]);
     const Vec4<T> d = DynamicsResidual(p, *ctx->data, *sample);
     for (int i = 0; i < 4; ++i) r[i] = d[i] * T(ctx->weight[static_cast<std::size_t>(i)]);
     if (ctx->kinematics) {
@@ -225,7 +216,8 @@ struct IntervalFunctor {
 
   template <typename T>
   bool operator()(T const* const* parameters, T* r) const {
-    const IdentifiedParameters<T> p = ParametersAt(*ctx, parameters[0]);
+    const IdentifiedParameters<T> p =
+        WithFreeParameters(ctx->fixed, ctx->free, ctx->scale, parameters[0]);
     const Vec4<T> t = IntervalModelTorque(p, *sample);
     for (int i = 0; i < 4; ++i) {
       r[i] = t[i] + p.coulomb[static_cast<std::size_t>(i)] * T(sample->coulomb_sign[i]);
@@ -444,11 +436,7 @@ class EquationProblem {
 
   /// Parameters with the current x.
   IdentifiedParameters<double> Parameters() const {
-    IdentifiedParameters<double> p = ctx_.fixed;
-    for (std::size_t i = 0; i < ctx_.free.size(); ++i) {
-      IdentificationParameterByIndex(p, ctx_.free[i]) = x_[i] * ctx_.scale[i];
-    }
-    return p;
+    return WithFreeParameters(ctx_.fixed, ctx_.free, ctx_.scale, x_.data());
   }
 
  private:

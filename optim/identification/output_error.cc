@@ -66,10 +66,7 @@ struct SegmentFunctor {
 
   template <typename T>
   bool operator()(const T* x, const T* z0, T* r) const {
-    IdentifiedParameters<T> p = ctx->fixed.template Cast<T>();
-    for (std::size_t i = 0; i < ctx->free.size(); ++i) {
-      IdentificationParameterByIndex(p, ctx->free[i]) = x[i] * T(ctx->scale[i]);
-    }
+    const IdentifiedParameters<T> p = WithFreeParameters(ctx->fixed, ctx->free, ctx->scale, x);
     ReducedState<T> z;
     for (int i = 0; i < 7; ++i) z[i] = z0[i];
     SimulateSegment(*ctx, p, z, begin, end, r);
@@ -193,11 +190,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
       // Re-whiten with the pass-1 residual RMS per channel.
       std::array<double, 7> ss{};
       std::size_t count = 0;
-      IdentifiedParameters<double> params = ctx.fixed;
-      for (int i = 0; i < p; ++i) {
-        IdentificationParameterByIndex(params, ctx.free[static_cast<std::size_t>(i)]) =
-            x[static_cast<std::size_t>(i)] * ctx.scale[static_cast<std::size_t>(i)];
-      }
+      const IdentifiedParameters<double> params =
+          WithFreeParameters(ctx.fixed, ctx.free, ctx.scale, x.data());
       std::vector<double> r;
       for (std::size_t s = 0; s < segments.size(); ++s) {
         r.assign(7 * (segments[s].end - segments[s].begin), 0.0);
@@ -289,11 +283,8 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
     sigma[static_cast<std::size_t>(c)] = 1.0 / ctx.weight[static_cast<std::size_t>(c)];
 
   // Results.
-  IdentifiedParameters<double> params = ctx.fixed;
-  for (int i = 0; i < p; ++i) {
-    IdentificationParameterByIndex(params, ctx.free[static_cast<std::size_t>(i)]) =
-        x[static_cast<std::size_t>(i)] * ctx.scale[static_cast<std::size_t>(i)];
-  }
+  const IdentifiedParameters<double> params =
+      WithFreeParameters(ctx.fixed, ctx.free, ctx.scale, x.data());
   result->estimate = params;
   result->correlation = Eigen::MatrixXd(p, p);
   for (int a = 0; a < p; ++a) {

@@ -305,7 +305,7 @@ int RunTune(const TuneOptions& o) {
         DumpJson({{"schema", "adrc.tune-checkpoint/1"}, {"job", job_json}, {"history", h}}));
   };
   int new_evals = 0;
-  tuner.SetObserver([&](const TuningRecord& r, const std::vector<TuningRecord>& history) {
+  tuner.SetObserver([&](const TuningRecord& /*latest*/, const std::vector<TuningRecord>& history) {
     first = history.front().objective;  // also after a resume, whose replay is not observed
     for (const TuningRecord& h : history) best = std::min(best, h.objective);
     ++new_evals;
