@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Regenerates the committed reference results (results/, see results/README.md for what each
+# folder is) into a scratch directory with the commands that wrote them, then compares every
+# file byte for byte against results/, apart from the fields that name the program that wrote
+# it or how long it took: "git_commit", "version", "wall_time" (JSON), the wall_time column of
+# history.csv and the "N s wall" of compare.txt. It is the check behind every change that must
+# not change behaviour (a refactoring): run it before and after.
+#
+# Usage: scripts/regenerate-results.sh [--quick] [--compare-only] [--adrc BIN] OUT_DIR
+#   --quick     only the fast folders (paper, paper-ahead, robustness-paper: about a minute);
+#               the default also reruns the six tunes and the tuned robustness reports
+#               (about 25 minutes on the 2-core machine)
+#   --adrc BIN  the program to run (default: build/adrc)
+#   --compare-only  do not run anything: compare OUT_DIR (from an earlier run) with results/
+# Exit status: 0 when every file matches, 1 when any differs or is missing (each is listed),
+# 2 on a usage error.
+set -euo pipefail
+
+usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+
+quick=0
+compare_only=0
+adrc=""
+out=""
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --compare-only) compare_only=1 ;;
+    --adrc) shift; adrc="${1:?--adrc needs a program}" ;;
+    -h|--help) usage; exit 0 ;;
+    -*) echo "regenerate-results: unknown option '$1'" >&2; usage >&2; exit 2 ;;
+    *) [[ -z "$out" ]] || { echo "regenerate-results: one OUT_DIR only" >&2; exit 2; }
+       out="$1" ;;
+  esac
+  shift
+done
+[[ -n "$out" ]] || { usage >&2; exit 2; }
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$repo_root"
+adrc="${adrc:-$repo_root/build/adrc}"
+[[ -x "$adrc" ]] || { echo "regenerate-results: '$adrc' is not an executable (build first)" >&2; exit 2; }
+mkdir -p "$out"
+
+run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
+  local folder="$1"; shift
+  [[ "$compare_only" -eq 1 ]] && return 0
+  echo "== $folder: adrc $*"
+  rm -rf "${out:?}/$folder"
+  "$adrc" "$@" --out "$out/$folder" > "$out/$folder.log" 2>&1 ||
+    { local rc=$?; [[ $rc -eq 3 ]] || { echo "   failed (exit $rc), see $out/$folder.log" >&2; return 1; }; }
+}
+
+folders=(paper paper-ahead robustness-paper)
+run paper compare scenarios/paper.json --seeds 8
+run paper-ahead compare scenarios/paper-ahead.json --seeds 8
+run robustness-paper robustness scenarios/paper.json --controllers fuzzy-adrc,adrc,ladrc,ctc-pd \
+  --runs 500 --perturb masses=20%,inertias=20% --sampling lhs --seed 1
+if [[ "$quick" -eq 0 ]]; then
+  for scenario in paper paper-ahead; do
+    for c in fuzzy-adrc adrc; do
+      folders+=("tune-$scenario-$c")
+      run "tune-$scenario-$c" tune "scenarios/$scenario.json" --controller "$c"
+    done
+  done
+  for c in fuzzy-adrc adrc; do
+    folders+=("tune-paper-$c-peak50")
+    run "tune-paper-$c-peak50" tune scenarios/paper.json --controller "$c" --peak-torque 50
+  done
+  for pair in paper:paper-tuned paper-ahead:paper-ahead-tuned paper:paper-tuned-peak50; do
+    scenario="${pair%%:*}"; name="${pair#*:}"; suffix=""
+    [[ "$name" == *-peak50 ]] && suffix="-peak50"
+    folders+=("robustness-$name")
+    # The tuned gain sets are the committed ones, so that this step checks the robustness
+    # code alone even where a regenerated tune differed.
+    run "robustness-$name" robustness "scenarios/$scenario.json" --controllers fuzzy-adrc,adrc \
+      --gains "results/tune-$scenario-fuzzy-adrc$suffix/gains.json" \
+      --gains "results/tune-$scenario-adrc$suffix/gains.json" \
+      --runs 500 --perturb masses=20%,inertias=20% --sampling lhs --seed 2000001 --threads 2
+  done
+fi
+
+normalize() {  # normalize FILE: prints FILE without the fields that may differ between runs
+  case "$1" in
+    *history.csv)
+      awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time") w = i }
+                        { if (w) $w = "*"; print }' "$1" ;;
+    *.json)
+      sed -E 's/("(git_commit|version|wall_time)": )("[^"]*"|[-+0-9.eE]+)/\1*/' "$1" ;;
+    *compare.txt)
+      sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
+    *) cat "$1" ;;
+  esac
+}
+
+status=0
+checked=0
+for folder in "${folders[@]}"; do
+  while IFS= read -r -d '' file; do
+    rel="${file#results/}"
+    # checkpoint.json is not committed (results/README.md); the job writes it.
+    if [[ ! -f "$out/$rel" ]]; then
+      echo "MISSING  $out/$rel"; status=1; continue
+    fi
+    checked=$((checked + 1))
+    if ! cmp -s <(normalize "$file") <(normalize "$out/$rel"); then
+      echo "DIFFERS  $rel"; status=1
+    fi
+  done < <(find "results/$folder" -type f -print0 | sort -z)
+done
+if [[ "$status" -eq 0 ]]; then
+  echo "regenerate-results: all $checked files of ${#folders[@]} folders match results/"
+else
+  echo "regenerate-results: differences found ($checked files compared); see the lines above"
+fi
+exit "$status"
