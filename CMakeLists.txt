@@ -35,45 +35,48 @@ add_custom_target(adrc_version
 
 set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 
-# The numerical core and I/O: model, controllers, trajectory, simulator, io, plots.
-file(GLOB_RECURSE ADRC_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/src/*.cc ${CMAKE_SOURCE_DIR}/optim/*.cc)
-list(FILTER ADRC_CORE_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cc$")
-add_library(adrc_core STATIC ${ADRC_CORE_SOURCES})
-target_include_directories(adrc_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(adrc_core PUBLIC Eigen3::Eigen NLopt::nlopt Ceres::ceres TBB::tbb
-                                        nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
-target_compile_options(adrc_core PRIVATE ${ADRC_WARNINGS})
-target_compile_definitions(adrc_core PUBLIC ADRC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(adrc_core adrc_version)
+# One static library per layer, each linking only the layers it may use (cmake/adrc_layer.cmake
+# checks every include at build time). From the bottom:
+#   common ← model ← trajectory ← control ← sim ← batch ← optim ← io ← cli
+#                                                        plot ←┘     ↑
+# (runtime, the deployment controller, stands apart: standard library only; model and control
+# use its headers). README.md § "What is where" draws the same.
+include(cmake/adrc_layer.cmake)
 
 # The deployment controller (C++17, standard library only; docs/deployment.md).
 add_subdirectory(runtime)
-target_link_libraries(adrc_core PUBLIC adrc_runtime)
+adrc_layer_prefixes(runtime adrc_runtime)
+add_library(adrc_version_header INTERFACE)  # the generated adrc/version.h
+target_include_directories(adrc_version_header INTERFACE ${CMAKE_BINARY_DIR}/generated)
+adrc_layer_prefixes(version_header adrc)
+
+add_subdirectory(src/common)
+target_include_directories(adrc_common PUBLIC ${CMAKE_SOURCE_DIR})
+add_subdirectory(src/model)
+add_subdirectory(src/trajectory)
+add_subdirectory(src/control)
+add_subdirectory(src/sim)
+add_subdirectory(src/batch)
+add_subdirectory(optim)
+add_subdirectory(src/plot)
+add_subdirectory(src/io)
+add_dependencies(adrc_io adrc_version)
+# The built-in search spaces (optim/spaces/) are found next to the sources.
+target_compile_definitions(adrc_io PRIVATE ADRC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_subdirectory(src/cli)
+add_dependencies(adrc_cli adrc_version)
 
 add_executable(adrc src/cli/main.cc)
-target_link_libraries(adrc PRIVATE adrc_core)
+target_link_libraries(adrc PRIVATE adrc_cli)
 target_compile_options(adrc PRIVATE ${ADRC_WARNINGS})
 
 if(ADRC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB_RECURSE ADRC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cc)
-  add_executable(adrc_tests ${ADRC_TEST_SOURCES})
-  target_link_libraries(adrc_tests PRIVATE adrc_core GTest::gtest GTest::gtest_main)
-  find_package(yaml-cpp REQUIRED)  # tests only: reading back the ROS 2 parameter export
-  target_link_libraries(adrc_tests PRIVATE yaml-cpp)
-  target_compile_options(adrc_tests PRIVATE ${ADRC_WARNINGS})
-  target_compile_definitions(adrc_tests PRIVATE ADRC_BINARY="$<TARGET_FILE:adrc>")
-  add_dependencies(adrc_tests adrc)
-  include(GoogleTest)
-  gtest_discover_tests(adrc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  add_subdirectory(tests)
 endif()
 
 if(ADRC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  file(GLOB ADRC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cc)
-  add_executable(adrc_bench ${ADRC_BENCH_SOURCES})
-  target_link_libraries(adrc_bench PRIVATE adrc_core benchmark::benchmark benchmark::benchmark_main)
-  target_compile_options(adrc_bench PRIVATE ${ADRC_WARNINGS})
+  add_subdirectory(bench)
 endif()

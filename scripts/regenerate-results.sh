@@ -47,8 +47,15 @@ run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
   [[ "$compare_only" -eq 1 ]] && return 0
   echo "== $folder: adrc $*"
   rm -rf "${out:?}/$folder"
-  "$adrc" "$@" --out "$out/$folder" > "$out/$folder.log" 2>&1 ||
-    { local rc=$?; [[ $rc -eq 3 ]] || { echo "   failed (exit $rc), see $out/$folder.log" >&2; return 1; }; }
+  local rc=0
+  "$adrc" "$@" --out "$out/$folder" > "$out/$folder.stdout" 2> "$out/$folder.log" || rc=$?
+  if [[ $rc -ne 0 && $rc -ne 3 ]]; then  # 3: a run diverged, which a result may record
+    echo "   failed (exit $rc), see $out/$folder.log" >&2
+    return 1
+  fi
+  # compare's table is committed as compare.txt (what the command prints).
+  [[ "$1" == compare ]] && cp "$out/$folder.stdout" "$out/$folder/compare.txt"
+  return 0
 }
 
 folders=(paper paper-ahead robustness-paper)
@@ -81,12 +88,17 @@ if [[ "$quick" -eq 0 ]]; then
 fi
 
 normalize() {  # normalize FILE: prints FILE without the fields that may differ between runs
+  # Regenerated files name their own folder where the committed ones say results/.
+  normalize_fields "$1" | sed "s|$out/|results/|g"
+}
+
+normalize_fields() {
   case "$1" in
     *history.csv)
       awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time") w = i }
                         { if (w) $w = "*"; print }' "$1" ;;
     *.json)
-      sed -E 's/("(git_commit|version|wall_time)": )("[^"]*"|[-+0-9.eE]+)/\1*/' "$1" ;;
+      sed -E 's/("(git_commit|version|wall_time)": ?)("[^"]*"|[-+0-9.eE]+)/\1*/g' "$1" ;;
     *compare.txt)
       sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
     *) cat "$1" ;;

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <string>
 
-#include "src/io/input_error.h"
-#include "src/io/json_reader.h"
+#include "src/common/input_error.h"
+#include "src/common/number_format.h"
 
 namespace adrc {
 

@@ -42,8 +42,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "optim/identification/identification_log.h"
 #include "optim/identification/identification_model.h"
-#include "src/io/identification_log.h"
 
 namespace adrc {
 

@@ -13,8 +13,8 @@
 #include "optim/identification/identifiability.h"
 #include "optim/identification/identification_model.h"
 #include "optim/identification/identifier.h"
-#include "src/io/input_error.h"
-#include "src/io/json_reader.h"
+#include "src/common/input_error.h"
+#include "src/common/number_format.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/counter_random.h"
 

@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/identification_log.h"
+#include "optim/identification/identification_log.h"
 #include "src/model/model_parameters.h"
 #include "src/sim/scenario.h"
 

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <sstream>
 
-#include "src/io/input_error.h"
-#include "src/io/json_reader.h"
+#include "src/common/closest_match.h"
+#include "src/common/input_error.h"
+#include "src/common/number_format.h"
 
 namespace adrc {
 

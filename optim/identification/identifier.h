@@ -43,8 +43,8 @@
 
 #include "optim/identification/differentiator.h"
 #include "optim/identification/identifiability.h"
+#include "optim/identification/identification_log.h"
 #include "optim/identification/identification_parameters.h"
-#include "src/io/identification_log.h"
 
 namespace adrc {
 

@@ -10,8 +10,8 @@
 
 #include "optim/identification/ceres_support.h"
 #include "optim/identification/identification_model.h"
-#include "src/io/input_error.h"
-#include "src/io/json_reader.h"
+#include "src/common/input_error.h"
+#include "src/common/number_format.h"
 
 namespace adrc::identification_internal {
 

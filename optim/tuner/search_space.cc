@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "src/common/closest_match.h"
+#include "src/common/number_format.h"
 #include "src/model/mobile_manipulator.h"
 
 namespace adrc {
@@ -74,13 +75,6 @@ const Entry* Find(std::string_view name) {
     if (e.info.name == name) return &e;
   }
   return nullptr;
-}
-
-std::string Num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
 }
 
 }  // namespace
@@ -201,17 +195,19 @@ std::string ValidateSearchSpace(const SearchSpace& space) {
              ": must be one of x_a, y_a, x_c, y_c (or absent for all channels)";
     }
     if (!std::isfinite(dim.lower) || !std::isfinite(dim.upper)) {
-      return at + ": bounds [" + Num(dim.lower) + ", " + Num(dim.upper) + "] must be finite";
+      return at + ": bounds [" + FormatNumber(dim.lower) + ", " + FormatNumber(dim.upper) +
+             "] must be finite";
     }
     if (!(dim.lower < dim.upper)) {
-      return at + ".lower = " + Num(dim.lower) + ": must be < upper = " + Num(dim.upper);
+      return at + ".lower = " + FormatNumber(dim.lower) +
+             ": must be < upper = " + FormatNumber(dim.upper);
     }
     if (dim.log_scale && !(dim.lower > 0.0)) {
-      return at + ".lower = " + Num(dim.lower) + ": must be > 0 for a log-scale dimension";
+      return at + ".lower = " + FormatNumber(dim.lower) + ": must be > 0 for a log-scale dimension";
     }
     if (dim.start && !(*dim.start >= dim.lower && *dim.start <= dim.upper)) {
-      return at + ".start = " + Num(*dim.start) + ": outside the bounds [" + Num(dim.lower) + ", " +
-             Num(dim.upper) + "]";
+      return at + ".start = " + FormatNumber(*dim.start) + ": outside the bounds [" +
+             FormatNumber(dim.lower) + ", " + FormatNumber(dim.upper) + "]";
     }
     for (std::size_t e = 0; e < d; ++e) {
       const SearchDimension& other = space.dimensions[e];
@@ -233,9 +229,9 @@ std::string ValidateSearchSpaceStart(const SearchSpace& space, const ControllerC
     GetGain(base, dim.parameter, std::max(0, dim.channel), &value);
     if (!(value >= dim.lower && value <= dim.upper)) {
       return "dimensions[" + std::to_string(d) + "] (" + dim.Label() +
-             "): the start value from the scenario's gains, " + Num(value) +
-             ", is outside the bounds [" + Num(dim.lower) + ", " + Num(dim.upper) +
-             "]; widen the bounds or give \"start\"";
+             "): the start value from the scenario's gains, " + FormatNumber(value) +
+             ", is outside the bounds [" + FormatNumber(dim.lower) + ", " +
+             FormatNumber(dim.upper) + "]; widen the bounds or give \"start\"";
     }
   }
   return {};

@@ -8,6 +8,7 @@
 
 #include "src/common/closest_match.h"
 #include "src/common/fnv1a.h"
+#include "src/common/number_format.h"
 #include "src/sim/counter_random.h"
 
 namespace adrc {
@@ -20,13 +21,6 @@ constexpr const char* kHoldDimension = "disturbance.hold_interval";
 
 std::uint64_t DimensionKey(std::uint64_t base_seed, std::string_view name) {
   return Mix64(base_seed ^ kPerturbationStream ^ Mix64(Fnv1a64(name)));
-}
-
-// The shortest text that reads back as x ("90", "0.005", "1e-07").
-std::string Num(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
 }
 
 bool IsWholeMultiple(double a, double b) {
@@ -134,8 +128,9 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
     const bool uniform = p.kind == PerturbationKind::kUniform;
     const double hi = uniform ? kMaxUniformPercent : kMaxNormalPercent;
     if (!std::isfinite(p.percent) || p.percent <= 0.0 || p.percent > hi) {
-      std::string msg = field + ".percent = " + Num(p.percent) + ": must be in (0, " + Num(hi) +
-                        "] for a " + std::string(PerturbationKindName(p.kind)) + " perturbation";
+      std::string msg = field + ".percent = " + FormatNumber(p.percent) + ": must be in (0, " +
+                        FormatNumber(hi) + "] for a " + std::string(PerturbationKindName(p.kind)) +
+                        " perturbation";
       if (std::isfinite(p.percent) && p.percent > hi) {
         msg += uniform ? " (a larger one can make " + p.name + " zero or negative)"
                        : " (its ±3σ truncation must keep " + p.name + " positive)";
@@ -145,17 +140,18 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
   }
   if (const auto& a = spec.disturbance.amplitude) {
     if (!std::isfinite(a->min) || a->min < 0.0) {
-      return "disturbance.amplitude.min = " + Num(a->min) + ": must be a finite number >= 0 [N]";
+      return "disturbance.amplitude.min = " + FormatNumber(a->min) +
+             ": must be a finite number >= 0 [N]";
     }
     if (!std::isfinite(a->max) || a->max < a->min) {
-      return "disturbance.amplitude.max = " + Num(a->max) +
-             ": must be a finite number >= disturbance.amplitude.min = " + Num(a->min);
+      return "disturbance.amplitude.max = " + FormatNumber(a->max) +
+             ": must be a finite number >= disturbance.amplitude.min = " + FormatNumber(a->min);
     }
   }
   const std::vector<double>& holds = spec.disturbance.hold_intervals;
   for (std::size_t k = 0; k < holds.size(); ++k) {
     if (!std::isfinite(holds[k]) || holds[k] <= 0.0) {
-      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + Num(holds[k]) +
+      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + FormatNumber(holds[k]) +
              ": must be > 0 [s]";
     }
   }
@@ -182,9 +178,9 @@ std::string ValidatePerturbationForScenario(const PerturbationSpec& spec,
   const std::vector<double>& holds = spec.disturbance.hold_intervals;
   for (std::size_t k = 0; k < holds.size(); ++k) {
     if (!IsWholeMultiple(holds[k], scenario.simulation.plant_step)) {
-      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + Num(holds[k]) +
+      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + FormatNumber(holds[k]) +
              ": must be a whole multiple (>= 1) of the plant step " +
-             Num(scenario.simulation.plant_step) + " s";
+             FormatNumber(scenario.simulation.plant_step) + " s";
     }
   }
   return {};

@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "src/common/closest_match.h"
+#include "src/common/input_error.h"
 #include "src/io/gain_set_json.h"
 #include "src/io/identification_json.h"
-#include "src/io/input_error.h"
 #include "src/io/scenario_json.h"
 
 namespace adrc::cli {

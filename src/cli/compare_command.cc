@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "src/cli/cli_common.h"
-#include "src/io/atomic_file.h"
+#include "src/common/atomic_file.h"
+#include "src/common/input_error.h"
 #include "src/io/gain_set_json.h"
-#include "src/io/input_error.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/trace_csv.h"

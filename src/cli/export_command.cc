@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "src/cli/cli_common.h"
-#include "src/io/atomic_file.h"
+#include "src/common/atomic_file.h"
+#include "src/common/input_error.h"
 #include "src/io/gain_export.h"
 #include "src/io/identification_json.h"
-#include "src/io/input_error.h"
 #include "src/io/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
 

@@ -7,10 +7,10 @@
 #include <thread>
 
 #include "optim/identification/identifier.h"
-#include "src/io/atomic_file.h"
+#include "src/common/atomic_file.h"
+#include "src/common/input_error.h"
 #include "src/io/identification_json.h"
 #include "src/io/identification_log.h"
-#include "src/io/input_error.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"

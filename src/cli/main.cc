@@ -15,7 +15,7 @@
 #include "src/cli/robustness_command.h"
 #include "src/cli/simulate_command.h"
 #include "src/cli/tune_command.h"
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "src/cli/cli_common.h"
-#include "src/io/atomic_file.h"
-#include "src/io/input_error.h"
+#include "src/common/atomic_file.h"
+#include "src/common/input_error.h"
 #include "src/io/robustness_report.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"

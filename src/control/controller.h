@@ -12,15 +12,9 @@
 
 #include "src/control/controller_gains.h"
 #include "src/model/model_parameters.h"
+#include "src/trajectory/task_sample.h"
 
 namespace adrc {
-
-/// Desired task trajectory at one instant: X_d, Ẋ_d, Ẍ_d (channel order [x_a, y_a, x_c, y_c]).
-struct TaskSample {
-  Eigen::Vector4d position = Eigen::Vector4d::Zero();
-  Eigen::Vector4d velocity = Eigen::Vector4d::Zero();
-  Eigen::Vector4d acceleration = Eigen::Vector4d::Zero();
-};
 
 struct ControllerInput {
   double time = 0.0;                                                    ///< [s]

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/number_format.h"
 #include "src/control/extended_state_observer.h"
 
 namespace adrc {
@@ -25,10 +26,7 @@ namespace {
 
 // Builds "path = value: must be …" messages.
 std::string Bad(const std::string& path, double value, const char* allowed) {
-  std::ostringstream os;
-  os.precision(17);
-  os << path << " = " << value << ": " << allowed;
-  return os.str();
+  return path + " = " + FormatNumber(value) + ": " + allowed;
 }
 
 std::string Indexed(const char* group, int channel, const char* field) {

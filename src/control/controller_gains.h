@@ -10,11 +10,9 @@
 #include <string>
 #include <string_view>
 
-namespace adrc {
+#include "src/model/task_space.h"  // kChannels, PerChannel
 
-inline constexpr int kChannels = 4;
-template <typename T>
-using PerChannel = std::array<T, kChannels>;
+namespace adrc {
 
 /// Which control law. Names as on the command line.
 enum class ControllerKind { kFuzzyAdrc, kAdrc, kLadrc, kCtcPd };

@@ -10,6 +10,7 @@
 #include "adrc/version.h"
 #include "adrc_runtime/gains.h"
 #include "src/common/fnv1a.h"
+#include "src/common/number_format.h"
 #include "src/io/fuzzy_export.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
@@ -92,13 +93,13 @@ std::string CppDouble(double x) {
     return x > 0 ? "std::numeric_limits<double>::infinity()"
                  : "-std::numeric_limits<double>::infinity()";
   }
-  return FormatDouble(x);
+  return FormatNumberWithPoint(x);
 }
 
 std::string YamlDouble(double x) {
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
   if (std::isnan(x)) return ".nan";
-  return FormatDouble(x);
+  return FormatNumberWithPoint(x);
 }
 
 std::string YamlString(const std::string& s) {
@@ -232,16 +233,6 @@ std::string GainSetHash(const ControllerConfig& config) {
   return Fnv1a64Hex(ControllerToJson(config).dump());
 }
 
-std::string FormatDouble(double x) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  std::string s(buf, ec == std::errc() ? end : buf);
-  if (s.find_first_of(".ni") != std::string::npos) return s;  // has '.', or inf / nan
-  const std::size_t e = s.find('e');
-  if (e == std::string::npos) return s + ".0";
-  return s.substr(0, e) + ".0" + s.substr(e);
-}
-
 std::string ValidateRos2NodeName(const std::string& name) {
   if (name == "/**") return {};
   if (name.empty()) return "must not be empty";
@@ -312,7 +303,8 @@ std::string ExportCppHeader(const GainSet& gains, const GainExportOptions& optio
     << "). Do not edit: re-export.\n"
     << "//\n"
     << "// Gain set:      " << OneLine(options.source.empty() ? "(stdin)" : options.source) << "\n"
-    << "// Controller:    " << name << ", sample time " << FormatDouble(c.sample_time) << " s\n"
+    << "// Controller:    " << name << ", sample time " << FormatNumberWithPoint(c.sample_time)
+    << " s\n"
     << "// Schema:        " << kGainSetSchema << "\n"
     << "// Gains hash:    " << hash << " (FNV-1a 64 of the canonical controller JSON)\n"
     << "// Nominal model: " << OneLine(options.nominal_source) << "\n"

@@ -58,9 +58,6 @@ std::vector<std::string> MissingControllerFields(const nlohmann::json& json, Con
 /// FNV-1a 64 of ControllerToJson(config).dump(), 16 lowercase hex digits.
 std::string GainSetHash(const ControllerConfig& config);
 
-/// Shortest round-trip decimal form of a finite double, always with '.' or an exponent.
-std::string FormatDouble(double x);
-
 struct GainExportOptions {
   std::string source;   ///< the gain-set file (for provenance and comments)
   ModelParams nominal;  ///< nominal model for cpp-header and ros2-yaml

@@ -17,7 +17,7 @@
 #include <optional>
 #include <string>
 
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 #include "src/sim/scenario.h"
 
 namespace adrc {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
 

@@ -7,7 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
+#include "src/common/number_format.h"
 #include "src/io/json_reader.h"
 
 namespace adrc {
@@ -263,11 +264,9 @@ std::string FormatIdentificationLog(const std::vector<LogSample>& samples, bool 
   }
   if (with_force) out += ",F_x,F_y";
   out.push_back('\n');
-  char buf[32];
   auto number = [&](double x, bool first) {
     if (!first) out.push_back(',');
-    const auto res = std::to_chars(buf, buf + sizeof(buf), x);
-    out.append(buf, res.ptr);
+    AppendNumber(&out, x);
   };
   for (const LogSample& s : samples) {
     number(s.t, true);

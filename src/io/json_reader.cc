@@ -82,16 +82,6 @@ std::string NumberRange::Describe() const {
 
 // ---- free functions ----
 
-std::string FormatNumber(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  // nlohmann prints the shortest representation that reads back as the same double.
-  std::string s = nlohmann::json(x).dump();
-  // Integral values print as "3.0"; "3" reads better in messages.
-  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
-  return s;
-}
-
 std::string FormatJsonForMessage(const nlohmann::json& value) {
   if (value.is_number_float() && !std::isfinite(value.get<double>())) {
     return FormatNumber(value.get<double>());

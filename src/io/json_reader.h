@@ -28,7 +28,8 @@
 #include <vector>
 
 #include "src/common/closest_match.h"  // EditDistance, ClosestMatch
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
+#include "src/common/number_format.h"  // FormatNumber
 
 namespace adrc {
 
@@ -60,8 +61,6 @@ enum class ArrayForm {
   kScalarOrArray,  ///< one number (the same for all N) or exactly N numbers
 };
 
-/// The shortest text that reads back as exactly `x` (as nlohmann::json prints numbers).
-std::string FormatNumber(double x);
 /// `value` as compact JSON for an error message, shortened to about 60 characters.
 std::string FormatJsonForMessage(const nlohmann::json& value);
 /// "$.a.b" for an identifier key, "$.a[\"odd key\"]" otherwise.

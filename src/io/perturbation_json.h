@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "src/batch/plant_perturbation.h"
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 #include "src/io/json_reader.h"
 
 namespace adrc {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "src/io/atomic_file.h"
+#include "src/common/atomic_file.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/run_result_json.h"

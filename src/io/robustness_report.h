@@ -19,7 +19,7 @@
 
 #include "src/batch/plant_perturbation.h"
 #include "src/batch/robustness_analysis.h"
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/scenario.h"
 

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 #include "src/sim/scenario.h"
 
 namespace adrc {

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "optim/tuner/search_space.h"
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 
 namespace adrc {
 

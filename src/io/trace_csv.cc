@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstdio>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 const std::vector<std::string>& TraceColumnNames() {
@@ -38,24 +40,22 @@ CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) {
 
 namespace {
 
-// Shortest representation that round-trips (std::to_chars without precision).
-void AppendNumber(std::string* line, double x) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), x);
+// One comma-separated field, the shortest text that round-trips.
+void AppendField(std::string* line, double x) {
   if (!line->empty()) line->push_back(',');
-  line->append(buf, res.ptr);
+  AppendNumber(line, x);
 }
 
 template <typename Vec>
 void AppendAll(std::string* line, const Vec& v) {
-  for (int i = 0; i < v.size(); ++i) AppendNumber(line, v[i]);
+  for (int i = 0; i < v.size(); ++i) AppendField(line, v[i]);
 }
 
 }  // namespace
 
 void CsvTraceWriter::Append(const TraceRow& r) {
   line_.clear();
-  AppendNumber(&line_, r.time);
+  AppendField(&line_, r.time);
   AppendAll(&line_, r.state.q);
   AppendAll(&line_, r.state.v);
   AppendAll(&line_, r.task);
@@ -68,10 +68,10 @@ void CsvTraceWriter::Append(const TraceRow& r) {
   AppendAll(&line_, r.control.torque);
   AppendAll(&line_, r.disturbance);
   for (int i = 0; i < 4; ++i) {
-    AppendNumber(&line_, r.control.b1[i]);
-    AppendNumber(&line_, r.control.b2[i]);
+    AppendField(&line_, r.control.b1[i]);
+    AppendField(&line_, r.control.b2[i]);
   }
-  AppendNumber(&line_, r.control.jacobian_sigma_min);
+  AppendField(&line_, r.control.jacobian_sigma_min);
   line_ += r.control.saturated ? ",1" : ",0";
   line_.push_back('\n');
   out_ << line_;

@@ -22,6 +22,7 @@
 
 #include "src/model/fast_sincos.h"
 #include "src/model/model_parameters.h"
+#include "src/model/task_space.h"
 
 namespace adrc {
 
@@ -38,13 +39,9 @@ using Mat5 = Eigen::Matrix<T, 5, 5>;
 template <typename T>
 using Mat54 = Eigen::Matrix<T, 5, 4>;
 
-/// Indices into q, v and X.
+/// Indices into q and v (X: src/model/task_space.h).
 enum QIndex { kXc = 0, kYc = 1, kPhi = 2, kTheta1 = 3, kTheta2 = 4 };
 enum VIndex { kWheelLeft = 0, kWheelRight = 1, kJoint1 = 2, kJoint2 = 3 };
-enum XIndex { kXa = 0, kYa = 1, kXcTask = 2, kYcTask = 3 };
-
-/// Names of the task channels, in X order.
-inline constexpr const char* kChannelNames[4] = {"x_a", "y_a", "x_c", "y_c"};
 
 /// sin/cos of the configuration's angles, computed once and shared by the fast functions
 /// (ψ = φ + θ1 by the angle-addition formulas).

@@ -20,7 +20,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "src/io/atomic_file.h"
+#include "src/common/atomic_file.h"
 
 extern char** environ;
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 Scenario PaperScenario() {
@@ -23,12 +25,7 @@ std::string ValidateScenario(const Scenario& s) {
   if (auto e = ValidateModelParameters(s.nominal); !e.empty()) return "$.nominal_model." + e;
   if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
   const double hp = s.simulation.plant_step, hc = s.controller.sample_time;
-  auto num = [](double x) {
-    std::ostringstream os;
-    os.precision(17);
-    os << x;
-    return os.str();
-  };
+  const auto num = FormatNumber;
   if (!(std::isfinite(hp) && hp > 0))
     return "$.simulation.plant_step = " + num(hp) + ": must be > 0 [s]";
   if (!(std::isfinite(s.simulation.duration) && s.simulation.duration > 0))

@@ -8,10 +8,12 @@
 // Sampled: knots (t_k, X_k) from a CSV file, interpolated per channel by a natural cubic spline
 // (C² so that Ẍ_d exists); held constant (zero velocity) outside [t_0, t_N].
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
-#include "src/control/controller.h"
+#include "src/model/task_space.h"
+#include "src/trajectory/task_sample.h"
 
 namespace adrc {
 

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "optim/identification/identifier.h"
+#include "src/common/input_error.h"
 #include "src/io/identification_json.h"
 #include "src/io/identification_log.h"
-#include "src/io/input_error.h"
 #include "src/io/run_result_json.h"
 #include "tests/optim/identification_test_util.h"
 

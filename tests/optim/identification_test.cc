@@ -16,7 +16,7 @@
 #include "optim/identification/excitation.h"
 #include "optim/identification/identification_model.h"
 #include "optim/identification/identifier.h"
-#include "src/io/input_error.h"
+#include "src/common/input_error.h"
 #include "src/model/mobile_manipulator.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "tests/optim/identification_test_util.h"

@@ -1,4 +1,4 @@
-#include "src/io/atomic_file.h"
+#include "src/common/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

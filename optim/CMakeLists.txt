@@ -1,0 +1,28 @@
+# Layer optim: The NLopt gain tuner and the Ceres model identification.
+# See cmake/adrc_layer.cmake for what the layer check enforces.
+adrc_layer(optim
+  DIRS optim/tuner optim/identification
+  SOURCES
+    tuner/gain_tuner.cc
+    tuner/search_space.cc
+    tuner/tuning_objective.cc
+    identification/differentiator.cc
+    identification/excitation.cc
+    identification/identifiability.cc
+    identification/identification_parameters.cc
+    identification/identifier.cc
+    identification/output_error.cc
+  HEADERS
+    tuner/gain_tuner.h
+    tuner/search_space.h
+    tuner/tuning_objective.h
+    identification/ceres_support.h
+    identification/differentiator.h
+    identification/excitation.h
+    identification/identifiability.h
+    identification/identification_log.h
+    identification/identification_model.h
+    identification/identification_parameters.h
+    identification/identifier.h
+  LAYERS batch
+  LIBS NLopt::nlopt Ceres::ceres TBB::tbb)

@@ -1,0 +1,16 @@
+# Layer batch: Batches of runs in parallel (oneTBB), plant perturbations, robustness statistics.
+# See cmake/adrc_layer.cmake for what the layer check enforces.
+adrc_layer(batch
+  DIRS src/batch
+  SOURCES
+    batch_runner.cc
+    plant_perturbation.cc
+    robustness_analysis.cc
+    run_statistics.cc
+  HEADERS
+    batch_runner.h
+    plant_perturbation.h
+    robustness_analysis.h
+    run_statistics.h
+  LAYERS sim
+  LIBS TBB::tbb)

@@ -1,0 +1,27 @@
+# Layer cli: The adrc command's subcommands: parse, call, print.
+# See cmake/adrc_layer.cmake for what the layer check enforces.
+adrc_layer(cli
+  DIRS src/cli
+  SOURCES
+    cli_common.cc
+    compare_command.cc
+    excite_command.cc
+    export_command.cc
+    identify_command.cc
+    interrupt.cc
+    robustness_command.cc
+    simulate_command.cc
+    tune_command.cc
+  HEADERS
+    cli_common.h
+    compare_command.h
+    excite_command.h
+    export_command.h
+    identify_command.h
+    interrupt.h
+    robustness_command.h
+    simulate_command.h
+    tune_command.h
+  OTHER main.cc  # the adrc executable (top-level CMakeLists.txt)
+  LAYERS io plot version_header
+  LIBS CLI11::CLI11 TBB::tbb)

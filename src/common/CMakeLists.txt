@@ -1,0 +1,15 @@
+# Layer common: The foundation: input errors, number formatting, atomic files, hashing, did-you-mean.
+# See cmake/adrc_layer.cmake for what the layer check enforces.
+adrc_layer(common
+  DIRS src/common
+  SOURCES
+    atomic_file.cc
+    closest_match.cc
+    number_format.cc
+  HEADERS
+    atomic_file.h
+    closest_match.h
+    fnv1a.h
+    input_error.h
+    number_format.h
+  LIBS Threads::Threads)

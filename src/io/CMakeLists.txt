@@ -1,0 +1,32 @@
+# Layer io: The only place JSON and CSV live: scenarios, gain sets, results, reports, logs, exports.
+# See cmake/adrc_layer.cmake for what the layer check enforces.
+adrc_layer(io
+  DIRS src/io
+  SOURCES
+    fuzzy_export.cc
+    gain_export.cc
+    gain_set_json.cc
+    identification_json.cc
+    identification_log.cc
+    json_reader.cc
+    perturbation_json.cc
+    robustness_report.cc
+    run_result_json.cc
+    scenario_json.cc
+    search_space_json.cc
+    trace_csv.cc
+  HEADERS
+    fuzzy_export.h
+    gain_export.h
+    gain_set_json.h
+    identification_json.h
+    identification_log.h
+    json_reader.h
+    perturbation_json.h
+    robustness_report.h
+    run_result_json.h
+    scenario_json.h
+    search_space_json.h
+    trace_csv.h
+  LAYERS optim plot version_header
+  LIBS nlohmann_json::nlohmann_json)

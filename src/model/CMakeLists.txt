@@ -1,0 +1,14 @@
+# Layer model: Kinematics and Lagrange dynamics of the mobile manipulator, templated on the scalar.
+# See cmake/adrc_layer.cmake for what the layer check enforces.
+adrc_layer(model
+  DIRS src/model
+  SOURCES
+    model_parameters.cc
+  HEADERS
+    fast_sincos.h
+    mobile_manipulator.h
+    model_parameters.h
+    small_linear_solve.h
+    task_space.h
+  LAYERS common runtime
+  LIBS Eigen3::Eigen)
