@@ -1,13 +1,14 @@
 # Build-time check of one layer's includes (see cmake/adrc_layer.cmake). Run as
 #   cmake -DLAYER=name -DDIRS=a|b -DALLOWED=p|q -DLISTED=f|g -DSTAMP=file -P this
 # from the repository root. Fails with one line per offending include:
-#   src/io/foo.cc:12: includes "src/cli/bar.h" (layer folder src/cli), which layer io does not
-#   link; io may include src/io, src/common, …
+#   src/io/foo.cc:12: includes "src/cli/bar.h" (folder src/cli), which layer io does not link
+#   (it may include src/io, src/common, …)
 cmake_minimum_required(VERSION 3.25)  # CMP0007: empty lines count, so line numbers are right
 string(REPLACE "|" ";" dirs "${DIRS}")
 string(REPLACE "|" ";" allowed "${ALLOWED}")
 string(REPLACE "|" ";" listed "${LISTED}")
 
+string(REPLACE "|" ", " allowed_text "${ALLOWED}")
 set(errors "")
 foreach(dir IN LISTS dirs)
   file(GLOB files LIST_DIRECTORIES false RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -39,14 +40,13 @@ foreach(dir IN LISTS dirs)
       if(NOT ok)
         get_filename_component(owner "${inc}" DIRECTORY)
         string(APPEND errors "${f}:${line_no}: includes \"${inc}\" (folder ${owner}), which "
-               "layer ${LAYER} does not link; it may include ${allowed}\n")
+               "layer ${LAYER} does not link (it may include ${allowed_text})\n")
       endif()
     endforeach()
   endforeach()
 endforeach()
 
 if(errors)
-  string(REPLACE ";" ", " errors "${errors}")
   message(FATAL_ERROR "Layer check failed for ${LAYER}:\n${errors}")
 endif()
 file(WRITE ${STAMP} "ok\n")

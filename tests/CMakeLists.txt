@@ -34,3 +34,25 @@ add_dependencies(adrc_tests adrc)
 set_target_properties(adrc_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 include(GoogleTest)
 gtest_discover_tests(adrc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The layer check itself (cmake/check_layer_includes.cmake), on the fixture in
+# tests/data/layer_check: src/low includes src/high, which it does not link.
+set(ADRC_LAYER_CHECK cmake/check_layer_includes.cmake)
+set(ADRC_LAYER_FIXTURE ${CMAKE_SOURCE_DIR}/tests/data/layer_check)
+add_test(NAME LayerCheck.RefusesAnIncludeOfALayerNotLinked
+  COMMAND ${CMAKE_COMMAND} -DLAYER=low -DDIRS=src/low -DALLOWED=src/low -DLISTED=src/low/upward.h
+          -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-low.ok -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
+  WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+set_tests_properties(LayerCheck.RefusesAnIncludeOfALayerNotLinked PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/low/upward.h:6: includes \"src/high/thing.h\"")
+add_test(NAME LayerCheck.RefusesAFileNotListed
+  COMMAND ${CMAKE_COMMAND} -DLAYER=high -DDIRS=src/high -DALLOWED=src/high|src/low -DLISTED=
+          -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-high.ok -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
+  WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+set_tests_properties(LayerCheck.RefusesAFileNotListed PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/high/thing.h: not listed in the CMakeLists.txt of layer high")
+add_test(NAME LayerCheck.AcceptsAnIncludeOfALinkedLayer
+  COMMAND ${CMAKE_COMMAND} -DLAYER=high -DDIRS=src/high -DALLOWED=src/high|src/low
+          -DLISTED=src/high/thing.h -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-high.ok
+          -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
+  WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
