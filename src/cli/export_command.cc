@@ -54,50 +54,53 @@ fs::path WithSuffix(const fs::path& path, const std::string& suffix) {
   return out;
 }
 
-}  // namespace
+// The format and channel of an export, checked against each other. Returns a usage-error
+// message ("" if fine); throws InputError for an unknown channel name.
+struct ExportTarget {
+  ExportFormat format = ExportFormat::kJson;
+  int channel = -1;  ///< -1: every channel
+};
 
-int RunExport(const ExportOptions& o) {
-  ExportFormat format;
-  if (!ParseExportFormat(o.format, &format)) {
-    std::fprintf(stderr, "error: --format \"%s\": unknown format\n", o.format.c_str());
-    return 1;
+std::string ParseExportTarget(const ExportOptions& o, ExportTarget* target) {
+  if (!ParseExportFormat(o.format, &target->format)) {
+    return "--format \"" + o.format + "\": unknown format";
   }
-  int channel = -1;  // all
   if (o.channel != "all") {
-    for (int i = 0; i < 4; ++i) {
-      if (o.channel == kChannelNames[i]) channel = i;
+    for (int i = 0; i < kChannels; ++i) {
+      if (o.channel == kChannelNames[i]) target->channel = i;
     }
-    if (channel < 0) {
+    if (target->channel < 0) {
       throw InputError("--channel \"" + o.channel + "\": unknown channel; allowed: x_a, y_a, " +
                        "x_c, y_c, all");
     }
   }
-  const bool fuzzy_format = format == ExportFormat::kFis || format == ExportFormat::kFll;
+  const bool fuzzy_format =
+      target->format == ExportFormat::kFis || target->format == ExportFormat::kFll;
   if (!fuzzy_format && o.channel != "all") {
-    std::fprintf(stderr, "error: --channel applies to the fis and fll formats only\n");
-    return 1;
+    return "--channel applies to the fis and fll formats only";
   }
-  if (fuzzy_format && channel < 0 && !o.out) {
-    std::fprintf(stderr,
-                 "error: --format %s writes one file per channel: give --out PATH, or "
-                 "--channel NAME to write one channel to stdout\n",
-                 o.format.c_str());
-    return 1;
+  if (fuzzy_format && target->channel < 0 && !o.out) {
+    return "--format " + o.format +
+           " writes one file per channel: give --out PATH, or --channel NAME to write one "
+           "channel to stdout";
   }
+  return "";
+}
 
-  const GainSet gains = LoadGainSetFileComplete(o.gains);
+// The export options with the nominal model chosen by precedence: --model, then --scenario,
+// then the gain set's provenance.nominal_model (adrc tune writes it), else the built-in robot.
+GainExportOptions ExportOptionsFor(const ExportOptions& o, const GainSet& gains) {
   GainExportOptions options;
   options.source = o.gains;
   options.node_name = o.node_name;
   options.cpp_namespace = o.cpp_namespace;
   if (!o.scenario && !o.model && gains.provenance.contains("nominal_model")) {
-    // The model the gain set was tuned with (adrc tune writes it into the provenance).
     options.nominal = ModelFileFromJson(gains.provenance.at("nominal_model"),
                                         o.gains + " ($.provenance.nominal_model)");
     options.nominal_source =
         "the model the gains were tuned with ($.provenance.nominal_model of " + o.gains + ")";
   }
-  if (o.scenario) {
+  if (o.scenario) {  // read (and so checked) even when --model wins
     const Scenario s = LoadScenarioFile(*o.scenario);
     options.nominal = s.nominal;
     options.nominal_source =
@@ -107,45 +110,42 @@ int RunExport(const ExportOptions& o) {
     options.nominal = LoadModelFile(*o.model);
     options.nominal_source = "model file " + *o.model;
   }
+  return options;
+}
 
-  // Everything is generated (and so checked) before anything is written.
-  std::vector<std::pair<fs::path, std::string>> files;
-  std::string text;
-  switch (format) {
+// Every file of the export, generated (and so checked) before anything is written. One entry
+// with an empty path: the text for stdout.
+std::vector<std::pair<fs::path, std::string>> RenderExport(const ExportOptions& o,
+                                                           const ExportTarget& target,
+                                                           const GainSet& gains) {
+  const GainExportOptions options = ExportOptionsFor(o, gains);
+  const fs::path out = o.out ? fs::path(*o.out) : fs::path();
+  switch (target.format) {
     case ExportFormat::kJson:
-      text = ExportJson(gains, options);
-      break;
+      return {{out, ExportJson(gains, options)}};
     case ExportFormat::kCppHeader:
-      text = ExportCppHeader(gains, options);
-      break;
+      return {{out, ExportCppHeader(gains, options)}};
     case ExportFormat::kRos2Yaml:
-      text = ExportRos2Yaml(gains, options);
-      break;
+      return {{out, ExportRos2Yaml(gains, options)}};
     case ExportFormat::kFis:
     case ExportFormat::kFll:
-      if (channel >= 0) {
-        text = ExportFuzzyChannel(gains, channel, format);
-      } else {
-        for (int i = 0; i < 4; ++i) {
-          files.emplace_back(WithSuffix(*o.out, kChannelNames[i]),
-                             ExportFuzzyChannel(gains, i, format));
-        }
-      }
       break;
   }
-  if (files.empty()) {
-    if (!o.out) {
-      std::fwrite(text.data(), 1, text.size(), stdout);
-      return std::fflush(stdout) == 0 ? 0 : 4;
-    }
-    files.emplace_back(*o.out, std::move(text));
+  if (target.channel >= 0) return {{out, ExportFuzzyChannel(gains, target.channel, target.format)}};
+  std::vector<std::pair<fs::path, std::string>> files;
+  for (int i = 0; i < kChannels; ++i) {
+    files.emplace_back(WithSuffix(out, kChannelNames[i]),
+                       ExportFuzzyChannel(gains, i, target.format));
   }
-  if (!o.force) {
-    for (const auto& [path, content] : files) {
-      std::error_code ec;
-      if (fs::exists(fs::symlink_status(path, ec))) {
-        throw InputError(path.string() + ": exists; not overwritten (pass --force to replace it)");
-      }
+  return files;
+}
+
+// Refuses (InputError) targets that exist without --force, and directories.
+void CheckExportTargets(const std::vector<std::pair<fs::path, std::string>>& files, bool force) {
+  for (const auto& [path, content] : files) {
+    std::error_code ec;
+    if (!force && fs::exists(fs::symlink_status(path, ec))) {
+      throw InputError(path.string() + ": exists; not overwritten (pass --force to replace it)");
     }
   }
   for (const auto& [path, content] : files) {
@@ -154,6 +154,24 @@ int RunExport(const ExportOptions& o) {
       throw InputError(path.string() + ": is a directory; --out needs a file path");
     }
   }
+}
+
+}  // namespace
+
+int RunExport(const ExportOptions& o) {
+  ExportTarget target;
+  if (const std::string usage = ParseExportTarget(o, &target); !usage.empty()) {
+    std::fprintf(stderr, "error: %s\n", usage.c_str());
+    return 1;
+  }
+  const GainSet gains = LoadGainSetFileComplete(o.gains);
+  const auto files = RenderExport(o, target, gains);
+  if (!o.out) {
+    const std::string& text = files.front().second;
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return std::fflush(stdout) == 0 ? 0 : 4;
+  }
+  CheckExportTargets(files, o.force);
   for (const auto& [path, content] : files) {
     WriteFileAtomically(path, content);
     std::printf("wrote %s (%s, %s, gains hash %s)\n", path.c_str(), o.format.c_str(),
