@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 
 #include "src/control/controller_gains.h"
@@ -157,6 +158,80 @@ json PerturbationSpecToJson(const PerturbationSpec& spec) {
   return out;
 }
 
+namespace {
+
+// Throws InputError "<what> "<item>": <why>" for one item of a perturbation list.
+using ItemFail = std::function<void(const std::string&)>;
+
+// amplitude=MIN..MAX (or amplitude=A): the disturbance amplitude range [N].
+void ParseAmplitudeItem(const std::string& value, const ItemFail& fail, PerturbationSpec* spec) {
+  if (spec->disturbance.amplitude) fail("the amplitude is given twice");
+  const std::size_t dots = value.find("..");
+  const std::optional<double> lo =
+      dots == std::string::npos ? ParseNumber(value) : ParseNumber(Trim(value.substr(0, dots)));
+  const std::optional<double> hi =
+      dots == std::string::npos ? lo : ParseNumber(Trim(value.substr(dots + 2)));
+  if (!lo || !hi) fail("expected amplitude=MIN..MAX in N, e.g. amplitude=2..8");
+  if (*lo < 0) fail("the amplitude must be >= 0 N");
+  if (*hi < *lo) fail("MAX must be >= MIN");
+  spec->disturbance.amplitude = UniformRange{*lo, *hi};
+}
+
+// hold=H1/H2/…: the disturbance hold intervals drawn from [s].
+void ParseHoldItem(const std::string& value, const ItemFail& fail, PerturbationSpec* spec) {
+  if (!spec->disturbance.hold_intervals.empty()) fail("the hold interval is given twice");
+  std::stringstream hs(value);
+  std::string h;
+  while (std::getline(hs, h, '/')) {
+    const std::optional<double> v = ParseNumber(Trim(h));
+    if (!v || *v <= 0) fail("expected hold=H1/H2/… with each H > 0 in s, e.g. hold=0.005/0.01");
+    spec->disturbance.hold_intervals.push_back(*v);
+  }
+  if (spec->disturbance.hold_intervals.empty()) fail("no hold interval given");
+}
+
+// "\"NAME\": unknown plant parameter (did you mean …?); allowed: …".
+std::string UnknownParameterMessage(const std::string& name) {
+  std::string msg = "\"" + name + "\": ";
+  if (name == "g") return msg + UnknownNameMessage(name);
+  std::vector<std::string> allowed = AllowedParameterNames();
+  allowed.emplace_back("amplitude");
+  allowed.emplace_back("hold");
+  const std::string best = ClosestMatch(name, allowed);
+  msg += "unknown plant parameter";
+  if (!best.empty()) msg += " (did you mean \"" + best + "\"?)";
+  msg += "; allowed:";
+  for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
+  return msg;
+}
+
+// NAME=[uniform:|normal:]PERCENT[%]: a plant parameter (or group) perturbed by PERCENT.
+void ParseParameterItem(const std::string& name, std::string value, const ItemFail& fail,
+                        PerturbationSpec* spec) {
+  if (!KnownName(name)) fail(UnknownParameterMessage(name));
+  PerturbationKind kind = PerturbationKind::kUniform;
+  if (const std::size_t colon = value.find(':'); colon != std::string::npos) {
+    const std::string k = Trim(value.substr(0, colon));
+    if (k == "normal") {
+      kind = PerturbationKind::kNormal;
+    } else if (k != "uniform") {
+      fail("unknown distribution \"" + k + "\"; allowed: uniform, normal");
+    }
+    value = Trim(value.substr(colon + 1));
+  }
+  if (!value.empty() && value.back() == '%') value = Trim(value.substr(0, value.size() - 1));
+  const std::optional<double> percent = ParseNumber(value);
+  if (!percent) fail("expected a percentage, e.g. " + name + "=20%");
+  for (const std::string& n1 : ExpandParameterGroup(name)) {
+    if (const std::string err = CheckPercent({n1, kind, *percent}); !err.empty()) {
+      fail("percentage " + FormatNumber(*percent) + " " + err);
+    }
+  }
+  AddParameters(name, kind, *percent, spec, fail);
+}
+
+}  // namespace
+
 PerturbationSpec ParsePerturbationText(const std::string& text, const std::string& what) {
   PerturbationSpec spec;
   std::stringstream ss(text);
@@ -166,7 +241,7 @@ PerturbationSpec ParsePerturbationText(const std::string& text, const std::strin
     const std::string item = Trim(raw);
     if (item.empty()) continue;
     any = true;
-    const auto fail = [&](const std::string& why) -> void {
+    const ItemFail fail = [&](const std::string& why) {
       throw InputError(what + " \"" + item + "\": " + why);
     };
     const std::size_t eq = item.find('=');
@@ -174,67 +249,14 @@ PerturbationSpec ParsePerturbationText(const std::string& text, const std::strin
       fail("expected NAME=PERCENT%, NAME=normal:SIGMA%, amplitude=MIN..MAX or hold=H1/H2/…");
     }
     const std::string name = Trim(item.substr(0, eq));
-    std::string value = Trim(item.substr(eq + 1));
+    const std::string value = Trim(item.substr(eq + 1));
     if (name == "amplitude" || name == "disturbance.amplitude") {
-      if (spec.disturbance.amplitude) fail("the amplitude is given twice");
-      const std::size_t dots = value.find("..");
-      const std::optional<double> lo =
-          dots == std::string::npos ? ParseNumber(value) : ParseNumber(Trim(value.substr(0, dots)));
-      const std::optional<double> hi =
-          dots == std::string::npos ? lo : ParseNumber(Trim(value.substr(dots + 2)));
-      if (!lo || !hi) fail("expected amplitude=MIN..MAX in N, e.g. amplitude=2..8");
-      if (*lo < 0) fail("the amplitude must be >= 0 N");
-      if (*hi < *lo) fail("MAX must be >= MIN");
-      spec.disturbance.amplitude = UniformRange{*lo, *hi};
-      continue;
+      ParseAmplitudeItem(value, fail, &spec);
+    } else if (name == "hold" || name == "hold_interval" || name == "disturbance.hold_interval") {
+      ParseHoldItem(value, fail, &spec);
+    } else {
+      ParseParameterItem(name, value, fail, &spec);
     }
-    if (name == "hold" || name == "hold_interval" || name == "disturbance.hold_interval") {
-      if (!spec.disturbance.hold_intervals.empty()) fail("the hold interval is given twice");
-      std::stringstream hs(value);
-      std::string h;
-      while (std::getline(hs, h, '/')) {
-        const std::optional<double> v = ParseNumber(Trim(h));
-        if (!v || *v <= 0) fail("expected hold=H1/H2/… with each H > 0 in s, e.g. hold=0.005/0.01");
-        spec.disturbance.hold_intervals.push_back(*v);
-      }
-      if (spec.disturbance.hold_intervals.empty()) fail("no hold interval given");
-      continue;
-    }
-    if (!KnownName(name)) {
-      std::string msg = "\"" + name + "\": ";
-      if (name != "g") {
-        std::vector<std::string> allowed = AllowedParameterNames();
-        allowed.emplace_back("amplitude");
-        allowed.emplace_back("hold");
-        const std::string best = ClosestMatch(name, allowed);
-        msg += "unknown plant parameter";
-        if (!best.empty()) msg += " (did you mean \"" + best + "\"?)";
-        msg += "; allowed:";
-        for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
-      } else {
-        msg += UnknownNameMessage(name);
-      }
-      fail(msg);
-    }
-    PerturbationKind kind = PerturbationKind::kUniform;
-    if (const std::size_t colon = value.find(':'); colon != std::string::npos) {
-      const std::string k = Trim(value.substr(0, colon));
-      if (k == "normal") {
-        kind = PerturbationKind::kNormal;
-      } else if (k != "uniform") {
-        fail("unknown distribution \"" + k + "\"; allowed: uniform, normal");
-      }
-      value = Trim(value.substr(colon + 1));
-    }
-    if (!value.empty() && value.back() == '%') value = Trim(value.substr(0, value.size() - 1));
-    const std::optional<double> percent = ParseNumber(value);
-    if (!percent) fail("expected a percentage, e.g. " + name + "=20%");
-    for (const std::string& n1 : ExpandParameterGroup(name)) {
-      if (const std::string err = CheckPercent({n1, kind, *percent}); !err.empty()) {
-        fail("percentage " + FormatNumber(*percent) + " " + err);
-      }
-    }
-    AddParameters(name, kind, *percent, &spec, fail);
   }
   if (!any) throw InputError(what + " \"" + text + "\": empty perturbation list");
   if (const std::string err = ValidatePerturbationSpec(spec); !err.empty()) {
