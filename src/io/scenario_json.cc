@@ -221,103 +221,111 @@ void ReadRuleTable(const JsonNode& node, FuzzyRuleTable* table) {
 
 }  // namespace
 
+namespace {
+
+const NumberRange kPositive = NumberRange::Positive();
+const NumberRange kNonNegative = NumberRange::NonNegative();
+
+// $.controller.name: one of kControllerNames (with a did-you-mean).
+void ReadControllerKind(JsonObjectReader& obj, ControllerKind* kind) {
+  const auto name_node = obj.Get("name");
+  if (!name_node) return;
+  const std::string name = name_node->String();
+  if (ParseControllerKind(name, kind)) return;
+  std::vector<std::string> names(kControllerNames.begin(), kControllerNames.end());
+  std::string what = "unknown controller";
+  if (const std::string s = ClosestMatch(name, names); !s.empty()) {
+    what += " (did you mean \"" + s + "\"?)";
+  }
+  what += "; allowed:";
+  for (std::size_t i = 0; i < names.size(); ++i) what += (i ? ", \"" : " \"") + names[i] + "\"";
+  name_node->Fail(what);
+}
+
+void ReadLinearization(JsonObjectReader lin, FeedbackLinearizationOptions* l) {
+  lin.Read("dls_threshold", &l->dls_threshold, kNonNegative);
+  lin.Read("dls_max_damping", &l->dls_max_damping, kNonNegative);
+  lin.Read("torque_limit", &l->torque_limit, kPositive, ArrayForm::kScalarOrArray, kInf);
+  lin.Finish();
+}
+
+void ReadEso(JsonObjectReader eso, PerChannel<EsoGains>* g) {
+  ReadChannelField(eso, "gamma1", g, &EsoGains::gamma1, kPositive);
+  ReadChannelField(eso, "gamma2", g, &EsoGains::gamma2, kPositive);
+  ReadChannelField(eso, "gamma3", g, &EsoGains::gamma3, kPositive);
+  ReadChannelField(eso, "eta1", g, &EsoGains::eta1, kNonNegative);
+  ReadChannelField(eso, "eta2", g, &EsoGains::eta2, kNonNegative);
+  eso.Finish();
+  for (std::size_t i = 0; i < kChannels; ++i) {
+    if (!((*g)[i].eta1 > 0.0 || (*g)[i].eta2 > 0.0)) {
+      throw InputError(Prefix(eso.node().source()) + eso.path() + ": channel " + kChannelKeys[i] +
+                       ": eta1 = 0 and eta2 = 0: at least one must be > 0 (otherwise z3 is "
+                       "never corrected)");
+    }
+  }
+}
+
+void ReadFeedback(JsonObjectReader fb, PerChannel<NonlinearFeedbackGains>* g) {
+  using F = NonlinearFeedbackGains;
+  ReadChannelField(fb, "b1", g, &F::b1, kNonNegative);
+  ReadChannelField(fb, "b2", g, &F::b2, kNonNegative);
+  ReadChannelField(fb, "theta1", g, &F::theta1, NumberRange::Open(0.0, 1.0));
+  ReadChannelField(fb, "delta1", g, &F::delta1, kPositive);
+  ReadChannelField(fb, "theta2", g, &F::theta2, NumberRange::Open(0.0, 1.0));
+  ReadChannelField(fb, "delta2", g, &F::delta2, kPositive);
+  fb.Finish();
+}
+
+void ReadFuzzy(JsonObjectReader fz, PerChannel<FuzzyChannelParams>* g) {
+  using F = FuzzyChannelParams;
+  ReadChannelField(fz, "ke", g, &F::ke, kPositive);
+  ReadChannelField(fz, "kec", g, &F::kec, kPositive);
+  ReadChannelField(fz, "kb1", g, &F::kb1, kNonNegative);
+  ReadChannelField(fz, "kb2", g, &F::kb2, kNonNegative);
+  ReadChannelField(fz, "input_shape", g, &F::input_shape, kPositive);
+  ReadChannelField(fz, "output_shape", g, &F::output_shape, kPositive);
+  fz.Finish();
+}
+
+// $.controller.adrc: eso, feedback, fuzzy and rules (shared by fuzzy-adrc and adrc).
+void ReadAdrc(JsonObjectReader adrc, AdrcGains* c) {
+  ReadEso(adrc.Object("eso"), &c->eso);
+  ReadFeedback(adrc.Object("feedback"), &c->feedback);
+  ReadFuzzy(adrc.Object("fuzzy"), &c->fuzzy);
+  JsonObjectReader rules = adrc.Object("rules");
+  if (const auto t = rules.Get("delta_b1")) ReadRuleTable(*t, &c->rules.delta_b1);
+  if (const auto t = rules.Get("delta_b2")) ReadRuleTable(*t, &c->rules.delta_b2);
+  rules.Finish();
+  adrc.Finish();
+}
+
+void ReadLadrc(JsonObjectReader l, PerChannel<LadrcChannelGains>* g) {
+  ReadChannelField(l, "omega_o", g, &LadrcChannelGains::omega_o, kPositive);
+  ReadChannelField(l, "omega_c", g, &LadrcChannelGains::omega_c, kPositive);
+  ReadChannelField(l, "b0", g, &LadrcChannelGains::b0, kPositive);
+  l.Finish();
+}
+
+void ReadCtcPd(JsonObjectReader p, PerChannel<CtcPdChannelGains>* g) {
+  ReadChannelField(p, "kp", g, &CtcPdChannelGains::kp, kNonNegative);
+  ReadChannelField(p, "kd", g, &CtcPdChannelGains::kd, kNonNegative);
+  p.Finish();
+}
+
+}  // namespace
+
 ControllerConfig ReadController(JsonObjectReader& obj) {
   ControllerConfig c;
-  const NumberRange positive = NumberRange::Positive();
-  const NumberRange non_negative = NumberRange::NonNegative();
-  const std::string& source = obj.node().source();
-
-  if (const auto name_node = obj.Get("name")) {
-    const std::string name = name_node->String();
-    if (!ParseControllerKind(name, &c.kind)) {
-      std::vector<std::string> names(kControllerNames.begin(), kControllerNames.end());
-      std::string what = "unknown controller";
-      if (const std::string s = ClosestMatch(name, names); !s.empty()) {
-        what += " (did you mean \"" + s + "\"?)";
-      }
-      what += "; allowed:";
-      for (std::size_t i = 0; i < names.size(); ++i) what += (i ? ", \"" : " \"") + names[i] + "\"";
-      name_node->Fail(what);
-    }
-  }
-  obj.Read("sample_time", &c.sample_time, positive);
-
-  {
-    JsonObjectReader lin = obj.Object("linearization");
-    lin.Read("dls_threshold", &c.linearization.dls_threshold, non_negative);
-    lin.Read("dls_max_damping", &c.linearization.dls_max_damping, non_negative);
-    lin.Read("torque_limit", &c.linearization.torque_limit, positive, ArrayForm::kScalarOrArray,
-             kInf);
-    lin.Finish();
-  }
-  {
-    JsonObjectReader adrc = obj.Object("adrc");
-    {
-      JsonObjectReader eso = adrc.Object("eso");
-      auto& g = c.adrc.eso;
-      ReadChannelField(eso, "gamma1", &g, &EsoGains::gamma1, positive);
-      ReadChannelField(eso, "gamma2", &g, &EsoGains::gamma2, positive);
-      ReadChannelField(eso, "gamma3", &g, &EsoGains::gamma3, positive);
-      ReadChannelField(eso, "eta1", &g, &EsoGains::eta1, non_negative);
-      ReadChannelField(eso, "eta2", &g, &EsoGains::eta2, non_negative);
-      eso.Finish();
-      for (std::size_t i = 0; i < kChannels; ++i) {
-        if (!(g[i].eta1 > 0.0 || g[i].eta2 > 0.0)) {
-          throw InputError(Prefix(source) + eso.path() + ": channel " + kChannelKeys[i] +
-                           ": eta1 = 0 and eta2 = 0: at least one must be > 0 (otherwise z3 is "
-                           "never corrected)");
-        }
-      }
-    }
-    {
-      JsonObjectReader fb = adrc.Object("feedback");
-      auto& g = c.adrc.feedback;
-      using F = NonlinearFeedbackGains;
-      ReadChannelField(fb, "b1", &g, &F::b1, non_negative);
-      ReadChannelField(fb, "b2", &g, &F::b2, non_negative);
-      ReadChannelField(fb, "theta1", &g, &F::theta1, NumberRange::Open(0.0, 1.0));
-      ReadChannelField(fb, "delta1", &g, &F::delta1, positive);
-      ReadChannelField(fb, "theta2", &g, &F::theta2, NumberRange::Open(0.0, 1.0));
-      ReadChannelField(fb, "delta2", &g, &F::delta2, positive);
-      fb.Finish();
-    }
-    {
-      JsonObjectReader fz = adrc.Object("fuzzy");
-      auto& g = c.adrc.fuzzy;
-      using F = FuzzyChannelParams;
-      ReadChannelField(fz, "ke", &g, &F::ke, positive);
-      ReadChannelField(fz, "kec", &g, &F::kec, positive);
-      ReadChannelField(fz, "kb1", &g, &F::kb1, non_negative);
-      ReadChannelField(fz, "kb2", &g, &F::kb2, non_negative);
-      ReadChannelField(fz, "input_shape", &g, &F::input_shape, positive);
-      ReadChannelField(fz, "output_shape", &g, &F::output_shape, positive);
-      fz.Finish();
-    }
-    {
-      JsonObjectReader rules = adrc.Object("rules");
-      if (const auto t = rules.Get("delta_b1")) ReadRuleTable(*t, &c.adrc.rules.delta_b1);
-      if (const auto t = rules.Get("delta_b2")) ReadRuleTable(*t, &c.adrc.rules.delta_b2);
-      rules.Finish();
-    }
-    adrc.Finish();
-  }
-  {
-    JsonObjectReader l = obj.Object("ladrc");
-    ReadChannelField(l, "omega_o", &c.ladrc, &LadrcChannelGains::omega_o, positive);
-    ReadChannelField(l, "omega_c", &c.ladrc, &LadrcChannelGains::omega_c, positive);
-    ReadChannelField(l, "b0", &c.ladrc, &LadrcChannelGains::b0, positive);
-    l.Finish();
-  }
-  {
-    JsonObjectReader p = obj.Object("ctc_pd");
-    ReadChannelField(p, "kp", &c.ctc_pd, &CtcPdChannelGains::kp, non_negative);
-    ReadChannelField(p, "kd", &c.ctc_pd, &CtcPdChannelGains::kd, non_negative);
-    p.Finish();
-  }
+  ReadControllerKind(obj, &c.kind);
+  obj.Read("sample_time", &c.sample_time, kPositive);
+  ReadLinearization(obj.Object("linearization"), &c.linearization);
+  ReadAdrc(obj.Object("adrc"), &c.adrc);
+  ReadLadrc(obj.Object("ladrc"), &c.ladrc);
+  ReadCtcPd(obj.Object("ctc_pd"), &c.ctc_pd);
   obj.Finish();
   // Backstop: the controller's own validation (paths relative to the controller object).
   if (const std::string err = ValidateControllerConfig(c); !err.empty()) {
-    throw InputError(Prefix(source) + obj.path() + "." + err);
+    throw InputError(Prefix(obj.node().source()) + obj.path() + "." + err);
   }
   return c;
 }
