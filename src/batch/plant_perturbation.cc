@@ -23,11 +23,6 @@ std::uint64_t DimensionKey(std::uint64_t base_seed, std::string_view name) {
   return Mix64(base_seed ^ kPerturbationStream ^ Mix64(Fnv1a64(name)));
 }
 
-bool IsWholeMultiple(double a, double b) {
-  const double n = a / b;
-  return std::isfinite(n) && n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6;
-}
-
 // Fisher–Yates permutation of {0, …, n−1} from stream `key` (draws n − 1 … 1).
 std::vector<int> Permutation(std::uint64_t key, int n) {
   std::vector<int> p(static_cast<std::size_t>(n));

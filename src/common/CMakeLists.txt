@@ -1,4 +1,4 @@
-# Layer common: The foundation: input errors, number formatting, atomic files, hashing, did-you-mean.
+# Layer common: The foundation: input errors, message prefixes, number formatting, atomic files, hashing, did-you-mean.
 # See cmake/adrc_layer.cmake for what the layer check enforces.
 adrc_layer(common
   DIRS src/common
@@ -11,5 +11,6 @@ adrc_layer(common
     closest_match.h
     fnv1a.h
     input_error.h
+    message_prefix.h
     number_format.h
   LIBS Threads::Threads)

@@ -10,6 +10,7 @@
 #include "adrc/version.h"
 #include "adrc_runtime/gains.h"
 #include "src/common/fnv1a.h"
+#include "src/common/message_prefix.h"
 #include "src/common/number_format.h"
 #include "src/io/fuzzy_export.h"
 #include "src/io/json_reader.h"
@@ -22,8 +23,6 @@ namespace adrc {
 namespace {
 
 using nlohmann::json;
-
-std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
 
 // Term names for comments (as kFuzzyTermNames in src/control/fuzzy_gain_scheduler.h).
 constexpr std::array<const char*, 7> kFuzzyTermNamesForExport = {"NB", "NM", "NS", "ZO",
@@ -216,8 +215,9 @@ GainSet GainSetFromJsonComplete(const json& j, const std::string& source) {
   if (!missing.empty()) {
     std::string list;
     for (std::size_t i = 0; i < missing.size(); ++i) list += (i ? ", " : "") + missing[i];
-    throw InputError(Prefix(source) + missing[0] + ": missing required key (adrc export needs " +
-                     "every field of the \"" + std::string(ControllerName(g.controller.kind)) +
+    throw InputError(MessagePrefix(source) + missing[0] +
+                     ": missing required key (adrc export needs every field of the \"" +
+                     std::string(ControllerName(g.controller.kind)) +
                      "\" controller given explicitly, no defaults; " +
                      std::to_string(missing.size()) + " missing: " + list + ")");
   }
@@ -587,7 +587,7 @@ std::string ExportRos2Yaml(const GainSet& gains, const GainExportOptions& option
 std::string ExportFuzzyChannel(const GainSet& gains, int channel, ExportFormat format) {
   const ControllerConfig& c = gains.controller;
   if (c.kind != ControllerKind::kFuzzyAdrc) {
-    throw InputError(Prefix(gains.source) + "$.controller.name = \"" +
+    throw InputError(MessagePrefix(gains.source) + "$.controller.name = \"" +
                      std::string(ControllerName(c.kind)) +
                      "\": the fis and fll formats export the fuzzy gain scheduler, which only "
                      "fuzzy-adrc has");

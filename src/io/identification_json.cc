@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "src/common/input_error.h"
+#include "src/common/message_prefix.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
 
@@ -13,8 +14,6 @@ using nlohmann::json;
 namespace {
 
 json Finite(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
 
 ModelParams ReadFullModel(const JsonNode& node) {
   JsonObjectReader obj(node);
@@ -42,7 +41,7 @@ ModelParams ReadFullModel(const JsonNode& node) {
   p.viscous = obj.Required("viscous", hint).Numbers<4>(non_negative, ArrayForm::kScalarOrArray);
   obj.Finish();
   if (const std::string err = ValidateModelParameters(p); !err.empty()) {
-    throw InputError(Prefix(node.source()) + node.path() + "." + err);
+    throw InputError(MessagePrefix(node.source()) + node.path() + "." + err);
   }
   return p;
 }

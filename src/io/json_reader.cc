@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "src/common/message_prefix.h"
+
 namespace adrc {
 
 namespace {
@@ -43,8 +45,6 @@ bool IsIdentifier(std::string_view key) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
 }
-
-std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
 
 // Removes nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
 std::string ParseErrorDetail(const std::string& what) {
@@ -150,7 +150,7 @@ nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source)
             Frame& top = stack.back();
             top.key = parsed.get<std::string>();
             if (!top.keys.insert(top.key).second) {
-              throw InputError(Prefix(source) + JsonKeyPath(path_of_top(), top.key) +
+              throw InputError(MessagePrefix(source) + JsonKeyPath(path_of_top(), top.key) +
                                ": duplicate key (a key may appear only once in an object)");
             }
             break;
@@ -189,7 +189,7 @@ nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source)
       const auto close = what.find('\'', begin);
       if (close != std::string::npos) literal = what.substr(begin, close - begin);
     }
-    throw InputError(Prefix(source) + path + " = " + literal +
+    throw InputError(MessagePrefix(source) + path + " = " + literal +
                      ": must be a finite number (the literal is beyond the range of a double)");
   }
 }
@@ -227,7 +227,7 @@ std::string ReadTextFile(const std::filesystem::path& path, std::string_view wha
 // ---- JsonNode ----
 
 void JsonNode::Fail(std::string_view what) const {
-  throw InputError(Prefix(*source_) + path_ + " = " + FormatJsonForMessage(*value_) + ": " +
+  throw InputError(MessagePrefix(*source_) + path_ + " = " + FormatJsonForMessage(*value_) + ": " +
                    std::string(what));
 }
 
@@ -333,7 +333,7 @@ std::optional<JsonNode> JsonObjectReader::Get(std::string_view key) {
 JsonNode JsonObjectReader::Required(std::string_view key, std::string_view hint) {
   std::optional<JsonNode> node = Get(key);
   if (!node) {
-    std::string msg = Prefix(node_.source()) + KeyPath(key) + ": missing required key";
+    std::string msg = MessagePrefix(node_.source()) + KeyPath(key) + ": missing required key";
     if (!hint.empty()) msg += " (" + std::string(hint) + ")";
     throw InputError(msg);
   }

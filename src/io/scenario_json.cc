@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "src/common/fnv1a.h"
+#include "src/common/message_prefix.h"
 #include "src/io/json_reader.h"
 
 namespace adrc {
@@ -26,14 +27,6 @@ constexpr std::array<const char*, 7> kTermNames = {"NB", "NM", "NS", "ZO", "PS",
 constexpr const char* kLinearPlusSine = "linear_plus_sine";
 constexpr const char* kSampled = "sampled";
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string Prefix(const std::string& source) { return source.empty() ? "" : source + ": "; }
-
-// Same rule as ValidateScenario: a / b is a whole number n >= 1 (to 1e-6 in n).
-bool IsWholeMultiple(double a, double b) {
-  const double n = a / b;
-  return std::isfinite(n) && n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Reading
@@ -57,7 +50,7 @@ void ReadModel(JsonObjectReader& obj, ModelParams* p) {
   obj.Finish();
   // Backstop for any rule of the model beyond the per-field ranges above.
   if (const std::string err = ValidateModelParameters(*p); !err.empty()) {
-    throw InputError(Prefix(obj.node().source()) + obj.path() + "." + err);
+    throw InputError(MessagePrefix(obj.node().source()) + obj.path() + "." + err);
   }
 }
 
@@ -116,7 +109,7 @@ TaskTrajectory ReadTrajectory(JsonObjectReader& obj, const std::string& base_dir
   const std::optional<JsonNode> knots = obj.Get("knots");
   if (csv && knots) knots->Fail("give either \"csv\" (a file) or \"knots\" (inline), not both");
   if (!csv && !knots) {
-    throw InputError(Prefix(obj.node().source()) + obj.path() +
+    throw InputError(MessagePrefix(obj.node().source()) + obj.path() +
                      ": a sampled trajectory needs \"csv\" (a file) or \"knots\" (inline)");
   }
   if (csv) {
@@ -263,7 +256,7 @@ ControllerConfig ReadController(JsonObjectReader& obj) {
       eso.Finish();
       for (std::size_t i = 0; i < kChannels; ++i) {
         if (!(g[i].eta1 > 0.0 || g[i].eta2 > 0.0)) {
-          throw InputError(Prefix(source) + eso.path() + ": channel " + kChannelKeys[i] +
+          throw InputError(MessagePrefix(source) + eso.path() + ": channel " + kChannelKeys[i] +
                            ": eta1 = 0 and eta2 = 0: at least one must be > 0 (otherwise z3 is "
                            "never corrected)");
         }
@@ -317,7 +310,7 @@ ControllerConfig ReadController(JsonObjectReader& obj) {
   obj.Finish();
   // Backstop: the controller's own validation (paths relative to the controller object).
   if (const std::string err = ValidateControllerConfig(c); !err.empty()) {
-    throw InputError(Prefix(source) + obj.path() + "." + err);
+    throw InputError(MessagePrefix(source) + obj.path() + "." + err);
   }
   return c;
 }
@@ -553,7 +546,7 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir) {
 }
 
 Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std::string& source) {
-  const std::string prefix = Prefix(source);
+  const std::string prefix = MessagePrefix(source);
   JsonObjectReader root(JsonNode(j, "$", source));
 
   // The schema first: a file of another format or version is not worth reading further.
@@ -610,24 +603,8 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std:
     s.controller = ReadController(controller);
   }
 
-  // Consistency between sections.
-  const double hp = s.simulation.plant_step, hc = s.controller.sample_time;
-  if (!IsWholeMultiple(hc, hp)) {
-    throw InputError(
-        prefix + "$.controller.sample_time = " + FormatNumber(hc) +
-        ": must be a whole multiple (>= 1) of $.simulation.plant_step = " + FormatNumber(hp));
-  }
-  if (!IsWholeMultiple(s.disturbance.hold_interval, hp)) {
-    throw InputError(
-        prefix + "$.disturbance.hold_interval = " + FormatNumber(s.disturbance.hold_interval) +
-        ": must be a whole multiple (>= 1) of $.simulation.plant_step = " + FormatNumber(hp));
-  }
-  if (!IsWholeMultiple(s.simulation.duration, hc)) {
-    throw InputError(
-        prefix + "$.simulation.duration = " + FormatNumber(s.simulation.duration) +
-        ": must be a whole multiple (>= 1) of $.controller.sample_time = " + FormatNumber(hc));
-  }
-  // Backstop: the simulator's own consistency rules (e.g. the reference within the arm's reach).
+  // Consistency between sections (whole multiples of the time steps, the reference within the
+  // arm's reach, …): the simulator's own rules.
   if (const std::string err = ValidateScenario(s); !err.empty()) throw InputError(prefix + err);
   return s;
 }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "src/common/message_prefix.h"
 #include "src/io/json_reader.h"
 #include "src/model/mobile_manipulator.h"
 
@@ -63,7 +64,7 @@ SearchSpace SearchSpaceFromJson(const nlohmann::json& j, const std::string& sour
   if (const std::string err = ValidateSearchSpace(space); !err.empty()) {
     // ValidateSearchSpace names fields relative to the space ("dimensions[0].lower …"): as a
     // JSON path in the file, like every other message.
-    throw InputError((source.empty() ? "" : source + ": ") + "$." + err);
+    throw InputError(MessagePrefix(source) + "$." + err);
   }
   return space;
 }

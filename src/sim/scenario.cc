@@ -1,7 +1,7 @@
 #include "src/sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "src/common/number_format.h"
 
@@ -16,14 +16,15 @@ Scenario PaperScenario() {
   return s;
 }
 
-std::string ValidateScenario(const Scenario& s) {
-  auto multiple = [](double a, double b) {
-    const double n = a / b;
-    return n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6;
-  };
-  if (auto e = ValidateModelParameters(s.plant); !e.empty()) return "$.plant." + e;
-  if (auto e = ValidateModelParameters(s.nominal); !e.empty()) return "$.nominal_model." + e;
-  if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
+bool IsWholeMultiple(double a, double b) {
+  const double n = a / b;
+  return std::isfinite(n) && n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-6;
+}
+
+namespace {
+
+// Plant step, duration, divergence bound and the whole-multiple rules between the time steps.
+std::string CheckSimulationTimes(const Scenario& s) {
   const double hp = s.simulation.plant_step, hc = s.controller.sample_time;
   const auto num = FormatNumber;
   if (!(std::isfinite(hp) && hp > 0))
@@ -33,16 +34,24 @@ std::string ValidateScenario(const Scenario& s) {
   if (!(s.simulation.divergence_bound > 0))
     return "$.simulation.divergence_bound = " + num(s.simulation.divergence_bound) +
            ": must be > 0 [m]";
-  if (!multiple(hc, hp))
-    return "$.controller.sample_time = " + num(hc) +
-           ": must be a whole multiple of $.simulation.plant_step = " + num(hp);
-  if (!multiple(s.simulation.duration, hc))
-    return "$.simulation.duration = " + num(s.simulation.duration) +
-           ": must be a whole multiple of $.controller.sample_time = " + num(hc);
-  if (s.disturbance.enabled && !multiple(s.disturbance.hold_interval, hp))
-    return "$.disturbance.hold_interval = " + num(s.disturbance.hold_interval) +
-           ": must be a whole multiple of $.simulation.plant_step = " + num(hp);
-  // The end effector must stay within reach of the platform point C along the whole reference.
+  const auto not_multiple = [&](const std::string& what, double a, const std::string& of,
+                                double b) {
+    return what + " = " + num(a) + ": must be a whole multiple (>= 1) of " + of + " = " + num(b);
+  };
+  if (!IsWholeMultiple(hc, hp))
+    return not_multiple("$.controller.sample_time", hc, "$.simulation.plant_step", hp);
+  if (!IsWholeMultiple(s.disturbance.hold_interval, hp))
+    return not_multiple("$.disturbance.hold_interval", s.disturbance.hold_interval,
+                        "$.simulation.plant_step", hp);
+  if (!IsWholeMultiple(s.simulation.duration, hc))
+    return not_multiple("$.simulation.duration", s.simulation.duration, "$.controller.sample_time",
+                        hc);
+  return {};
+}
+
+// The end effector must stay within reach of the platform point C along the whole reference.
+std::string CheckReach(const Scenario& s) {
+  const auto num = FormatNumber;
   const double dt = std::min(0.01, s.simulation.duration / 100.0);
   for (double t = 0.0; t <= s.simulation.duration + 1e-12; t += dt) {
     const TaskSample r = s.trajectory.Evaluate(t);
@@ -54,6 +63,16 @@ std::string ValidateScenario(const Scenario& s) {
     }
   }
   return {};
+}
+
+}  // namespace
+
+std::string ValidateScenario(const Scenario& s) {
+  if (auto e = ValidateModelParameters(s.plant); !e.empty()) return "$.plant." + e;
+  if (auto e = ValidateModelParameters(s.nominal); !e.empty()) return "$.nominal_model." + e;
+  if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
+  if (auto e = CheckSimulationTimes(s); !e.empty()) return e;
+  return CheckReach(s);
 }
 
 }  // namespace adrc

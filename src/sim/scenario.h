@@ -15,7 +15,7 @@
 namespace adrc {
 
 /// Random force on the end effector: F_x, F_y each uniform in [−amplitude, amplitude] N, held
-/// for hold_interval seconds (see src/sim/disturbance.h for the counter-based draw).
+/// for hold_interval seconds (drawn counter-based from the run's seed, src/sim/counter_random.h).
 struct DisturbanceConfig {
   bool enabled = true;
   std::array<double, 2> amplitude = {5.0, 5.0};  ///< [N]
@@ -64,8 +64,16 @@ struct Scenario {
   std::uint64_t seed = 1;  ///< default disturbance seed
 };
 
-/// Empty when the scenario is consistent (beyond per-field ranges, which the io layer checks):
-/// control period a multiple of the plant step, hold interval a multiple of the plant step, ….
+/// The one "whole multiple" rule of the scenario's time steps: a / b = n for a whole number
+/// n ≥ 1, to within 1e-6 in n (n ≥ 1 − 1e-9). False for non-finite a / b.
+bool IsWholeMultiple(double a, double b);
+
+/// Empty when the scenario is consistent, else the first problem as "$.<path> = <value>: …"
+/// (docs/scenario-format.md#consistency-rules): the plant, nominal model and controller pass
+/// their own validation; plant step, duration and divergence bound are > 0; the control
+/// period is a whole multiple of the plant step, the disturbance hold interval too (even when
+/// the disturbance is disabled), and the duration a whole multiple of the control period; the
+/// reference stays within the arm's reach of the platform over the whole run.
 std::string ValidateScenario(const Scenario& scenario);
 
 /// The paper's scenario as the struct defaults give it (same as scenarios/paper.json).
