@@ -9,10 +9,14 @@ add_executable(adrc_tests
   cli/robustness_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
+  control/computed_torque_controller_test.cc
+  control/controller_test.cc
   control/extended_state_observer_test.cc
   control/fal_test.cc
   control/feedback_linearization_test.cc
+  control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
+  control/linear_adrc_controller_test.cc
   io/json_schema_test.cc
   io/scenario_json_test.cc
   model/fast_sincos_test.cc

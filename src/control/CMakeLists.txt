@@ -3,6 +3,7 @@
 adrc_layer(control
   DIRS src/control
   SOURCES
+    adrc_observer_bank.cc
     controller_factory.cc
     controller_gains.cc
     extended_state_observer.cc
@@ -12,6 +13,7 @@ adrc_layer(control
     linear_adrc_controller.cc
     runtime_controller_adapter.cc
   HEADERS
+    adrc_observer_bank.h
     computed_torque_controller.h
     controller.h
     controller_gains.h

@@ -14,7 +14,7 @@
 // It has no steady-state bias on ramps (a ZOH-discretized predictor lags a ramp by ~v h/2), and
 // z_k already uses m_k, so the control computed from it has no extra sample of delay.
 //   Paper ESO:  L_d = L h (the discrete gain of eq. 11; stable iff ρ((I − L_d C) A_d) < 1,
-//               see IsStable, which validation checks).
+//               see ErrorSpectralRadius, which ValidateControllerConfig checks).
 //   Linear ADRC: L_d with all three discrete poles at β = e^{−ω_o h} (Miklosovic et al.):
 //               l1 = 1 − β³,  l2 = 3 (1 − β)² (1 + β) / (2h),  l3 = (1 − β)³ / h².
 // Update() costs about 20 multiply-adds.

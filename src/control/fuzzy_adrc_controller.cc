@@ -4,17 +4,29 @@
 
 namespace adrc {
 
-FuzzyAdrcController::FuzzyAdrcController(const ControllerConfig& config, const ModelParams& nominal,
-                                         bool use_fuzzy)
-    : linearization_(nominal, config.linearization), use_fuzzy_(use_fuzzy) {
-  for (std::size_t i = 0; i < channels_.size(); ++i) {
+namespace {
+
+// The paper's ESO (11) per channel, b0 = 1.
+PerChannel<ExtendedStateObserver> PaperObservers(const ControllerConfig& config) {
+  PerChannel<ExtendedStateObserver> observers;
+  for (std::size_t i = 0; i < observers.size(); ++i) {
     const EsoGains& g = config.adrc.eso[i];
-    const NonlinearFeedbackGains& f = config.adrc.feedback[i];
-    Channel& c = channels_[i];
-    c.eso =
+    observers[i] =
         ExtendedStateObserver(ExtendedStateObserver::PaperGain(g.gamma1, g.gamma2, g.gamma3, g.eta1,
                                                                g.eta2, config.sample_time),
                               1.0, config.sample_time);
+  }
+  return observers;
+}
+
+}  // namespace
+
+FuzzyAdrcController::FuzzyAdrcController(const ControllerConfig& config, const ModelParams& nominal,
+                                         bool use_fuzzy)
+    : observers_(nominal, config.linearization, PaperObservers(config)), use_fuzzy_(use_fuzzy) {
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    const NonlinearFeedbackGains& f = config.adrc.feedback[i];
+    Channel& c = channels_[i];
     c.fal1 = FalFunction(f.theta1, f.delta1);
     c.fal2 = FalFunction(f.theta2, f.delta2);
     c.b1 = f.b1;
@@ -23,22 +35,14 @@ FuzzyAdrcController::FuzzyAdrcController(const ControllerConfig& config, const M
   }
 }
 
-void FuzzyAdrcController::Reset(const ControllerInput& first) {
-  linearization_.Prepare(first.q, first.v, &point_);
-  for (int i = 0; i < 4; ++i) {
-    channels_[static_cast<std::size_t>(i)].eso.Reset(point_.task_position[i],
-                                                     point_.task_velocity[i]);
-  }
-  last_u_applied_.setZero();
-}
+void FuzzyAdrcController::Reset(const ControllerInput& first) { observers_.Reset(first); }
 
 void FuzzyAdrcController::Compute(const ControllerInput& in, ControllerOutput* out) {
-  linearization_.Prepare(in.q, in.v, &point_);
+  observers_.Observe(in);
   Eigen::Vector4d u;
-  for (int i = 0; i < 4; ++i) {
-    Channel& c = channels_[static_cast<std::size_t>(i)];
-    c.eso.Update(point_.task_position[i], point_.task_velocity[i], last_u_applied_[i]);
-    const Eigen::Vector3d& z = c.eso.state();
+  for (int i = 0; i < kChannels; ++i) {
+    const Channel& c = channels_[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d& z = observers_.state(i);
     const double e1 = in.reference.position[i] - z[0];
     const double e2 = in.reference.velocity[i] - z[1];
     double b1 = c.b1, b2 = c.b2;
@@ -49,16 +53,10 @@ void FuzzyAdrcController::Compute(const ControllerInput& in, ControllerOutput* o
       b2 = std::max(0.0, b2 + db2);
     }
     u[i] = b1 * c.fal1(e1) + b2 * c.fal2(e2) - z[2];
-    out->eso_state.row(i) = z.transpose();
     out->b1[i] = b1;
     out->b2[i] = b2;
   }
-  const LinearizationResult lin = linearization_.Torque(point_, u);
-  last_u_applied_ = lin.u_applied;
-  out->torque = lin.torque;
-  out->u = u;
-  out->saturated = lin.saturated;
-  out->jacobian_sigma_min = point_.sigma_min;
+  observers_.Actuate(u, out);
 }
 
 }  // namespace adrc

@@ -14,10 +14,9 @@
 
 #include <array>
 
+#include "src/control/adrc_observer_bank.h"
 #include "src/control/controller.h"
-#include "src/control/extended_state_observer.h"
 #include "src/control/fal.h"
-#include "src/control/feedback_linearization.h"
 #include "src/control/fuzzy_gain_scheduler.h"
 
 namespace adrc {
@@ -35,16 +34,13 @@ class FuzzyAdrcController final : public Controller {
 
  private:
   struct Channel {
-    ExtendedStateObserver eso;
     FalFunction fal1, fal2;
     double b1 = 0.0, b2 = 0.0;  // b'1, b'2
     FuzzyGainScheduler fuzzy;
   };
-  FeedbackLinearization linearization_;
+  AdrcObserverBank observers_;  // ESOs (11) and the linearization (8)
   bool use_fuzzy_;
-  std::array<Channel, 4> channels_;
-  LinearizationPoint point_;
-  Eigen::Vector4d last_u_applied_ = Eigen::Vector4d::Zero();
+  PerChannel<Channel> channels_;
 };
 
 }  // namespace adrc

@@ -10,9 +10,8 @@
 
 #include <array>
 
+#include "src/control/adrc_observer_bank.h"
 #include "src/control/controller.h"
-#include "src/control/extended_state_observer.h"
-#include "src/control/feedback_linearization.h"
 
 namespace adrc {
 
@@ -25,13 +24,10 @@ class LinearAdrcController final : public Controller {
 
  private:
   struct Channel {
-    ExtendedStateObserver eso;
     double kp = 0.0, kd = 0.0, b0 = 1.0;
   };
-  FeedbackLinearization linearization_;
-  std::array<Channel, 4> channels_;
-  LinearizationPoint point_;
-  Eigen::Vector4d last_u_applied_ = Eigen::Vector4d::Zero();
+  AdrcObserverBank observers_;  // bandwidth-parameterized ESOs and the linearization
+  PerChannel<Channel> channels_;
 };
 
 }  // namespace adrc
