@@ -204,51 +204,13 @@ Vec4<T> TaskPosition(const ModelParameters<T>& p, const Vec5<T>& q) {
   return Vec4<T>(q[kXc] + reach * cos(psi), q[kYc] + reach * sin(psi), q[kXc], q[kYc]);
 }
 
-/// Task Jacobian J(q) (4×4): Ẋ = J v.
-///   |det J| = (r² d / 2b) · l2² |sin θ2 cos θ2|: singular at θ2 = 0 and θ2 = ±90° (arm vertical).
-template <typename T>
-Mat4<T> TaskJacobian(const ModelParameters<T>& p, const Vec5<T>& q) {
-  using std::cos;
-  using std::sin;
-  const Mat54<T> S = VelocityMap(p, q);
-  const T psi = q[kPhi] + q[kTheta1];
-  const T cp = cos(psi), sp = sin(psi), c2 = cos(q[kTheta2]), s2 = sin(q[kTheta2]);
-  // ∂(x_a, y_a)/∂ψ and ∂(x_a, y_a)/∂θ2.
-  const T dxa_dpsi = -p.l2 * c2 * sp, dya_dpsi = p.l2 * c2 * cp;
-  const T dxa_dt2 = -p.l2 * s2 * cp, dya_dt2 = -p.l2 * s2 * sp;
-  Mat4<T> J;
-  for (int k = 0; k < 2; ++k) {  // wheel columns: platform translation plus the yaw of the arm.
-    J(0, k) = S(0, k) + dxa_dpsi * S(2, k);
-    J(1, k) = S(1, k) + dya_dpsi * S(2, k);
-    J(2, k) = S(0, k);
-    J(3, k) = S(1, k);
-  }
-  J(0, 2) = dxa_dpsi;
-  J(1, 2) = dya_dpsi;
-  J(0, 3) = dxa_dt2;
-  J(1, 3) = dya_dt2;
-  J(2, 2) = J(2, 3) = J(3, 2) = J(3, 3) = T(0);
-  return J;
-}
-
-/// J̇(q, v) v (4): the task acceleration at v̇ = 0, so that Ẍ = J v̇ + J̇ v.
-template <typename T>
-Vec4<T> TaskJacobianRateTimesV(const ModelParameters<T>& p, const Vec5<T>& q, const Vec4<T>& v) {
-  using std::cos;
-  using std::sin;
-  const Vec5<T> sdv = VelocityMapRateTimesV(p, q, v);
-  const Vec2<T> tw = PlatformTwist(p, v);
-  const T psi = q[kPhi] + q[kTheta1];
-  const T cp = cos(psi), sp = sin(psi), c2 = cos(q[kTheta2]), s2 = sin(q[kTheta2]);
-  const T psid = tw[1] + v[kJoint1];
-  const T t2d = v[kJoint2];
-  const T sq = t2d * t2d + psid * psid;
-  const T ax = p.l2 * (-c2 * cp * sq + T(2) * s2 * sp * t2d * psid);
-  const T ay = p.l2 * (-c2 * sp * sq - T(2) * s2 * cp * t2d * psid);
-  return Vec4<T>(sdv[0] + ax, sdv[1] + ay, sdv[0], sdv[1]);
-}
-
-/// X, J and J̇ v together, sharing the trigonometry (the controller needs all three each step).
+/// X(q), J(q) and J̇(q, v) v together, sharing the trigonometry (the controller needs all
+/// three each step); the one implementation of J and J̇ v. With ψ = φ + θ1, ρ = l2 cos θ2:
+///   J = [S_xy + ∂(x_a, y_a)/∂ψ S_φ, ∂(x_a, y_a)/∂θ1, ∂(x_a, y_a)/∂θ2 ; S_xy, 0, 0]
+///       with ∂(x_a, y_a)/∂ψ = ρ (−sin ψ, cos ψ), ∂(x_a, y_a)/∂θ2 = −l2 sin θ2 (cos ψ, sin ψ),
+///       S_xy, S_φ the platform rows of S(q) (wheel columns only);
+///   J̇ v = Ṡ_xy v + l2 [−cos θ2 (θ̇2² + ψ̇²) (cos ψ, sin ψ) + 2 sin θ2 θ̇2 ψ̇ (sin ψ, −cos ψ)]
+///       on the end-effector rows, Ṡ_xy v on the platform rows.
 template <typename T>
 struct TaskKinematics {
   Vec4<T> position;               ///< X(q)
@@ -301,6 +263,20 @@ template <typename T>
 TaskKinematics<T> ComputeTaskKinematics(const ModelParameters<T>& p, const Vec5<T>& q,
                                         const Vec4<T>& v) {
   return ComputeTaskKinematics(p, q, v, ComputeTrig(q));
+}
+
+/// Task Jacobian J(q) (4×4): Ẋ = J v (ComputeTaskKinematics' J).
+///   |det J| = (r² d / 2b) · l2² |sin θ2 cos θ2|: singular at θ2 = 0 and θ2 = ±90° (arm vertical).
+template <typename T>
+Mat4<T> TaskJacobian(const ModelParameters<T>& p, const Vec5<T>& q) {
+  return ComputeTaskKinematics(p, q, Vec4<T>::Zero().eval()).jacobian;
+}
+
+/// J̇(q, v) v (4): the task acceleration at v̇ = 0, so that Ẍ = J v̇ + J̇ v
+/// (ComputeTaskKinematics' J̇ v).
+template <typename T>
+Vec4<T> TaskJacobianRateTimesV(const ModelParameters<T>& p, const Vec5<T>& q, const Vec4<T>& v) {
+  return ComputeTaskKinematics(p, q, v).jacobian_rate_times_v;
 }
 
 /// The reduced (constraint-free) dynamics in v: Mr v̇ + h = τ + J_aᵀ F.

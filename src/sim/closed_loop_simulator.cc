@@ -83,9 +83,9 @@ void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vec
   Eigen::Vector4d force_torque;
   const ReducedDynamics<double> dyn =
       ComputeReducedDynamics(p, trig, x.v, &force_body, &force_torque);
-  // q̇ = S(q) v, written out (S is sparse).
-  const double V = p.r * (x.v[0] + x.v[1]) / 2.0;
-  const double w = p.r * (x.v[1] - x.v[0]) / (2.0 * p.b);
+  // q̇ = S(q) v, written out (S is sparse) with the platform twist (V, ω).
+  const Eigen::Vector2d twist = PlatformTwist(p, x.v);
+  const double V = twist[0], w = twist[1];
   dx->q << V * c - p.d * w * s, V * s + p.d * w * c, w, x.v[2], x.v[3];
   dx->v = SolveSpd4<double>(dyn.mass, torque - dyn.bias + force_torque);
 }

@@ -211,8 +211,36 @@ TEST(MobileManipulatorModel, FastBodyFrameDynamicsEqualsTheReferenceDefinition) 
               1e-12);
     const TaskKinematics<double> kin = ComputeTaskKinematics(p, q, v);
     EXPECT_LT((kin.position - TaskPosition(p, q)).norm(), 1e-14);
-    EXPECT_LT((kin.jacobian - TaskJacobian(p, q)).norm(), 1e-14);
-    EXPECT_LT((kin.jacobian_rate_times_v - TaskJacobianRateTimesV(p, q, v)).norm(), 1e-12);
+  }
+}
+
+// J and J̇ v of ComputeTaskKinematics against their definitions, differentiated exactly by
+// Jets: J = ∂X/∂q · S(q) with X from TaskPosition, and J̇ v = ∂(J(q) v)/∂q · S(q) v.
+TEST(MobileManipulatorModel, TaskKinematicsEqualsTheDerivativesOfTheTaskPosition) {
+  using Jet = ceres::Jet<double, 5>;
+  std::mt19937_64 rng(9);
+  const ModelParams p;
+  const ModelParameters<Jet> pj = p.Cast<Jet>();
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec5<double> q = RandomQ(rng);
+    const Eigen::Vector4d v = RandomV(rng);
+    Vec5<Jet> qj;
+    for (int i = 0; i < 5; ++i) qj[i] = Jet(q[i], i);
+    const Vec4<Jet> x = TaskPosition(pj, qj);
+    const Vec4<Jet> jv =
+        ComputeTaskKinematics(pj, qj, v.cast<Jet>().eval()).jacobian * v.cast<Jet>();
+    Eigen::Matrix<double, 4, 5> dx_dq, djv_dq;
+    for (int r = 0; r < 4; ++r) {
+      dx_dq.row(r) = x[r].v.transpose();
+      djv_dq.row(r) = jv[r].v.transpose();
+    }
+    const Mat54<double> S = VelocityMap(p, q);
+    const TaskKinematics<double> kin = ComputeTaskKinematics(p, q, v);
+    EXPECT_LT((kin.jacobian - dx_dq * S).norm(), 1e-14);
+    EXPECT_LT((kin.jacobian_rate_times_v - djv_dq * (S * v)).norm(),
+              1e-12 * (1.0 + v.squaredNorm()));
+    EXPECT_EQ(TaskJacobian(p, q), kin.jacobian);
+    EXPECT_EQ(TaskJacobianRateTimesV(p, q, v), kin.jacobian_rate_times_v);
   }
 }
 
