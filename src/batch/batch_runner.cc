@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <optional>
 
 namespace adrc {
 
@@ -73,31 +74,34 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
   });
   std::mutex progress_mutex;
   long done = 0;
+  const auto run_job = [&](WorkerState& w, std::size_t job) {
+    const std::size_t i = job / n_configs;  // run-major order
+    const std::size_t c = job % n_configs;
+    if (options.stop != nullptr && *options.stop) return;  // left kInterrupted
+    w.scenario.plant = base.plant;
+    w.scenario.disturbance = base.disturbance;
+    ApplyPerturbation(runs[i], &w.scenario);
+    w.scenario.controller = configs[c];
+    TraceSink* sink = options.trace ? options.trace(c, i) : nullptr;
+    results[c][i] = RunClosedLoop(w.scenario, *w.controllers[c], runs[i].seed, sink, options.stop);
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      options.progress(BatchProgress{done, static_cast<long>(total)});
+    }
+  };
 
-  impl_->arena.execute([&] {
+  std::optional<tbb::task_arena> call_arena;  // only when options.threads asks for another size
+  if (options.threads > 0 && options.threads != threads_) call_arena.emplace(options.threads);
+  tbb::task_arena& arena = call_arena ? *call_arena : impl_->arena;
+  arena.execute([&] {
     // Grain 1: a run is tens of milliseconds, so scheduling overhead is negligible and the
     // load stays balanced to the last run.
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, total, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           WorkerState& w = workers.local();
-          for (std::size_t job = range.begin(); job != range.end(); ++job) {
-            const std::size_t i = job / n_configs;  // run-major order
-            const std::size_t c = job % n_configs;
-            if (options.stop != nullptr && *options.stop) continue;  // left kInterrupted
-            w.scenario.plant = base.plant;
-            w.scenario.disturbance = base.disturbance;
-            ApplyPerturbation(runs[i], &w.scenario);
-            w.scenario.controller = configs[c];
-            TraceSink* sink = options.trace ? options.trace(c, i) : nullptr;
-            results[c][i] =
-                RunClosedLoop(w.scenario, *w.controllers[c], runs[i].seed, sink, options.stop);
-            if (options.progress) {
-              std::lock_guard<std::mutex> lock(progress_mutex);
-              ++done;
-              options.progress(BatchProgress{done, static_cast<long>(total)});
-            }
-          }
+          for (std::size_t job = range.begin(); job != range.end(); ++job) run_job(w, job);
         },
         tbb::simple_partitioner());
   });

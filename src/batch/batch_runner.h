@@ -33,7 +33,8 @@ struct BatchProgress {
 };
 
 struct BatchOptions {
-  /// Worker threads; 0 = all cores (tbb::info::default_concurrency()). Must be ≥ 0.
+  /// Worker threads, ≥ 0. RunBatch: 0 = all cores (tbb::info::default_concurrency()).
+  /// BatchRunner::Run: > 0 runs the call in an arena of that many threads, 0 in the runner's.
   int threads = 0;
   /// Polled once per control step of every run; may be null.
   const volatile bool* stop = nullptr;
@@ -63,8 +64,9 @@ class BatchRunner {
   int threads() const { return threads_; }
 
   /// Evaluates `runs` for `config` (which must pass ValidateControllerConfig and suit the base
-  /// scenario's plant step) and returns one RunResult per run, in run order.
-  /// options.threads is ignored (the arena's size is used).
+  /// scenario's plant step) and returns one RunResult per run, in run order. On
+  /// options.threads worker threads if > 0 (a task arena of that size for this call), else on
+  /// the runner's threads(); the results are the same either way.
   std::vector<RunResult> Run(const Scenario& base, const ControllerConfig& config,
                              std::span<const PerturbationSample> runs,
                              const BatchOptions& options = {}) const;

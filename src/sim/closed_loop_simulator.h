@@ -5,7 +5,7 @@
 //
 //   plant:       q̇ = S(q) v,  Mr(q) v̇ = τ + J_a(q)ᵀ F(t) − h(q, v)       (true parameters)
 //   controller:  τ_k = controller(q̃_k, ṽ_k, X_d(t_k), Ẋ_d(t_k), Ẍ_d(t_k))  every h_c seconds
-//   q̃, ṽ:        q, v plus optional Gaussian noise (counter-based, see disturbance.h)
+//   q̃, ṽ:        q, v plus optional Gaussian noise (counter-based, see counter_random.h)
 //
 // A run is a pure function of (scenario, controller config, seed): Run() allocates nothing
 // per step and never throws; a non-finite state or an error beyond the divergence bound ends

@@ -8,7 +8,7 @@
 //              z ^ (z >> 31)
 //   uniform(key, n) = (bits >> 11) · 2⁻⁵³ ∈ [0, 1)
 //
-// Streams used by the simulator for run seed s (see DisturbanceAt, NoiseAt):
+// Streams used by the simulator for run seed s (RunClosedLoop, closed_loop_simulator.cc):
 //   disturbance: key = mix64(s ^ 0x6469737475726221) ("disturb!"), n = 2 k + axis, where k is
 //                the hold-interval index ⌊t / hold⌋ and axis 0 = F_x, 1 = F_y;
 //   noise:       key = mix64(s ^ 0x6e6f697365212121) ("noise!!!"), n = 2 (9 k + j) + {0, 1}

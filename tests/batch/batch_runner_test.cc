@@ -1,14 +1,19 @@
 // The batch runner: results in run order and equal to a direct RunClosedLoop of each run,
 // bitwise the same for 1 and 2 threads; several configurations on the same runs; the stop
 // flag, progress and trace callbacks; a deliberately unstable gain set gives diverged runs and
-// the batch completes; the analysis' statistics match a direct computation on a small batch.
+// the batch completes; one run diverging leaves the others untouched; BatchOptions::threads
+// sets the size of the arena a run executes in; the analysis' statistics match a direct
+// computation on a small batch.
 #include "src/batch/batch_runner.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numeric>
+#include <set>
 
 #include "src/batch/robustness_analysis.h"
 #include "src/batch/run_statistics.h"
@@ -149,6 +154,80 @@ TEST(BatchRunner, AnUnstableGainSetDivergesAndTheBatchCompletes) {
   EXPECT_DOUBLE_EQ(analysis[1].itae_vs_reference[4].win_fraction, 0.0);
   ASSERT_FALSE(analysis[1].worst.empty());
   EXPECT_EQ(analysis[1].worst.front().status, RunStatus::kDiverged);
+}
+
+// The concurrency each run of a batch sees, collected from the trace callback (called on the
+// worker thread, inside the arena, once per run).
+std::set<int> ConcurrencySeen(const BatchRunner& runner, int option_threads) {
+  const Scenario base = ShortScenario(0.05);
+  const auto runs = SamplePerturbations({}, base.plant, 4, 1, SamplingMethod::kLhs);
+  std::mutex mutex;
+  std::set<int> seen;
+  BatchOptions options;
+  options.threads = option_threads;
+  options.trace = [&](std::size_t, std::size_t) -> TraceSink* {
+    std::lock_guard<std::mutex> lock(mutex);
+    seen.insert(tbb::this_task_arena::max_concurrency());
+    return nullptr;
+  };
+  runner.Run(base, base.controller, runs, options);
+  return seen;
+}
+
+TEST(BatchRunner, TheThreadsOptionSetsTheArenaOfTheCall) {
+  const BatchRunner one(1), two(2);
+  EXPECT_EQ(ConcurrencySeen(one, 0), std::set<int>{1});  // 0: the runner's own arena
+  EXPECT_EQ(ConcurrencySeen(two, 0), std::set<int>{2});
+  EXPECT_EQ(ConcurrencySeen(one, 2), std::set<int>{2});
+  EXPECT_EQ(ConcurrencySeen(two, 1), std::set<int>{1});
+  EXPECT_EQ(ConcurrencySeen(two, 3), std::set<int>{3});
+  // The one-shot form too.
+  const Scenario base = ShortScenario(0.05);
+  const auto runs = SamplePerturbations({}, base.plant, 2, 1, SamplingMethod::kLhs);
+  int seen = 0;
+  BatchOptions options;
+  options.threads = 1;
+  options.progress = [&](const BatchProgress&) { seen = tbb::this_task_arena::max_concurrency(); };
+  RunBatch(base, base.controller, runs, options);
+  EXPECT_EQ(seen, 1);
+}
+
+TEST(BatchRunner, ResultsDoNotDependOnTheThreadsOption) {
+  const Scenario base = ShortScenario(1.0);
+  const auto runs =
+      SamplePerturbations(MassesAndInertias(), base.plant, 5, 3, SamplingMethod::kLhs);
+  const BatchRunner runner(1);
+  BatchOptions two;
+  two.threads = 2;
+  const std::vector<RunResult> r1 = runner.Run(base, base.controller, runs);
+  const std::vector<RunResult> r2 = runner.Run(base, base.controller, runs, two);
+  ASSERT_EQ(r1.size(), r2.size());
+  for (std::size_t i = 0; i < r1.size(); ++i) {
+    SCOPED_TRACE(i);
+    ExpectSameResult(r1[i], r2[i]);
+  }
+}
+
+TEST(BatchRunner, ADivergingRunIsReportedAndLeavesTheOthersUntouched) {
+  const Scenario base = ShortScenario(1.0);
+  const auto calm =
+      SamplePerturbations(MassesAndInertias(), base.plant, 5, 7, SamplingMethod::kLhs);
+  std::vector<PerturbationSample> runs = calm;
+  runs[2].disturbance_amplitude = std::array<double, 2>{1e5, 1e5};  // [N]: throws the arm away
+  BatchOptions options;
+  options.threads = 2;
+  const std::vector<RunResult> with = RunBatch(base, base.controller, runs, options);
+  const std::vector<RunResult> without = RunBatch(base, base.controller, calm, options);
+  ASSERT_EQ(with.size(), 5u);
+  EXPECT_EQ(with[2].status, RunStatus::kDiverged);
+  EXPECT_TRUE(IsFinished(with[2]));
+  EXPECT_LT(with[2].steps, 1000);
+  EXPECT_EQ(without[2].status, RunStatus::kCompleted);
+  for (std::size_t i : {0u, 1u, 3u, 4u}) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(with[i].status, RunStatus::kCompleted);
+    ExpectSameResult(with[i], without[i]);
+  }
 }
 
 TEST(BatchRunner, AnalysisStatisticsMatchADirectComputation) {
