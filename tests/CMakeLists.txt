@@ -28,6 +28,7 @@ add_executable(adrc_tests
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc
   sim/scenario_test.cc
+  trajectory/task_trajectory_test.cc
 )
 target_link_libraries(adrc_tests PRIVATE adrc_cli GTest::gtest GTest::gtest_main)
 find_package(yaml-cpp REQUIRED)  # tests only: reading back the ROS 2 parameter export
