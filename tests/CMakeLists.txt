@@ -9,10 +9,14 @@ add_executable(adrc_tests
   cli/robustness_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
+  control/computed_torque_controller_test.cc
+  control/controller_test.cc
   control/extended_state_observer_test.cc
   control/fal_test.cc
   control/feedback_linearization_test.cc
+  control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
+  control/linear_adrc_controller_test.cc
   io/json_schema_test.cc
   io/scenario_json_test.cc
   model/fast_sincos_test.cc
@@ -23,6 +27,8 @@ add_executable(adrc_tests
   plot/gnuplot_figures_test.cc
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc
+  sim/scenario_test.cc
+  trajectory/task_trajectory_test.cc
 )
 target_link_libraries(adrc_tests PRIVATE adrc_cli GTest::gtest GTest::gtest_main)
 find_package(yaml-cpp REQUIRED)  # tests only: reading back the ROS 2 parameter export
