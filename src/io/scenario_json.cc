@@ -50,7 +50,7 @@ void ReadModel(JsonObjectReader& obj, ModelParams* p) {
   obj.Finish();
   // Backstop for any rule of the model beyond the per-field ranges above.
   if (const std::string err = ValidateModelParameters(*p); !err.empty()) {
-    throw InputError(MessageMessagePrefix(obj.node().source()) + obj.path() + "." + err);
+    throw InputError(MessagePrefix(obj.node().source()) + obj.path() + "." + err);
   }
 }
 
@@ -109,7 +109,7 @@ TaskTrajectory ReadTrajectory(JsonObjectReader& obj, const std::string& base_dir
   const std::optional<JsonNode> knots = obj.Get("knots");
   if (csv && knots) knots->Fail("give either \"csv\" (a file) or \"knots\" (inline), not both");
   if (!csv && !knots) {
-    throw InputError(MessageMessagePrefix(obj.node().source()) + obj.path() +
+    throw InputError(MessagePrefix(obj.node().source()) + obj.path() +
                      ": a sampled trajectory needs \"csv\" (a file) or \"knots\" (inline)");
   }
   if (csv) {
