@@ -2,7 +2,9 @@
 # A new test file is added here (no globs).
 add_executable(adrc_tests
   batch/batch_runner_test.cc
+  batch/controller_comparison_test.cc
   batch/plant_perturbation_test.cc
+  batch/robustness_study_test.cc
   batch/run_statistics_test.cc
   cli/cli_test.cc
   cli/export_cli_test.cc
@@ -14,6 +16,7 @@ add_executable(adrc_tests
   control/feedback_linearization_test.cc
   control/fuzzy_gain_scheduler_test.cc
   io/json_schema_test.cc
+  io/robustness_report_test.cc
   io/scenario_json_test.cc
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
@@ -21,6 +24,7 @@ add_executable(adrc_tests
   optim/identification_bad_input_test.cc
   optim/identification_test.cc
   plot/gnuplot_figures_test.cc
+  plot/robustness_figures_test.cc
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc
 )

@@ -4,13 +4,17 @@ adrc_layer(batch
   DIRS src/batch
   SOURCES
     batch_runner.cc
+    controller_comparison.cc
     plant_perturbation.cc
     robustness_analysis.cc
+    robustness_study.cc
     run_statistics.cc
   HEADERS
     batch_runner.h
+    controller_comparison.h
     plant_perturbation.h
     robustness_analysis.h
+    robustness_study.h
     run_statistics.h
   LAYERS sim
   LIBS TBB::tbb)

@@ -7,6 +7,7 @@ adrc_layer(cli
     compare_command.cc
     excite_command.cc
     export_command.cc
+    gain_files.cc
     identify_command.cc
     interrupt.cc
     robustness_command.cc
@@ -17,6 +18,7 @@ adrc_layer(cli
     compare_command.h
     excite_command.h
     export_command.h
+    gain_files.h
     identify_command.h
     interrupt.h
     robustness_command.h

@@ -49,10 +49,4 @@ class DecimatedTrace final : public TraceSink {
   long count_ = 0;
 };
 
-/// The seed of run k of a comparison with base seed s: s + k (each run's disturbance stream is
-/// then keyed by Mix64(seed ^ stream constant), see counter_random.h).
-inline std::uint64_t ComparisonSeed(std::uint64_t base, int k) {
-  return base + static_cast<std::uint64_t>(k);
-}
-
 }  // namespace adrc::cli

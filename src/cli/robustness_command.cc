@@ -2,22 +2,22 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
 
-#include "src/batch/batch_runner.h"
-#include "src/batch/plant_perturbation.h"
-#include "src/batch/robustness_analysis.h"
+#include "src/batch/robustness_study.h"
 #include "src/cli/cli_common.h"
+#include "src/cli/gain_files.h"
 #include "src/cli/interrupt.h"
 #include "src/common/input_error.h"
-#include "src/io/gain_set_json.h"
 #include "src/io/perturbation_json.h"
-#include "src/io/robustness_report.h"
-#include "src/io/run_result_json.h"
+#include "src/io/robustness_report_json.h"
+#include "src/io/robustness_report_markdown.h"
+#include "src/io/robustness_runs_json.h"
+#include "src/plot/robustness_figures.h"
 
 namespace adrc::cli {
 
@@ -117,283 +117,216 @@ void AddRobustnessCommand(CLI::App& app, RobustnessOptions* o) {
                 "the others simulated (give the same options as the first time)");
 }
 
-int RunRobustness(const RobustnessOptions& o) {
-  // ---- Everything is checked before any work. ----
-  if (o.runs && (*o.runs < 1 || *o.runs > kMaxRobustnessRuns)) {
-    throw InputError("--runs = " + std::to_string(*o.runs) + ": must be in [1, " +
-                     std::to_string(kMaxRobustnessRuns) + "]");
+namespace {
+
+// "--<field> = …" from RobustnessStudyOptions::Validate()'s "<field> = …" (envelope_runs is
+// --envelope-runs).
+std::string OptionMessage(std::string err) {
+  const std::size_t end = err.find(' ');
+  std::replace(err.begin(), err.begin() + static_cast<std::ptrdiff_t>(end), '_', '-');
+  return "--" + err;
+}
+
+// The options given on the command line, checked before any work (the others come from the
+// scenario's robustness section, or their defaults).
+struct GivenOptions {
+  RobustnessStudyOptions study;  ///< runs, spec, sampling, seed and threads not resolved yet
+  std::optional<SamplingMethod> sampling;
+  std::optional<PerturbationSpec> spec;
+};
+
+GivenOptions ParseGivenOptions(const RobustnessOptions& o) {
+  GivenOptions given;
+  given.study.runs = o.runs.value_or(given.study.runs);
+  given.study.threads = o.threads.value_or(1);
+  given.study.worst = o.worst;
+  given.study.envelope_runs = o.envelope_runs;
+  given.study.bootstrap = o.bootstrap;
+  if (const std::string err = given.study.Validate(); !err.empty()) {
+    throw InputError(OptionMessage(err));
   }
-  if (o.threads && *o.threads < 1) {
-    throw InputError("--threads = " + std::to_string(*o.threads) + ": must be >= 1");
-  }
-  if (o.worst < 0) throw InputError("--worst = " + std::to_string(o.worst) + ": must be >= 0");
-  if (o.envelope_runs < 0) {
-    throw InputError("--envelope-runs = " + std::to_string(o.envelope_runs) + ": must be >= 0");
-  }
-  if (o.bootstrap < 100 || o.bootstrap > 1000000) {
-    throw InputError("--bootstrap = " + std::to_string(o.bootstrap) +
-                     ": must be in [100, 1000000]");
-  }
-  std::optional<SamplingMethod> sampling_option;
   if (o.sampling) {
     SamplingMethod m;
     if (!ParseSamplingMethod(*o.sampling, &m)) {
       throw InputError("--sampling = \"" + *o.sampling + "\": must be lhs or random");
     }
-    sampling_option = m;
+    given.sampling = m;
   }
-  std::optional<PerturbationSpec> spec_option;
   if (o.perturb) {
-    spec_option = *o.perturb == "none" ? PerturbationSpec{} : ParsePerturbationText(*o.perturb);
+    given.spec = *o.perturb == "none" ? PerturbationSpec{} : ParsePerturbationText(*o.perturb);
   }
+  return given;
+}
 
-  Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
-  if (o.model) ApplyModelFile(*o.model, &base);
-  const RobustnessSettings settings = LoadRobustnessSettings(o.scenario);
+// --controllers, else the scenario's list, else all.
+std::string ControllerList(const RobustnessOptions& o, const RobustnessSettings& settings) {
+  if (o.controllers) return *o.controllers;
+  if (!settings.controllers) return "all";
+  std::string list;
+  for (const std::string& n : *settings.controllers) list += (list.empty() ? "" : ",") + n;
+  return list;
+}
 
-  std::string controller_list = o.controllers.value_or("");
-  if (!o.controllers) {
-    if (settings.controllers) {
-      for (const std::string& n : *settings.controllers) {
-        controller_list += (controller_list.empty() ? "" : ",") + n;
-      }
-    } else {
-      controller_list = "all";
-    }
-  }
-  const std::vector<ControllerKind> kinds = ParseControllerList(controller_list);
+std::vector<RobustnessController> ResolveControllers(const RobustnessOptions& o,
+                                                     const std::vector<ControllerKind>& kinds,
+                                                     const std::string& list,
+                                                     const Scenario& base) {
+  const std::vector<std::optional<GainSet>> gain_sets =
+      LoadGainFiles(o.gains, kinds, base, "the controllers (" + list + ")");
   std::vector<RobustnessController> controllers(kinds.size());
   for (std::size_t c = 0; c < kinds.size(); ++c) {
     controllers[c].name = std::string(ControllerName(kinds[c]));
-    Scenario s = base;
-    s.controller.kind = kinds[c];
-    controllers[c].config = s.controller;
-  }
-  std::vector<bool> has_gains(kinds.size(), false);
-  for (const std::string& file : o.gains) {
-    const GainSet g = LoadGainSetFile(file);
-    bool used = false;
-    for (std::size_t c = 0; c < kinds.size(); ++c) {
-      if (kinds[c] != g.controller.kind) continue;
-      if (has_gains[c]) {
-        throw InputError("--gains " + file + ": a second gain set for " + controllers[c].name);
-      }
-      Scenario check = base;
-      ApplyGainSet(g, kinds[c], &check);  // validates against this scenario
-      controllers[c].config = check.controller;
-      controllers[c].gains_file = file;
-      has_gains[c] = true;
-      used = true;
-    }
-    if (!used) {
-      throw InputError("--gains " + file + ": gain set for " +
-                       std::string(ControllerName(g.controller.kind)) +
-                       ", which is not among the controllers (" + controller_list + ")");
+    controllers[c].config = base.controller;
+    controllers[c].config.kind = kinds[c];
+    if (gain_sets[c]) {
+      controllers[c].config = gain_sets[c]->controller;
+      controllers[c].gains_file = gain_sets[c]->source;
     }
   }
-  std::size_t reference = 0;
-  if (o.reference) {
-    const ControllerKind ref = ParseControllerOrThrow(*o.reference, "--reference");
-    const auto it = std::find(kinds.begin(), kinds.end(), ref);
-    if (it == kinds.end()) {
-      throw InputError("--reference " + *o.reference + ": not among the controllers (" +
-                       controller_list + ")");
-    }
-    reference = static_cast<std::size_t>(it - kinds.begin());
-  }
+  return controllers;
+}
 
-  const PerturbationSpec spec =
-      spec_option ? *spec_option : settings.perturbation.value_or(PerturbationSpec{});
-  if (const std::string err = ValidatePerturbationForScenario(spec, base); !err.empty()) {
+std::size_t ResolveReference(const RobustnessOptions& o, const std::vector<ControllerKind>& kinds,
+                             const std::string& list) {
+  if (!o.reference) return 0;
+  const ControllerKind ref = ParseControllerOrThrow(*o.reference, "--reference");
+  const auto it = std::find(kinds.begin(), kinds.end(), ref);
+  if (it == kinds.end()) {
+    throw InputError("--reference " + *o.reference + ": not among the controllers (" + list + ")");
+  }
+  return static_cast<std::size_t>(it - kinds.begin());
+}
+
+// The study's options: the command line's, else the scenario's robustness section's, else the
+// defaults. Throws InputError for a perturbation the scenario cannot take.
+RobustnessStudyOptions ResolveOptions(const RobustnessOptions& o, const GivenOptions& given,
+                                      const RobustnessSettings& settings, const Scenario& base) {
+  RobustnessStudyOptions study = given.study;
+  study.spec = given.spec ? *given.spec : settings.perturbation.value_or(PerturbationSpec{});
+  if (const std::string err = ValidatePerturbationForScenario(study.spec, base); !err.empty()) {
     throw InputError(
-        (spec_option ? std::string("--perturb: ") : o.scenario + ": $.robustness.perturbation.") +
+        (given.spec ? std::string("--perturb: ") : o.scenario + ": $.robustness.perturbation.") +
         err);
   }
-  const int n_runs = o.runs.value_or(settings.runs.value_or(100));
-  const SamplingMethod sampling =
-      sampling_option.value_or(settings.sampling.value_or(SamplingMethod::kLhs));
-  const std::uint64_t base_seed = o.seed.value_or(settings.seed.value_or(base.seed));
-  const int threads = ResolveThreadCount(o.threads.value_or(0));
+  study.runs = o.runs.value_or(settings.runs.value_or(100));
+  study.sampling = given.sampling.value_or(settings.sampling.value_or(SamplingMethod::kLhs));
+  study.base_seed = o.seed.value_or(settings.seed.value_or(base.seed));
+  study.threads = ResolveThreadCount(o.threads.value_or(0));
+  return study;
+}
 
-  // ---- The batch. ----
-  RobustnessBatch batch;
-  batch.scenario_file = o.scenario;
-  batch.model_file = o.model.value_or("");
-  batch.scenario = base;
-  batch.scenario.controller = controllers.front().config;
-  batch.spec = spec;
-  batch.sampling = sampling;
-  batch.base_seed = base_seed;
-  batch.controllers = controllers;
-  batch.reference = reference;
-  batch.bootstrap_resamples = o.bootstrap;
-  batch.out_dir = o.out;
-  batch.samples = SamplePerturbations(spec, base.plant, n_runs, base_seed, sampling);
+// The planned study of the command line's job; its reference is options->reference.
+RobustnessStudy PlanStudy(const RobustnessOptions& o, RobustnessStudyOptions* options) {
+  const GivenOptions given = ParseGivenOptions(o);
+  Scenario base = LoadScenarioForRun(o.scenario, std::nullopt);
+  if (o.model) ApplyModelFile(*o.model, &base);
+  const RobustnessSettings settings = LoadRobustnessSettings(o.scenario);
+  const std::string list = ControllerList(o, settings);
+  const std::vector<ControllerKind> kinds = ParseControllerList(list);
+  const std::vector<RobustnessController> controllers = ResolveControllers(o, kinds, list, base);
+  const std::size_t reference = ResolveReference(o, kinds, list);
+  *options = ResolveOptions(o, given, settings, base);
+  options->reference = reference;
+  RobustnessStudy study = PlanRobustnessStudy(base, controllers, *options);
+  study.scenario_file = o.scenario;
+  study.model_file = o.model.value_or("");
+  study.out_dir = o.out;
+  return study;
+}
 
-  // --resume: the runs an earlier batch of this job finished are taken from its runs.json.
-  std::vector<std::vector<RunResult>> previous;
-  if (o.resume) {
-    const std::string runs_file = (std::filesystem::path(o.out) / "runs.json").string();
-    if (!std::filesystem::exists(runs_file)) {
-      throw InputError("--resume: " + runs_file +
-                       " does not exist (no batch to continue there; run without --resume)");
-    }
-    previous = LoadFinishedRuns(runs_file, batch);
+// --resume: the runs an earlier batch of this job finished, taken from its runs.json.
+std::vector<std::vector<RunResult>> LoadResumeState(const RobustnessOptions& o,
+                                                    const RobustnessStudy& study) {
+  if (!o.resume) return {};
+  const std::string runs_file = (std::filesystem::path(o.out) / "runs.json").string();
+  if (!std::filesystem::exists(runs_file)) {
+    throw InputError("--resume: " + runs_file +
+                     " does not exist (no batch to continue there; run without --resume)");
   }
-  {
-    std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec || !std::filesystem::is_directory(o.out)) {
-      throw InputError("--out " + o.out + ": cannot create the output directory" +
-                       (ec ? ": " + ec.message() : std::string()));
-    }
-  }
+  return LoadFinishedRuns(runs_file, study);
+}
 
-  // Decimated error traces of the first M runs of every controller, for the envelope.
-  const long steps = std::lround(base.simulation.duration / base.controller.sample_time);
-  const int every = static_cast<int>(std::max<long>(10, (steps + 999) / 1000));
-  const std::size_t n_env =
-      std::min<std::size_t>(static_cast<std::size_t>(o.envelope_runs), batch.samples.size());
-  std::vector<std::vector<ErrorNormTrace>> env_traces(controllers.size());
-  for (auto& v : env_traces) {
-    v.reserve(n_env);
-    for (std::size_t i = 0; i < n_env; ++i) {
-      v.emplace_back(every, static_cast<std::size_t>(steps / every + 2));
-    }
+void CreateOutputDirectory(const std::string& out) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out)) {
+    throw InputError("--out " + out + ": cannot create the output directory" +
+                     (ec ? ": " + ec.message() : std::string()));
   }
-  std::vector<ControllerConfig> configs;
-  for (const RobustnessController& c : controllers) configs.push_back(c.config);
+}
 
-  // Ctrl-C from here on: running simulations stop at their next control step, the rest are
-  // not started, and the report covers the finished runs.
-  const volatile bool* stop = InstallInterruptHandler();
+void PrintStart(const RobustnessOptions& o, const RobustnessStudyOptions& options,
+                const RobustnessStudy& study, const std::vector<std::vector<RunResult>>& previous) {
   std::printf("robustness: %s, %zu controllers x %d runs (%s, perturbation: %s), %d threads\n",
-              o.scenario.c_str(), controllers.size(), n_runs,
-              std::string(SamplingMethodName(sampling)).c_str(),
-              spec.empty() ? "none" : PerturbationSpecToText(spec).c_str(), threads);
+              o.scenario.c_str(), study.controllers.size(), options.runs,
+              std::string(SamplingMethodName(options.sampling)).c_str(),
+              options.spec.empty() ? "none" : PerturbationSpecToText(options.spec).c_str(),
+              options.threads);
   std::fflush(stdout);
+  if (!o.resume) return;
+  const RunSelection selection =
+      SelectRunsToSimulate(previous, study.samples.size(), options.envelope_runs);
+  std::printf(
+      "resuming: %zu of %zu runs finished before; simulating %zu (%zu of them again, "
+      "for the error envelope)\n",
+      selection.finished_before, study.samples.size(), selection.runs.size(), selection.again);
+  std::fflush(stdout);
+}
 
-  ProgressLine progress(!o.quiet);
-  BatchOptions options;
-  options.threads = threads;
-  options.stop = stop;
-  options.progress = [&](const BatchProgress& p) { progress.Update(p); };
-  // The runs to simulate: all of them, or on --resume those not finished before plus the first
-  // M (their traces make the envelope; a run is a pure function of its inputs, so simulating
-  // them again reproduces their records).
-  std::vector<std::size_t> to_run;
-  for (std::size_t i = 0; i < batch.samples.size(); ++i) {
-    bool needed = previous.empty() || i < n_env;
-    for (std::size_t c = 0; c < previous.size() && !needed; ++c) {
-      needed = !IsFinished(previous[c][i]);
+// The figures' data: per controller its completed runs' ITAE sums, its envelope and the trace
+// of its worst run.
+RobustnessFigureData FigureData(const RobustnessStudy& study) {
+  RobustnessFigureData data{study.scenario.name, study.samples.size(), study.partial, {}};
+  for (std::size_t c = 0; c < study.controllers.size(); ++c) {
+    RobustnessFigureController f;
+    f.name = study.controllers[c].name;
+    for (const RunResult& r : study.results[c]) {
+      if (r.status == RunStatus::kCompleted) f.itae.push_back(r.metrics.sum.itae);
     }
-    if (needed) to_run.push_back(i);
+    if (c < study.envelopes.size()) {
+      const PercentileEnvelope& e = study.envelopes[c];
+      f.envelope_time = e.time;
+      f.envelope_p5 = e.p5;
+      f.envelope_p50 = e.p50;
+      f.envelope_p95 = e.p95;
+      f.envelope_traces = e.traces;
+    }
+    if (c < study.worst_traces.size() && !study.analysis[c].worst.empty()) {
+      const ErrorNormTrace& t = study.worst_traces[c];
+      f.worst_index = study.samples[study.analysis[c].worst.front().position].index;
+      f.worst_time = t.time();
+      f.worst_end_effector = t.end_effector();
+      f.worst_platform = t.platform();
+    }
+    data.controllers.push_back(std::move(f));
   }
-  if (o.resume) {
-    std::size_t before = 0, again = 0;
-    for (std::size_t i = 0; i < batch.samples.size(); ++i) {
-      bool all = true;
-      for (const auto& per : previous) all = all && IsFinished(per[i]);
-      before += all;
-      again += all && i < n_env;
-    }
-    std::printf(
-        "resuming: %zu of %zu runs finished before; simulating %zu (%zu of them again, "
-        "for the error envelope)\n",
-        before, batch.samples.size(), to_run.size(), again);
-    std::fflush(stdout);
+  return data;
+}
+
+// runs.json, report.json, the figures (unless `figures` is false) and report.md.
+RobustnessFigures WriteReport(const RobustnessStudy& study, bool figures) {
+  WriteRobustnessJsonFiles(study);
+  RobustnessFigures drawn;
+  if (figures) {
+    drawn = DrawRobustnessFigures(FigureData(study), study.out_dir);
+  } else {
+    drawn.error = "--no-figures";
   }
-  std::vector<PerturbationSample> run_samples;
-  run_samples.reserve(to_run.size());
-  for (std::size_t i : to_run) run_samples.push_back(batch.samples[i]);
-  options.trace = [&](std::size_t c, std::size_t j) -> TraceSink* {
-    const std::size_t i = to_run[j];
-    return i < n_env ? &env_traces[c][i] : nullptr;
-  };
-  const auto t0 = std::chrono::steady_clock::now();
-  bool interrupted = false;
-  long simulated = 0;
-  {
-    BatchRunner runner(threads);
-    const auto fresh = runner.Run(base, configs, run_samples, options);
-    interrupted = *stop;
-    if (previous.empty()) {
-      RunResult not_run;
-      not_run.status = RunStatus::kInterrupted;
-      batch.results.assign(controllers.size(),
-                           std::vector<RunResult>(batch.samples.size(), not_run));
-    } else {
-      batch.results = previous;
-    }
-    for (std::size_t c = 0; c < controllers.size(); ++c) {
-      for (std::size_t j = 0; j < to_run.size(); ++j) {
-        const RunResult& r = fresh[c][j];
-        if (IsFinished(r)) ++simulated;
-        // A run finished before keeps its record unless it was simulated to the end again.
-        if (IsFinished(r) || !IsFinished(batch.results[c][to_run[j]])) {
-          batch.results[c][to_run[j]] = r;
-        }
-      }
-    }
-  }
-  progress.Finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  WriteRobustnessMarkdown(study, RobustnessFiguresMarkdown(drawn));
+  return drawn;
+}
 
-  long finished = 0, total = 0;
-  for (const auto& per : batch.results) {
-    for (const RunResult& r : per) {
-      ++total;
-      if (IsFinished(r)) ++finished;
-    }
-  }
-  batch.partial = interrupted || finished < total;
-
-  RobustnessAnalysisOptions analysis_options;
-  analysis_options.reference = reference;
-  analysis_options.worst_runs = o.worst;
-  analysis_options.bootstrap_resamples = o.bootstrap;
-  analysis_options.bootstrap_seed = base_seed;
-  batch.analysis = AnalyzeRobustness(batch.results, batch.samples, spec, analysis_options);
-
-  for (std::size_t c = 0; c < controllers.size(); ++c) {
-    std::vector<const ErrorNormTrace*> complete;
-    for (std::size_t i = 0; i < n_env; ++i) {
-      if (batch.results[c][i].status == RunStatus::kCompleted)
-        complete.push_back(&env_traces[c][i]);
-    }
-    batch.envelopes.push_back(EndEffectorEnvelope(complete));
-  }
-  env_traces.clear();
-
-  // The worst run of each controller, simulated again with a trace (a run is a pure function
-  // of its inputs, so this also checks that it reproduces its record).
-  batch.worst_traces.reserve(controllers.size());
-  for (std::size_t c = 0; c < controllers.size(); ++c) {
-    batch.worst_traces.emplace_back(every, static_cast<std::size_t>(steps / every + 2));
-    if (interrupted || batch.analysis[c].worst.empty()) continue;
-    const std::size_t pos = batch.analysis[c].worst.front().position;
-    Scenario s = ApplyPerturbation(base, batch.samples[pos]);
-    s.controller = configs[c];
-    auto controller = MakeController(s.controller, s.nominal);
-    const RunResult again =
-        RunClosedLoop(s, *controller, batch.samples[pos].seed, &batch.worst_traces[c]);
-    if (RunRecordJson(again) != RunRecordJson(batch.results[c][pos])) {
-      std::fprintf(stderr,
-                   "warning: run %zu of %s did not reproduce its result when simulated "
-                   "again (non-deterministic build?)\n",
-                   pos, controllers[c].name.c_str());
-    }
-  }
-
-  const RobustnessFigures figures = WriteRobustnessReport(batch, !o.no_figures);
-
-  std::printf("%s", RobustnessSummaryText(batch).c_str());
+void PrintEnd(const RobustnessOptions& o, const RobustnessStudyOptions& options,
+              const RobustnessStudy& study, const RobustnessRunSummary& run,
+              const RobustnessFigures& figures) {
+  std::printf("%s", RobustnessSummaryText(study).c_str());
+  const double wall = run.wall_seconds, simulated = static_cast<double>(run.simulated);
   std::printf(
       "%ld of %ld runs finished; %ld simulated in %.2f s wall: %.1f runs/s on %d threads (%.1f ms "
       "per run-thread)\n",
-      finished, total, simulated, wall, wall > 0 ? static_cast<double>(simulated) / wall : 0.0,
-      threads, simulated > 0 ? 1000.0 * wall * threads / static_cast<double>(simulated) : 0.0);
-  if (batch.partial) {
+      run.finished, run.total, run.simulated, wall, wall > 0 ? simulated / wall : 0.0,
+      options.threads, run.simulated > 0 ? 1000.0 * wall * options.threads / simulated : 0.0);
+  if (study.partial) {
     std::printf(
         "interrupted: partial report of the finished runs; continue with the same "
         "command and --resume\n");
@@ -406,10 +339,37 @@ int RunRobustness(const RobustnessOptions& o) {
   } else if (!o.no_figures) {
     std::printf("figures: %s/figures/ (PNG and SVG)\n", o.out.c_str());
   }
-  long diverged = 0;
-  for (const ControllerRobustness& a : batch.analysis) diverged += a.diverged;
-  if (interrupted) return 130;
-  return diverged > 0 ? 3 : 0;
+}
+
+}  // namespace
+
+int RunRobustness(const RobustnessOptions& o) {
+  // Everything is checked before any work.
+  RobustnessStudyOptions options;
+  RobustnessStudy study = PlanStudy(o, &options);
+  const std::vector<std::vector<RunResult>> previous = LoadResumeState(o, study);
+  CreateOutputDirectory(o.out);
+
+  // Ctrl-C from here on: running simulations stop at their next control step, the rest are
+  // not started, and the report covers the finished runs.
+  const volatile bool* stop = InstallInterruptHandler();
+  PrintStart(o, options, study, previous);
+  ProgressLine progress(!o.quiet);
+  RobustnessStudyHooks hooks;
+  hooks.stop = stop;
+  hooks.progress = [&](const BatchProgress& p) { progress.Update(p); };
+  const RobustnessRunSummary run = RunRobustnessStudy(options, previous, hooks, &study);
+  progress.Finish();
+  for (const std::size_t c : run.not_reproduced) {
+    std::fprintf(stderr,
+                 "warning: run %zu of %s did not reproduce its result when simulated "
+                 "again (non-deterministic build?)\n",
+                 study.analysis[c].worst.front().position, study.controllers[c].name.c_str());
+  }
+  const RobustnessFigures figures = WriteReport(study, !o.no_figures);
+  PrintEnd(o, options, study, run, figures);
+  if (run.interrupted) return 130;
+  return run.diverged > 0 ? 3 : 0;
 }
 
 }  // namespace adrc::cli

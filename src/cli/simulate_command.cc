@@ -7,7 +7,7 @@
 #include "src/cli/cli_common.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
-#include "src/io/robustness_report.h"
+#include "src/io/robustness_runs_json.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/trace_csv.h"

@@ -10,7 +10,10 @@ adrc_layer(io
     identification_log.cc
     json_reader.cc
     perturbation_json.cc
-    robustness_report.cc
+    compare_json.cc
+    robustness_report_json.cc
+    robustness_report_markdown.cc
+    robustness_runs_json.cc
     run_result_json.cc
     scenario_json.cc
     search_space_json.cc
@@ -23,10 +26,13 @@ adrc_layer(io
     identification_log.h
     json_reader.h
     perturbation_json.h
-    robustness_report.h
+    compare_json.h
+    robustness_report_json.h
+    robustness_report_markdown.h
+    robustness_runs_json.h
     run_result_json.h
     scenario_json.h
     search_space_json.h
     trace_csv.h
-  LAYERS optim plot version_header
+  LAYERS optim version_header
   LIBS nlohmann_json::nlohmann_json)

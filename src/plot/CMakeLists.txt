@@ -3,7 +3,11 @@
 adrc_layer(plot
   DIRS src/plot
   SOURCES
+    compare_figures.cc
     gnuplot_figures.cc
+    robustness_figures.cc
   HEADERS
+    compare_figures.h
     gnuplot_figures.h
+    robustness_figures.h
   LAYERS common)

@@ -1,0 +1,214 @@
+#include "src/batch/robustness_study.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "src/control/controller.h"
+
+namespace adrc {
+
+namespace {
+
+std::string OutOfRange(const char* field, long long value, const std::string& allowed) {
+  return std::string(field) + " = " + std::to_string(value) + ": must be " + allowed;
+}
+
+std::vector<ErrorNormTrace> MakeTraces(const ErrorTraceShape& shape, std::size_t count) {
+  std::vector<ErrorNormTrace> traces;
+  traces.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) traces.emplace_back(shape.every, shape.rows);
+  return traces;
+}
+
+std::size_t EnvelopeRuns(const RobustnessStudyOptions& o, const RobustnessStudy& study) {
+  return std::min<std::size_t>(static_cast<std::size_t>(o.envelope_runs), study.samples.size());
+}
+
+std::vector<ControllerConfig> Configs(const RobustnessStudy& study) {
+  std::vector<ControllerConfig> configs;
+  for (const RobustnessController& c : study.controllers) configs.push_back(c.config);
+  return configs;
+}
+
+// Simulates the selected runs (tracing the first n_env of every controller into env) and merges
+// them into study->results.
+void SimulateSelection(const RobustnessStudyOptions& o, const RunSelection& selection,
+                       const RobustnessStudyHooks& hooks, std::size_t n_env,
+                       std::vector<std::vector<ErrorNormTrace>>* env, RobustnessStudy* study,
+                       RobustnessRunSummary* summary) {
+  std::vector<PerturbationSample> run_samples;
+  run_samples.reserve(selection.runs.size());
+  for (std::size_t i : selection.runs) run_samples.push_back(study->samples[i]);
+  BatchOptions options;
+  options.threads = o.threads;
+  options.stop = hooks.stop;
+  options.progress = hooks.progress;
+  options.trace = [&](std::size_t c, std::size_t j) -> TraceSink* {
+    const std::size_t i = selection.runs[j];
+    return i < n_env ? &(*env)[c][i] : nullptr;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  BatchRunner runner(o.threads);
+  const std::vector<ControllerConfig> configs = Configs(*study);
+  const auto fresh = runner.Run(study->scenario, configs, run_samples, options);
+  summary->interrupted = hooks.stop != nullptr && *hooks.stop;
+  summary->simulated = MergeResumedRuns(fresh, selection.runs, &study->results);
+  summary->wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BuildEnvelopes(std::size_t n_env, const std::vector<std::vector<ErrorNormTrace>>& env,
+                    RobustnessStudy* study) {
+  study->envelopes.clear();
+  for (std::size_t c = 0; c < study->controllers.size(); ++c) {
+    std::vector<const ErrorNormTrace*> complete;
+    for (std::size_t i = 0; i < n_env; ++i) {
+      if (study->results[c][i].status == RunStatus::kCompleted) complete.push_back(&env[c][i]);
+    }
+    study->envelopes.push_back(EndEffectorEnvelope(complete));
+  }
+}
+
+// The worst run of each controller, simulated again with a trace (a run is a pure function of
+// its inputs, so this also checks that it reproduces its record).
+void ReplayWorstRuns(bool interrupted, RobustnessStudy* study, RobustnessRunSummary* summary) {
+  study->worst_traces = MakeTraces(study->trace_shape, study->controllers.size());
+  if (interrupted) return;
+  for (std::size_t c = 0; c < study->controllers.size(); ++c) {
+    if (study->analysis[c].worst.empty()) continue;
+    const std::size_t pos = study->analysis[c].worst.front().position;
+    Scenario s = ApplyPerturbation(study->scenario, study->samples[pos]);
+    s.controller = study->controllers[c].config;
+    auto controller = MakeController(s.controller, s.nominal);
+    const RunResult again =
+        RunClosedLoop(s, *controller, study->samples[pos].seed, &study->worst_traces[c]);
+    if (!SameRecord(again, study->results[c][pos])) summary->not_reproduced.push_back(c);
+  }
+}
+
+void CountRuns(const RobustnessStudy& study, RobustnessRunSummary* summary) {
+  for (const auto& per : study.results) {
+    for (const RunResult& r : per) {
+      ++summary->total;
+      if (IsFinished(r)) ++summary->finished;
+    }
+  }
+}
+
+}  // namespace
+
+std::string RobustnessStudyOptions::Validate() const {
+  if (runs < 1 || runs > kMaxStudyRuns) {
+    return OutOfRange("runs", runs, "in [1, " + std::to_string(kMaxStudyRuns) + "]");
+  }
+  if (threads < 1) return OutOfRange("threads", threads, ">= 1");
+  if (worst < 0) return OutOfRange("worst", worst, ">= 0");
+  if (envelope_runs < 0) return OutOfRange("envelope_runs", envelope_runs, ">= 0");
+  if (bootstrap < 100 || bootstrap > 1000000) {
+    return OutOfRange("bootstrap", bootstrap, "in [100, 1000000]");
+  }
+  return "";
+}
+
+RobustnessStudy PlanRobustnessStudy(const Scenario& base,
+                                    const std::vector<RobustnessController>& controllers,
+                                    const RobustnessStudyOptions& o) {
+  RobustnessStudy study;
+  study.scenario = base;
+  study.scenario.controller = controllers.front().config;
+  study.spec = o.spec;
+  study.sampling = o.sampling;
+  study.base_seed = o.base_seed;
+  study.controllers = controllers;
+  study.reference = o.reference;
+  study.bootstrap_resamples = o.bootstrap;
+  study.trace_shape = ErrorTraceShapeFor(base);
+  study.samples = SamplePerturbations(o.spec, base.plant, o.runs, o.base_seed, o.sampling);
+  RunResult not_run;
+  not_run.status = RunStatus::kInterrupted;
+  study.results.assign(controllers.size(), std::vector<RunResult>(study.samples.size(), not_run));
+  return study;
+}
+
+RunSelection SelectRunsToSimulate(const std::vector<std::vector<RunResult>>& previous,
+                                  std::size_t runs, int envelope_runs) {
+  const std::size_t n_env = std::min<std::size_t>(static_cast<std::size_t>(envelope_runs), runs);
+  RunSelection selection;
+  for (std::size_t i = 0; i < runs; ++i) {
+    bool all = true;
+    for (const auto& per : previous) all = all && IsFinished(per[i]);
+    if (previous.empty() || i < n_env || !all) selection.runs.push_back(i);
+    if (previous.empty()) continue;
+    selection.finished_before += all;
+    selection.again += all && i < n_env;
+  }
+  return selection;
+}
+
+long MergeResumedRuns(const std::vector<std::vector<RunResult>>& fresh,
+                      const std::vector<std::size_t>& positions,
+                      std::vector<std::vector<RunResult>>* results) {
+  long finished = 0;
+  for (std::size_t c = 0; c < fresh.size(); ++c) {
+    for (std::size_t j = 0; j < positions.size(); ++j) {
+      const RunResult& r = fresh[c][j];
+      RunResult& slot = (*results)[c][positions[j]];
+      if (IsFinished(r)) ++finished;
+      if (IsFinished(r) || !IsFinished(slot)) slot = r;
+    }
+  }
+  return finished;
+}
+
+ErrorTraceShape ErrorTraceShapeFor(const Scenario& base) {
+  const long steps = std::lround(base.simulation.duration / base.controller.sample_time);
+  ErrorTraceShape shape;
+  shape.every = static_cast<int>(std::max<long>(10, (steps + 999) / 1000));
+  shape.rows = static_cast<std::size_t>(steps / shape.every + 2);
+  return shape;
+}
+
+RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
+                                        const std::vector<std::vector<RunResult>>& previous,
+                                        const RobustnessStudyHooks& hooks, RobustnessStudy* study) {
+  RobustnessRunSummary summary;
+  if (!previous.empty()) study->results = previous;
+  const std::size_t n_env = EnvelopeRuns(o, *study);
+  std::vector<std::vector<ErrorNormTrace>> env(study->controllers.size());
+  for (auto& per : env) per = MakeTraces(study->trace_shape, n_env);
+  const RunSelection selection =
+      SelectRunsToSimulate(previous, study->samples.size(), o.envelope_runs);
+  SimulateSelection(o, selection, hooks, n_env, &env, study, &summary);
+  CountRuns(*study, &summary);
+  study->partial = summary.interrupted || summary.finished < summary.total;
+
+  RobustnessAnalysisOptions analysis_options;
+  analysis_options.reference = o.reference;
+  analysis_options.worst_runs = o.worst;
+  analysis_options.bootstrap_resamples = o.bootstrap;
+  analysis_options.bootstrap_seed = o.base_seed;
+  study->analysis = AnalyzeRobustness(study->results, study->samples, o.spec, analysis_options);
+  for (const ControllerRobustness& a : study->analysis) summary.diverged += a.diverged;
+  BuildEnvelopes(n_env, env, study);
+  env.clear();
+  ReplayWorstRuns(summary.interrupted, study, &summary);
+  return summary;
+}
+
+bool SameRecord(const RunResult& a, const RunResult& b) {
+  if (a.status != b.status || a.steps != b.steps) return false;
+  if (a.status == RunStatus::kDiverged && a.divergence != b.divergence) return false;
+  const RunMetrics &x = a.metrics, &y = b.metrics;
+  for (std::size_t ch = 0; ch < x.channel.size(); ++ch) {
+    const ChannelMetrics &p = x.channel[ch], &q = y.channel[ch];
+    if (!(p.itae == q.itae && p.iae == q.iae && p.ise == q.ise && p.rms == q.rms &&
+          p.max_abs == q.max_abs)) {
+      return false;
+    }
+  }
+  return x.control_effort == y.control_effort && x.peak_torque == y.peak_torque &&
+         x.jacobian_sigma_min == y.jacobian_sigma_min && x.duration == y.duration;
+}
+
+}  // namespace adrc

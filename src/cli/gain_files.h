@@ -1,0 +1,22 @@
+#pragma once
+// `--gains FILE` (repeatable) of compare and robustness: each gain-set file replaces the
+// configuration of the one controller of its kind.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/io/gain_set_json.h"
+#include "src/sim/scenario.h"
+
+namespace adrc::cli {
+
+/// Per controller of `kinds`, the gain set of `files` made for it (checked against `base`), or
+/// nothing. Throws InputError for a second gain set of one controller, or a gain set of a
+/// controller not in `kinds` ("…, which is not among " + `controllers`).
+std::vector<std::optional<GainSet>> LoadGainFiles(const std::vector<std::string>& files,
+                                                  const std::vector<ControllerKind>& kinds,
+                                                  const Scenario& base,
+                                                  const std::string& controllers);
+
+}  // namespace adrc::cli

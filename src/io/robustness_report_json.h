@@ -1,0 +1,24 @@
+#pragma once
+// report.json of `adrc robustness` ("adrc.robustness/1", docs/robustness.md): the study's
+// settings and, per controller, the statistics of robustness_analysis.h, the paired comparison
+// with the reference, the worst runs (with their replay commands) and the sensitivities.
+//
+// The file is deterministic: it holds no wall-clock value, thread count or host name, so the
+// same command gives the same bytes whatever --threads is.
+
+#include <nlohmann/json.hpp>
+
+#include "src/batch/robustness_study.h"
+
+namespace adrc {
+
+inline constexpr const char* kRobustnessReportSchema = "adrc.robustness/1";
+
+/// report.json (keys in a fixed, readable order).
+nlohmann::ordered_json RobustnessReportJson(const RobustnessStudy& study);
+
+/// Writes runs.json (robustness_runs_json.h) and report.json into study.out_dir, atomically.
+/// Throws std::system_error on a file-system failure.
+void WriteRobustnessJsonFiles(const RobustnessStudy& study);
+
+}  // namespace adrc

@@ -1,0 +1,263 @@
+#include "src/io/robustness_report_markdown.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "src/common/atomic_file.h"
+#include "src/io/perturbation_json.h"
+#include "src/io/robustness_runs_json.h"
+#include "src/io/scenario_json.h"
+
+namespace adrc {
+
+namespace {
+
+constexpr const char* kMetricTitles[4] = {"ITAE [m·s²]", "IAE [m·s]", "RMS error [m]",
+                                          "max |e| [m]"};
+
+std::string Fmt(double x, const char* format = "%.4g") {
+  if (std::isnan(x)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+std::string Percent(double fraction) {
+  return std::isnan(fraction) ? "–" : Fmt(100.0 * fraction, "%.1f") + " %";
+}
+
+std::string SignedPercent(double fraction) {
+  return std::isnan(fraction) ? "–" : Fmt(100.0 * fraction, "%+.1f") + " %";
+}
+
+// "m0 +12.3 %, J0 −4.1 %, amplitude 6.2 N".
+std::string PerturbationText(const RobustnessStudy& b, const PerturbationSample& s) {
+  std::string out;
+  for (std::size_t k = 0; k < b.spec.parameters.size(); ++k) {
+    out += (out.empty() ? "" : ", ") + b.spec.parameters[k].name + " " +
+           Fmt(100.0 * s.relative[k], "%+.1f") + " %";
+  }
+  if (s.disturbance_amplitude) {
+    out += (out.empty() ? "" : ", ") + std::string("F ") +
+           Fmt((*s.disturbance_amplitude)[0], "%.3g") + " N";
+  }
+  if (s.hold_interval)
+    out += (out.empty() ? "" : ", ") + std::string("hold ") + Fmt(*s.hold_interval, "%.3g") + " s";
+  return out.empty() ? "nominal" : out;
+}
+
+// The title, the partial-report note and the settings table.
+void WriteSettings(const RobustnessStudy& b, const std::string& ref, std::ostream& md) {
+  md << "# Robustness report: " << b.scenario.name << "\n\n";
+  if (b.partial) {
+    md << "> **Partial report**: the batch was interrupted; only the runs that finished are "
+          "included.\n\n";
+  }
+  md << "| setting | value |\n|---|---|\n";
+  md << "| scenario | `" << b.scenario_file << "` (" << b.scenario.name << ", hash `"
+     << ScenarioHash(b.scenario) << "`) |\n";
+  md << "| nominal model | "
+     << (b.model_file.empty() ? std::string("the scenario's nominal_model")
+                              : "`" + b.model_file + "` (--model)")
+     << " |\n";
+  md << "| runs | " << b.samples.size() << " per controller, " << SamplingMethodName(b.sampling)
+     << " sampling, base seed " << b.base_seed << " (run k: disturbance seed " << b.base_seed
+     << " + k) |\n";
+  md << "| perturbation | `" << (b.spec.empty() ? "none" : PerturbationSpecToText(b.spec))
+     << "` (relative to the nominal plant; the controllers keep the nominal model) |\n";
+  md << "| simulated time | " << Fmt(b.scenario.simulation.duration) << " s per run |\n";
+  md << "| controllers |";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    md << (c ? ", " : " ") << "`" << b.controllers[c].name << "`"
+       << (b.controllers[c].gains_file.empty() ? ""
+                                               : " (gains `" + b.controllers[c].gains_file + "`)");
+  }
+  md << " |\n| reference | `" << ref << "` |\n\n";
+}
+
+// ITAE sums and paired comparison per controller; control effort and peak torque.
+void WriteSummary(const RobustnessStudy& b, const std::string& ref, std::ostream& md) {
+  md << "## Summary\n\nITAE summed over the four channels [m·s²], over the completed runs; the "
+        "comparison is paired (the same runs for every controller): mean difference to `"
+     << ref
+     << "` with its 95 % bootstrap interval, and the fraction of runs won (lower ITAE; a "
+        "diverged run loses).\n\n";
+  md << "| controller | completed | diverged | mean | std | p5 | p50 | p95 | p99 | max | CVaR95 | "
+        "Δ mean vs "
+     << ref << " [95 % CI] | relative | wins vs " << ref << " |\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    const ControllerRobustness& a = b.analysis[c];
+    const SummaryStatistics& s = a.metrics[4][0];
+    const PairedComparison& p = a.itae_vs_reference[4];
+    md << "| `" << b.controllers[c].name << "` | " << a.completed << " | " << a.diverged << " | "
+       << Fmt(s.mean) << " | " << Fmt(s.std) << " | " << Fmt(s.p5) << " | " << Fmt(s.p50) << " | "
+       << Fmt(s.p95) << " | " << Fmt(s.p99) << " | " << Fmt(s.max) << " | " << Fmt(s.cvar95)
+       << " | ";
+    if (c == b.reference) {
+      md << "reference | | |\n";
+    } else {
+      md << Fmt(p.mean_difference, "%+.4g") << " [" << Fmt(p.ci.low, "%+.4g") << ", "
+         << Fmt(p.ci.high, "%+.4g") << "] | " << SignedPercent(p.relative_difference) << " | "
+         << Percent(p.win_fraction) << " |\n";
+    }
+  }
+  md << "\nControl effort ∫|τ|² dt [N²·m²·s] and peak torque [N·m]:\n\n"
+        "| controller | effort mean | effort p95 | effort max | peak torque p50 | peak torque max "
+        "|\n"
+        "|---|---:|---:|---:|---:|---:|\n";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    const ControllerRobustness& a = b.analysis[c];
+    md << "| `" << b.controllers[c].name << "` | " << Fmt(a.control_effort.mean) << " | "
+       << Fmt(a.control_effort.p95) << " | " << Fmt(a.control_effort.max) << " | "
+       << Fmt(a.peak_torque.p50) << " | " << Fmt(a.peak_torque.max) << " |\n";
+  }
+}
+
+// Spearman correlation of every sampled dimension with the ITAE sum.
+void WriteSensitivity(const RobustnessStudy& b, std::ostream& md) {
+  md << "## Sensitivity\n\nSpearman rank correlation ρ between each sampled dimension (relative "
+        "change of a parameter) and the ITAE sum, over the completed runs: positive means a "
+        "larger value gives a larger ITAE; |ρ| ≲ 2/√n is indistinguishable from 0 (n = "
+     << b.samples.size() << ").\n\n| dimension |";
+  for (const RobustnessController& c : b.controllers) md << " `" << c.name << "` |";
+  md << "\n|---|";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) md << "---:|";
+  md << "\n";
+  const std::vector<std::string> dims = PerturbationDimensions(b.spec);
+  for (std::size_t d = 0; d < dims.size(); ++d) {
+    md << "| " << dims[d] << " |";
+    for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+      md << " " << Fmt(b.analysis[c].sensitivity[d].spearman_itae, "%+.3f") << " |";
+    }
+    md << "\n";
+  }
+  if (dims.empty()) md << "| (no perturbed dimension) |\n";
+}
+
+// Each controller's worst runs with their replay commands.
+void WriteWorstRuns(const RobustnessStudy& b, std::ostream& md) {
+  md << "\n## Worst runs\n\nEach can be replayed exactly with the command shown (from the "
+        "directory the batch was run in).\n\n";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    md << "### `" << b.controllers[c].name
+       << "`\n\n| run | seed | status | ITAE sum | max \\|e\\| [m] "
+          "| perturbation | replay |\n|---:|---:|---|---:|---:|---|---|\n";
+    for (const WorstRun& w : b.analysis[c].worst) {
+      const PerturbationSample& s = b.samples[w.position];
+      const RunResult& r = b.results[c][w.position];
+      std::string status(RunStatusName(r.status));
+      if (r.status == RunStatus::kDiverged) {
+        status += " (" + std::string(DivergenceReasonName(r.divergence)) +
+                  " at t = " + Fmt(r.metrics.duration, "%.3g") + " s)";
+      }
+      md << "| " << s.index << " | " << s.seed << " | " << status << " | "
+         << Fmt(r.metrics.sum.itae) << " | " << Fmt(r.metrics.sum.max_abs) << " | "
+         << PerturbationText(b, s) << " | `"
+         << ReplayCommand(b.out_dir, static_cast<std::size_t>(s.index), b.controllers[c].name)
+         << "` |\n";
+    }
+    md << "\n";
+  }
+}
+
+// Statistics of every metric per channel.
+void WritePerChannel(const RobustnessStudy& b, std::ostream& md) {
+  md << "## Per-channel statistics\n\nOver the completed runs; channels x_a, y_a (end effector), "
+        "x_c, y_c (platform), and their sum (max |e|: the largest).\n\n";
+  for (int m = 0; m < 4; ++m) {
+    md << "### " << kMetricTitles[m]
+       << "\n\n| controller | channel | mean | std | p5 | p50 | "
+          "p95 | p99 | max | CVaR95 |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+      for (int ch = 0; ch < kReportChannels; ++ch) {
+        const SummaryStatistics& s =
+            b.analysis[c].metrics[static_cast<std::size_t>(ch)][static_cast<std::size_t>(m)];
+        md << "| `" << b.controllers[c].name << "` | " << ReportChannelName(ch) << " | "
+           << Fmt(s.mean) << " | " << Fmt(s.std) << " | " << Fmt(s.p5) << " | " << Fmt(s.p50)
+           << " | " << Fmt(s.p95) << " | " << Fmt(s.p99) << " | " << Fmt(s.max) << " | "
+           << Fmt(s.cvar95) << " |\n";
+      }
+    }
+    md << "\n";
+  }
+}
+
+// The paired ITAE comparison per channel.
+void WritePaired(const RobustnessStudy& b, const std::string& ref, std::ostream& md) {
+  md << "## Paired comparison per channel (ITAE)\n\n| controller | channel | pairs | Δ mean vs "
+     << ref << " | 95 % CI | relative | wins vs " << ref
+     << " |\n|---|---|---:|---:|---|---:|---:|\n";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    if (c == b.reference) continue;
+    for (int ch = 0; ch < kReportChannels; ++ch) {
+      const PairedComparison& p = b.analysis[c].itae_vs_reference[static_cast<std::size_t>(ch)];
+      md << "| `" << b.controllers[c].name << "` | " << ReportChannelName(ch) << " | " << p.n_pairs
+         << " | " << Fmt(p.mean_difference, "%+.4g") << " | [" << Fmt(p.ci.low, "%+.4g") << ", "
+         << Fmt(p.ci.high, "%+.4g") << "] | " << SignedPercent(p.relative_difference) << " | "
+         << Percent(p.win_fraction) << " |\n";
+    }
+  }
+}
+
+// How the numbers are computed.
+void WriteDefinitions(const RobustnessStudy& b, std::ostream& md) {
+  md << "\n## Definitions\n\n"
+        "- Percentiles: linear interpolation between order statistics (Hyndman–Fan type 7, as "
+        "R, NumPy and Excel's PERCENTILE.INC). std: sample standard deviation (n − 1).\n"
+        "- CVaR95: mean of the worst 5 % of the runs (largest values; the boundary run weighted "
+        "fractionally).\n"
+        "- 95 % CI: percentile bootstrap of the mean paired difference, "
+     << b.bootstrap_resamples
+     << " resamples drawn with a counter-based generator (deterministic).\n"
+        "- Files: `report.json` (these numbers), `runs.json` (one record per run), `figures/`. "
+        "See docs/robustness.md.\n";
+}
+
+}  // namespace
+
+std::string RobustnessSummaryText(const RobustnessStudy& b) {
+  std::ostringstream os;
+  const std::string ref = b.controllers.empty() ? "" : b.controllers[b.reference].name;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-11s %5s %5s %11s %11s %11s %11s %11s %9s %7s\n", "controller",
+                "done", "div", "ITAE mean", "std", "p95", "CVaR95", "max", ("vs " + ref).c_str(),
+                "wins");
+  os << line;
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    const ControllerRobustness& a = b.analysis[c];
+    const SummaryStatistics& s = a.metrics[4][0];
+    const PairedComparison& p = a.itae_vs_reference[4];
+    std::snprintf(line, sizeof line, "%-11s %5ld %5ld %11.5g %11.5g %11.5g %11.5g %11.5g %9s %7s\n",
+                  b.controllers[c].name.c_str(), a.finished, a.diverged, s.mean, s.std, s.p95,
+                  s.cvar95, s.max,
+                  c == b.reference ? "ref" : SignedPercent(p.relative_difference).c_str(),
+                  c == b.reference ? "" : Percent(p.win_fraction).c_str());
+    os << line;
+  }
+  os << "(ITAE: sum over x_a, y_a, x_c, y_c [m·s²], over completed runs)\n";
+  return os.str();
+}
+
+std::string RobustnessReportMarkdown(const RobustnessStudy& b, const std::string& figures) {
+  std::ostringstream md;
+  const std::string ref = b.controllers.empty() ? "" : b.controllers[b.reference].name;
+  WriteSettings(b, ref, md);
+  WriteSummary(b, ref, md);
+  md << "\n" << figures;
+  WriteSensitivity(b, md);
+  WriteWorstRuns(b, md);
+  WritePerChannel(b, md);
+  WritePaired(b, ref, md);
+  WriteDefinitions(b, md);
+  return md.str();
+}
+
+void WriteRobustnessMarkdown(const RobustnessStudy& b, const std::string& figures) {
+  WriteFileAtomically(std::filesystem::path(b.out_dir) / "report.md",
+                      RobustnessReportMarkdown(b, figures));
+}
+
+}  // namespace adrc

@@ -1,0 +1,412 @@
+#include "src/io/robustness_runs_json.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include "src/io/json_reader.h"
+#include "src/io/perturbation_json.h"
+#include "src/io/run_result_json.h"
+#include "src/io/scenario_json.h"
+#include "src/model/mobile_manipulator.h"
+
+namespace adrc {
+
+namespace {
+
+using nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+json Array4(const RunMetrics& m, double ChannelMetrics::*field) {
+  json a = json::array();
+  for (const ChannelMetrics& c : m.channel) a.push_back(c.*field);
+  return a;
+}
+
+std::string ShellQuote(const std::string& s) {
+  bool plain = !s.empty();
+  for (const char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.' || c == '/' || c == '#' || c == ':' ||
+                    c == '=' || c == ',' || c == '+' || c == '@' || c == '%';
+    if (!ok) plain = false;
+  }
+  if (plain) return s;
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string RunsPath(const std::string& out_dir) {
+  return (std::filesystem::path(out_dir) / "runs.json").generic_string();
+}
+
+// The keys of the header that identify the job (the others are provenance and paths, which may
+// differ: the same scenario reached another way).
+bool IsJobKey(const std::string& key) {
+  return key != "program" && key != "partial" && key != "scenario_file" && key != "model_file";
+}
+
+// Throws InputError when `have` (a runs file's header) is not the header of this job.
+void RequireSameJob(const json& have_file, const ojson& expected, const std::string& source) {
+  for (const auto& item : expected.items()) {  // in file order: the first difference
+    const std::string& key = item.key();
+    if (!IsJobKey(key)) continue;
+    json want = json::parse(item.value().dump()), have = have_file.value(key, json());
+    if (key == "controllers" && have.is_array()) {  // compare names and configurations only
+      for (json* list : {&want, &have}) {
+        for (json& c : *list) {
+          if (c.is_object()) c.erase("gains_file");
+        }
+      }
+    }
+    if (want != have) {
+      const std::string shown = have.dump();
+      throw InputError("--resume: " + source + " was written by another job: $." + key +
+                       (key == "scenario" || key == "controllers"
+                            ? " differs"
+                            : " = " + shown.substr(0, 200) + ", this job has " + want.dump()) +
+                       "; run it with the options of the interrupted batch, or without --resume "
+                       "into another --out directory");
+    }
+  }
+}
+
+// A record written with a non-finite number (JSON null: a diverged run's NaN or ±inf) cannot be
+// read back exactly; such a run is simulated again.
+struct NotExactlyRecorded {};
+
+double Number(const json& v) {
+  if (v.is_null()) throw NotExactlyRecorded{};
+  return v.get<double>();
+}
+
+// One record's results for one controller, back to a RunResult (the fields RunRecordJson writes;
+// the channel sums are recomputed as the simulator computes them).
+RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
+  RunResult out;
+  out.seed = seed;
+  const std::string status = r.at("status").get<std::string>();
+  if (status == RunStatusName(RunStatus::kCompleted)) {
+    out.status = RunStatus::kCompleted;
+  } else if (status == RunStatusName(RunStatus::kDiverged)) {
+    out.status = RunStatus::kDiverged;
+    const std::string reason = r.at("divergence_reason").get<std::string>();
+    for (DivergenceReason d : {DivergenceReason::kNonFiniteState, DivergenceReason::kErrorBound}) {
+      if (reason == DivergenceReasonName(d)) out.divergence = d;
+    }
+    if (out.divergence == DivergenceReason::kNone) {
+      throw std::invalid_argument("unknown divergence_reason \"" + reason + "\"");
+    }
+  } else {
+    throw std::invalid_argument("status \"" + status + "\" is not a finished run");
+  }
+  out.steps = r.at("steps").get<long>();
+  RunMetrics& m = out.metrics;
+  const auto read4 = [&r, &m](const char* key, double ChannelMetrics::*field) {
+    const json& a = r.at(key);
+    if (!a.is_array() || a.size() != 4)
+      throw std::invalid_argument(std::string(key) + ": not 4 numbers");
+    for (std::size_t i = 0; i < 4; ++i) m.channel[i].*field = Number(a[i]);
+  };
+  read4("itae", &ChannelMetrics::itae);
+  read4("iae", &ChannelMetrics::iae);
+  read4("ise", &ChannelMetrics::ise);
+  read4("rms", &ChannelMetrics::rms);
+  read4("max_abs", &ChannelMetrics::max_abs);
+  m.control_effort = Number(r.at("control_effort"));
+  m.peak_torque = Number(r.at("peak_torque"));
+  m.jacobian_sigma_min = Number(r.at("jacobian_sigma_min"));
+  m.duration = Number(r.at("duration"));
+  ComputeChannelSum(&m);
+  return out;
+}
+
+// Reads one run record of runs.json into results[controller][its index].
+void ReadFinishedRun(const json& rec, const RobustnessStudy& study,
+                     std::vector<std::vector<RunResult>>* results) {
+  const long index = rec.at("index").get<long>();
+  if (index < 0 || static_cast<std::size_t>(index) >= study.samples.size()) {
+    throw std::invalid_argument("index " + std::to_string(index) + " out of range");
+  }
+  const PerturbationSample& s = study.samples[static_cast<std::size_t>(index)];
+  if (rec.at("seed").get<std::uint64_t>() != s.seed) {
+    throw std::invalid_argument("seed differs from this job's run " + std::to_string(index));
+  }
+  for (std::size_t c = 0; c < study.controllers.size(); ++c) {
+    const auto it = rec.at("results").find(study.controllers[c].name);
+    if (it == rec.at("results").end()) continue;
+    try {
+      (*results)[c][static_cast<std::size_t>(index)] = RunResultFromRecord(*it, s.seed);
+    } catch (const NotExactlyRecorded&) {
+      // left kInterrupted: run again
+    }
+  }
+}
+
+std::string NameList(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// "PATH#k" → run.runs_file, run.index; returns the index text.
+std::string ParseReplayArgument(const std::string& argument, ReplayRun* run) {
+  const std::size_t hash = argument.rfind('#');
+  if (hash == std::string::npos) {
+    throw InputError("--replay \"" + argument + "\": expected DIR/runs.json#K (K: the run index)");
+  }
+  run->runs_file = argument.substr(0, hash);
+  const std::string index_text = argument.substr(hash + 1);
+  if (index_text.empty() || index_text.find_first_not_of("0123456789") != std::string::npos ||
+      index_text.size() > 9) {
+    throw InputError("--replay \"" + argument + "\": the run index \"" + index_text +
+                     "\" must be a non-negative integer");
+  }
+  run->index = static_cast<std::size_t>(std::stoul(index_text));
+  return index_text;
+}
+
+// The position of the replayed controller among the batch's `controllers`.
+std::size_t ChooseController(const JsonNode& controllers,
+                             const std::optional<std::string>& controller,
+                             const std::string& argument, const std::string& source) {
+  const std::size_t n_ctrl = controllers.ArraySize(1);
+  std::vector<std::string> names;
+  for (std::size_t c = 0; c < n_ctrl; ++c) {
+    names.push_back(controllers.Element(c).Object().Required("name").String());
+  }
+  if (controller) {
+    const auto it = std::find(names.begin(), names.end(), *controller);
+    if (it == names.end()) {
+      throw InputError("--controller " + *controller + ": not in the batch of " + source +
+                       " (controllers: " + NameList(names) + ")");
+    }
+    return static_cast<std::size_t>(it - names.begin());
+  }
+  if (n_ctrl > 1) {
+    throw InputError("--replay " + argument + ": the batch has several controllers (" +
+                     NameList(names) + "); choose one with --controller");
+  }
+  return 0;
+}
+
+std::vector<int> ParameterIndices(const JsonNode& params) {
+  std::vector<int> param_index;
+  for (std::size_t k = 0; k < params.ArraySize(); ++k) {
+    const JsonNode e = params.Element(k);
+    const int idx = ParameterIndex(e.String());
+    if (idx < 0) e.Fail("unknown plant parameter");
+    param_index.push_back(idx);
+  }
+  return param_index;
+}
+
+// The record of run `index` in `runs`, or nothing.
+std::optional<JsonNode> FindRunRecord(const JsonNode& runs, std::size_t n_runs, std::size_t index) {
+  for (std::size_t k = 0; k < n_runs; ++k) {
+    const JsonNode r = runs.Element(k);
+    if (r.value().is_object() && r.value().contains("index") &&
+        r.value().at("index").is_number_unsigned() &&
+        r.value().at("index").get<std::uint64_t>() == index) {
+      return r;
+    }
+  }
+  return std::nullopt;
+}
+
+// The run's seed, perturbed plant and disturbance, and its record for run->controller.
+void ReadReplayRecord(JsonObjectReader& rec, const std::vector<int>& param_index,
+                      const std::string& argument, const std::string& index_text, ReplayRun* run) {
+  rec.Allow("index");
+  rec.Allow("relative");
+  run->seed = rec.Required("seed").Uint64();
+  const JsonNode values = rec.Required("value");
+  values.ArraySize(param_index.size(), param_index.size());
+  for (std::size_t k = 0; k < param_index.size(); ++k) {
+    ParameterByIndex(run->scenario.plant, param_index[k]) =
+        values.Element(k).Number(NumberRange::Positive());
+  }
+  if (const std::optional<JsonNode> a = rec.Get("disturbance_amplitude")) {
+    run->scenario.disturbance.amplitude.fill(a->Number(NumberRange::NonNegative()));
+  }
+  if (const std::optional<JsonNode> h = rec.Get("hold_interval")) {
+    run->scenario.disturbance.hold_interval = h->Number(NumberRange::Positive());
+  }
+  const JsonNode results = rec.Required("results");
+  if (!results.value().is_object() || !results.value().contains(run->controller)) {
+    throw InputError("--replay " + argument + ": run " + index_text + " has no result for " +
+                     run->controller + " (the batch was interrupted before it)");
+  }
+  run->record = results.value().at(run->controller);
+  rec.Finish();
+}
+
+void ValidateReplayRun(const ReplayRun& run, const std::string& index_text) {
+  if (const std::string err = ValidateModelParameters(run.scenario.plant); !err.empty()) {
+    throw InputError(run.runs_file + ": run " + index_text + ": " + err);
+  }
+  if (const std::string err = ValidateScenario(run.scenario); !err.empty()) {
+    throw InputError(run.runs_file + ": run " + index_text + ": " + err);
+  }
+}
+
+}  // namespace
+
+json RunRecordJson(const RunResult& r) {
+  const RunMetrics& m = r.metrics;
+  json j = {{"status", RunStatusName(r.status)},
+            {"steps", r.steps},
+            {"itae", Array4(m, &ChannelMetrics::itae)},
+            {"iae", Array4(m, &ChannelMetrics::iae)},
+            {"ise", Array4(m, &ChannelMetrics::ise)},
+            {"rms", Array4(m, &ChannelMetrics::rms)},
+            {"max_abs", Array4(m, &ChannelMetrics::max_abs)},
+            {"control_effort", m.control_effort},
+            {"peak_torque", m.peak_torque},
+            {"jacobian_sigma_min", m.jacobian_sigma_min},
+            {"duration", m.duration}};
+  if (r.status == RunStatus::kDiverged) j["divergence_reason"] = DivergenceReasonName(r.divergence);
+  return j;
+}
+
+std::string ReplayCommand(const std::string& out_dir, std::size_t index,
+                          const std::string& controller) {
+  return "adrc simulate --replay " + ShellQuote(RunsPath(out_dir) + "#" + std::to_string(index)) +
+         " --controller " + controller;
+}
+
+ojson RobustnessRunsHeaderJson(const RobustnessStudy& b) {
+  ojson h;
+  h["schema"] = kRobustnessRunsSchema;
+  h["program"] = ProgramInfoJson();
+  h["partial"] = b.partial;
+  h["scenario_file"] = b.scenario_file;
+  h["model_file"] = b.model_file.empty() ? ojson(nullptr) : ojson(b.model_file);
+  h["base_seed"] = b.base_seed;
+  h["sampling"] = SamplingMethodName(b.sampling);
+  h["runs_requested"] = b.samples.size();
+  h["perturbation"] = PerturbationSpecToJson(b.spec);
+  ojson names = ojson::array(), nominal = ojson::array();
+  for (const ParameterPerturbation& p : b.spec.parameters) {
+    names.push_back(p.name);
+    ModelParams plant = b.scenario.plant;
+    nominal.push_back(ParameterByIndex(plant, ParameterIndex(p.name)));
+  }
+  h["parameters"] = names;
+  h["nominal_values"] = nominal;
+  ojson controllers = ojson::array();
+  for (const RobustnessController& c : b.controllers) {
+    controllers.push_back(
+        {{"name", c.name},
+         {"gains_file", c.gains_file.empty() ? ojson("scenario") : ojson(c.gains_file)},
+         {"config", ControllerToJson(c.config)}});
+  }
+  h["controllers"] = controllers;
+  h["scenario"] = ScenarioToJson(b.scenario);
+  h["record_fields"] =
+      "per run: index, seed (disturbance), relative (p/p0 - 1 per parameter), value (p per "
+      "parameter), disturbance_amplitude [N] and hold_interval [s] if swept, results per "
+      "controller: status, steps, itae/iae/ise/rms/max_abs per channel [x_a, y_a, x_c, y_c], "
+      "control_effort, peak_torque, jacobian_sigma_min, duration";
+  return h;
+}
+
+std::string RobustnessRunsJsonText(const RobustnessStudy& b) {
+  const ojson h = RobustnessRunsHeaderJson(b);
+  std::string text = "{";
+  for (const auto& item : h.items()) {
+    text += (text.size() > 1 ? ",\n  " : "\n  ") + ojson(item.key()).dump() + ": " +
+            item.value().dump();
+  }
+  text += ",\n  \"runs\": [";
+  bool first = true;
+  for (std::size_t i = 0; i < b.samples.size(); ++i) {
+    const PerturbationSample& s = b.samples[i];
+    ojson results = ojson::object();
+    for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+      const RunResult& r = b.results[c][i];
+      if (r.status == RunStatus::kInterrupted) continue;
+      results[b.controllers[c].name] = RunRecordJson(r);
+    }
+    if (results.empty()) continue;  // not run (interrupted batch)
+    ojson rec = {
+        {"index", s.index}, {"seed", s.seed}, {"relative", s.relative}, {"value", s.value}};
+    if (s.disturbance_amplitude) rec["disturbance_amplitude"] = (*s.disturbance_amplitude)[0];
+    if (s.hold_interval) rec["hold_interval"] = *s.hold_interval;
+    rec["results"] = results;
+    text += first ? "\n    " : ",\n    ";
+    text += rec.dump();
+    first = false;
+  }
+  text += first ? "]\n}\n" : "\n  ]\n}\n";
+  return text;
+}
+
+std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_file,
+                                                     const RobustnessStudy& study) {
+  const std::string& source = runs_file;
+  const json j = ParseJsonStrict(ReadTextFile(runs_file, "runs file"), source);
+  if (!j.is_object() || j.value("schema", json()) != kRobustnessRunsSchema) {
+    throw InputError(source + ": not a runs file of adrc robustness (expected \"schema\": \"" +
+                     std::string(kRobustnessRunsSchema) + "\")");
+  }
+  RequireSameJob(j, RobustnessRunsHeaderJson(study), source);
+  RunResult not_run;
+  not_run.status = RunStatus::kInterrupted;
+  std::vector<std::vector<RunResult>> results(
+      study.controllers.size(), std::vector<RunResult>(study.samples.size(), not_run));
+  const json& runs = j.value("runs", json::array());
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    try {
+      ReadFinishedRun(runs[k], study, &results);
+    } catch (const std::exception& e) {  // nlohmann type/out_of_range errors and ours
+      throw InputError(source + ": $.runs[" + std::to_string(k) + "]: malformed run record (" +
+                       e.what() + ")");
+    }
+  }
+  return results;
+}
+
+ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::string>& controller) {
+  ReplayRun run;
+  const std::string index_text = ParseReplayArgument(argument, &run);
+  const std::string& source = run.runs_file;
+  const json j = ParseJsonStrict(ReadTextFile(source, "runs file"), source);
+  const JsonNode root(j, "$", source);
+  JsonObjectReader obj = root.Object();
+  for (const char* key :
+       {"program", "partial", "scenario_file", "model_file", "base_seed", "sampling",
+        "runs_requested", "perturbation", "nominal_values", "record_fields"}) {
+    obj.Allow(key);
+  }
+  const JsonNode schema = obj.Required("schema");
+  if (!schema.value().is_string() || schema.value().get<std::string>() != kRobustnessRunsSchema) {
+    schema.Fail(std::string("not a runs file of adrc robustness (expected \"") +
+                kRobustnessRunsSchema + "\")");
+  }
+  const JsonNode controllers = obj.Required("controllers");
+  const std::size_t ci = ChooseController(controllers, controller, argument, source);
+  run.controller = controllers.Element(ci).value().at("name").get<std::string>();
+
+  // The base scenario with this controller's configuration.
+  json scenario = obj.Required("scenario").value();
+  scenario["controller"] = controllers.Element(ci).value().at("config");
+  run.scenario = ScenarioFromJson(scenario, "", source + " ($.scenario)");
+
+  const std::vector<int> param_index = ParameterIndices(obj.Required("parameters"));
+  const JsonNode runs = obj.Required("runs");
+  const std::size_t n_runs = runs.ArraySize();
+  const std::optional<JsonNode> record = FindRunRecord(runs, n_runs, run.index);
+  if (!record) {
+    throw InputError("--replay " + argument + ": " + source + " has no run with index " +
+                     index_text + " (" + std::to_string(n_runs) + " runs recorded)");
+  }
+  JsonObjectReader rec = record->Object();
+  ReadReplayRecord(rec, param_index, argument, index_text, &run);
+  obj.Finish();
+  ValidateReplayRun(run, index_text);
+  return run;
+}
+
+}  // namespace adrc

@@ -1,0 +1,66 @@
+#pragma once
+// runs.json of `adrc robustness` ("adrc.robustness-runs/1", docs/robustness.md): written, read
+// back by --resume, and one run of it loaded for `adrc simulate --replay DIR/runs.json#k`.
+//
+// The file is deterministic (no wall-clock value, thread count or host name) and self-contained
+// for replay: it holds the resolved base scenario (ScenarioToJson, nominal plant), each
+// controller's resolved configuration, the perturbation spec and, per run, its index,
+// disturbance seed, the perturbed parameter values (exact doubles) and one compact result
+// record per controller (RunRecordJson).
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/batch/robustness_study.h"
+#include "src/common/input_error.h"
+#include "src/sim/closed_loop_simulator.h"
+#include "src/sim/scenario.h"
+
+namespace adrc {
+
+inline constexpr const char* kRobustnessRunsSchema = "adrc.robustness-runs/1";
+
+/// The compact per-run record of runs.json: {"status", "steps", ["divergence_reason"], "itae",
+/// "iae", "ise", "rms", "max_abs" (each [x_a, y_a, x_c, y_c]), "control_effort",
+/// "peak_torque", "jacobian_sigma_min", "duration"}.
+nlohmann::json RunRecordJson(const RunResult& result);
+
+/// `adrc simulate --replay <out_dir>/runs.json#<index> --controller <name>`.
+std::string ReplayCommand(const std::string& out_dir, std::size_t index,
+                          const std::string& controller);
+
+/// The header of runs.json: every key but "runs" (program, the job: scenario, controllers and
+/// their configurations, seeds, sampling, perturbation), in file order.
+nlohmann::ordered_json RobustnessRunsHeaderJson(const RobustnessStudy& study);
+
+/// runs.json text: pretty header, one compact line per run.
+std::string RobustnessRunsJsonText(const RobustnessStudy& study);
+
+/// For `adrc robustness --resume`: the finished runs recorded in `runs_file` (the runs.json of an
+/// earlier, possibly interrupted, batch of the same job) as results[controller][run], with
+/// status kInterrupted for the runs it does not hold. The metrics are read back exactly (the
+/// file's doubles round-trip), so a resumed report is byte-identical to an uninterrupted one.
+/// Throws InputError when the file cannot be read, is not a runs file, or belongs to another
+/// job (naming the first field that differs: scenario, controllers, seeds, sampling, …).
+std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_file,
+                                                     const RobustnessStudy& study);
+
+/// One recorded run, ready to be simulated again.
+struct ReplayRun {
+  std::string runs_file;
+  std::size_t index = 0;
+  std::string controller;
+  Scenario scenario;  ///< base scenario with the run's perturbation and the controller's config
+  std::uint64_t seed = 0;
+  nlohmann::json record;  ///< the recorded RunRecordJson
+};
+
+/// Parses "PATH#k" and loads run k of PATH (a runs.json) for `controller` (required when the
+/// batch had more than one controller; absent: its only controller). Throws InputError naming
+/// what is wrong (no '#', bad index, unknown controller, a record without that controller, …).
+ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::string>& controller);
+
+}  // namespace adrc

@@ -1,0 +1,222 @@
+// The robustness study at the library level: the options' Validate() names the bad field; the
+// plan has one sample per run with seeds base + k and the same perturbations for the same
+// options; the run selection and the merge of a resumed study; a study resumed from a partial
+// set of finished runs ends equal to the uninterrupted one (results, statistics, envelopes);
+// the worst run is replayed and reproduces its record.
+#include "src/batch/robustness_study.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "src/io/scenario_json.h"
+
+namespace adrc {
+namespace {
+
+Scenario ShortScenario(double duration = 1.0) {
+  Scenario s = LoadScenarioFile("scenarios/paper.json");
+  s.simulation.duration = duration;
+  return s;
+}
+
+std::vector<RobustnessController> TwoControllers(const Scenario& base) {
+  std::vector<RobustnessController> controllers(2);
+  controllers[0].name = "fuzzy-adrc";
+  controllers[0].config = base.controller;
+  controllers[0].config.kind = ControllerKind::kFuzzyAdrc;
+  controllers[1].name = "ctc-pd";
+  controllers[1].config = base.controller;
+  controllers[1].config.kind = ControllerKind::kCtcPd;
+  return controllers;
+}
+
+RobustnessStudyOptions SmallStudy() {
+  RobustnessStudyOptions o;
+  o.runs = 6;
+  o.base_seed = 40;
+  o.threads = 2;
+  o.worst = 2;
+  o.envelope_runs = 2;
+  o.bootstrap = 200;
+  for (const char* n : {"m0", "J0", "J1"}) {
+    o.spec.parameters.push_back({n, PerturbationKind::kUniform, 20.0});
+  }
+  return o;
+}
+
+RunResult Finished(double itae) {
+  RunResult r;
+  r.status = RunStatus::kCompleted;
+  r.steps = 10;
+  r.metrics.sum.itae = itae;
+  return r;
+}
+
+RunResult NotRun() {
+  RunResult r;
+  r.status = RunStatus::kInterrupted;
+  return r;
+}
+
+TEST(RobustnessStudyOptions, ValidateNamesTheBadField) {
+  EXPECT_EQ(RobustnessStudyOptions().Validate(), "");
+  const auto message = [](auto edit) {
+    RobustnessStudyOptions o;
+    edit(o);
+    return o.Validate();
+  };
+  EXPECT_EQ(message([](auto& o) { o.runs = 0; }), "runs = 0: must be in [1, 10000000]");
+  EXPECT_EQ(message([](auto& o) { o.threads = 0; }), "threads = 0: must be >= 1");
+  EXPECT_EQ(message([](auto& o) { o.worst = -1; }), "worst = -1: must be >= 0");
+  EXPECT_EQ(message([](auto& o) { o.envelope_runs = -2; }), "envelope_runs = -2: must be >= 0");
+  EXPECT_EQ(message([](auto& o) { o.bootstrap = 99; }),
+            "bootstrap = 99: must be in [100, 1000000]");
+}
+
+TEST(RobustnessStudy, ThePlanHasOneSamplePerRunWithSeedsBasePlusKAndNoResultYet) {
+  const Scenario base = ShortScenario();
+  const RobustnessStudyOptions o = SmallStudy();
+  const RobustnessStudy study = PlanRobustnessStudy(base, TwoControllers(base), o);
+  ASSERT_EQ(study.samples.size(), 6u);
+  std::set<std::uint64_t> seeds;
+  for (std::size_t k = 0; k < study.samples.size(); ++k) {
+    EXPECT_EQ(study.samples[k].index, static_cast<int>(k));
+    EXPECT_EQ(study.samples[k].seed, o.base_seed + k);
+    seeds.insert(study.samples[k].seed);
+  }
+  EXPECT_EQ(seeds.size(), 6u);  // distinct
+  // A study with base seed S + N holds out every seed of this one.
+  RobustnessStudyOptions next = o;
+  next.base_seed = o.base_seed + static_cast<std::uint64_t>(o.runs);
+  for (const PerturbationSample& s :
+       PlanRobustnessStudy(base, TwoControllers(base), next).samples) {
+    EXPECT_EQ(seeds.count(s.seed), 0u) << s.seed;
+  }
+  ASSERT_EQ(study.results.size(), 2u);
+  for (const auto& per : study.results) {
+    ASSERT_EQ(per.size(), 6u);
+    for (const RunResult& r : per) EXPECT_EQ(r.status, RunStatus::kInterrupted);
+  }
+  EXPECT_EQ(study.scenario.controller.kind, ControllerKind::kFuzzyAdrc);
+}
+
+TEST(RobustnessStudy, ThePerturbationOfEveryRunIsAPureFunctionOfTheOptions) {
+  const Scenario base = ShortScenario();
+  const RobustnessStudyOptions o = SmallStudy();
+  const RobustnessStudy a = PlanRobustnessStudy(base, TwoControllers(base), o);
+  const RobustnessStudy b = PlanRobustnessStudy(base, TwoControllers(base), o);
+  RobustnessStudyOptions other = o;
+  other.base_seed += 1;
+  const RobustnessStudy c = PlanRobustnessStudy(base, TwoControllers(base), other);
+  bool any_differs = false;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    EXPECT_EQ(a.samples[k].relative, b.samples[k].relative);
+    EXPECT_EQ(a.samples[k].value, b.samples[k].value);
+    ASSERT_EQ(a.samples[k].relative.size(), 3u);
+    for (double d : a.samples[k].relative) EXPECT_LE(std::abs(d), 0.2);
+    any_differs = any_differs || a.samples[k].relative != c.samples[k].relative;
+  }
+  EXPECT_TRUE(any_differs);
+}
+
+TEST(RobustnessStudy, SelectsTheUnfinishedRunsAndTheEnvelopeRuns) {
+  const RunSelection all = SelectRunsToSimulate({}, 5, 2);
+  EXPECT_EQ(all.runs, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(all.finished_before, 0u);
+  // Run 3 unfinished by the second controller, run 4 by both; runs 0 and 1 make the envelope.
+  const std::vector<std::vector<RunResult>> previous = {
+      {Finished(1), Finished(2), Finished(3), Finished(4), NotRun()},
+      {Finished(1), Finished(2), Finished(3), NotRun(), NotRun()}};
+  const RunSelection resumed = SelectRunsToSimulate(previous, 5, 2);
+  EXPECT_EQ(resumed.runs, (std::vector<std::size_t>{0, 1, 3, 4}));
+  EXPECT_EQ(resumed.finished_before, 3u);
+  EXPECT_EQ(resumed.again, 2u);
+}
+
+TEST(RobustnessStudy, TheMergeKeepsAFinishedRecordUnlessItFinishedAgain) {
+  std::vector<std::vector<RunResult>> results = {{Finished(1), Finished(2), NotRun()}};
+  // Run 0 interrupted this time (the old record stays), run 1 and 2 finished.
+  const std::vector<std::vector<RunResult>> fresh = {{NotRun(), Finished(20), Finished(30)}};
+  EXPECT_EQ(MergeResumedRuns(fresh, {0, 1, 2}, &results), 2);
+  EXPECT_EQ(results[0][0].metrics.sum.itae, 1);
+  EXPECT_EQ(results[0][1].metrics.sum.itae, 20);
+  EXPECT_EQ(results[0][2].metrics.sum.itae, 30);
+  // Positions map fresh results to runs.
+  std::vector<std::vector<RunResult>> sparse = {{NotRun(), NotRun(), NotRun()}};
+  EXPECT_EQ(MergeResumedRuns({{Finished(5)}}, {2}, &sparse), 1);
+  EXPECT_EQ(sparse[0][0].status, RunStatus::kInterrupted);
+  EXPECT_EQ(sparse[0][2].metrics.sum.itae, 5);
+}
+
+void ExpectSameStudy(const RobustnessStudy& a, const RobustnessStudy& b) {
+  ASSERT_EQ(a.results.size(), b.results.size());
+  for (std::size_t c = 0; c < a.results.size(); ++c) {
+    for (std::size_t i = 0; i < a.results[c].size(); ++i) {
+      EXPECT_TRUE(SameRecord(a.results[c][i], b.results[c][i])) << c << " run " << i;
+    }
+    EXPECT_EQ(a.analysis[c].metrics[4][0].mean, b.analysis[c].metrics[4][0].mean);
+    EXPECT_EQ(a.analysis[c].itae_vs_reference[4].ci.low, b.analysis[c].itae_vs_reference[4].ci.low);
+    EXPECT_EQ(a.envelopes[c].p50, b.envelopes[c].p50);
+    EXPECT_EQ(a.worst_traces[c].end_effector(), b.worst_traces[c].end_effector());
+  }
+  EXPECT_EQ(a.partial, b.partial);
+}
+
+TEST(RobustnessStudy, AStudyResumedFromPartOfItsRunsEqualsTheUninterruptedOne) {
+  const Scenario base = ShortScenario();
+  const RobustnessStudyOptions o = SmallStudy();
+  RobustnessStudy whole = PlanRobustnessStudy(base, TwoControllers(base), o);
+  const RobustnessRunSummary full = RunRobustnessStudy(o, {}, {}, &whole);
+  EXPECT_FALSE(full.interrupted);
+  EXPECT_EQ(full.simulated, 12);
+  EXPECT_EQ(full.finished, 12);
+  EXPECT_FALSE(whole.partial);
+  EXPECT_TRUE(full.not_reproduced.empty());
+  ASSERT_FALSE(whole.analysis[0].worst.empty());
+  EXPECT_FALSE(whole.worst_traces[0].time().empty());
+  EXPECT_EQ(whole.envelopes[0].traces, 2);
+
+  // An earlier batch finished runs 1, 2 and 4 of the first controller and 2 of the second.
+  std::vector<std::vector<RunResult>> previous(2, std::vector<RunResult>(6, NotRun()));
+  for (std::size_t i : {1, 2, 4}) previous[0][i] = whole.results[0][i];
+  previous[1][2] = whole.results[1][2];
+  RobustnessStudy resumed = PlanRobustnessStudy(base, TwoControllers(base), o);
+  const RobustnessRunSummary rest = RunRobustnessStudy(o, previous, {}, &resumed);
+  // Runs 0, 1 (envelope), 3, 4, 5 (unfinished by someone) are simulated; run 2 is not.
+  EXPECT_EQ(rest.simulated, 10);
+  EXPECT_EQ(rest.finished, 12);
+  ExpectSameStudy(whole, resumed);
+}
+
+TEST(RobustnessStudy, AStopBeforeTheStartLeavesAPartialStudyWithoutWorstRunReplays) {
+  const Scenario base = ShortScenario();
+  const RobustnessStudyOptions o = SmallStudy();
+  RobustnessStudy study = PlanRobustnessStudy(base, TwoControllers(base), o);
+  const volatile bool stop = true;
+  RobustnessStudyHooks hooks;
+  hooks.stop = &stop;
+  const RobustnessRunSummary run = RunRobustnessStudy(o, {}, hooks, &study);
+  EXPECT_TRUE(run.interrupted);
+  EXPECT_EQ(run.finished, 0);
+  EXPECT_TRUE(study.partial);
+  ASSERT_EQ(study.worst_traces.size(), 2u);
+  EXPECT_TRUE(study.worst_traces[0].time().empty());
+}
+
+TEST(SameRecord, ComparesEveryRecordedField) {
+  RunResult a = Finished(1.0);
+  EXPECT_TRUE(SameRecord(a, a));
+  RunResult b = a;
+  b.metrics.channel[2].rms = 1e-9;
+  EXPECT_FALSE(SameRecord(a, b));
+  b = a;
+  b.steps += 1;
+  EXPECT_FALSE(SameRecord(a, b));
+  b = a;
+  b.seed += 1;  // not part of the record
+  EXPECT_TRUE(SameRecord(a, b));
+}
+
+}  // namespace
+}  // namespace adrc

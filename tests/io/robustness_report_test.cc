@@ -1,0 +1,178 @@
+// The robustness report files at the io level: report.json carries the statistics of known
+// inputs (mean, type-7 quantiles, paired difference and win fraction against the reference);
+// report.md puts the figures section where it belongs and names the reference; runs.json reads
+// back exactly, and a runs file of another job is refused naming the first field that differs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "src/common/atomic_file.h"
+#include "src/common/input_error.h"
+#include "src/io/robustness_report_json.h"
+#include "src/io/robustness_report_markdown.h"
+#include "src/io/robustness_runs_json.h"
+#include "src/io/scenario_json.h"
+
+namespace adrc {
+namespace {
+
+RunResult Completed(double itae_x) {
+  RunResult r;
+  r.status = RunStatus::kCompleted;
+  r.steps = 100;
+  r.metrics.channel[0].itae = itae_x;
+  r.metrics.channel[0].max_abs = 0.01 * itae_x;
+  r.metrics.duration = 1.0;
+  r.metrics.jacobian_sigma_min = 0.5;
+  ComputeChannelSum(&r.metrics);
+  return r;
+}
+
+// Two controllers on five runs: the reference with ITAE 1..5, the other with 2, 1, 4, 3, 10
+// (lower on runs 1 and 3: 2 wins of 5; mean difference (1 − 1 + 1 − 1 + 5) / 5 = 1).
+RobustnessStudy KnownStudy() {
+  RobustnessStudy s;
+  s.scenario = LoadScenarioFile("scenarios/paper.json");
+  s.scenario_file = "scenarios/paper.json";
+  s.base_seed = 40;
+  s.bootstrap_resamples = 200;
+  s.out_dir = "out/known";
+  s.controllers = {{"adrc", s.scenario.controller, ""},
+                   {"ctc-pd", s.scenario.controller, "g.json"}};
+  s.controllers[1].config.kind = ControllerKind::kCtcPd;
+  for (int k = 0; k < 5; ++k) {
+    PerturbationSample sample;
+    sample.index = k;
+    sample.seed = 40 + static_cast<std::uint64_t>(k);
+    sample.plant = s.scenario.plant;
+    s.samples.push_back(sample);
+  }
+  s.results = {{Completed(1), Completed(2), Completed(3), Completed(4), Completed(5)},
+               {Completed(2), Completed(1), Completed(4), Completed(3), Completed(10)}};
+  RobustnessAnalysisOptions options;
+  options.worst_runs = 2;
+  options.bootstrap_resamples = 200;
+  s.analysis = AnalyzeRobustness(s.results, s.samples, s.spec, options);
+  return s;
+}
+
+TEST(RobustnessReportJson, HoldsTheStatisticsOfKnownInputs) {
+  const nlohmann::ordered_json j = RobustnessReportJson(KnownStudy());
+  EXPECT_EQ(j["schema"], kRobustnessReportSchema);
+  EXPECT_EQ(j["reference"], "adrc");
+  const auto& ref = j["controllers"][0];
+  const auto& sum = ref["metrics"]["itae"]["sum"];
+  EXPECT_EQ(sum["n"], 5);
+  EXPECT_DOUBLE_EQ(sum["mean"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(sum["std"].get<double>(), std::sqrt(2.5));
+  EXPECT_DOUBLE_EQ(sum["p5"].get<double>(), 1.2);  // 1 + 0.05 · 4 · (2 − 1)
+  EXPECT_DOUBLE_EQ(sum["p50"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(sum["p95"].get<double>(), 4.8);
+  EXPECT_DOUBLE_EQ(sum["max"].get<double>(), 5.0);
+  EXPECT_EQ(ref["gains_file"], "scenario");
+  const auto& other = j["controllers"][1];
+  EXPECT_EQ(other["gains_file"], "g.json");
+  const auto& cmp = other["itae_vs_reference"]["sum"];
+  EXPECT_EQ(cmp["n_pairs"], 5);
+  EXPECT_DOUBLE_EQ(cmp["mean_difference"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(cmp["relative_difference"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(cmp["wins"], 2);
+  EXPECT_EQ(cmp["losses"], 3);
+  EXPECT_DOUBLE_EQ(cmp["win_fraction"].get<double>(), 0.4);
+  // The worst run of ctc-pd is run 4 (ITAE 10), with its replay command.
+  EXPECT_EQ(other["worst_runs"][0]["index"], 4);
+  EXPECT_EQ(other["worst_runs"][0]["replay"],
+            "adrc simulate --replay out/known/runs.json#4 --controller ctc-pd");
+}
+
+TEST(RobustnessReportMarkdown, PutsTheFiguresSectionAfterTheSummary) {
+  const RobustnessStudy study = KnownStudy();
+  const std::string md = RobustnessReportMarkdown(study, "## Figures\n\nFIGURES HERE\n\n");
+  const std::size_t summary = md.find("## Summary"), figures = md.find("FIGURES HERE"),
+                    sensitivity = md.find("## Sensitivity");
+  ASSERT_NE(figures, std::string::npos);
+  EXPECT_LT(summary, figures);
+  EXPECT_LT(figures, sensitivity);
+  EXPECT_NE(md.find("| reference | `adrc` |"), std::string::npos);
+  EXPECT_NE(md.find("| `ctc-pd` | 5 | 0 | 4 |"), std::string::npos);  // completed, diverged, mean
+  const std::string text = RobustnessSummaryText(study);
+  EXPECT_NE(text.find("vs adrc"), std::string::npos);
+  EXPECT_NE(text.find("+33.3 %"), std::string::npos);
+  EXPECT_NE(text.find("40.0 %"), std::string::npos);
+}
+
+class RobustnessRunsFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) / "robustness_runs_file_test";
+    std::filesystem::create_directories(dir_);
+    file_ = (dir_ / "runs.json").string();
+    WriteFileAtomically(file_, RobustnessRunsJsonText(KnownStudy()));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+  std::string file_;
+};
+
+TEST_F(RobustnessRunsFile, ReadsBackEveryFinishedRunExactly) {
+  const RobustnessStudy study = KnownStudy();
+  const auto results = LoadFinishedRuns(file_, study);
+  ASSERT_EQ(results.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_TRUE(SameRecord(results[c][i], study.results[c][i])) << c << " " << i;
+      EXPECT_EQ(results[c][i].metrics.sum.itae, study.results[c][i].metrics.sum.itae);
+    }
+  }
+}
+
+std::string RefusalOf(const std::string& file, const RobustnessStudy& study) {
+  try {
+    LoadFinishedRuns(file, study);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(RobustnessRunsFile, RefusesTheFileOfAnotherJobNamingTheField) {
+  RobustnessStudy other_seed = KnownStudy();
+  other_seed.base_seed = 41;
+  const std::string seed = RefusalOf(file_, other_seed);
+  EXPECT_NE(seed.find("was written by another job: $.base_seed = 40, this job has 41"),
+            std::string::npos)
+      << seed;
+  RobustnessStudy other_sampling = KnownStudy();
+  other_sampling.sampling = SamplingMethod::kRandom;
+  EXPECT_NE(RefusalOf(file_, other_sampling).find("$.sampling"), std::string::npos);
+  RobustnessStudy other_controllers = KnownStudy();
+  other_controllers.controllers[1].config.kind = ControllerKind::kLadrc;
+  EXPECT_NE(RefusalOf(file_, other_controllers).find("$.controllers differs"), std::string::npos);
+  // Paths and gain-set file names may differ: the same job reached another way.
+  RobustnessStudy moved = KnownStudy();
+  moved.scenario_file = "elsewhere/paper.json";
+  moved.controllers[1].gains_file = "copy-of-g.json";
+  EXPECT_EQ(RefusalOf(file_, moved), "");
+}
+
+TEST_F(RobustnessRunsFile, RefusesAFileThatIsNotARunsFile) {
+  WriteFileAtomically(file_, "{\"schema\": \"adrc.robustness/1\"}\n");
+  EXPECT_NE(RefusalOf(file_, KnownStudy()).find("not a runs file of adrc robustness"),
+            std::string::npos);
+}
+
+TEST_F(RobustnessRunsFile, LoadsOneRunForReplayAndRefusesAnUnknownController) {
+  const ReplayRun run = LoadReplayRun(file_ + "#3", std::string("ctc-pd"));
+  EXPECT_EQ(run.index, 3u);
+  EXPECT_EQ(run.seed, 43u);
+  EXPECT_EQ(run.controller, "ctc-pd");
+  EXPECT_EQ(run.scenario.controller.kind, ControllerKind::kCtcPd);
+  EXPECT_EQ(run.record, RunRecordJson(KnownStudy().results[1][3]));
+  EXPECT_THROW(LoadReplayRun(file_ + "#3", std::nullopt), InputError);  // two controllers
+  EXPECT_THROW(LoadReplayRun(file_ + "#3", std::string("ladrc")), InputError);
+  EXPECT_THROW(LoadReplayRun(file_ + "#9", std::string("adrc")), InputError);
+}
+
+}  // namespace
+}  // namespace adrc
