@@ -33,12 +33,7 @@ ojson SampleJson(const RobustnessStudy& b, const PerturbationSample& s) {
 
 // The settings part of report.json: everything before "controllers".
 ojson ReportSettingsJson(const RobustnessStudy& b) {
-  ojson j;
-  j["schema"] = kRobustnessReportSchema;
-  j["program"] = ProgramInfoJson();
-  j["partial"] = b.partial;
-  j["scenario_file"] = b.scenario_file;
-  j["model_file"] = b.model_file.empty() ? ojson(nullptr) : ojson(b.model_file);
+  ojson j = RobustnessFileHeadJson(kRobustnessReportSchema, b);
   j["scenario_name"] = b.scenario.name;
   j["scenario_hash"] = ScenarioHash(b.scenario);
   j["runs_requested"] = b.samples.size();

@@ -276,13 +276,18 @@ std::string ReplayCommand(const std::string& out_dir, std::size_t index,
          " --controller " + controller;
 }
 
+ojson RobustnessFileHeadJson(const char* schema, const RobustnessStudy& b) {
+  ojson j;
+  j["schema"] = schema;
+  j["program"] = ProgramInfoJson();
+  j["partial"] = b.partial;
+  j["scenario_file"] = b.scenario_file;
+  j["model_file"] = b.model_file.empty() ? ojson(nullptr) : ojson(b.model_file);
+  return j;
+}
+
 ojson RobustnessRunsHeaderJson(const RobustnessStudy& b) {
-  ojson h;
-  h["schema"] = kRobustnessRunsSchema;
-  h["program"] = ProgramInfoJson();
-  h["partial"] = b.partial;
-  h["scenario_file"] = b.scenario_file;
-  h["model_file"] = b.model_file.empty() ? ojson(nullptr) : ojson(b.model_file);
+  ojson h = RobustnessFileHeadJson(kRobustnessRunsSchema, b);
   h["base_seed"] = b.base_seed;
   h["sampling"] = SamplingMethodName(b.sampling);
   h["runs_requested"] = b.samples.size();

@@ -32,6 +32,10 @@ nlohmann::json RunRecordJson(const RunResult& result);
 std::string ReplayCommand(const std::string& out_dir, std::size_t index,
                           const std::string& controller);
 
+/// The first keys of runs.json and report.json: {"schema": schema, "program", "partial",
+/// "scenario_file", "model_file" (null: the scenario's nominal model)}.
+nlohmann::ordered_json RobustnessFileHeadJson(const char* schema, const RobustnessStudy& study);
+
 /// The header of runs.json: every key but "runs" (program, the job: scenario, controllers and
 /// their configurations, seeds, sampling, perturbation), in file order.
 nlohmann::ordered_json RobustnessRunsHeaderJson(const RobustnessStudy& study);
