@@ -3,6 +3,7 @@
 // report.md puts the figures section where it belongs and names the reference; runs.json reads
 // back exactly, and a runs file of another job is refused naming the first field that differs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -105,7 +106,9 @@ TEST(RobustnessReportMarkdown, PutsTheFiguresSectionAfterTheSummary) {
 class RobustnessRunsFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(::testing::TempDir()) / "robustness_runs_file_test";
+    dir_ = std::filesystem::path(::testing::TempDir()) /
+           ("robustness_runs_file_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     file_ = (dir_ / "runs.json").string();
     WriteFileAtomically(file_, RobustnessRunsJsonText(KnownStudy()));

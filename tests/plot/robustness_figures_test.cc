@@ -4,6 +4,7 @@
 #include "src/plot/robustness_figures.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -37,8 +38,8 @@ TEST(RobustnessFiguresMarkdown, ListsTheDrawnFiguresAndWhyTheOthersAreMissing) {
 
 TEST(DrawRobustnessFigures, WritesSortedEcdfDataAndTheWorstRunInMillimetres) {
   if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot not installed";
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "robustness_figures_test";
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("robustness_figures_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   RobustnessFigureData data;
   data.scenario_name = "test";
