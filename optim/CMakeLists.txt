@@ -6,23 +6,38 @@ adrc_layer(optim
     tuner/gain_tuner.cc
     tuner/search_space.cc
     tuner/tuning_objective.cc
+    identification/ceres_support.cc
+    identification/coordinate_fit.cc
+    identification/covariance.cc
     identification/differentiator.cc
+    identification/equation_error.cc
+    identification/equation_problem.cc
     identification/excitation.cc
     identification/identifiability.cc
+    identification/identification_options.cc
     identification/identification_parameters.cc
     identification/identifier.cc
+    identification/motion_excitation.cc
     identification/output_error.cc
   HEADERS
     tuner/gain_tuner.h
     tuner/search_space.h
     tuner/tuning_objective.h
     identification/ceres_support.h
+    identification/coordinate_fit.h
+    identification/covariance.h
     identification/differentiator.h
+    identification/equation_error.h
+    identification/equation_problem.h
     identification/excitation.h
     identification/identifiability.h
     identification/identification_log.h
     identification/identification_model.h
+    identification/identification_options.h
     identification/identification_parameters.h
+    identification/identification_result.h
     identification/identifier.h
+    identification/motion_excitation.h
+    identification/output_error.h
   LAYERS batch
   LIBS NLopt::nlopt Ceres::ceres TBB::tbb)

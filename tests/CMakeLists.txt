@@ -19,6 +19,9 @@ add_executable(adrc_tests
   model/mobile_manipulator_test.cc
   optim/gain_tuner_test.cc
   optim/identification_bad_input_test.cc
+  optim/identification_differentiator_test.cc
+  optim/identification_identifiability_test.cc
+  optim/identification_stages_test.cc
   optim/identification_test.cc
   plot/gnuplot_figures_test.cc
   runtime/runtime_controller_test.cc

@@ -1,15 +1,17 @@
 #pragma once
-// Internal helpers shared by the equation-error and output-error stages (include only from
-// .cc files: it pulls in Ceres).
+// Ceres helpers shared by the equation-error (equation_error.cc) and output-error
+// (output_error.cc) stages: padded parameter blocks, the robust loss of a LossSpec, one solve
+// with its summary, dense evaluation and the tangent-space covariance of one parameter block.
+// Include only from .cc files: it pulls in Ceres.
 
 #include <ceres/ceres.h>
 
-#include <array>
+#include <Eigen/Core>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "optim/identification/identifier.h"
+#include "optim/identification/identification_options.h"
+#include "optim/identification/identification_result.h"
 
 namespace adrc::identification_internal {
 
@@ -37,12 +39,9 @@ ceres::Solver::Options DefaultSolverOptions(int max_iterations, int threads);
 void EvaluateDense(ceres::Problem* problem, int threads, Eigen::MatrixXd* jacobian,
                    Eigen::VectorXd* residuals);
 
-/// Output-error refinement of an equation-error result (output_error.cc).
-void RefineByOutputError(const IdentificationLog& log, const IdentificationOptions& options,
-                         IdentificationResult* result);
-
-/// Fills result->fit / predicted_torque from result->estimate (equation-error statistics).
-void ComputeEquationFit(const IdentificationOptions& options,
-                        const std::array<double, 7>& whitening_std, IdentificationResult* result);
+/// The covariance (tangent space, size × size) of the parameter block `x` of `problem`; NaN
+/// everywhere, and false returned, when ceres::Covariance fails.
+bool BlockCovariance(ceres::Problem* problem, const double* x, int size,
+                     const ceres::Covariance::Options& options, Eigen::MatrixXd* covariance);
 
 }  // namespace adrc::identification_internal

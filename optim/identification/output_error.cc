@@ -1,23 +1,26 @@
-// Output-error refinement (see identifier.h): segmented multiple shooting with every segment's
-// reduced initial state estimated, RK4 through ceres::Jet.
+#include "optim/identification/output_error.h"
 
 #include <ceres/ceres.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <sstream>
 
 #include "optim/identification/ceres_support.h"
+#include "optim/identification/coordinate_fit.h"
+#include "optim/identification/covariance.h"
+#include "optim/identification/equation_error.h"
 #include "optim/identification/identification_model.h"
 #include "src/common/input_error.h"
 #include "src/common/number_format.h"
 
-namespace adrc::identification_internal {
+namespace adrc {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using identification_internal::DefaultSolverOptions;
+using identification_internal::MakeLoss;
+using identification_internal::PaddedSize;
+using identification_internal::SolveProblem;
 
 struct OutputContext {
   IdentifiedParameters<double> fixed;
@@ -119,188 +122,152 @@ std::vector<Segment> CutSegments(const IdentificationLog& log, double duration) 
   return out;
 }
 
-}  // namespace
-
-void RefineByOutputError(const IdentificationLog& log, const IdentificationOptions& options,
-                         IdentificationResult* result) {
-  const std::vector<Segment> segments = CutSegments(log, options.segment_duration);
-  if (segments.empty()) {
-    throw InputError(log.source + ": too few samples for output error (segments of " +
-                     FormatNumber(options.segment_duration) + " s)");
-  }
-  result->output_error_segments = segments.size();
-  bool unwrapped = false;
-  const std::vector<Vec5<double>> q = UnwrappedConfigurations(log, &unwrapped);
-
+// The free base parameters of the refinement (the equation-error base set) with their lower
+// bounds, the rest fixed at the equation-error estimate.
+OutputContext MakeOutputContext(const IdentificationLog& log, const std::vector<Vec5<double>>& q,
+                                const IdentificationOptions& options,
+                                const IdentificationResult& result, std::vector<double>* lower) {
   OutputContext ctx;
-  ctx.fixed = result->estimate;
+  ctx.fixed = result.estimate;
   ctx.coulomb_velocity = options.coulomb_velocity;
   ctx.linear_hold = options.differentiator.hold == InputHold::kLinear;
   ctx.log = &log;
   ctx.q = &q;
-  std::vector<double> lower;
-  for (int col : result->identified) {
-    const ParameterEstimate& e = result->parameters[static_cast<std::size_t>(col)];
+  for (int col : result.identified) {
+    const ParameterEstimate& e = result.parameters[static_cast<std::size_t>(col)];
     ctx.free.push_back(e.index);
     ctx.scale.push_back(e.scale);
-    lower.push_back(IsStrictlyPositiveParameter(e.index) ? 1e-6 : 0.0);
+    lower->push_back(IsStrictlyPositiveParameter(e.index) ? 1e-6 : 0.0);
   }
-  const int p = static_cast<int>(ctx.free.size());
-  const int n = PaddedSize(p);
+  return ctx;
+}
 
-  // Channel scales: the measurement-noise estimate, floored at 1e-6 of the channel's spread.
+// The standard deviation of each measured channel over the log (1 where it is constant).
+std::array<double, 7> ChannelSpread(const OutputContext& ctx) {
+  const std::size_t n = ctx.log->size();
   std::array<double, 7> spread{};
-  {
-    Eigen::Matrix<double, 7, 1> mean = Eigen::Matrix<double, 7, 1>::Zero(), sq = mean;
-    for (std::size_t k = 0; k < log.size(); ++k) {
-      const ReducedState<double> z = Measured(ctx, k);
-      mean += z;
-      sq += z.cwiseProduct(z);
+  Eigen::Matrix<double, 7, 1> mean = Eigen::Matrix<double, 7, 1>::Zero(), sq = mean;
+  for (std::size_t k = 0; k < n; ++k) {
+    const ReducedState<double> z = Measured(ctx, k);
+    mean += z;
+    sq += z.cwiseProduct(z);
+  }
+  mean /= static_cast<double>(n);
+  sq /= static_cast<double>(n);
+  for (int c = 0; c < 7; ++c) {
+    spread[static_cast<std::size_t>(c)] = std::sqrt(std::max(0.0, sq[c] - mean[c] * mean[c]));
+    if (!(spread[static_cast<std::size_t>(c)] > 0.0)) spread[static_cast<std::size_t>(c)] = 1.0;
+  }
+  return spread;
+}
+
+// Pass 2's weights: 1 / the RMS of the pass-1 residuals per channel (floored at 1e-12 of the
+// channel's spread).
+void RewhitenByResiduals(const std::vector<Segment>& segments, const std::vector<double>& x,
+                         const std::vector<std::array<double, 7>>& z0,
+                         const std::array<double, 7>& spread, OutputContext* ctx) {
+  std::array<double, 7> ss{};
+  std::size_t count = 0;
+  const IdentifiedParameters<double> params =
+      WithFreeParameters(ctx->fixed, ctx->free, ctx->scale, x.data());
+  std::vector<double> r;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    r.assign(7 * (segments[s].end - segments[s].begin), 0.0);
+    ReducedState<double> z;
+    for (int c = 0; c < 7; ++c) z[c] = z0[s][static_cast<std::size_t>(c)];
+    SimulateSegment(*ctx, params, z, segments[s].begin, segments[s].end, r.data());
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const double u = r[k] / ctx->weight[k % 7];
+      ss[k % 7] += u * u;
     }
-    mean /= static_cast<double>(log.size());
-    sq /= static_cast<double>(log.size());
-    for (int c = 0; c < 7; ++c) {
-      spread[static_cast<std::size_t>(c)] = std::sqrt(std::max(0.0, sq[c] - mean[c] * mean[c]));
-      if (!(spread[static_cast<std::size_t>(c)] > 0.0)) spread[static_cast<std::size_t>(c)] = 1.0;
-    }
+    count += r.size() / 7;
   }
   for (int c = 0; c < 7; ++c) {
-    const double s = std::max(result->equations.noise_std[static_cast<std::size_t>(c)],
-                              1e-6 * spread[static_cast<std::size_t>(c)]);
-    ctx.weight[static_cast<std::size_t>(c)] = 1.0 / s;
+    const double rms = std::sqrt(ss[static_cast<std::size_t>(c)] / static_cast<double>(count));
+    ctx->weight[static_cast<std::size_t>(c)] =
+        1.0 / std::max(rms, 1e-12 * spread[static_cast<std::size_t>(c)]);
   }
+}
 
-  std::vector<double> x(static_cast<std::size_t>(n), 0.0);
-  for (int i = 0; i < p; ++i) {
-    x[static_cast<std::size_t>(i)] =
-        IdentificationParameterValue(result->estimate, ctx.free[static_cast<std::size_t>(i)]) /
-        ctx.scale[static_cast<std::size_t>(i)];
+// The unknowns of the multiple-shooting problem: x (padded to n, scaled units) and z0 per
+// segment.
+struct ShootingUnknowns {
+  std::vector<double> x;
+  std::vector<double> lower;
+  std::vector<std::array<double, 7>> z0;
+  int p = 0;  // free parameters
+  int n = 0;  // padded size of x
+};
+
+// One multiple-shooting pass (1: no loss; 2: options.loss and the covariance into *covariance,
+// false when ceres::Covariance fails); returns the solve's summary.
+CeresRunSummary SolveShootingPass(int pass, const OutputContext& ctx,
+                                  const std::vector<Segment>& segments,
+                                  const IdentificationOptions& options, ShootingUnknowns* u,
+                                  Eigen::MatrixXd* covariance, bool* covariance_ok,
+                                  std::size_t* num_residuals) {
+  std::vector<std::unique_ptr<ceres::LossFunction>> losses;  // outlives `problem`
+  ceres::Problem::Options po;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddParameterBlock(u->x.data(), u->n);
+  if (u->n > u->p) {
+    std::vector<int> constant;
+    for (int i = u->p; i < u->n; ++i) constant.push_back(i);
+    problem.SetManifold(u->x.data(), new ceres::SubsetManifold(u->n, constant));
   }
-  std::vector<std::array<double, 7>> z0(segments.size());
+  for (int i = 0; i < u->p; ++i)
+    problem.SetParameterLowerBound(u->x.data(), i, u->lower[static_cast<std::size_t>(i)]);
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  *num_residuals = 0;
   for (std::size_t s = 0; s < segments.size(); ++s) {
-    const ReducedState<double> z = Measured(ctx, segments[s].begin);
-    for (int c = 0; c < 7; ++c) z0[s][static_cast<std::size_t>(c)] = z[c];
-  }
-
-  std::array<double, 7> sigma{};
-  double sigma2 = 1.0;
-  std::size_t num_residuals = 0;
-  for (int pass = 1; pass <= 2; ++pass) {
+    const int size = static_cast<int>(7 * (segments[s].end - segments[s].begin));
+    ceres::LossFunction* l = nullptr;
     if (pass == 2) {
-      // Re-whiten with the pass-1 residual RMS per channel.
-      std::array<double, 7> ss{};
-      std::size_t count = 0;
-      const IdentifiedParameters<double> params =
-          WithFreeParameters(ctx.fixed, ctx.free, ctx.scale, x.data());
-      std::vector<double> r;
-      for (std::size_t s = 0; s < segments.size(); ++s) {
-        r.assign(7 * (segments[s].end - segments[s].begin), 0.0);
-        ReducedState<double> z;
-        for (int c = 0; c < 7; ++c) z[c] = z0[s][static_cast<std::size_t>(c)];
-        SimulateSegment(ctx, params, z, segments[s].begin, segments[s].end, r.data());
-        for (std::size_t k = 0; k < r.size(); ++k) {
-          const double u = r[k] / ctx.weight[k % 7];
-          ss[k % 7] += u * u;
-        }
-        count += r.size() / 7;
-      }
-      for (int c = 0; c < 7; ++c) {
-        const double rms = std::sqrt(ss[static_cast<std::size_t>(c)] / static_cast<double>(count));
-        ctx.weight[static_cast<std::size_t>(c)] =
-            1.0 / std::max(rms, 1e-12 * spread[static_cast<std::size_t>(c)]);
+      std::unique_ptr<ceres::LossFunction> loss = MakeLoss(options.loss, size);
+      if (loss) {
+        l = loss.get();
+        losses.push_back(std::move(loss));
       }
     }
-    std::vector<std::unique_ptr<ceres::LossFunction>> losses;  // outlives `problem`
-    ceres::Problem::Options po;
-    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(po);
-    problem.AddParameterBlock(x.data(), n);
-    if (n > p) {
-      std::vector<int> constant;
-      for (int i = p; i < n; ++i) constant.push_back(i);
-      problem.SetManifold(x.data(), new ceres::SubsetManifold(n, constant));
-    }
-    for (int i = 0; i < p; ++i)
-      problem.SetParameterLowerBound(x.data(), i, lower[static_cast<std::size_t>(i)]);
-    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-    num_residuals = 0;
-    for (std::size_t s = 0; s < segments.size(); ++s) {
-      const int size = static_cast<int>(7 * (segments[s].end - segments[s].begin));
-      ceres::LossFunction* l = nullptr;
-      if (pass == 2) {
-        std::unique_ptr<ceres::LossFunction> loss = MakeLoss(options.loss, size);
-        if (loss) {
-          l = loss.get();
-          losses.push_back(std::move(loss));
-        }
-      }
-      problem.AddResidualBlock(MakeSegmentCost(n, &ctx, segments[s].begin, segments[s].end), l,
-                               x.data(), z0[s].data());
-      ordering->AddElementToGroup(z0[s].data(), 0);
-      num_residuals += static_cast<std::size_t>(size);
-    }
-    ordering->AddElementToGroup(x.data(), 1);
-    ceres::Solver::Options so =
-        DefaultSolverOptions(options.output_error_iterations, options.threads);
-    so.linear_solver_type = ceres::DENSE_SCHUR;
-    so.linear_solver_ordering = ordering;
-    so.function_tolerance = 1e-10;
-    result->ceres.push_back(SolveProblem(
-        &problem, so,
-        pass == 1 ? "output-error pass 1 (" + std::to_string(segments.size()) +
-                        " segments, whitened by the noise estimate)"
-                  : "output-error pass 2 (re-whitened, loss " + options.loss.ToString() + ")",
-        p + 7 * static_cast<int>(segments.size())));
-    if (pass == 2) {
-      sigma2 = 2.0 * result->ceres.back().final_cost /
-               std::max(1.0, static_cast<double>(num_residuals) - p -
-                                 7.0 * static_cast<double>(segments.size()));
-      ceres::Covariance::Options co;
-      co.algorithm_type = ceres::SPARSE_QR;
-      co.num_threads = std::max(1, options.threads);
-      ceres::Covariance covariance(co);
-      Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(p, p, kNaN);
-      const std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
-      if (covariance.Compute(blocks, &problem)) {
-        covariance.GetCovarianceMatrixInTangentSpace({x.data()}, cov.data());
-      } else {
-        result->warnings.push_back(
-            "output error: ceres::Covariance (SPARSE_QR) failed (rank-deficient problem); "
-            "standard deviations unavailable");
-      }
-      result->covariance_iid_unscaled = cov;
-      result->residual_variance_factor = sigma2;
-      result->covariance = Eigen::MatrixXd(p, p);
-      for (int a = 0; a < p; ++a) {
-        for (int b = 0; b < p; ++b) {
-          result->covariance(a, b) = sigma2 * cov(a, b) * ctx.scale[static_cast<std::size_t>(a)] *
-                                     ctx.scale[static_cast<std::size_t>(b)];
-        }
-      }
-    }
+    problem.AddResidualBlock(MakeSegmentCost(u->n, &ctx, segments[s].begin, segments[s].end), l,
+                             u->x.data(), u->z0[s].data());
+    ordering->AddElementToGroup(u->z0[s].data(), 0);
+    *num_residuals += static_cast<std::size_t>(size);
   }
-  for (int c = 0; c < 7; ++c)
-    sigma[static_cast<std::size_t>(c)] = 1.0 / ctx.weight[static_cast<std::size_t>(c)];
+  ordering->AddElementToGroup(u->x.data(), 1);
+  ceres::Solver::Options so =
+      DefaultSolverOptions(options.output_error_iterations, options.threads);
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  so.linear_solver_ordering = ordering;
+  so.function_tolerance = 1e-10;
+  const CeresRunSummary summary = SolveProblem(
+      &problem, so,
+      pass == 1 ? "output-error pass 1 (" + std::to_string(segments.size()) +
+                      " segments, whitened by the noise estimate)"
+                : "output-error pass 2 (re-whitened, loss " + options.loss.ToString() + ")",
+      u->p + 7 * static_cast<int>(segments.size()));
+  if (pass == 2) {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::SPARSE_QR;
+    co.num_threads = std::max(1, options.threads);
+    *covariance_ok =
+        identification_internal::BlockCovariance(&problem, u->x.data(), u->p, co, covariance);
+  }
+  return summary;
+}
 
-  // Results.
-  const IdentifiedParameters<double> params =
-      WithFreeParameters(ctx.fixed, ctx.free, ctx.scale, x.data());
-  result->estimate = params;
-  result->correlation = Eigen::MatrixXd(p, p);
-  for (int a = 0; a < p; ++a) {
-    for (int b = 0; b < p; ++b) {
-      const double d = std::sqrt(result->covariance(a, a) * result->covariance(b, b));
-      result->correlation(a, b) = d > 0.0 ? result->covariance(a, b) / d : (a == b ? 1.0 : 0.0);
-    }
-  }
-  for (int b = 0; b < p; ++b) {
+// The refined estimates of the base parameters and the combinations they stand for.
+void RecordRefinedEstimates(const IdentifiedParameters<double>& params, const ShootingUnknowns& u,
+                            IdentificationResult* result) {
+  for (int b = 0; b < u.p; ++b) {
     ParameterEstimate& e =
         result
             ->parameters[static_cast<std::size_t>(result->identified[static_cast<std::size_t>(b)])];
     e.estimate = IdentificationParameterValue(params, e.index);
     e.std = std::sqrt(std::max(0.0, result->covariance(b, b)));
-    e.at_bound =
-        x[static_cast<std::size_t>(b)] <= lower[static_cast<std::size_t>(b)] * (1.0 + 1e-9) + 1e-15;
+    e.at_bound = u.x[static_cast<std::size_t>(b)] <=
+                 u.lower[static_cast<std::size_t>(b)] * (1.0 + 1e-9) + 1e-15;
   }
   for (IdentifiedCombination& c : result->combinations) {
     c.value = 0.0;
@@ -313,8 +280,13 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
       if (e.index == c.terms.front().index) c.std = e.std;
     }
   }
+}
 
-  // Output fit per channel.
+// Residual statistics per measured channel of the simulated segments at `params`.
+std::vector<CoordinateFit> OutputFit(const OutputContext& ctx,
+                                     const IdentifiedParameters<double>& params,
+                                     const std::vector<Segment>& segments,
+                                     const std::vector<std::array<double, 7>>& z0) {
   static const char* kNames[7] = {"phi", "theta1", "theta2", "v_wl", "v_wr", "v_j1", "v_j2"};
   static const char* kUnits[7] = {"rad", "rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s"};
   std::array<std::vector<double>, 7> res, meas;
@@ -330,40 +302,84 @@ void RefineByOutputError(const IdentificationLog& log, const IdentificationOptio
           Measured(ctx, segments[s].begin + k / 7)[static_cast<Eigen::Index>(k % 7)]);
     }
   }
-  result->output_fit.clear();
-  for (int c = 0; c < 7; ++c) {
-    const auto& rv = res[static_cast<std::size_t>(c)];
-    const auto& mv = meas[static_cast<std::size_t>(c)];
-    CoordinateFit f;
-    f.name = kNames[c];
-    f.unit = kUnits[c];
-    f.count = rv.size();
-    double sum = 0, ss = 0, mean_m = 0;
-    for (std::size_t k = 0; k < rv.size(); ++k) {
-      sum += rv[k];
-      ss += rv[k] * rv[k];
-      mean_m += mv[k];
-      f.max_abs = std::max(f.max_abs, std::abs(rv[k]));
-    }
-    const double cnt = static_cast<double>(std::max<std::size_t>(1, rv.size()));
-    f.mean = sum / cnt;
-    f.rms = std::sqrt(ss / cnt);
-    mean_m /= cnt;
-    double tot = 0, var = 0, lag = 0;
-    for (std::size_t k = 0; k < rv.size(); ++k) {
-      tot += (mv[k] - mean_m) * (mv[k] - mean_m);
-      var += (rv[k] - f.mean) * (rv[k] - f.mean);
-      if (k > 0) lag += (rv[k] - f.mean) * (rv[k - 1] - f.mean);
-    }
-    f.r2 = tot > 0 ? 1.0 - ss / tot : kNaN;
-    f.lag1_autocorrelation = var > 0 ? lag / var : 0.0;
-    f.whitening_std = sigma[static_cast<std::size_t>(c)];
-    result->output_fit.push_back(f);
+  std::vector<CoordinateFit> fit;
+  for (std::size_t c = 0; c < 7; ++c) {
+    fit.push_back(SummarizeResiduals(kNames[c], kUnits[c], res[c], meas[c], 1.0 / ctx.weight[c]));
   }
+  return fit;
+}
+
+// The starting point: x at the equation-error estimate, z0 at the measured state.
+ShootingUnknowns StartingPoint(const OutputContext& ctx, const std::vector<Segment>& segments,
+                               const IdentifiedParameters<double>& estimate,
+                               std::vector<double> lower) {
+  ShootingUnknowns u;
+  u.p = static_cast<int>(ctx.free.size());
+  u.n = PaddedSize(u.p);
+  u.lower = std::move(lower);
+  u.x.assign(static_cast<std::size_t>(u.n), 0.0);
+  for (std::size_t i = 0; i < ctx.free.size(); ++i) {
+    u.x[i] = IdentificationParameterValue(estimate, ctx.free[i]) / ctx.scale[i];
+  }
+  u.z0.resize(segments.size());
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const ReducedState<double> z = Measured(ctx, segments[s].begin);
+    for (int c = 0; c < 7; ++c) u.z0[s][static_cast<std::size_t>(c)] = z[c];
+  }
+  return u;
+}
+
+}  // namespace
+
+void RefineByOutputError(const IdentificationLog& log, const IdentificationOptions& options,
+                         IdentificationResult* result) {
+  const std::vector<Segment> segments = CutSegments(log, options.segment_duration);
+  if (segments.empty()) {
+    throw InputError(log.source + ": too few samples for output error (segments of " +
+                     FormatNumber(options.segment_duration) + " s)");
+  }
+  result->output_error_segments = segments.size();
+  bool unwrapped = false;
+  const std::vector<Vec5<double>> q = UnwrappedConfigurations(log, &unwrapped);
+  std::vector<double> lower;
+  OutputContext ctx = MakeOutputContext(log, q, options, *result, &lower);
+  // Channel scales: the measurement-noise estimate, floored at 1e-6 of the channel's spread.
+  const std::array<double, 7> spread = ChannelSpread(ctx);
+  for (std::size_t c = 0; c < 7; ++c) {
+    ctx.weight[c] = 1.0 / std::max(result->equations.noise_std[c], 1e-6 * spread[c]);
+  }
+  ShootingUnknowns u = StartingPoint(ctx, segments, result->estimate, std::move(lower));
+  Eigen::MatrixXd unscaled;
+  bool covariance_ok = false;
+  std::size_t num_residuals = 0;
+  result->ceres.push_back(
+      SolveShootingPass(1, ctx, segments, options, &u, &unscaled, &covariance_ok, &num_residuals));
+  RewhitenByResiduals(segments, u.x, u.z0, spread, &ctx);
+  result->ceres.push_back(
+      SolveShootingPass(2, ctx, segments, options, &u, &unscaled, &covariance_ok, &num_residuals));
+  const double sigma2 = 2.0 * result->ceres.back().final_cost /
+                        std::max(1.0, static_cast<double>(num_residuals) - u.p -
+                                          7.0 * static_cast<double>(segments.size()));
+  if (!covariance_ok) {
+    result->warnings.push_back(
+        "output error: ceres::Covariance (SPARSE_QR) failed (rank-deficient problem); "
+        "standard deviations unavailable");
+  }
+  const ParameterCovariance cov = ScaleCovariance(unscaled, sigma2, ctx.scale);
+  result->residual_variance_factor = sigma2;
+  result->covariance = cov.covariance;
+  result->correlation = cov.correlation;
+
+  const IdentifiedParameters<double> params =
+      WithFreeParameters(ctx.fixed, ctx.free, ctx.scale, u.x.data());
+  result->estimate = params;
+  RecordRefinedEstimates(params, u, result);
+  result->output_fit = OutputFit(ctx, params, segments, u.z0);
   // Torque fit at the refined estimate (same whitening as the equation-error pass 2).
   std::array<double, 7> ee_sigma{};
   for (std::size_t i = 0; i < result->fit.size(); ++i) ee_sigma[i] = result->fit[i].whitening_std;
-  ComputeEquationFit(options, ee_sigma, result);
+  result->fit = EquationFit(result->equations.data, result->estimate, result->kinematics, ee_sigma,
+                            &result->predicted_torque);
 }
 
-}  // namespace adrc::identification_internal
+}  // namespace adrc
