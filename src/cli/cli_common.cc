@@ -26,25 +26,24 @@ ControllerKind ParseControllerOrThrow(const std::string& name, const std::string
 
 Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller,
                             const std::optional<std::string>& gains) {
-  Scenario s = LoadScenarioFile(path);
+  Scenario s = LoadScenarioFile(path);  // validated
   std::optional<ControllerKind> kind;
   if (controller) kind = ParseControllerOrThrow(*controller, "--controller");
   if (gains) {
-    ApplyGainSet(LoadGainSetFile(*gains), kind, &s);
+    ApplyGainSet(LoadGainSetFile(*gains), kind, &s);  // checks the new controller
   } else if (kind) {
     s.controller.kind = *kind;
-  }
-  if (const std::string err = ValidateScenario(s); !err.empty()) {
-    throw InputError(path + ": " + err);
+    if (const std::string err = ValidateScenarioController(s); !err.empty()) {
+      throw InputError(path + ": " + err);
+    }
   }
   return s;
 }
 
 void ApplyModelFile(const std::string& path, Scenario* scenario) {
+  // LoadModelFile validates the model (ValidateModelParameters), and nothing else in a
+  // scenario depends on the nominal model: the scenario stays valid.
   scenario->nominal = LoadModelFile(path);
-  if (const std::string err = ValidateScenario(*scenario); !err.empty()) {
-    throw InputError(path + " as the nominal model of \"" + scenario->name + "\": " + err);
-  }
 }
 
 CLI::Validator SeedValidator() {

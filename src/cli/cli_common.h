@@ -14,12 +14,14 @@ namespace adrc::cli {
 
 /// Loads and validates a scenario file; `controller` (if given) replaces its controller kind,
 /// `gains` (a gain-set file, if given) its whole controller configuration (refused when made for
-/// another controller than `controller`). Throws InputError.
+/// another controller than `controller`). The scenario is validated once, by its loader; a
+/// replaced controller is checked against it (ValidateScenarioController). Throws InputError.
 Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller,
                             const std::optional<std::string>& gains = std::nullopt);
 
 /// Replaces the controller's nominal model (scenario.nominal) by a model file (an identified.json
-/// from `adrc identify`, or an adrc.model/1 file) and re-validates. Throws InputError.
+/// from `adrc identify`, or an adrc.model/1 file), which its reader validates; a valid scenario
+/// stays valid. Throws InputError.
 void ApplyModelFile(const std::string& path, Scenario* scenario);
 
 /// Validator for seed options (std::uint64_t): refuses a minus sign, which the conversion would

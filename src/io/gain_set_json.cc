@@ -51,7 +51,8 @@ void ApplyGainSet(const GainSet& gains, std::optional<ControllerKind> requested,
         ", not for the requested controller \"" + std::string(ControllerName(*requested)) + "\"");
   }
   scenario->controller = gains.controller;
-  if (const std::string err = ValidateScenario(*scenario); !err.empty()) {
+  // The rest of the scenario was validated by its loader; only the new controller is checked.
+  if (const std::string err = ValidateScenarioController(*scenario); !err.empty()) {
     throw InputError(gains.source + " applied to scenario \"" + scenario->name + "\": " + err);
   }
 }

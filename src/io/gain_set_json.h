@@ -35,8 +35,10 @@ GainSet LoadGainSetFile(const std::string& path);
 nlohmann::json GainSetToJson(const GainSet& gains);
 
 /// Replaces scenario->controller by the gain set's. If `requested` is given (a --controller
-/// flag) and differs from the gain set's controller, throws InputError naming both. Re-validates
-/// the scenario (the sample time must suit the plant step).
+/// flag) and differs from the gain set's controller, throws InputError naming both. `scenario`
+/// must be valid (as its loader returns it); the new controller is checked against it with
+/// ValidateScenarioController (e.g. the sample time must suit the plant step), so that the
+/// scenario stays valid without being validated again.
 void ApplyGainSet(const GainSet& gains, std::optional<ControllerKind> requested,
                   Scenario* scenario);
 

@@ -68,6 +68,12 @@ struct Scenario {
 /// control period a multiple of the plant step, hold interval a multiple of the plant step, ….
 std::string ValidateScenario(const Scenario& scenario);
 
+/// The checks of ValidateScenario that involve the controller (its configuration, its sample
+/// time against the plant step and the duration), in the same order and words: for a scenario
+/// that passed ValidateScenario and then got another controller, this returns exactly what
+/// ValidateScenario would, without re-checking the rest (the trajectory's reach, …).
+std::string ValidateScenarioController(const Scenario& scenario);
+
 /// The paper's scenario as the struct defaults give it (same as scenarios/paper.json).
 Scenario PaperScenario();
 
