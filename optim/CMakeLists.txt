@@ -5,6 +5,7 @@ adrc_layer(optim
   SOURCES
     tuner/gain_tuner.cc
     tuner/search_space.cc
+    tuner/tune_job.cc
     tuner/tuning_objective.cc
     identification/differentiator.cc
     identification/excitation.cc
@@ -15,6 +16,7 @@ adrc_layer(optim
   HEADERS
     tuner/gain_tuner.h
     tuner/search_space.h
+    tuner/tune_job.h
     tuner/tuning_objective.h
     identification/ceres_support.h
     identification/differentiator.h

@@ -15,11 +15,15 @@ add_executable(adrc_tests
   control/fuzzy_gain_scheduler_test.cc
   io/json_schema_test.cc
   io/scenario_json_test.cc
+  io/tune_job_json_test.cc
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
   optim/gain_tuner_test.cc
   optim/identification_bad_input_test.cc
   optim/identification_test.cc
+  optim/search_space_test.cc
+  optim/tune_job_test.cc
+  optim/tuning_objective_test.cc
   plot/gnuplot_figures_test.cc
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc

@@ -77,6 +77,12 @@ const Entry* Find(std::string_view name) {
   return nullptr;
 }
 
+// "dimensions[k]", k the index of the space file's entry when known.
+std::string DimensionPath(const SearchSpace& space, std::size_t d) {
+  const int entry = space.dimensions[d].entry;
+  return "dimensions[" + std::to_string(entry >= 0 ? static_cast<std::size_t>(entry) : d) + "]";
+}
+
 }  // namespace
 
 const std::vector<TunableParameter>& TunableParameters() {
@@ -172,7 +178,7 @@ std::string ValidateSearchSpace(const SearchSpace& space) {
   if (space.dimensions.empty()) return "dimensions: empty; give at least one parameter";
   for (std::size_t d = 0; d < space.dimensions.size(); ++d) {
     const SearchDimension& dim = space.dimensions[d];
-    const std::string at = "dimensions[" + std::to_string(d) + "]";
+    const std::string at = DimensionPath(space, d);
     if (Find(dim.parameter) == nullptr) {
       std::vector<std::string> names;
       std::string all;
@@ -213,8 +219,8 @@ std::string ValidateSearchSpace(const SearchSpace& space) {
       const SearchDimension& other = space.dimensions[e];
       if (other.parameter == dim.parameter &&
           (other.channel == dim.channel || other.channel < 0 || dim.channel < 0)) {
-        return at + ".parameter = \"" + dim.parameter + "\": overlaps dimensions[" +
-               std::to_string(e) + "] (" + other.Label() + ")";
+        return at + ".parameter = \"" + dim.parameter + "\": overlaps " + DimensionPath(space, e) +
+               " (" + other.Label() + ")";
       }
     }
   }
@@ -228,7 +234,7 @@ std::string ValidateSearchSpaceStart(const SearchSpace& space, const ControllerC
     double value = 0.0;
     GetGain(base, dim.parameter, std::max(0, dim.channel), &value);
     if (!(value >= dim.lower && value <= dim.upper)) {
-      return "dimensions[" + std::to_string(d) + "] (" + dim.Label() +
+      return DimensionPath(space, d) + " (" + dim.Label() +
              "): the start value from the scenario's gains, " + FormatNumber(value) +
              ", is outside the bounds [" + FormatNumber(dim.lower) + ", " +
              FormatNumber(dim.upper) + "]; widen the bounds or give \"start\"";

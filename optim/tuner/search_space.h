@@ -44,6 +44,10 @@ struct SearchDimension {
   double upper = 1.0;
   bool log_scale = false;
   std::optional<double> start;  ///< default: the base configuration's value (channel 0 if shared)
+  /// The index of the space file's entry this dimension comes from (an entry with "channels"
+  /// gives several dimensions), so that messages name the file's JSON path; −1: the index of
+  /// the dimension itself.
+  int entry = -1;
 
   /// "adrc.feedback.b1" or "adrc.feedback.b1[y_a]".
   std::string Label() const;
@@ -64,7 +68,8 @@ struct SearchSpace {
 };
 
 /// Empty when valid, otherwise a message naming the first bad field as a path relative to the
-/// space ("dimensions[3].lower = 5: must be < upper = 2"): unknown parameter (with a "did you
+/// space ("dimensions[3].lower = 5: must be < upper = 2", the index being the dimension's
+/// `entry` if set): unknown parameter (with a "did you
 /// mean"), a parameter the controller does not use, duplicates, lower ≥ upper, log scale with
 /// lower ≤ 0, a start outside the bounds, non-finite values, an empty space.
 std::string ValidateSearchSpace(const SearchSpace& space);

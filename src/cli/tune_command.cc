@@ -6,22 +6,19 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <sstream>
 
-#include "optim/tuner/gain_tuner.h"
+#include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
-#include "src/io/gain_set_json.h"
-#include "src/io/identification_json.h"
-#include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/run_result_json.h"
-#include "src/io/scenario_json.h"
 #include "src/io/search_space_json.h"
-#include "src/plot/gnuplot_figures.h"
+#include "src/io/tune_job_json.h"
+#include "src/io/tune_outputs.h"
 
 namespace adrc::cli {
 
@@ -71,92 +68,6 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
 
 namespace {
 
-// Everything that defines a job, resolved (so --resume needs no other file).
-struct TuneJob {
-  nlohmann::json scenario_json;  // ScenarioToJson of the base scenario (controller = start gains)
-  std::string scenario_file;
-  nlohmann::json space_json;
-  std::string space_file;
-  std::string gains_file;
-  TunerOptions tuner;
-  ObjectiveOptions objective;
-  PerturbationSpec perturbation;
-  int train_seeds = 8;
-  int validate_seeds = 16;
-  std::uint64_t seed = 1;
-};
-
-constexpr std::uint64_t kValidationSeedOffset = 1000000;  // validation seeds: seed + 1e6 + i
-
-nlohmann::json JobToJson(const TuneJob& j) {
-  return {{"schema", "adrc.tune-job/1"},
-          {"scenario_file", j.scenario_file},
-          {"scenario", j.scenario_json},
-          {"space_file", j.space_file},
-          {"space", j.space_json},
-          {"gains_file", j.gains_file},
-          {"global_algorithm", j.tuner.global_algorithm},
-          {"local_algorithm", j.tuner.local_algorithm},
-          {"budget", j.tuner.budget},
-          {"global_fraction", j.tuner.global_fraction},
-          {"time_limit", j.tuner.time_limit},
-          {"nlopt_seed", j.tuner.seed},
-          {"objective", ObjectiveKindString(j.objective)},
-          {"weights", {j.objective.weight_end_effector, j.objective.weight_platform}},
-          {"diverged_penalty", j.objective.diverged_penalty},
-          {"peak_torque_limit", std::isfinite(j.objective.peak_torque_limit)
-                                    ? nlohmann::json(j.objective.peak_torque_limit)
-                                    : nlohmann::json(nullptr)},
-          {"perturbation",
-           j.perturbation.empty() ? std::string("none") : PerturbationSpecToText(j.perturbation)},
-          {"sampling", "lhs"},
-          {"train_seeds", j.train_seeds},
-          {"validate_seeds", j.validate_seeds},
-          {"seed", j.seed},
-          {"validation_seed", j.seed + kValidationSeedOffset}};
-}
-
-TuneJob JobFromJson(const nlohmann::json& j, const std::string& source) {
-  TuneJob job;
-  try {
-    if (j.at("schema") != "adrc.tune-job/1") throw InputError(source + ": not a tune job file");
-    job.scenario_file = j.at("scenario_file");
-    job.scenario_json = j.at("scenario");
-    job.space_file = j.at("space_file");
-    job.space_json = j.at("space");
-    job.gains_file = j.at("gains_file");
-    job.tuner.global_algorithm = j.at("global_algorithm");
-    job.tuner.local_algorithm = j.at("local_algorithm");
-    job.tuner.budget = j.at("budget");
-    job.tuner.global_fraction = j.at("global_fraction");
-    job.tuner.time_limit = j.at("time_limit");
-    job.tuner.seed = j.at("nlopt_seed");
-    if (const std::string e = ParseObjectiveKind(j.at("objective"), &job.objective); !e.empty())
-      throw InputError(source + ": " + e);
-    job.objective.weight_end_effector = j.at("weights").at(0);
-    job.objective.weight_platform = j.at("weights").at(1);
-    job.objective.diverged_penalty = j.at("diverged_penalty");
-    if (!j.at("peak_torque_limit").is_null())
-      job.objective.peak_torque_limit = j.at("peak_torque_limit");
-    const std::string p = j.at("perturbation");
-    if (p != "none") job.perturbation = ParsePerturbationText(p, source + ": perturbation");
-    job.train_seeds = j.at("train_seeds");
-    job.validate_seeds = j.at("validate_seeds");
-    job.seed = j.at("seed");
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(source + ": not a valid tune job file (" + e.what() + ")");
-  }
-  return job;
-}
-
-nlohmann::json RecordToJson(const TuningRecord& r) {
-  return {{"stage", r.stage},
-          {"x", r.x},
-          {"objective", r.objective},
-          {"diverged", r.diverged},
-          {"wall_time", r.wall_time}};
-}
-
 std::string FormatDuration(double s) {
   char buf[32];
   if (s < 60) {
@@ -181,285 +92,196 @@ std::pair<double, double> ParseWeights(const std::string& text) {
   return {a, c};
 }
 
-}  // namespace
+void ThrowIfError(const std::string& error) {
+  if (!error.empty()) throw InputError(error);
+}
 
-int RunTune(const TuneOptions& o) {
-  TuneJob job;
-  std::filesystem::path out(o.resume ? *o.resume : o.out);
-  std::vector<TuningRecord> replay;
-  if (o.resume) {
-    // The job is DIR/job.json; options that would change it are refused, not ignored.
-    for (const std::string& name : o.given) {
-      if (name == "--resume" || name == "--threads" || name == "--checkpoint-every") continue;
-      throw InputError("--resume continues the job as " + (out / "job.json").string() +
-                       " defines it; drop " + (name.rfind("-", 0) == 0 ? name : "SCENARIO") +
-                       " (only --threads and --checkpoint-every may be given; for another job, "
-                       "start a new one with --out)");
-    }
-    const std::string job_path = (out / "job.json").string();
-    job = JobFromJson(ParseJsonStrict(ReadTextFile(job_path, "tune job file"), job_path), job_path);
-    const std::string ck_path = (out / "checkpoint.json").string();
-    if (std::filesystem::exists(ck_path)) {
-      const nlohmann::json ck = ParseJsonStrict(ReadTextFile(ck_path, "checkpoint"), ck_path);
-      if (ck.value("job", nlohmann::json()) != JobToJson(job)) {
-        throw InputError(ck_path + ": the checkpoint belongs to another job than " + job_path);
-      }
-      for (const auto& r : ck.at("history")) {
-        TuningRecord rec;
-        rec.stage = r.at("stage");
-        rec.x = r.at("x").get<std::vector<double>>();
-        rec.objective = r.at("objective");
-        rec.diverged = r.at("diverged");
-        replay.push_back(rec);
-      }
-    }
-  } else {
-    if (o.scenario.empty()) throw InputError("tune: give a SCENARIO file (or --resume DIR)");
-    if (!o.force && std::filesystem::exists(out / "job.json")) {
-      throw InputError("--out " + o.out +
-                       " already holds a tune job (job.json): continue it with "
-                       "--resume " +
-                       o.out + ", choose another --out, or pass --force to replace it");
-    }
-    if (!o.controller)
-      throw InputError("tune: --controller is required (fuzzy-adrc, adrc, ladrc, ctc-pd)");
-    const ControllerKind kind = ParseControllerOrThrow(*o.controller, "--controller");
-    Scenario scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
-    if (o.model) ApplyModelFile(*o.model, &scenario);
-    job.scenario_file = o.scenario;
-    job.scenario_json = ScenarioToJson(scenario);
-    job.gains_file = o.gains.value_or("");
-    job.space_file = o.space.value_or(DefaultSearchSpacePath(kind));
-    const SearchSpace space = LoadSearchSpaceFile(job.space_file);
-    if (space.controller != kind) {
-      throw InputError(
-          job.space_file + ": $.controller = \"" + std::string(ControllerName(space.controller)) +
-          "\": this search space is for another controller than --controller " + *o.controller);
-    }
-    if (const std::string e = ValidateSearchSpaceStart(space, scenario.controller); !e.empty()) {
-      throw InputError(job.space_file + ": $." + e);
-    }
-    job.space_json = SearchSpaceToJson(space);
-    const auto comma = o.algorithm.find(',');
-    job.tuner.global_algorithm = o.algorithm.substr(0, comma);
-    job.tuner.local_algorithm = comma == std::string::npos ? "none" : o.algorithm.substr(comma + 1);
-    job.tuner.budget = o.budget;
-    job.tuner.time_limit = o.time_limit;
-    job.tuner.seed = o.seed;
-    if (const std::string e = ValidateTunerOptions(job.tuner); !e.empty()) throw InputError(e);
-    if (const std::string e = ParseObjectiveKind(o.objective, &job.objective); !e.empty())
-      throw InputError(e);
-    std::tie(job.objective.weight_end_effector, job.objective.weight_platform) =
-        ParseWeights(o.weights);
-    if (o.peak_torque) job.objective.peak_torque_limit = *o.peak_torque;
-    if (const std::string e = ValidateObjectiveOptions(job.objective); !e.empty())
-      throw InputError(e);
-    if (o.perturb != "none") job.perturbation = ParsePerturbationText(o.perturb);
-    if (const std::string e = ValidatePerturbationForScenario(job.perturbation, scenario);
-        !e.empty())
-      throw InputError("--perturb: " + e);
-    if (o.train_seeds < 1 || o.train_seeds > 100000)
-      throw InputError("--train-seeds = " + std::to_string(o.train_seeds) +
-                       ": must be in [1, 100000]");
-    if (o.validate_seeds < 1 || o.validate_seeds > 100000)
-      throw InputError("--validate-seeds = " + std::to_string(o.validate_seeds) +
-                       ": must be in [1, 100000]");
-    job.train_seeds = o.train_seeds;
-    job.validate_seeds = o.validate_seeds;
-    job.seed = o.seed;
+// --algorithm GLOBAL[,LOCAL], --budget, --time-limit, --seed.
+TunerOptions TunerFromOptions(const TuneOptions& o) {
+  TunerOptions t;
+  const auto comma = o.algorithm.find(',');
+  t.global_algorithm = o.algorithm.substr(0, comma);
+  t.local_algorithm = comma == std::string::npos ? "none" : o.algorithm.substr(comma + 1);
+  t.budget = o.budget;
+  t.time_limit = o.time_limit;
+  t.seed = o.seed;
+  return t;
+}
+
+// --objective, --weights, --peak-torque.
+ObjectiveOptions ObjectiveFromOptions(const TuneOptions& o) {
+  ObjectiveOptions objective;
+  ThrowIfError(ParseObjectiveKind(o.objective, &objective));
+  std::tie(objective.weight_end_effector, objective.weight_platform) = ParseWeights(o.weights);
+  if (o.peak_torque) objective.peak_torque_limit = *o.peak_torque;
+  return objective;
+}
+
+// A new job from the command line, validated.
+TuneJob NewJob(const TuneOptions& o, const std::filesystem::path& out) {
+  if (o.scenario.empty()) throw InputError("tune: give a SCENARIO file (or --resume DIR)");
+  if (!o.force && std::filesystem::exists(out / "job.json")) {
+    throw InputError("--out " + o.out +
+                     " already holds a tune job (job.json): continue it with "
+                     "--resume " +
+                     o.out + ", choose another --out, or pass --force to replace it");
   }
-  if (o.threads < 0)
-    throw InputError("--threads = " + std::to_string(o.threads) +
-                     ": must be >= 1 (or 0 = all cores)");
-  if (o.checkpoint_every < 1)
-    throw InputError("--checkpoint-every = " + std::to_string(o.checkpoint_every) +
-                     ": must be >= 1");
+  if (!o.controller)
+    throw InputError("tune: --controller is required (fuzzy-adrc, adrc, ladrc, ctc-pd)");
+  const ControllerKind kind = ParseControllerOrThrow(*o.controller, "--controller");
+  TuneJob job;
+  job.scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
+  if (o.model) ApplyModelFile(*o.model, &job.scenario);
+  job.scenario_file = o.scenario;
+  job.gains_file = o.gains.value_or("");
+  job.model_file = o.model.value_or("");
+  job.space_file = o.space.value_or(DefaultSearchSpacePath(kind));
+  job.space = LoadSearchSpaceFile(job.space_file);
+  job.tuner = TunerFromOptions(o);
+  job.objective = ObjectiveFromOptions(o);
+  if (o.perturb != "none") job.perturbation = ParsePerturbationText(o.perturb);
+  job.train_seeds = o.train_seeds;
+  job.validate_seeds = o.validate_seeds;
+  job.seed = o.seed;
+  ThrowIfError(job.Validate());
+  return job;
+}
 
-  const Scenario base = ScenarioFromJson(job.scenario_json, "", job.scenario_file);
-  const SearchSpace space = SearchSpaceFromJson(job.space_json, job.space_file);
-  const nlohmann::json job_json = JobToJson(job);
-  if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
+// The job of DIR/job.json and the history of DIR/checkpoint.json (if any) to replay.
+TuneJob ResumedJob(const TuneOptions& o, const std::filesystem::path& out,
+                   std::vector<TuningRecord>* replay) {
+  // The job is DIR/job.json; options that would change it are refused, not ignored.
+  for (const std::string& name : o.given) {
+    if (name == "--resume" || name == "--threads" || name == "--checkpoint-every") continue;
+    throw InputError("--resume continues the job as " + (out / "job.json").string() +
+                     " defines it; drop " + (name.rfind("-", 0) == 0 ? name : "SCENARIO") +
+                     " (only --threads and --checkpoint-every may be given; for another job, "
+                     "start a new one with --out)");
+  }
+  const std::string job_path = (out / "job.json").string();
+  TuneJob job = LoadTuneJobFile(job_path);
+  const std::string ck_path = (out / "checkpoint.json").string();
+  if (std::filesystem::exists(ck_path))
+    *replay = LoadTuneCheckpointFile(ck_path, TuneJobToJson(job), job_path);
+  if (const std::string e = job.Validate(); !e.empty()) throw InputError(job_path + ": " + e);
+  return job;
+}
 
-  BatchRunner runner(o.threads);
-  const auto train_runs = SamplePerturbations(job.perturbation, base.plant, job.train_seeds,
-                                              job.seed, SamplingMethod::kLhs);
-  const auto validation_runs =
-      SamplePerturbations(job.perturbation, base.plant, job.validate_seeds,
-                          job.seed + kValidationSeedOffset, SamplingMethod::kLhs);
-  const TuningObjective train(base, space, train_runs, job.objective, runner);
-  const TuningObjective validation(base, space, validation_runs, job.objective, runner);
+// The progress line on stderr: rewritten in place on a terminal (5 a second), else a line
+// every 10 s; always after the last evaluation of the budget.
+class ProgressLine {
+ public:
+  explicit ProgressLine(int budget)
+      : budget_(budget), tty_(isatty(2) != 0), t0_(std::chrono::steady_clock::now()) {}
 
-  const volatile bool* stop = InstallInterruptHandler();
-  GainTuner tuner(train, job.tuner);
-  tuner.SetStopFlag(stop);
-  tuner.SetReplayHistory(replay);
-  const bool tty = isatty(2) != 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  double last_print = -1e9;
-  double best = std::numeric_limits<double>::infinity(), first = 0.0;
-  auto write_checkpoint = [&](const std::vector<TuningRecord>& history) {
-    nlohmann::json h = nlohmann::json::array();
-    for (const TuningRecord& r : history) h.push_back(RecordToJson(r));
-    WriteFileAtomically(
-        out / "checkpoint.json",
-        DumpJson({{"schema", "adrc.tune-checkpoint/1"}, {"job", job_json}, {"history", h}}));
-  };
-  int new_evals = 0;
-  tuner.SetObserver([&](const TuningRecord& /*latest*/, const std::vector<TuningRecord>& history) {
-    first = history.front().objective;  // also after a resume, whose replay is not observed
-    for (const TuningRecord& h : history) best = std::min(best, h.objective);
-    ++new_evals;
-    if (static_cast<int>(history.size()) % o.checkpoint_every == 0) write_checkpoint(history);
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (el - last_print < (tty ? 0.2 : 10.0) &&
-        static_cast<int>(history.size()) != job.tuner.budget)
-      return;
-    last_print = el;
-    const double rate = new_evals / std::max(el, 1e-9);
-    const int left = job.tuner.budget - static_cast<int>(history.size());
-    std::fprintf(stderr, "%stune: eval %zu/%d  best %.6g (%+.1f%% vs start)  %.1f eval/s  ETA %s%s",
-                 tty ? "\r" : "", history.size(), job.tuner.budget, best,
-                 first != 0 ? 100.0 * (best - first) / first : 0.0, rate,
-                 FormatDuration(left / std::max(rate, 1e-9)).c_str(), tty ? "   " : "\n");
+  void Update(const std::vector<TuningRecord>& history) {
+    first_ = history.front().objective;  // also after a resume, whose replay is not observed
+    for (const TuningRecord& h : history) best_ = std::min(best_, h.objective);
+    ++new_evals_;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const int n = static_cast<int>(history.size());
+    if (el - last_print_ < (tty_ ? 0.2 : 10.0) && n != budget_) return;
+    last_print_ = el;
+    const double rate = new_evals_ / std::max(el, 1e-9);
+    std::fprintf(stderr, "%stune: eval %d/%d  best %.6g (%+.1f%% vs start)  %.1f eval/s  ETA %s%s",
+                 tty_ ? "\r" : "", n, budget_, best_,
+                 first_ != 0 ? 100.0 * (best_ - first_) / first_ : 0.0, rate,
+                 FormatDuration((budget_ - n) / std::max(rate, 1e-9)).c_str(), tty_ ? "   " : "\n");
     std::fflush(stderr);
-  });
-  const ControllerConfig& start_config = base.controller;
-  const std::vector<double> x0 = space.StartPoint(start_config);
+  }
+  /// Ends a line rewritten in place.
+  void Finish() const {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  int budget_;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_;
+  double last_print_ = -1e9;
+  double best_ = std::numeric_limits<double>::infinity(), first_ = 0.0;
+  int new_evals_ = 0;
+};
+
+void PrintStart(const TuneJob& job, std::size_t replayed) {
+  const bool local = job.tuner.local_algorithm != "none";
   std::fprintf(
       stderr, "tune: %s on %s, %d dimensions, %d training runs (%s), budget %d, %s%s%s\n",
-      std::string(ControllerName(space.controller)).c_str(), base.name.c_str(), space.size(),
-      job.train_seeds,
+      std::string(ControllerName(job.space.controller)).c_str(), job.scenario.name.c_str(),
+      job.space.size(), job.train_seeds,
       job.perturbation.empty() ? "nominal plant" : PerturbationSpecToText(job.perturbation).c_str(),
-      job.tuner.budget, job.tuner.global_algorithm.c_str(),
-      job.tuner.local_algorithm == "none" ? "" : " then ",
-      job.tuner.local_algorithm == "none" ? "" : job.tuner.local_algorithm.c_str());
-  if (!replay.empty())
-    std::fprintf(stderr, "tune: resuming, replaying %zu evaluations\n", replay.size());
-  const TuningSummary summary = tuner.Run(x0);
-  if (tty) std::fprintf(stderr, "\n");
-  write_checkpoint(tuner.history());
-  const bool interrupted = summary.termination == TuningTermination::kInterrupted;
+      job.tuner.budget, job.tuner.global_algorithm.c_str(), local ? " then " : "",
+      local ? job.tuner.local_algorithm.c_str() : "");
+  if (replayed > 0) std::fprintf(stderr, "tune: resuming, replaying %zu evaluations\n", replayed);
+}
 
-  // Held-out validation of the start and the best gains (skipped when interrupted).
-  const ControllerConfig best_config = space.Apply(start_config, summary.best_x);
-  TuningObjective::Evaluation val_start, val_best;
-  if (!interrupted) {
-    val_start = validation.EvaluateConfig(space.Apply(start_config, x0));
-    val_best = validation.EvaluateConfig(best_config);
+void PrintValidation(const TuneValidation& v, int runs) {
+  const TuningObjective::Evaluation &a = v.start, &b = v.best;
+  std::printf("  validation objective %.6g -> %.6g (%+.1f%%) on %d held-out runs\n", a.objective,
+              b.objective, 100.0 * (b.objective / a.objective - 1.0), runs);
+  if (b.itae != b.objective || a.itae != a.objective) {
+    std::printf("  validation ITAE      %.6g -> %.6g (%+.1f%%) without the constraint penalties\n",
+                a.itae, b.itae, 100.0 * (b.itae / a.itae - 1.0));
   }
+  std::printf("  validation peak torque %.4g -> %.4g N·m (largest over the held-out runs)\n",
+              a.peak_torque, b.peak_torque);
+}
 
-  // history.csv: every evaluation with its gains.
-  {
-    std::ostringstream csv;
-    csv << "evaluation,stage,objective,best_so_far,diverged_runs,wall_time";
-    for (const SearchDimension& d : space.dimensions) csv << "," << d.Label();
-    csv << "\n";
-    double b = std::numeric_limits<double>::infinity();
-    csv.precision(17);
-    for (std::size_t i = 0; i < tuner.history().size(); ++i) {
-      const TuningRecord& r = tuner.history()[i];
-      b = std::min(b, r.objective);
-      csv << i << "," << r.stage << "," << r.objective << "," << b << "," << r.diverged << ","
-          << r.wall_time;
-      for (int d = 0; d < space.size(); ++d)
-        csv << "," << space.ToValue(d, r.x[static_cast<std::size_t>(d)]);
-      csv << "\n";
-    }
-    WriteFileAtomically(out / "history.csv", csv.str());
-  }
-  nlohmann::json summary_json = {{"schema", "adrc.tune-summary/1"},
-                                 {"termination", TuningTerminationName(summary.termination)},
-                                 {"message", summary.message},
-                                 {"evaluations", summary.evaluations},
-                                 {"replayed_evaluations", summary.replayed_evaluations},
-                                 {"wall_time", summary.wall_time},
-                                 {"training",
-                                  {{"runs", job.train_seeds},
-                                   {"initial_objective", summary.initial_objective},
-                                   {"final_objective", summary.final_objective}}},
-                                 {"program", ProgramInfoJson()}};
-  if (!interrupted) {
-    summary_json["validation"] = {{"runs", job.validate_seeds},
-                                  {"seeds_from", job.seed + kValidationSeedOffset},
-                                  {"initial_objective", val_start.objective},
-                                  {"final_objective", val_best.objective},
-                                  {"initial_diverged", val_start.diverged},
-                                  {"final_diverged", val_best.diverged},
-                                  {"initial_itae", val_start.itae},
-                                  {"final_itae", val_best.itae},
-                                  {"initial_peak_torque", val_start.peak_torque},
-                                  {"final_peak_torque", val_best.peak_torque},
-                                  {"improvement", 1.0 - val_best.objective / val_start.objective}};
-  }
-  WriteFileAtomically(out / "summary.json", DumpJson(summary_json));
-
-  GainSet gains;
-  gains.controller = best_config;
-  gains.provenance = {{"tool", "adrc tune"},
-                      {"program", ProgramInfoJson()},
-                      {"job", job_json},
-                      {"scenario_hash", ScenarioHash(base)},
-                      {"summary", summary_json}};
-  gains.provenance["job"].erase("scenario");  // the hash identifies it; keep the file small
-  // The nominal model the gains were tuned with (an adrc.model/1 object): adrc export puts it
-  // into the deployment files unless told otherwise.
-  gains.provenance["nominal_model"] = {
-      {"schema", kModelSchema},
-      {"description",
-       "the nominal model " + std::string(ControllerName(space.controller)) + " was tuned with: " +
-           (o.model ? "model file " + *o.model : "nominal_model of " + job.scenario_file)},
-      {"model", ModelParamsToJson(base.nominal)}};
-  WriteFileAtomically(out / "gains.json", DumpJson(GainSetToJson(gains)));
-
-  try {
-    std::filesystem::create_directories(out / "figures");
-    PlotLines(
-        {{"best objective so far", (out / "history.csv").string(), "evaluation", "best_so_far", 1.0,
-          1.0, "lines"},
-         {"objective of each evaluation", (out / "history.csv").string(), "evaluation", "objective",
-          1.0, 1.0, "points pt 7 ps 0.3"}},
-        {"Convergence: " + std::string(ControllerName(space.controller)) + " on " + base.name,
-         "evaluation", "training objective (" + ObjectiveKindString(job.objective) + ") [m·s²]",
-         1000, 600, 100000, "below", true, "set logscale y"},
-        (out / "figures" / "convergence").string());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "warning: convergence figure not drawn: %s\n", e.what());
-  }
-
+void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesystem::path& out) {
+  const TuningSummary& s = r.summary;
   std::printf("%s: %s after %d evaluations (%s)\n",
-              std::string(ControllerName(space.controller)).c_str(),
-              std::string(TuningTerminationName(summary.termination)).c_str(), summary.evaluations,
-              FormatDuration(summary.wall_time).c_str());
-  std::printf("  %s\n", summary.message.c_str());
-  std::printf("  training objective   %.6g -> %.6g (%+.1f%%)\n", summary.initial_objective,
-              summary.final_objective,
-              100.0 * (summary.final_objective / summary.initial_objective - 1.0));
-  if (!interrupted) {
-    std::printf("  validation objective %.6g -> %.6g (%+.1f%%) on %d held-out runs\n",
-                val_start.objective, val_best.objective,
-                100.0 * (val_best.objective / val_start.objective - 1.0), job.validate_seeds);
-    if (val_best.itae != val_best.objective || val_start.itae != val_start.objective) {
-      std::printf(
-          "  validation ITAE      %.6g -> %.6g (%+.1f%%) without the constraint penalties\n",
-          val_start.itae, val_best.itae, 100.0 * (val_best.itae / val_start.itae - 1.0));
-    }
-    std::printf("  validation peak torque %.4g -> %.4g N·m (largest over the held-out runs)\n",
-                val_start.peak_torque, val_best.peak_torque);
+              std::string(ControllerName(job.space.controller)).c_str(),
+              std::string(TuningTerminationName(s.termination)).c_str(), s.evaluations,
+              FormatDuration(s.wall_time).c_str());
+  std::printf("  %s\n", s.message.c_str());
+  std::printf("  training objective   %.6g -> %.6g (%+.1f%%)\n", s.initial_objective,
+              s.final_objective, 100.0 * (s.final_objective / s.initial_objective - 1.0));
+  if (r.validation) {
+    PrintValidation(*r.validation, job.validate_seeds);
   } else {
     std::printf("  interrupted: best-so-far gains written; continue with: adrc tune --resume %s\n",
                 out.c_str());
   }
-  if (summary.final_objective >= job.objective.diverged_penalty) {
+  if (s.final_objective >= job.objective.diverged_penalty) {
     std::fprintf(stderr,
                  "warning: the best objective %.6g is a divergence penalty (diverged_penalty = "
                  "%g, docs/tuning.md): runs diverged for every gain set tried; check the "
                  "scenario (divergence_bound, initial state) and the search space\n",
-                 summary.final_objective, job.objective.diverged_penalty);
+                 s.final_objective, job.objective.diverged_penalty);
   }
   std::printf("wrote %s, %s, %s, %s\n", (out / "gains.json").c_str(),
               (out / "summary.json").c_str(), (out / "history.csv").c_str(),
               (out / "figures" / "convergence.png").c_str());
-  return interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+int RunTune(const TuneOptions& o) {
+  const std::filesystem::path out(o.resume ? *o.resume : o.out);
+  TuneRunOptions run;
+  const TuneJob job = o.resume ? ResumedJob(o, out, &run.replay) : NewJob(o, out);
+  run.threads = o.threads;
+  run.checkpoint_every = o.checkpoint_every;
+  ThrowIfError(run.Validate());
+  const nlohmann::json job_json = TuneJobToJson(job);
+  if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
+
+  run.stop = InstallInterruptHandler();
+  run.checkpoint = [&](const std::vector<TuningRecord>& history) {
+    WriteFileAtomically(out / "checkpoint.json", DumpJson(TuneCheckpointToJson(job_json, history)));
+  };
+  ProgressLine progress(job.tuner.budget);
+  run.progress = [&](const TuningRecord&, const std::vector<TuningRecord>& history) {
+    progress.Update(history);
+  };
+  PrintStart(job, run.replay.size());
+  const TuneJobResult result = RunTuneJob(job, run);
+  progress.Finish();
+
+  if (const std::string e = WriteTuneOutputs(out, job, result); !e.empty())
+    std::fprintf(stderr, "warning: convergence figure not drawn: %s\n", e.c_str());
+  PrintResult(job, result, out);
+  return result.interrupted() ? 130 : 0;
 }
 
 }  // namespace adrc::cli

@@ -15,6 +15,8 @@ adrc_layer(io
     scenario_json.cc
     search_space_json.cc
     trace_csv.cc
+    tune_job_json.cc
+    tune_outputs.cc
   HEADERS
     fuzzy_export.h
     gain_export.h
@@ -28,5 +30,7 @@ adrc_layer(io
     scenario_json.h
     search_space_json.h
     trace_csv.h
+    tune_job_json.h
+    tune_outputs.h
   LAYERS optim plot version_header
   LIBS nlohmann_json::nlohmann_json)

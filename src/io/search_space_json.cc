@@ -24,6 +24,7 @@ SearchSpace SearchSpaceFromJson(const nlohmann::json& j, const std::string& sour
   for (std::size_t i = 0; i < n; ++i) {
     JsonObjectReader d = dims.Element(i).Object();
     SearchDimension dim;
+    dim.entry = static_cast<int>(i);
     dim.parameter = d.Required("parameter", "a tunable parameter name").String();
     dim.lower = d.Required("lower").Number();
     dim.upper = d.Required("upper").Number();

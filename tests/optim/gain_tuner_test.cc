@@ -117,66 +117,6 @@ TEST(GainTuner, RejectsBadSettingsBeforeAnyWork) {
   EXPECT_NE(ValidateTunerOptions(o).find("--budget = 0"), std::string::npos);
 }
 
-SearchSpace SpaceFromText(const std::string& text) {
-  return SearchSpaceFromJson(nlohmann::json::parse(text), "space.json");
-}
-
-std::string SpaceError(const std::string& text) {
-  try {
-    SpaceFromText(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(SearchSpace, RejectsBadSpaceFilesNamingTheField) {
-  const std::string head = R"({"schema": "adrc.space/1", "controller": "adrc", "dimensions": [)";
-  EXPECT_NE(SpaceError(head + R"({"parameter": "adrc.eso.gama1", "lower": 1, "upper": 2}]})")
-                .find("did you mean \"adrc.eso.gamma1\""),
-            std::string::npos);
-  EXPECT_NE(SpaceError(head + R"({"parameter": "adrc.eso.gamma1", "lower": 5, "upper": 2}]})")
-                .find("dimensions[0].lower = 5: must be < upper = 2"),
-            std::string::npos);
-  EXPECT_NE(
-      SpaceError(head + R"({"parameter": "adrc.eso.gamma1", "lower": 1, "upper": 2, "start": 3}]})")
-          .find("dimensions[0].start = 3: outside the bounds [1, 2]"),
-      std::string::npos);
-  EXPECT_NE(SpaceError(head + R"({"parameter": "adrc.fuzzy.ke", "lower": 1, "upper": 2}]})")
-                .find("not a parameter of adrc"),
-            std::string::npos);
-  EXPECT_NE(SpaceError(head +
-                       R"({"parameter": "adrc.eso.gamma1", "lower": 0, "upper": 2, "log": true}]})")
-                .find("must be > 0 for a log-scale dimension"),
-            std::string::npos);
-  EXPECT_NE(SpaceError(R"({"schema": "adrc.space/2", "controller": "adrc", "dimensions": []})")
-                .find("unsupported schema"),
-            std::string::npos);
-}
-
-TEST(SearchSpace, MapsTheUnitCubeToTheBoundsAndBack) {
-  const SearchSpace space = SpaceFromText(
-      R"({"schema": "adrc.space/1", "controller": "adrc", "dimensions": [
-          {"parameter": "adrc.eso.gamma1", "lower": 10, "upper": 1000, "log": true},
-          {"parameter": "adrc.feedback.b1", "lower": 0, "upper": 50, "channels": "each"}]})");
-  ASSERT_EQ(space.size(), 5);
-  EXPECT_DOUBLE_EQ(space.ToValue(0, 0.5), 100.0);
-  EXPECT_DOUBLE_EQ(space.ToValue(1, 0.2), 10.0);
-  EXPECT_NEAR(space.ToUnit(0, 100.0), 0.5, 1e-15);
-  const ControllerConfig c = space.Apply(ControllerConfig{}, {0.5, 0.1, 0.2, 0.3, 0.4});
-  for (int ch = 0; ch < 4; ++ch) EXPECT_DOUBLE_EQ(c.adrc.eso[ch].gamma1, 100.0);
-  EXPECT_DOUBLE_EQ(c.adrc.feedback[2].b1, 15.0);
-}
-
-TEST(SearchSpace, ShippedDefaultSpacesLoadAndContainTheDefaults) {
-  for (std::size_t k = 0; k < kControllerNames.size(); ++k) {
-    const auto kind = static_cast<ControllerKind>(k);
-    const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(kind));
-    EXPECT_EQ(space.controller, kind);
-    EXPECT_EQ(ValidateSearchSpaceStart(space, ControllerConfig{}), "") << kControllerNames[k];
-  }
-}
-
 TEST(GainSetFile, RoundTripsUnchangedAndRefusesAnotherControllerOrVersion) {
   GainSet g;
   g.controller.kind = ControllerKind::kFuzzyAdrc;
@@ -206,51 +146,6 @@ TEST(GainSetFile, RoundTripsUnchangedAndRefusesAnotherControllerOrVersion) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unsupported gain-set schema"), std::string::npos);
   }
-}
-
-TEST(TuningObjective, AggregatesRobustlyAndPenalizesDivergence) {
-  ObjectiveOptions o;
-  const std::vector<double> c = {1, 2, 3, 4, 10};
-  EXPECT_DOUBLE_EQ(AggregateCosts(c, o), 4.0);
-  o.kind = ObjectiveKind::kWorst;
-  EXPECT_DOUBLE_EQ(AggregateCosts(c, o), 10.0);
-  o.kind = ObjectiveKind::kCvar;
-  o.alpha = 0.6;  // worst ⌈0.4·5⌉ = 2 runs
-  EXPECT_DOUBLE_EQ(AggregateCosts(c, o), 7.0);
-  o.kind = ObjectiveKind::kMeanStd;
-  o.k = 1.0;
-  EXPECT_NEAR(AggregateCosts(c, o), 4.0 + std::sqrt(12.5), 1e-12);
-  RunResult diverged;
-  diverged.status = RunStatus::kDiverged;
-  diverged.metrics.duration = 15.0;
-  const ObjectiveOptions d;
-  EXPECT_DOUBLE_EQ(RunCost(diverged, 60.0, d), 1000.0 * 1.75);
-}
-
-TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
-  Scenario s = LoadScenarioFile("scenarios/paper-ahead.json");
-  s.simulation.duration = 2.0;
-  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
-  const BatchRunner runner(2);
-  const auto runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
-  const ObjectiveOptions free_options;
-  const TuningObjective unconstrained(s, space, runs, free_options, runner);
-  const TuningObjective::Evaluation a = unconstrained.EvaluateConfig(s.controller);
-  EXPECT_EQ(a.itae, a.objective);
-  EXPECT_GT(a.peak_torque, 1.0);
-  // Per run the results are those of RunClosedLoop: the largest peak torque is one of them.
-  const std::vector<RunResult> results = runner.Run(s, s.controller, runs);
-  double peak = 0.0;
-  for (const RunResult& r : results) peak = std::max(peak, r.metrics.peak_torque);
-  EXPECT_EQ(a.peak_torque, peak);
-
-  ObjectiveOptions limited = free_options;
-  limited.peak_torque_limit = 0.5 * a.peak_torque;  // every run exceeds it by up to 2x
-  const TuningObjective constrained(s, space, runs, limited, runner);
-  const TuningObjective::Evaluation b = constrained.EvaluateConfig(s.controller);
-  EXPECT_EQ(b.itae, a.itae);            // the ITAE part is unchanged
-  EXPECT_GT(b.objective, a.objective);  // the penalty ρ·(peak/τ_max − 1) is added
-  EXPECT_LE(b.objective, a.objective + limited.constraint_penalty * 1.0 + 1e-12);
 }
 
 }  // namespace

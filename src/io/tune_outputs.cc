@@ -1,0 +1,120 @@
+#include "src/io/tune_outputs.h"
+
+#include <limits>
+#include <sstream>
+
+#include "src/common/atomic_file.h"
+#include "src/io/identification_json.h"
+#include "src/io/run_result_json.h"
+#include "src/io/scenario_json.h"
+#include "src/io/tune_job_json.h"
+#include "src/plot/gnuplot_figures.h"
+
+namespace adrc {
+
+namespace {
+
+nlohmann::json ValidationToJson(const TuneJob& job, const TuneValidation& v) {
+  return {{"runs", job.validate_seeds},
+          {"seeds_from", job.validation_seed()},
+          {"initial_objective", v.start.objective},
+          {"final_objective", v.best.objective},
+          {"initial_diverged", v.start.diverged},
+          {"final_diverged", v.best.diverged},
+          {"initial_itae", v.start.itae},
+          {"final_itae", v.best.itae},
+          {"initial_peak_torque", v.start.peak_torque},
+          {"final_peak_torque", v.best.peak_torque},
+          {"improvement", 1.0 - v.best.objective / v.start.objective}};
+}
+
+// The best objective so far and each evaluation's, against the evaluation index.
+void DrawConvergence(const std::filesystem::path& dir, const TuneJob& job) {
+  const std::string history = (dir / "history.csv").string();
+  std::filesystem::create_directories(dir / "figures");
+  PlotLines({{"best objective so far", history, "evaluation", "best_so_far", 1.0, 1.0, "lines"},
+             {"objective of each evaluation", history, "evaluation", "objective", 1.0, 1.0,
+              "points pt 7 ps 0.3"}},
+            {"Convergence: " + std::string(ControllerName(job.space.controller)) + " on " +
+                 job.scenario.name,
+             "evaluation", "training objective (" + ObjectiveKindString(job.objective) + ") [m·s²]",
+             1000, 600, 100000, "below", true, "set logscale y"},
+            (dir / "figures" / "convergence").string());
+}
+
+}  // namespace
+
+std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRecord>& history) {
+  std::ostringstream csv;
+  csv << "evaluation,stage,objective,best_so_far,diverged_runs,wall_time";
+  for (const SearchDimension& d : space.dimensions) csv << "," << d.Label();
+  csv << "\n";
+  double best = std::numeric_limits<double>::infinity();
+  csv.precision(17);
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    const TuningRecord& r = history[i];
+    best = std::min(best, r.objective);
+    csv << i << "," << r.stage << "," << r.objective << "," << best << "," << r.diverged << ","
+        << r.wall_time;
+    for (int d = 0; d < space.size(); ++d)
+      csv << "," << space.ToValue(d, r.x[static_cast<std::size_t>(d)]);
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+nlohmann::json TuneSummaryToJson(const TuneJob& job, const TuneJobResult& result) {
+  const TuningSummary& s = result.summary;
+  nlohmann::json j = {{"schema", "adrc.tune-summary/1"},
+                      {"termination", TuningTerminationName(s.termination)},
+                      {"message", s.message},
+                      {"evaluations", s.evaluations},
+                      {"replayed_evaluations", s.replayed_evaluations},
+                      {"wall_time", s.wall_time},
+                      {"training",
+                       {{"runs", job.train_seeds},
+                        {"initial_objective", s.initial_objective},
+                        {"final_objective", s.final_objective}}},
+                      {"program", ProgramInfoJson()}};
+  if (result.validation) j["validation"] = ValidationToJson(job, *result.validation);
+  return j;
+}
+
+GainSet TunedGainSet(const TuneJob& job, const TuneJobResult& result,
+                     const nlohmann::json& summary_json) {
+  GainSet gains;
+  gains.controller = result.best_config;
+  gains.provenance = {{"tool", "adrc tune"},
+                      {"program", ProgramInfoJson()},
+                      {"job", TuneJobToJson(job)},
+                      {"scenario_hash", ScenarioHash(job.scenario)},
+                      {"summary", summary_json}};
+  gains.provenance["job"].erase("scenario");  // the hash identifies it; keep the file small
+  // The nominal model the gains were tuned with (an adrc.model/1 object): adrc export puts it
+  // into the deployment files unless told otherwise.
+  gains.provenance["nominal_model"] = {
+      {"schema", kModelSchema},
+      {"description", "the nominal model " + std::string(ControllerName(job.space.controller)) +
+                          " was tuned with: " +
+                          (job.model_file.empty() ? "nominal_model of " + job.scenario_file
+                                                  : "model file " + job.model_file)},
+      {"model", ModelParamsToJson(job.scenario.nominal)}};
+  return gains;
+}
+
+std::string WriteTuneOutputs(const std::filesystem::path& dir, const TuneJob& job,
+                             const TuneJobResult& result) {
+  WriteFileAtomically(dir / "history.csv", TuneHistoryCsv(job.space, result.history));
+  const nlohmann::json summary = TuneSummaryToJson(job, result);
+  WriteFileAtomically(dir / "summary.json", DumpJson(summary));
+  WriteFileAtomically(dir / "gains.json",
+                      DumpJson(GainSetToJson(TunedGainSet(job, result, summary))));
+  try {
+    DrawConvergence(dir, job);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace adrc
