@@ -5,6 +5,7 @@ adrc_layer(optim
   SOURCES
     tuner/gain_tuner.cc
     tuner/search_space.cc
+    tuner/tune_job.cc
     tuner/tuning_objective.cc
     identification/ceres_support.cc
     identification/coordinate_fit.cc
@@ -22,6 +23,7 @@ adrc_layer(optim
   HEADERS
     tuner/gain_tuner.h
     tuner/search_space.h
+    tuner/tune_job.h
     tuner/tuning_objective.h
     identification/ceres_support.h
     identification/coordinate_fit.h

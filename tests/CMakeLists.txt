@@ -22,6 +22,7 @@ add_executable(adrc_tests
   io/json_schema_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc
+  io/tune_job_json_test.cc
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
   optim/gain_tuner_test.cc
@@ -30,6 +31,9 @@ add_executable(adrc_tests
   optim/identification_identifiability_test.cc
   optim/identification_stages_test.cc
   optim/identification_test.cc
+  optim/search_space_test.cc
+  optim/tune_job_test.cc
+  optim/tuning_objective_test.cc
   plot/gnuplot_figures_test.cc
   plot/robustness_figures_test.cc
   runtime/runtime_controller_test.cc

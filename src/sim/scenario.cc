@@ -23,9 +23,28 @@ bool IsWholeMultiple(double a, double b) {
 
 namespace {
 
+std::string NotWholeMultiple(const std::string& what, double a, const std::string& of, double b) {
+  return what + " = " + FormatNumber(a) + ": must be a whole multiple (>= 1) of " + of + " = " +
+         FormatNumber(b);
+}
+
+// The controller's sample time against the plant step.
+std::string CheckSampleTime(const Scenario& s) {
+  if (IsWholeMultiple(s.controller.sample_time, s.simulation.plant_step)) return {};
+  return NotWholeMultiple("$.controller.sample_time", s.controller.sample_time,
+                          "$.simulation.plant_step", s.simulation.plant_step);
+}
+
+// The run's duration against the controller's sample time.
+std::string CheckDurationSteps(const Scenario& s) {
+  if (IsWholeMultiple(s.simulation.duration, s.controller.sample_time)) return {};
+  return NotWholeMultiple("$.simulation.duration", s.simulation.duration,
+                          "$.controller.sample_time", s.controller.sample_time);
+}
+
 // Plant step, duration, divergence bound and the whole-multiple rules between the time steps.
 std::string CheckSimulationTimes(const Scenario& s) {
-  const double hp = s.simulation.plant_step, hc = s.controller.sample_time;
+  const double hp = s.simulation.plant_step;
   const auto num = FormatNumber;
   if (!(std::isfinite(hp) && hp > 0))
     return "$.simulation.plant_step = " + num(hp) + ": must be > 0 [s]";
@@ -34,19 +53,11 @@ std::string CheckSimulationTimes(const Scenario& s) {
   if (!(s.simulation.divergence_bound > 0))
     return "$.simulation.divergence_bound = " + num(s.simulation.divergence_bound) +
            ": must be > 0 [m]";
-  const auto not_multiple = [&](const std::string& what, double a, const std::string& of,
-                                double b) {
-    return what + " = " + num(a) + ": must be a whole multiple (>= 1) of " + of + " = " + num(b);
-  };
-  if (!IsWholeMultiple(hc, hp))
-    return not_multiple("$.controller.sample_time", hc, "$.simulation.plant_step", hp);
+  if (auto e = CheckSampleTime(s); !e.empty()) return e;
   if (!IsWholeMultiple(s.disturbance.hold_interval, hp))
-    return not_multiple("$.disturbance.hold_interval", s.disturbance.hold_interval,
-                        "$.simulation.plant_step", hp);
-  if (!IsWholeMultiple(s.simulation.duration, hc))
-    return not_multiple("$.simulation.duration", s.simulation.duration, "$.controller.sample_time",
-                        hc);
-  return {};
+    return NotWholeMultiple("$.disturbance.hold_interval", s.disturbance.hold_interval,
+                            "$.simulation.plant_step", hp);
+  return CheckDurationSteps(s);
 }
 
 // The end effector must stay within reach of the platform point C along the whole reference.
@@ -66,6 +77,12 @@ std::string CheckReach(const Scenario& s) {
 }
 
 }  // namespace
+
+std::string ValidateScenarioController(const Scenario& s) {
+  if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
+  if (auto e = CheckSampleTime(s); !e.empty()) return e;
+  return CheckDurationSteps(s);
+}
 
 std::string ValidateScenario(const Scenario& s) {
   if (auto e = ValidateModelParameters(s.plant); !e.empty()) return "$.plant." + e;

@@ -76,6 +76,12 @@ bool IsWholeMultiple(double a, double b);
 /// reference stays within the arm's reach of the platform over the whole run.
 std::string ValidateScenario(const Scenario& scenario);
 
+/// The checks of ValidateScenario that involve the controller (its configuration, its sample
+/// time against the plant step and the duration), in the same order and words: for a scenario
+/// that passed ValidateScenario and then got another controller, this returns exactly what
+/// ValidateScenario would, without re-checking the rest (the trajectory's reach, …).
+std::string ValidateScenarioController(const Scenario& scenario);
+
 /// The paper's scenario as the struct defaults give it (same as scenarios/paper.json).
 Scenario PaperScenario();
 
