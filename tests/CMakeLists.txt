@@ -17,8 +17,10 @@ add_executable(adrc_tests
   io/scenario_json_test.cc
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
+  model/model_parameter_table_test.cc
   optim/gain_tuner_test.cc
   optim/identification_bad_input_test.cc
+  optim/identification_parameters_test.cc
   optim/identification_test.cc
   plot/gnuplot_figures_test.cc
   runtime/runtime_controller_test.cc

@@ -1,7 +1,9 @@
 #include "optim/identification/identification_parameters.h"
 
 #include <algorithm>
+#include <array>
 #include <sstream>
+#include <utility>
 
 #include "src/common/closest_match.h"
 #include "src/common/input_error.h"
@@ -18,23 +20,44 @@ int IdentificationParameterIndex(std::string_view name) {
 
 namespace {
 
+// The model's groups that --params accepts (the table's members), in the order messages list
+// them; "coulomb", "default" and "all" follow.
+constexpr std::array<ParameterGroup, 3> kModelGroupsBeforeCoulomb = {
+    ParameterGroup::kMass, ParameterGroup::kInertia, ParameterGroup::kViscous};
+constexpr ParameterGroup kModelGroupAfterCoulomb = ParameterGroup::kGeometry;
+/// "default" = masses, inertias, viscous.
+constexpr std::array<ParameterGroup, 3> kDefaultGroups = kModelGroupsBeforeCoulomb;
+
+std::vector<std::string> GroupNames() {
+  std::vector<std::string> names;
+  for (ParameterGroup g : kModelGroupsBeforeCoulomb) names.emplace_back(ParameterGroupName(g));
+  names.emplace_back("coulomb");
+  names.emplace_back(ParameterGroupName(kModelGroupAfterCoulomb));
+  names.emplace_back("default");
+  names.emplace_back("all");
+  return names;
+}
+
 std::vector<std::string> GroupMembers(std::string_view name) {
-  if (name == "masses") return {"m0", "m1", "m2"};
-  if (name == "inertias") return {"J0", "J1", "J2"};
-  if (name == "viscous") return {"viscous_l", "viscous_r", "viscous_1", "viscous_2"};
-  if (name == "coulomb") return {"coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
-  if (name == "geometry") return {"l2", "r", "b", "d"};
+  for (ParameterGroup g : kModelGroupsBeforeCoulomb) {
+    if (name == ParameterGroupName(g)) return ParameterGroupMembers(g);
+  }
+  if (name == ParameterGroupName(kModelGroupAfterCoulomb)) {
+    return ParameterGroupMembers(kModelGroupAfterCoulomb);
+  }
+  if (name == "coulomb") return {kCoulombParameterNames.begin(), kCoulombParameterNames.end()};
+  std::vector<std::string> members;
   if (name == "default") {
-    return {"m0", "m1", "m2", "J0", "J1", "J2", "viscous_l", "viscous_r", "viscous_1", "viscous_2"};
+    for (ParameterGroup g : kDefaultGroups) {
+      for (std::string& m : ParameterGroupMembers(g)) members.push_back(std::move(m));
+    }
   }
   if (name == "all") {
-    std::vector<std::string> all;
     for (int i = 0; i < kNumIdentificationParameters; ++i) {
-      if (i != kGravityIndex) all.emplace_back(kIdentificationParameterNames[i]);
+      if (i != kGravityIndex) members.emplace_back(kIdentificationParameterNames[i]);
     }
-    return all;
   }
-  return {};
+  return members;
 }
 
 }  // namespace
@@ -42,9 +65,7 @@ std::vector<std::string> GroupMembers(std::string_view name) {
 std::vector<int> ParseIdentificationParameterList(const std::string& list) {
   std::vector<std::string> candidates;
   for (std::string_view n : kIdentificationParameterNames) candidates.emplace_back(n);
-  for (const char* g : {"masses", "inertias", "viscous", "coulomb", "geometry", "default", "all"}) {
-    candidates.emplace_back(g);
-  }
+  for (std::string& g : GroupNames()) candidates.push_back(std::move(g));
   std::vector<char> chosen(kNumIdentificationParameters, 0);
   std::size_t start = 0;
   bool any = false;

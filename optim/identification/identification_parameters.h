@@ -1,6 +1,7 @@
 #pragma once
 // The parameters `adrc identify` can estimate: the 16 scalars of ModelParameters
-// (kModelParameterNames, in that order; g is known and never estimated) followed by four Coulomb
+// (kModelParameterNames, in that order, src/model/model_parameter_table.h; g is known and never
+// estimated: the table's one row that is not `uncertain`) followed by four Coulomb
 // friction coefficients that the controller's model does not have:
 //
 //   index  0 … 15   m0 m1 m2 l1 l2 J0 J1 J2 r b d g viscous_l viscous_r viscous_1 viscous_2
@@ -19,21 +20,39 @@
 
 namespace adrc {
 
-inline constexpr int kNumIdentificationParameters = 20;
-inline constexpr int kGravityIndex = 11;
+inline constexpr int kNumCoulombParameters = 4;
+inline constexpr int kNumIdentificationParameters = kNumModelParameters + kNumCoulombParameters;
+inline constexpr int kGravityIndex = ParameterIndex("g");
 
-inline constexpr std::array<std::string_view, kNumIdentificationParameters>
-    kIdentificationParameterNames = {
-        "m0",        "m1",        "m2",        "l1",        "l2",        "J0",        "J1",
-        "J2",        "r",         "b",         "d",         "g",         "viscous_l", "viscous_r",
-        "viscous_1", "viscous_2", "coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
+/// The Coulomb coefficients (indices 16 … 19) and their unit.
+inline constexpr std::array<std::string_view, kNumCoulombParameters> kCoulombParameterNames = {
+    "coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
+inline constexpr std::string_view kCoulombUnit = "N m";
 
-/// Units of each parameter, in index order (for reports).
+/// The model's names (kModelParameterNames), then kCoulombParameterNames.
 inline constexpr std::array<std::string_view, kNumIdentificationParameters>
-    kIdentificationParameterUnits = {"kg",        "kg",     "kg",        "m",         "m",
-                                     "kg m^2",    "kg m^2", "kg m^2",    "m",         "m",
-                                     "m",         "m/s^2",  "N m s/rad", "N m s/rad", "N m s/rad",
-                                     "N m s/rad", "N m",    "N m",       "N m",       "N m"};
+    kIdentificationParameterNames = [] {
+      std::array<std::string_view, kNumIdentificationParameters> names{};
+      for (int i = 0; i < kNumIdentificationParameters; ++i) {
+        names[static_cast<std::size_t>(i)] =
+            i < kNumModelParameters
+                ? kModelParameterNames[static_cast<std::size_t>(i)]
+                : kCoulombParameterNames[static_cast<std::size_t>(i - kNumModelParameters)];
+      }
+      return names;
+    }();
+
+/// Units of each parameter, in index order (for reports): the table's, then kCoulombUnit.
+inline constexpr std::array<std::string_view, kNumIdentificationParameters>
+    kIdentificationParameterUnits = [] {
+      std::array<std::string_view, kNumIdentificationParameters> units{};
+      for (int i = 0; i < kNumIdentificationParameters; ++i) {
+        units[static_cast<std::size_t>(i)] =
+            i < kNumModelParameters ? kModelParameters[static_cast<std::size_t>(i)].info.unit
+                                    : kCoulombUnit;
+      }
+      return units;
+    }();
 
 template <typename T>
 struct IdentifiedParameters {
@@ -52,8 +71,8 @@ struct IdentifiedParameters {
 /// Mutable access by index in kIdentificationParameterNames.
 template <typename T>
 T& IdentificationParameterByIndex(IdentifiedParameters<T>& p, int index) {
-  if (index < 16) return ParameterByIndex(p.model, index);
-  return p.coulomb[static_cast<std::size_t>(index - 16)];
+  if (index < kNumModelParameters) return ParameterByIndex(p.model, index);
+  return p.coulomb[static_cast<std::size_t>(index - kNumModelParameters)];
 }
 
 template <typename T>
@@ -86,11 +105,17 @@ int IdentificationParameterIndex(std::string_view name);
 std::vector<int> ParseIdentificationParameterList(const std::string& list);
 
 /// True for the geometric parameters r, b, d whose main evidence is the kinematics q̇ = S(q) v
-/// (the identifier then adds the kinematic residuals).
-inline bool IsKinematicParameter(int index) { return index == 8 || index == 9 || index == 10; }
+/// (the identifier then adds the kinematic residuals): the table's `kinematic` rows.
+inline bool IsKinematicParameter(int index) {
+  return index < kNumModelParameters &&
+         kModelParameters[static_cast<std::size_t>(index)].info.kinematic;
+}
 
-/// True for parameters that must stay > 0 (masses, lengths, inertias, r, b, d); viscous and
-/// Coulomb coefficients must be ≥ 0 and l1 ≥ 0.
-inline bool IsStrictlyPositiveParameter(int index) { return index <= 10 && index != 3; }
+/// True for parameters that must stay > 0 (masses, l2, inertias, r, b, d: the table's range);
+/// viscous and Coulomb coefficients must be ≥ 0 and l1 ≥ 0.
+inline bool IsStrictlyPositiveParameter(int index) {
+  return index < kNumModelParameters &&
+         kModelParameters[static_cast<std::size_t>(index)].info.range == ParameterRange::kPositive;
+}
 
 }  // namespace adrc

@@ -93,10 +93,19 @@ bool ParseSamplingMethod(std::string_view name, SamplingMethod* method) {
 }
 
 std::vector<std::string> ExpandParameterGroup(std::string_view name) {
-  if (name == "masses") return {"m0", "m1", "m2"};
-  if (name == "inertias") return {"J0", "J1", "J2"};
-  if (name == "viscous") return {"viscous_l", "viscous_r", "viscous_1", "viscous_2"};
+  for (ParameterGroup group : kPerturbationGroups) {
+    if (name == ParameterGroupName(group)) return ParameterGroupMembers(group);
+  }
   return {std::string(name)};
+}
+
+std::vector<std::string> PerturbableParameterNames() {
+  std::vector<std::string> names;
+  for (const auto& field : kModelParameters) {
+    if (field.info.uncertain) names.emplace_back(field.info.name);
+  }
+  for (ParameterGroup group : kPerturbationGroups) names.emplace_back(ParameterGroupName(group));
+  return names;
 }
 
 std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
@@ -105,11 +114,7 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
     const std::string field = "parameters[" + std::to_string(k) + "]";
     const int index = ParameterIndex(p.name);
     if (index < 0 || p.name == "g") {
-      std::vector<std::string> allowed;
-      for (std::string_view n : kModelParameterNames) {
-        if (n != "g") allowed.emplace_back(n);
-      }
-      for (const char* g : {"masses", "inertias", "viscous"}) allowed.emplace_back(g);
+      const std::vector<std::string> allowed = PerturbableParameterNames();
       const std::string best = ClosestMatch(p.name, allowed);
       std::string msg = field + ".name = \"" + p.name + "\": ";
       msg +=

@@ -119,8 +119,16 @@ Scenario ApplyPerturbation(const Scenario& base, const PerturbationSample& sampl
 double NormalQuantile(double u);
 
 /// Parameter groups accepted wherever a parameter name is: "masses" = m0, m1, m2;
-/// "inertias" = J0, J1, J2; "viscous" = viscous_l, viscous_r, viscous_1, viscous_2.
+/// "inertias" = J0, J1, J2; "viscous" = viscous_l, viscous_r, viscous_1, viscous_2
+/// (the members are the table's, model_parameter_table.h).
+inline constexpr std::array<ParameterGroup, 3> kPerturbationGroups = {
+    ParameterGroup::kMass, ParameterGroup::kInertia, ParameterGroup::kViscous};
+
 /// Returns the names a group stands for, or {name} for a plain name.
 std::vector<std::string> ExpandParameterGroup(std::string_view name);
+
+/// The names a spec may perturb, in the order messages list them: every parameter except the
+/// gravity g (index order), then the groups of kPerturbationGroups.
+std::vector<std::string> PerturbableParameterNames();
 
 }  // namespace adrc

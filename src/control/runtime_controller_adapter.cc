@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "src/model/model_parameter_table.h"
+
 namespace adrc {
 
 namespace {
@@ -38,21 +40,13 @@ adrc_runtime::Gains ToRuntimeGains(const ControllerConfig& c) {
   return g;
 }
 
+// Every member of the runtime's model is a row of the table (no member left at its default).
+static_assert(sizeof(adrc_runtime::ModelParams) == kNumModelParameters * sizeof(double));
+
 adrc_runtime::ModelParams ToRuntimeModel(const ModelParams& p) {
   adrc_runtime::ModelParams m;
-  m.m0 = p.m0;
-  m.m1 = p.m1;
-  m.m2 = p.m2;
-  m.l1 = p.l1;
-  m.l2 = p.l2;
-  m.J0 = p.J0;
-  m.J1 = p.J1;
-  m.J2 = p.J2;
-  m.r = p.r;
-  m.b = p.b;
-  m.d = p.d;
-  m.g = p.g;
-  m.viscous = p.viscous;
+  CopyModelParameters(p,
+                      &m);  // the runtime's struct has the same members (model_parameter_table.h)
   return m;
 }
 

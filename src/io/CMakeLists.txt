@@ -9,6 +9,7 @@ adrc_layer(io
     identification_json.cc
     identification_log.cc
     json_reader.cc
+    model_parameters_json.cc
     perturbation_json.cc
     robustness_report.cc
     run_result_json.cc
@@ -22,6 +23,7 @@ adrc_layer(io
     identification_json.h
     identification_log.h
     json_reader.h
+    model_parameters_json.h
     perturbation_json.h
     robustness_report.h
     run_result_json.h

@@ -16,6 +16,7 @@
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
+#include "src/model/model_parameter_table.h"
 
 namespace adrc {
 
@@ -82,6 +83,23 @@ void CollectMissing(const json& object, const std::string& path,
       CollectMissing(object.at(f.key), child, f.children, missing);
     }
   }
+}
+
+// The table's ASCII unit ("kg m^2", "N m s/rad") with `product` between the factors and `square`
+// for "^2": "kg·m²" in the C++ header, "kg*m^2" in the ROS 2 YAML.
+std::string UnitSpelling(std::string_view unit, std::string_view product, std::string_view square) {
+  std::string out;
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    if (unit[i] == ' ') {
+      out += product;
+    } else if (unit.substr(i, 2) == "^2") {
+      out += square;
+      ++i;
+    } else {
+      out += unit[i];
+    }
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -383,21 +401,12 @@ std::string ExportCppHeader(const GainSet& gains, const GainExportOptions& optio
     << "}\n\n";
   const ModelParams& m = options.nominal;
   o << "constexpr adrc_runtime::ModelParams MakeNominalModel() {\n"
-    << "  adrc_runtime::ModelParams m{};\n"
-    << "  m.m0 = " << CppDouble(m.m0) << ";  // [kg]\n"
-    << "  m.m1 = " << CppDouble(m.m1) << ";  // [kg]\n"
-    << "  m.m2 = " << CppDouble(m.m2) << ";  // [kg]\n"
-    << "  m.l1 = " << CppDouble(m.l1) << ";  // [m]\n"
-    << "  m.l2 = " << CppDouble(m.l2) << ";  // [m]\n"
-    << "  m.J0 = " << CppDouble(m.J0) << ";  // [kg·m²]\n"
-    << "  m.J1 = " << CppDouble(m.J1) << ";  // [kg·m²]\n"
-    << "  m.J2 = " << CppDouble(m.J2) << ";  // [kg·m²]\n"
-    << "  m.r = " << CppDouble(m.r) << ";  // [m]\n"
-    << "  m.b = " << CppDouble(m.b) << ";  // [m]\n"
-    << "  m.d = " << CppDouble(m.d) << ";  // [m]\n"
-    << "  m.g = " << CppDouble(m.g) << ";  // [m/s²]\n";
-  for (std::size_t i = 0; i < 4; ++i) {
-    o << "  m.viscous[" << i << "] = " << CppDouble(m.viscous[i]) << ";  // [N·m·s/rad]\n";
+    << "  adrc_runtime::ModelParams m{};\n";
+  for (const auto& field : kModelParameters) {
+    const ModelParameterInfo& info = field.info;
+    o << "  m." << info.key;
+    if (info.IsComponent()) o << "[" << info.component << "]";
+    o << " = " << CppDouble(field.Of(m)) << ";  // [" << UnitSpelling(info.unit, "·", "²") << "]\n";
   }
   o << "  return m;\n"
     << "}\n\n"
@@ -511,20 +520,18 @@ std::vector<Ros2Parameter> Ros2Parameters(const GainSet& gains, const GainExport
   arr("ctc_pd.kd", "[1/s] computed-torque derivative gain" + per_channel,
       ChannelValues(c.ctc_pd, &CtcPdChannelGains::kd));
   str("model.source", "where the nominal model below comes from", options.nominal_source);
-  num("model.m0", "[kg] platform mass", m.m0);
-  num("model.m1", "[kg] link-1 (turret) mass", m.m1);
-  num("model.m2", "[kg] link-2 mass", m.m2);
-  num("model.l1", "[m] link-1 height", m.l1);
-  num("model.l2", "[m] link-2 length", m.l2);
-  num("model.J0", "[kg*m^2] platform yaw inertia", m.J0);
-  num("model.J1", "[kg*m^2] link-1 inertia", m.J1);
-  num("model.J2", "[kg*m^2] link-2 inertia about its centre", m.J2);
-  num("model.r", "[m] wheel radius", m.r);
-  num("model.b", "[m] half-track", m.b);
-  num("model.d", "[m] rear-axle midpoint behind C", m.d);
-  num("model.g", "[m/s^2] gravity", m.g);
-  arr("model.viscous", "[N*m*s/rad] viscous friction on [wheel_l, wheel_r, joint_1, joint_2]",
-      {m.viscous.begin(), m.viscous.end()});
+  for (const auto& field : kModelParameters) {
+    const ModelParameterInfo& info = field.info;
+    if (!info.FirstOfKey()) continue;
+    const std::string name = "model." + std::string(info.key);
+    std::string doc = "[";
+    doc.append(UnitSpelling(info.unit, "*", "^2")).append("] ").append(info.description);
+    if (info.IsComponent()) {
+      arr(name, doc, {(m.*field.array).begin(), (m.*field.array).end()});
+    } else {
+      num(name, doc, m.*field.scalar);
+    }
+  }
   return p;
 }
 

@@ -4,6 +4,7 @@
 
 #include "src/common/input_error.h"
 #include "src/io/json_reader.h"
+#include "src/io/model_parameters_json.h"
 #include "src/io/run_result_json.h"
 
 namespace adrc {
@@ -19,27 +20,7 @@ std::string Prefix(const std::string& source) { return source.empty() ? "" : sou
 ModelParams ReadFullModel(const JsonNode& node) {
   JsonObjectReader obj(node);
   ModelParams p;
-  const NumberRange positive = NumberRange::Positive();
-  const NumberRange non_negative = NumberRange::NonNegative();
-  const std::string hint =
-      "a model lists every plant parameter (m0, m1, m2, l1, l2, J0, J1, J2, "
-      "r, b, d, g, viscous)";
-  auto number = [&](const char* key, double* out, const NumberRange& range) {
-    *out = obj.Required(key, hint).Number(range);
-  };
-  number("m0", &p.m0, positive);
-  number("m1", &p.m1, positive);
-  number("m2", &p.m2, positive);
-  number("l1", &p.l1, non_negative);
-  number("l2", &p.l2, positive);
-  number("J0", &p.J0, positive);
-  number("J1", &p.J1, positive);
-  number("J2", &p.J2, positive);
-  number("r", &p.r, positive);
-  number("b", &p.b, positive);
-  number("d", &p.d, positive);
-  number("g", &p.g, non_negative);
-  p.viscous = obj.Required("viscous", hint).Numbers<4>(non_negative, ArrayForm::kScalarOrArray);
+  ReadModelParameterKeys(obj, ModelKeys::kRequired, &p);
   obj.Finish();
   if (const std::string err = ValidateModelParameters(p); !err.empty()) {
     throw InputError(Prefix(node.source()) + node.path() + "." + err);
@@ -50,9 +31,7 @@ ModelParams ReadFullModel(const JsonNode& node) {
 }  // namespace
 
 json ModelParamsToJson(const ModelParams& p) {
-  return json{{"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2},          {"l1", p.l1}, {"l2", p.l2},
-              {"J0", p.J0}, {"J1", p.J1}, {"J2", p.J2},          {"r", p.r},   {"b", p.b},
-              {"d", p.d},   {"g", p.g},   {"viscous", p.viscous}};
+  return ModelParametersJson(p, [](const std::array<double, 4>& a) { return json(a); });
 }
 
 ModelParams ModelFileFromJson(const json& j, const std::string& source) {

@@ -1,5 +1,6 @@
 #include "src/io/perturbation_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -12,33 +13,24 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<std::string> AllowedParameterNames() {
-  std::vector<std::string> names;
-  for (std::string_view n : kModelParameterNames) {
-    if (n != "g") names.emplace_back(n);
-  }
-  for (const char* g : {"masses", "inertias", "viscous"}) names.emplace_back(g);
-  return names;
-}
-
 std::string UnknownNameMessage(const std::string& name) {
   std::string msg;
   if (name == "g") {
     msg = "gravity is not a plant parameter to perturb";
   } else {
     msg = "unknown plant parameter";
-    const std::string best = ClosestMatch(name, AllowedParameterNames());
+    const std::string best = ClosestMatch(name, PerturbableParameterNames());
     if (!best.empty()) msg += " (did you mean \"" + best + "\"?)";
   }
   msg += "; allowed:";
-  const std::vector<std::string> allowed = AllowedParameterNames();
+  const std::vector<std::string> allowed = PerturbableParameterNames();
   for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
   return msg;
 }
 
 bool KnownName(const std::string& name) {
-  return name != "g" &&
-         (ParameterIndex(name) >= 0 || name == "masses" || name == "inertias" || name == "viscous");
+  const std::vector<std::string> allowed = PerturbableParameterNames();
+  return std::find(allowed.begin(), allowed.end(), name) != allowed.end();
 }
 
 // Checks one entry (after group expansion) on its own; returns the message for `percent`.
@@ -203,7 +195,7 @@ PerturbationSpec ParsePerturbationText(const std::string& text, const std::strin
     if (!KnownName(name)) {
       std::string msg = "\"" + name + "\": ";
       if (name != "g") {
-        std::vector<std::string> allowed = AllowedParameterNames();
+        std::vector<std::string> allowed = PerturbableParameterNames();
         allowed.emplace_back("amplitude");
         allowed.emplace_back("hold");
         const std::string best = ClosestMatch(name, allowed);

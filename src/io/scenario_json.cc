@@ -14,6 +14,7 @@
 
 #include "src/common/fnv1a.h"
 #include "src/io/json_reader.h"
+#include "src/io/model_parameters_json.h"
 
 namespace adrc {
 
@@ -39,21 +40,7 @@ bool IsWholeMultiple(double a, double b) {
 // Reading
 
 void ReadModel(JsonObjectReader& obj, ModelParams* p) {
-  const NumberRange positive = NumberRange::Positive();
-  const NumberRange non_negative = NumberRange::NonNegative();
-  obj.Read("m0", &p->m0, positive);
-  obj.Read("m1", &p->m1, positive);
-  obj.Read("m2", &p->m2, positive);
-  obj.Read("l1", &p->l1, non_negative);
-  obj.Read("l2", &p->l2, positive);
-  obj.Read("J0", &p->J0, positive);
-  obj.Read("J1", &p->J1, positive);
-  obj.Read("J2", &p->J2, positive);
-  obj.Read("r", &p->r, positive);
-  obj.Read("b", &p->b, positive);
-  obj.Read("d", &p->d, positive);
-  obj.Read("g", &p->g, non_negative);
-  obj.Read("viscous", &p->viscous, non_negative, ArrayForm::kScalarOrArray);
+  ReadModelParameterKeys(obj, ModelKeys::kOptional, p);
   obj.Finish();
   // Backstop for any rule of the model beyond the per-field ranges above.
   if (const std::string err = ValidateModelParameters(*p); !err.empty()) {
@@ -361,19 +348,7 @@ json ChannelField(const PerChannel<S>& channels, double S::*field) {
 }
 
 json ModelToJson(const ModelParams& p) {
-  return json{{"m0", p.m0},
-              {"m1", p.m1},
-              {"m2", p.m2},
-              {"l1", p.l1},
-              {"l2", p.l2},
-              {"J0", p.J0},
-              {"J1", p.J1},
-              {"J2", p.J2},
-              {"r", p.r},
-              {"b", p.b},
-              {"d", p.d},
-              {"g", p.g},
-              {"viscous", ScalarOrArray(p.viscous)}};
+  return ModelParametersJson(p, [](const std::array<double, 4>& a) { return ScalarOrArray(a); });
 }
 
 json TrajectoryToJson(const TaskTrajectory& t) {

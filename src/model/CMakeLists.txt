@@ -7,6 +7,7 @@ adrc_layer(model
   HEADERS
     fast_sincos.h
     mobile_manipulator.h
+    model_parameter_table.h
     model_parameters.h
     small_linear_solve.h
     task_space.h

@@ -5,33 +5,40 @@
 
 namespace adrc {
 
-std::string ValidateModelParameters(const ModelParams& p) {
-  auto positive = [](const char* name, double value) -> std::string {
-    if (std::isfinite(value) && value > 0.0) return {};
+namespace {
+
+bool InRange(ParameterRange range, double value) {
+  if (!std::isfinite(value)) return false;
+  return range == ParameterRange::kPositive ? value > 0.0 : value >= 0.0;
+}
+
+// The message for the first parameter whose range is `range` and whose value is outside it.
+std::string FirstOutOfRange(const ModelParams& p, ParameterRange range) {
+  for (const auto& field : kModelParameters) {
+    if (field.info.range != range) continue;
+    const double value = field.Of(p);
+    if (InRange(range, value)) continue;
     std::ostringstream os;
-    os << name << " = " << value << ": must be a finite number > 0";
+    os << field.info.name << " = " << value << ": must be a finite number "
+       << ParameterRangeText(range);
     return os.str();
-  };
-  auto non_negative = [](const std::string& name, double value) -> std::string {
-    if (std::isfinite(value) && value >= 0.0) return {};
-    std::ostringstream os;
-    os << name << " = " << value << ": must be a finite number >= 0";
-    return os.str();
-  };
-  const std::pair<const char*, double> strictly_positive[] = {
-      {"m0", p.m0}, {"m1", p.m1}, {"m2", p.m2}, {"l2", p.l2}, {"J0", p.J0},
-      {"J1", p.J1}, {"J2", p.J2}, {"r", p.r},   {"b", p.b},   {"d", p.d}};
-  for (const auto& [name, value] : strictly_positive) {
-    if (auto err = positive(name, value); !err.empty()) return err;
-  }
-  if (auto err = non_negative("l1", p.l1); !err.empty()) return err;
-  if (auto err = non_negative("g", p.g); !err.empty()) return err;
-  for (int i = 0; i < 4; ++i) {
-    if (auto err = non_negative(std::string(kModelParameterNames[12 + i]), p.viscous[i]);
-        !err.empty())
-      return err;
   }
   return {};
+}
+
+}  // namespace
+
+std::vector<std::string> ParameterGroupMembers(ParameterGroup group) {
+  std::vector<std::string> names;
+  for (const auto& field : kModelParameters) {
+    if (field.info.group == group) names.emplace_back(field.info.name);
+  }
+  return names;
+}
+
+std::string ValidateModelParameters(const ModelParams& p) {
+  if (std::string err = FirstOutOfRange(p, ParameterRange::kPositive); !err.empty()) return err;
+  return FirstOutOfRange(p, ParameterRange::kNonNegative);
 }
 
 }  // namespace adrc

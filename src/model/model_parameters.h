@@ -8,8 +8,12 @@
 // `ceres::Jet` (identification).
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "src/model/model_parameter_table.h"
 
 namespace adrc {
 
@@ -33,75 +37,45 @@ struct ModelParameters {
   template <typename U>
   ModelParameters<U> Cast() const {
     ModelParameters<U> p;
-    p.m0 = U(m0);
-    p.m1 = U(m1);
-    p.m2 = U(m2);
-    p.l1 = U(l1);
-    p.l2 = U(l2);
-    p.J0 = U(J0);
-    p.J1 = U(J1);
-    p.J2 = U(J2);
-    p.r = U(r);
-    p.b = U(b);
-    p.d = U(d);
-    p.g = U(g);
-    for (int i = 0; i < 4; ++i) p.viscous[i] = U(viscous[i]);
+    CopyModelParameters(*this, &p);
     return p;
   }
 };
 
 using ModelParams = ModelParameters<double>;
 
+/// The parameter table (model_parameter_table.h) of ModelParams: names, units, ranges, groups.
+inline constexpr const auto& kModelParameters = kModelParameterTable<ModelParams>;
+
 /// Names of the scalar parameters in the order `ParameterByIndex` uses, as they appear in
 /// scenario files ("viscous" is addressed per component as viscous_l, viscous_r, viscous_1,
 /// viscous_2).
-inline constexpr std::array<std::string_view, 16> kModelParameterNames = {
-    "m0", "m1", "m2", "l1", "l2",        "J0",        "J1",        "J2",
-    "r",  "b",  "d",  "g",  "viscous_l", "viscous_r", "viscous_1", "viscous_2"};
+inline constexpr std::array<std::string_view, kNumModelParameters> kModelParameterNames = [] {
+  std::array<std::string_view, kNumModelParameters> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = kModelParameters[i].info.name;
+  return names;
+}();
 
 /// Mutable access to a parameter by its index in kModelParameterNames.
 template <typename T>
 T& ParameterByIndex(ModelParameters<T>& p, int index) {
-  switch (index) {
-    case 0:
-      return p.m0;
-    case 1:
-      return p.m1;
-    case 2:
-      return p.m2;
-    case 3:
-      return p.l1;
-    case 4:
-      return p.l2;
-    case 5:
-      return p.J0;
-    case 6:
-      return p.J1;
-    case 7:
-      return p.J2;
-    case 8:
-      return p.r;
-    case 9:
-      return p.b;
-    case 10:
-      return p.d;
-    case 11:
-      return p.g;
-    default:
-      return p.viscous[static_cast<std::size_t>(index - 12)];
-  }
+  return kModelParameterTable<ModelParameters<T>>[static_cast<std::size_t>(index)].Of(p);
 }
 
 /// Index of a parameter name in kModelParameterNames, or -1.
-inline int ParameterIndex(std::string_view name) {
+constexpr int ParameterIndex(std::string_view name) {
   for (std::size_t i = 0; i < kModelParameterNames.size(); ++i) {
     if (kModelParameterNames[i] == name) return static_cast<int>(i);
   }
   return -1;
 }
 
-/// Returns an empty string when the parameters are physically valid, otherwise a message that
-/// names the first bad field, its value and what is allowed.
+/// The names of the parameters in `group`, in index order ({"m0", "m1", "m2"} for kMass).
+std::vector<std::string> ParameterGroupMembers(ParameterGroup group);
+
+/// Returns an empty string when the parameters are physically valid (each in its table range),
+/// otherwise a message that names the first bad field, its value and what is allowed; the
+/// parameters that must be > 0 are checked before those that must be >= 0.
 std::string ValidateModelParameters(const ModelParams& p);
 
 }  // namespace adrc

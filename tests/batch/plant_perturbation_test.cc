@@ -209,5 +209,21 @@ TEST(PlantPerturbation, GroupsExpand) {
   EXPECT_EQ(ExpandParameterGroup("r"), (std::vector<std::string>{"r"}));
 }
 
+TEST(PlantPerturbation, UnknownNameListsEveryParameterButGravityThenTheGroups) {
+  EXPECT_EQ(ExpandParameterGroup("viscous"),
+            (std::vector<std::string>{"viscous_l", "viscous_r", "viscous_1", "viscous_2"}));
+  PerturbationSpec spec;
+  spec.parameters.push_back({"m3", PerturbationKind::kUniform, 10.0});
+  EXPECT_EQ(ValidatePerturbationSpec(spec),
+            "parameters[0].name = \"m3\": unknown plant parameter (did you mean \"m0\"?); "
+            "allowed: m0, m1, m2, l1, l2, J0, J1, J2, r, b, d, viscous_l, viscous_r, viscous_1, "
+            "viscous_2, masses, inertias, viscous");
+  spec.parameters[0].name = "g";
+  EXPECT_EQ(ValidatePerturbationSpec(spec),
+            "parameters[0].name = \"g\": gravity is not a plant parameter to perturb; allowed: "
+            "m0, m1, m2, l1, l2, J0, J1, J2, r, b, d, viscous_l, viscous_r, viscous_1, viscous_2, "
+            "masses, inertias, viscous");
+}
+
 }  // namespace
 }  // namespace adrc
