@@ -20,35 +20,32 @@ int IdentificationParameterIndex(std::string_view name) {
 
 namespace {
 
-// The model's groups that --params accepts (the table's members), in the order messages list
-// them; "coulomb", "default" and "all" follow.
-constexpr std::array<ParameterGroup, 3> kModelGroupsBeforeCoulomb = {
-    ParameterGroup::kMass, ParameterGroup::kInertia, ParameterGroup::kViscous};
-constexpr ParameterGroup kModelGroupAfterCoulomb = ParameterGroup::kGeometry;
-/// "default" = masses, inertias, viscous.
-constexpr std::array<ParameterGroup, 3> kDefaultGroups = kModelGroupsBeforeCoulomb;
+using G = ParameterGroup;
 
+// The model table's groups that --params accepts (their members are the table's).
+constexpr std::array<G, 4> kModelGroups = {G::kMass, G::kInertia, G::kViscous, G::kGeometry};
+// "default" = masses, inertias, viscous.
+constexpr std::array<G, 3> kDefaultGroups = {G::kMass, G::kInertia, G::kViscous};
+
+// Every group name, in the order the "allowed" list of an error message gives them.
 std::vector<std::string> GroupNames() {
-  std::vector<std::string> names;
-  for (ParameterGroup g : kModelGroupsBeforeCoulomb) names.emplace_back(ParameterGroupName(g));
-  names.emplace_back("coulomb");
-  names.emplace_back(ParameterGroupName(kModelGroupAfterCoulomb));
-  names.emplace_back("default");
-  names.emplace_back("all");
-  return names;
+  return {std::string(ParameterGroupName(G::kMass)),
+          std::string(ParameterGroupName(G::kInertia)),
+          std::string(ParameterGroupName(G::kViscous)),
+          "coulomb",
+          std::string(ParameterGroupName(G::kGeometry)),
+          "default",
+          "all"};
 }
 
 std::vector<std::string> GroupMembers(std::string_view name) {
-  for (ParameterGroup g : kModelGroupsBeforeCoulomb) {
+  for (G g : kModelGroups) {
     if (name == ParameterGroupName(g)) return ParameterGroupMembers(g);
-  }
-  if (name == ParameterGroupName(kModelGroupAfterCoulomb)) {
-    return ParameterGroupMembers(kModelGroupAfterCoulomb);
   }
   if (name == "coulomb") return {kCoulombParameterNames.begin(), kCoulombParameterNames.end()};
   std::vector<std::string> members;
   if (name == "default") {
-    for (ParameterGroup g : kDefaultGroups) {
+    for (G g : kDefaultGroups) {
       for (std::string& m : ParameterGroupMembers(g)) members.push_back(std::move(m));
     }
   }
