@@ -25,11 +25,13 @@ add_executable(adrc_tests
   io/tune_job_json_test.cc
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
+  model/model_parameter_table_test.cc
   optim/gain_tuner_test.cc
   optim/identification_bad_input_test.cc
   optim/identification_differentiator_test.cc
   optim/identification_identifiability_test.cc
   optim/identification_stages_test.cc
+  optim/identification_parameters_test.cc
   optim/identification_test.cc
   optim/search_space_test.cc
   optim/tune_job_test.cc

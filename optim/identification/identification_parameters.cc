@@ -1,7 +1,9 @@
 #include "optim/identification/identification_parameters.h"
 
 #include <algorithm>
+#include <array>
 #include <sstream>
+#include <utility>
 
 #include "src/common/closest_match.h"
 #include "src/common/input_error.h"
@@ -18,23 +20,41 @@ int IdentificationParameterIndex(std::string_view name) {
 
 namespace {
 
+using G = ParameterGroup;
+
+// The model table's groups that --params accepts (their members are the table's).
+constexpr std::array<G, 4> kModelGroups = {G::kMass, G::kInertia, G::kViscous, G::kGeometry};
+// "default" = masses, inertias, viscous.
+constexpr std::array<G, 3> kDefaultGroups = {G::kMass, G::kInertia, G::kViscous};
+
+// Every group name, in the order the "allowed" list of an error message gives them.
+std::vector<std::string> GroupNames() {
+  return {std::string(ParameterGroupName(G::kMass)),
+          std::string(ParameterGroupName(G::kInertia)),
+          std::string(ParameterGroupName(G::kViscous)),
+          "coulomb",
+          std::string(ParameterGroupName(G::kGeometry)),
+          "default",
+          "all"};
+}
+
 std::vector<std::string> GroupMembers(std::string_view name) {
-  if (name == "masses") return {"m0", "m1", "m2"};
-  if (name == "inertias") return {"J0", "J1", "J2"};
-  if (name == "viscous") return {"viscous_l", "viscous_r", "viscous_1", "viscous_2"};
-  if (name == "coulomb") return {"coulomb_l", "coulomb_r", "coulomb_1", "coulomb_2"};
-  if (name == "geometry") return {"l2", "r", "b", "d"};
+  for (G g : kModelGroups) {
+    if (name == ParameterGroupName(g)) return ParameterGroupMembers(g);
+  }
+  if (name == "coulomb") return {kCoulombParameterNames.begin(), kCoulombParameterNames.end()};
+  std::vector<std::string> members;
   if (name == "default") {
-    return {"m0", "m1", "m2", "J0", "J1", "J2", "viscous_l", "viscous_r", "viscous_1", "viscous_2"};
+    for (G g : kDefaultGroups) {
+      for (std::string& m : ParameterGroupMembers(g)) members.push_back(std::move(m));
+    }
   }
   if (name == "all") {
-    std::vector<std::string> all;
     for (int i = 0; i < kNumIdentificationParameters; ++i) {
-      if (i != kGravityIndex) all.emplace_back(kIdentificationParameterNames[i]);
+      if (i != kGravityIndex) members.emplace_back(kIdentificationParameterNames[i]);
     }
-    return all;
   }
-  return {};
+  return members;
 }
 
 }  // namespace
@@ -42,9 +62,7 @@ std::vector<std::string> GroupMembers(std::string_view name) {
 std::vector<int> ParseIdentificationParameterList(const std::string& list) {
   std::vector<std::string> candidates;
   for (std::string_view n : kIdentificationParameterNames) candidates.emplace_back(n);
-  for (const char* g : {"masses", "inertias", "viscous", "coulomb", "geometry", "default", "all"}) {
-    candidates.emplace_back(g);
-  }
+  for (std::string& g : GroupNames()) candidates.push_back(std::move(g));
   std::vector<char> chosen(kNumIdentificationParameters, 0);
   std::size_t start = 0;
   bool any = false;

@@ -9,6 +9,7 @@ adrc_layer(io
     identification_json.cc
     identification_log.cc
     json_reader.cc
+    model_parameters_json.cc
     perturbation_json.cc
     compare_json.cc
     robustness_report_json.cc
@@ -27,6 +28,7 @@ adrc_layer(io
     identification_json.h
     identification_log.h
     json_reader.h
+    model_parameters_json.h
     perturbation_json.h
     compare_json.h
     robustness_report_json.h
