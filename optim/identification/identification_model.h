@@ -122,8 +122,8 @@ Eigen::Matrix<T, 3, 1> KinematicsResidual(const ModelParameters<T>& p, const Equ
     const IntervalSample& s = data.intervals[e.first + static_cast<std::size_t>(j)];
     const T w(data.weights[e.weight_offset + static_cast<std::size_t>(j)]);
     const T c(s.trig.cphi), sn(s.trig.sphi);
-    const T V = p.r * T(s.v[0] + s.v[1]) / T(2);
-    const T om = p.r * T(s.v[1] - s.v[0]) / (T(2) * p.b);
+    const Vec2<T> twist = PlatformTwist(p, Vec4<T>(s.v.template cast<T>()));
+    const T V = twist[0], om = twist[1];
     r[0] += w * (T(s.platform_rate[0]) - (V * c - p.d * om * sn));
     r[1] += w * (T(s.platform_rate[1]) - (V * sn + p.d * om * c));
     r[2] += w * (T(s.platform_rate[2]) - om);
@@ -184,7 +184,7 @@ ReducedState<T> ReducedDerivative(const IdentifiedParameters<T>& p, const Reduce
     rhs[i] -= p.coulomb[static_cast<std::size_t>(i)] * tanh(v[i] / T(coulomb_velocity));
   }
   ReducedState<T> dz;
-  dz[0] = p.model.r * (v[1] - v[0]) / (T(2) * p.model.b);
+  dz[0] = PlatformTwist(p.model, v)[1];  // φ̇ = ω
   dz[1] = v[2];
   dz[2] = v[3];
   dz.template tail<4>() = SolveSpd4<T>(dyn.mass, rhs);

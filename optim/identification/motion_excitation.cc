@@ -4,20 +4,23 @@
 #include <array>
 #include <cmath>
 
+#include "src/model/mobile_manipulator.h"
+
 namespace adrc {
 
 std::vector<MotionExcitation> MeasureMotionExcitation(const EquationSampleSet& equations,
                                                       const ModelParams& prior) {
   const std::vector<EquationSample>& eq = equations.data.equations;
-  // The platform twist from the wheel rates, with the prior kinematics.
+  // The platform twist from the wheel rates (and its rate), with the prior kinematics.
   const double r = prior.r, b = prior.b;
   struct Acc {
     double v2 = 0, a2 = 0;
   } acc[4];
   for (const EquationSample& s : eq) {
-    const double V = r * (s.v[0] + s.v[1]) / 2, w = r * (s.v[1] - s.v[0]) / (2 * b);
-    const double Va = r * (s.vdot[0] + s.vdot[1]) / 2, wa = r * (s.vdot[1] - s.vdot[0]) / (2 * b);
-    const double vel[4] = {V, w, s.v[2], s.v[3]}, accel[4] = {Va, wa, s.vdot[2], s.vdot[3]};
+    const Vec2<double> twist = PlatformTwist(prior, s.v);
+    const Vec2<double> twist_rate = PlatformTwist(prior, s.vdot);
+    const double vel[4] = {twist[0], twist[1], s.v[2], s.v[3]};
+    const double accel[4] = {twist_rate[0], twist_rate[1], s.vdot[2], s.vdot[3]};
     for (int i = 0; i < 4; ++i) {
       acc[i].v2 += vel[i] * vel[i];
       acc[i].a2 += accel[i] * accel[i];
