@@ -1,18 +1,20 @@
 #include "src/cli/simulate_command.h"
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "src/cli/cli_common.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/control/controller.h"
 #include "src/io/robustness_runs_json.h"
-#include "src/io/run_result_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/simulation_result_json.h"
 #include "src/io/trace_csv.h"
-#include "src/model/mobile_manipulator.h"
-#include "src/plot/gnuplot_figures.h"
+#include "src/model/task_space.h"
+#include "src/plot/run_figures.h"
 
 namespace adrc::cli {
 
@@ -37,70 +39,66 @@ void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
   cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
 }
 
-int RunSimulate(const SimulateOptions& o) {
-  std::optional<ReplayRun> replay;
-  if (o.replay) {
-    if (!o.scenario.empty()) {
-      throw InputError("--replay takes the scenario from " + *o.replay +
-                       "; leave out the SCENARIO argument (" + o.scenario + ")");
-    }
-    if (o.gains) throw InputError("--replay takes the gains from the runs file; drop --gains");
-    if (o.seed) throw InputError("--replay takes the seed from the runs file; drop --seed");
-    if (o.model) {
-      throw InputError("--replay takes the nominal model from the runs file; drop --model");
-    }
-    replay = LoadReplayRun(*o.replay, o.controller);
-  } else if (o.scenario.empty()) {
-    // A usage error, as for a missing positional argument (exit code 1).
-    std::fprintf(stderr,
-                 "error: a scenario file is required (or --replay DIR/runs.json#K); see adrc "
-                 "simulate --help\n");
-    return 1;
-  }
-  Scenario scenario =
-      replay ? replay->scenario : LoadScenarioForRun(o.scenario, o.controller, o.gains);
-  if (o.model) ApplyModelFile(*o.model, &scenario);
-  const std::uint64_t seed = replay ? replay->seed : o.seed.value_or(scenario.seed);
-  const std::filesystem::path out(o.out);
-  const std::string controller_name(ControllerName(scenario.controller.kind));
+namespace {
 
-  auto controller = MakeController(scenario.controller, scenario.nominal);
+// --replay takes everything from the runs file: refuse what would contradict it.
+void CheckReplayOptions(const SimulateOptions& o) {
+  if (!o.scenario.empty()) {
+    throw InputError("--replay takes the scenario from " + *o.replay +
+                     "; leave out the SCENARIO argument (" + o.scenario + ")");
+  }
+  if (o.gains) throw InputError("--replay takes the gains from the runs file; drop --gains");
+  if (o.seed) throw InputError("--replay takes the seed from the runs file; drop --seed");
+  if (o.model) {
+    throw InputError("--replay takes the nominal model from the runs file; drop --model");
+  }
+}
+
+// The run to simulate: the scenario resolved (controller, gains, model) and its seed.
+struct SimulationInput {
+  Scenario scenario;
+  std::uint64_t seed = 0;
+  std::optional<ReplayRun> replay;
+};
+
+SimulationInput LoadSimulation(const SimulateOptions& o) {
+  SimulationInput in;
+  if (o.replay) {
+    in.replay = LoadReplayRun(*o.replay, o.controller);
+    in.scenario = in.replay->scenario;
+  } else {
+    in.scenario = LoadScenarioForRun(o.scenario, o.controller, o.gains);
+  }
+  if (o.model) ApplyModelFile(*o.model, &in.scenario);
+  in.seed = in.replay ? in.replay->seed : o.seed.value_or(in.scenario.seed);
+  return in;
+}
+
+// Runs the closed loop, writing every step to `trace_path` (atomically) unless it is empty.
+// `wall` gets the run's wall time [s] (the trace's writing included).
+RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& trace_path,
+                       double* wall) {
+  auto controller = MakeController(in.scenario.controller, in.scenario.nominal);
   const auto t0 = std::chrono::steady_clock::now();
   RunResult result;
-  const std::filesystem::path trace_path = out / "trace.csv";
-  if (o.no_trace) {
-    result = RunClosedLoop(scenario, *controller, seed);
+  if (trace_path.empty()) {
+    result = RunClosedLoop(in.scenario, *controller, in.seed);
   } else {
     AtomicFileWriter trace_file(trace_path);
     CsvTraceWriter writer(trace_file.stream());
-    result = RunClosedLoop(scenario, *controller, seed, &writer);
+    result = RunClosedLoop(in.scenario, *controller, in.seed, &writer);
     trace_file.Commit();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  *wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
 
-  nlohmann::json j = {{"schema", "adrc.result/1"},
-                      {"program", ProgramInfoJson()},
-                      {"controller", controller_name},
-                      {"scenario_file", o.scenario},
-                      {"gains_file", o.gains ? nlohmann::json(*o.gains) : nlohmann::json(nullptr)},
-                      {"model_file", o.model ? nlohmann::json(*o.model) : nlohmann::json(nullptr)},
-                      {"scenario_hash", ScenarioHash(scenario)}};
-  j["run"] = RunResultToJson(result);
-  bool replay_matches = true;
-  if (replay) {
-    replay_matches = RunRecordJson(result) == replay->record;
-    j["scenario_file"] = replay->runs_file + "#" + std::to_string(replay->index);
-    j["replay"] = {{"runs_file", replay->runs_file},
-                   {"index", replay->index},
-                   {"controller", replay->controller},
-                   {"matches_record", replay_matches}};
-  }
-  j["scenario"] = ScenarioToJson(scenario);
-  WriteFileAtomically(out / "result.json", DumpJson(j));
-
+// The status line and the metrics table.
+void PrintRunSummary(const std::string& controller_name, const SimulationInput& in,
+                     const RunResult& result, double wall) {
   const RunMetrics& m = result.metrics;
   std::printf("%s on %s, seed %llu: %s after %ld steps (%.3f s wall)\n", controller_name.c_str(),
-              scenario.name.c_str(), static_cast<unsigned long long>(seed),
+              in.scenario.name.c_str(), static_cast<unsigned long long>(in.seed),
               std::string(RunStatusName(result.status)).c_str(), result.steps, wall);
   if (result.status == RunStatus::kDiverged) {
     std::printf("  diverged: %s\n", std::string(DivergenceReasonName(result.divergence)).c_str());
@@ -115,32 +113,58 @@ int RunSimulate(const SimulateOptions& o) {
               m.sum.max_abs);
   std::printf("  control effort %.5g N²m²s, peak torque %.4g N·m, min σ(J) %.3g\n",
               m.control_effort, m.peak_torque, m.jacobian_sigma_min);
-  if (replay) {
-    std::printf("replay of run %zu (%s) from %s: %s\n", replay->index, replay->controller.c_str(),
-                replay->runs_file.c_str(),
-                replay_matches ? "reproduces its record exactly"
-                               : "DIFFERS from its record (different build or platform?)");
+}
+
+void PrintReplayCheck(const ReplayCheck& check) {
+  std::printf("replay of run %zu (%s) from %s: %s\n", check.index, check.controller.c_str(),
+              check.runs_file.c_str(),
+              check.matches_record ? "reproduces its record exactly"
+                                   : "DIFFERS from its record (different build or platform?)");
+}
+
+void DrawFigures(const std::filesystem::path& trace_path, const std::filesystem::path& out,
+                 const std::string& controller_name, const std::string& scenario_name) {
+  const std::array<FigureFiles, 3> f = DrawRunFigures(
+      {trace_path.string(), controller_name, scenario_name}, (out / "figures").string());
+  std::printf("figures: %s, %s, %s (and .svg)\n", f[0].png.c_str(), f[1].png.c_str(),
+              f[2].png.c_str());
+}
+
+}  // namespace
+
+int RunSimulate(const SimulateOptions& o) {
+  if (o.replay) {
+    CheckReplayOptions(o);
+  } else if (o.scenario.empty()) {
+    // A usage error, as for a missing positional argument (exit code 1).
+    std::fprintf(stderr,
+                 "error: a scenario file is required (or --replay DIR/runs.json#K); see adrc "
+                 "simulate --help\n");
+    return 1;
   }
+  const SimulationInput in = LoadSimulation(o);
+  const std::filesystem::path out(o.out);
+  const std::filesystem::path trace_path = out / "trace.csv";
+  const std::string controller_name(ControllerName(in.scenario.controller.kind));
+
+  double wall = 0.0;
+  const RunResult result =
+      RunWithTrace(in, o.no_trace ? std::filesystem::path() : trace_path, &wall);
+  std::optional<ReplayCheck> check;
+  if (in.replay) check = CheckReplay(*in.replay, result);
+  WriteFileAtomically(
+      out / "result.json",
+      SimulationResultJsonText(in.scenario, result, {controller_name, o.scenario, o.gains, o.model},
+                               check));
+
+  PrintRunSummary(controller_name, in, result, wall);
+  if (check) PrintReplayCheck(*check);
   std::printf("wrote %s\n", (out / "result.json").c_str());
   if (!o.no_trace) {
     std::printf("wrote %s\n", trace_path.c_str());
-    if (!o.no_figures) {
-      const std::filesystem::path fig = out / "figures";
-      std::filesystem::create_directories(fig);
-      const FigureFiles paths =
-          PlotPlanarPaths(trace_path.string(), (fig / "paths").string(),
-                          controller_name + " on " + scenario.name + ": desired and actual paths");
-      const FigureFiles ex = PlotErrorComparison(
-          {{controller_name, trace_path.string()}}, "e_xa", "x error of the end effector [mm]",
-          (fig / "error-x").string(), "End-effector x error (" + scenario.name + ")");
-      const FigureFiles ey = PlotErrorComparison(
-          {{controller_name, trace_path.string()}}, "e_ya", "y error of the end effector [mm]",
-          (fig / "error-y").string(), "End-effector y error (" + scenario.name + ")");
-      std::printf("figures: %s, %s, %s (and .svg)\n", paths.png.c_str(), ex.png.c_str(),
-                  ey.png.c_str());
-    }
+    if (!o.no_figures) DrawFigures(trace_path, out, controller_name, in.scenario.name);
   }
-  if (!replay_matches) return 4;
+  if (check && !check->matches_record) return 4;
   return result.status == RunStatus::kCompleted ? 0 : 3;
 }
 

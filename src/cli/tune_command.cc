@@ -19,6 +19,7 @@
 #include "src/io/search_space_json.h"
 #include "src/io/tune_job_json.h"
 #include "src/io/tune_outputs.h"
+#include "src/plot/tune_figures.h"
 
 namespace adrc::cli {
 
@@ -254,6 +255,16 @@ void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesyst
               (out / "figures" / "convergence.png").c_str());
 }
 
+// Optional (gnuplot may be missing): says why the figure was not drawn.
+void DrawConvergenceFigure(const std::filesystem::path& out, const TuneJob& job) {
+  try {
+    DrawTuneConvergence((out / "history.csv").string(), (out / "figures" / "convergence").string(),
+                        TuneConvergenceTitle(job), TuneObjectiveLabel(job));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: convergence figure not drawn: %s\n", e.what());
+  }
+}
+
 }  // namespace
 
 int RunTune(const TuneOptions& o) {
@@ -278,8 +289,8 @@ int RunTune(const TuneOptions& o) {
   const TuneJobResult result = RunTuneJob(job, run);
   progress.Finish();
 
-  if (const std::string e = WriteTuneOutputs(out, job, result); !e.empty())
-    std::fprintf(stderr, "warning: convergence figure not drawn: %s\n", e.c_str());
+  WriteTuneOutputs(out, job, result);
+  DrawConvergenceFigure(out, job);
   PrintResult(job, result, out);
   return result.interrupted() ? 130 : 0;
 }

@@ -18,6 +18,7 @@ adrc_layer(io
     run_result_json.cc
     scenario_json.cc
     search_space_json.cc
+    simulation_result_json.cc
     trace_csv.cc
     tune_job_json.cc
     tune_outputs.cc
@@ -37,8 +38,9 @@ adrc_layer(io
     run_result_json.h
     scenario_json.h
     search_space_json.h
+    simulation_result_json.h
     trace_csv.h
     tune_job_json.h
     tune_outputs.h
-  LAYERS optim plot version_header
+  LAYERS optim version_header
   LIBS nlohmann_json::nlohmann_json)

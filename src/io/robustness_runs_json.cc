@@ -414,4 +414,9 @@ ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::st
   return run;
 }
 
+ReplayCheck CheckReplay(const ReplayRun& replay, const RunResult& result) {
+  return {replay.runs_file, replay.index, replay.controller,
+          RunRecordJson(result) == replay.record};
+}
+
 }  // namespace adrc

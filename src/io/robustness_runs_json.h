@@ -67,4 +67,16 @@ struct ReplayRun {
 /// what is wrong (no '#', bad index, unknown controller, a record without that controller, …).
 ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::string>& controller);
 
+/// What a replay found: which recorded run it re-ran and whether the new result's record
+/// (RunRecordJson) equals the recorded one exactly.
+struct ReplayCheck {
+  std::string runs_file;
+  std::size_t index = 0;
+  std::string controller;
+  bool matches_record = false;
+};
+
+/// Compares `result` (the run re-simulated from `replay`) with its record.
+ReplayCheck CheckReplay(const ReplayRun& replay, const RunResult& result);
+
 }  // namespace adrc

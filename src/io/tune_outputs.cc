@@ -8,7 +8,6 @@
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 #include "src/io/tune_job_json.h"
-#include "src/plot/gnuplot_figures.h"
 
 namespace adrc {
 
@@ -26,20 +25,6 @@ nlohmann::json ValidationToJson(const TuneJob& job, const TuneValidation& v) {
           {"initial_peak_torque", v.start.peak_torque},
           {"final_peak_torque", v.best.peak_torque},
           {"improvement", 1.0 - v.best.objective / v.start.objective}};
-}
-
-// The best objective so far and each evaluation's, against the evaluation index.
-void DrawConvergence(const std::filesystem::path& dir, const TuneJob& job) {
-  const std::string history = (dir / "history.csv").string();
-  std::filesystem::create_directories(dir / "figures");
-  PlotLines({{"best objective so far", history, "evaluation", "best_so_far", 1.0, 1.0, "lines"},
-             {"objective of each evaluation", history, "evaluation", "objective", 1.0, 1.0,
-              "points pt 7 ps 0.3"}},
-            {"Convergence: " + std::string(ControllerName(job.space.controller)) + " on " +
-                 job.scenario.name,
-             "evaluation", "training objective (" + ObjectiveKindString(job.objective) + ") [m·s²]",
-             1000, 600, 100000, "below", true, "set logscale y"},
-            (dir / "figures" / "convergence").string());
 }
 
 }  // namespace
@@ -102,19 +87,22 @@ GainSet TunedGainSet(const TuneJob& job, const TuneJobResult& result,
   return gains;
 }
 
-std::string WriteTuneOutputs(const std::filesystem::path& dir, const TuneJob& job,
-                             const TuneJobResult& result) {
+void WriteTuneOutputs(const std::filesystem::path& dir, const TuneJob& job,
+                      const TuneJobResult& result) {
   WriteFileAtomically(dir / "history.csv", TuneHistoryCsv(job.space, result.history));
   const nlohmann::json summary = TuneSummaryToJson(job, result);
   WriteFileAtomically(dir / "summary.json", DumpJson(summary));
   WriteFileAtomically(dir / "gains.json",
                       DumpJson(GainSetToJson(TunedGainSet(job, result, summary))));
-  try {
-    DrawConvergence(dir, job);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return {};
+}
+
+std::string TuneConvergenceTitle(const TuneJob& job) {
+  return "Convergence: " + std::string(ControllerName(job.space.controller)) + " on " +
+         job.scenario.name;
+}
+
+std::string TuneObjectiveLabel(const TuneJob& job) {
+  return "training objective (" + ObjectiveKindString(job.objective) + ") [m·s²]";
 }
 
 }  // namespace adrc

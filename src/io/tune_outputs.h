@@ -9,8 +9,9 @@
 //   gains.json     the best gains as an adrc.gains/1 gain set; its provenance holds the job
 //                  (without the scenario, which "scenario_hash" identifies), the summary and
 //                  the nominal model the gains were tuned with ("nominal_model", adrc.model/1)
+// and, drawn from history.csv by src/plot/tune_figures.h (called by the tune command):
 //   figures/convergence.{png,svg,gp}   the training objective of each evaluation and the best
-//                  so far (log scale), drawn by src/plot
+//                  so far (log scale)
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -28,10 +29,14 @@ nlohmann::json TuneSummaryToJson(const TuneJob& job, const TuneJobResult& result
 GainSet TunedGainSet(const TuneJob& job, const TuneJobResult& result,
                      const nlohmann::json& summary_json);
 
-/// Writes history.csv, summary.json, gains.json (atomically, in that order) and the
-/// convergence figure into `dir`. The figure is optional (gnuplot may be missing): returns why
-/// it was not drawn, empty when it was. Throws for the other files.
-std::string WriteTuneOutputs(const std::filesystem::path& dir, const TuneJob& job,
-                             const TuneJobResult& result);
+/// Writes history.csv, summary.json and gains.json (atomically, in that order) into `dir`.
+/// Throws when a file cannot be written.
+void WriteTuneOutputs(const std::filesystem::path& dir, const TuneJob& job,
+                      const TuneJobResult& result);
+
+/// The convergence figure's title ("Convergence: <controller> on <scenario>") and y label
+/// ("training objective (<objective kind>) [m·s²]"), for src/plot/tune_figures.h.
+std::string TuneConvergenceTitle(const TuneJob& job);
+std::string TuneObjectiveLabel(const TuneJob& job);
 
 }  // namespace adrc

@@ -6,8 +6,12 @@ adrc_layer(plot
     compare_figures.cc
     gnuplot_figures.cc
     robustness_figures.cc
+    run_figures.cc
+    tune_figures.cc
   HEADERS
     compare_figures.h
     gnuplot_figures.h
     robustness_figures.h
+    run_figures.h
+    tune_figures.h
   LAYERS common)
