@@ -22,6 +22,7 @@ add_executable(adrc_tests
   io/json_schema_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc
+  io/simulation_result_json_test.cc
   io/tune_job_json_test.cc
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
@@ -38,6 +39,7 @@ add_executable(adrc_tests
   optim/tuning_objective_test.cc
   plot/gnuplot_figures_test.cc
   plot/robustness_figures_test.cc
+  plot/run_figures_test.cc
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc
   sim/scenario_test.cc

@@ -121,107 +121,129 @@ double GainTuner::Evaluate(const std::vector<double>& x, const std::string& stag
   return r.objective;
 }
 
+namespace {
+
+// The stage's optimizer on the unit cube, NLopt's RNG seeded first; G_MLSL* get the local
+// algorithm (default LN_BOBYQA) as their local optimizer.
+nlopt::opt MakeStageOptimizer(nlopt::algorithm algorithm, const std::string& stage,
+                              const std::string& algorithm_name, int budget, int dimension,
+                              const TunerOptions& options) {
+  const auto n = static_cast<unsigned>(dimension);
+  nlopt::srand(options.seed);
+  nlopt::opt opt(algorithm, n);
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_maxeval(budget);
+  if (stage == "local") {
+    opt.set_initial_step(0.1);
+    opt.set_xtol_rel(1e-4);
+  }
+  if (algorithm_name.rfind("G_MLSL", 0) == 0) {
+    nlopt::algorithm local_algorithm = nlopt::LN_BOBYQA;
+    if (options.local_algorithm != "none")
+      ParseAlgorithm(options.local_algorithm, &local_algorithm);
+    nlopt::opt local(local_algorithm, n);
+    local.set_xtol_rel(1e-3);
+    local.set_maxeval(std::max(10, budget / 10));
+    opt.set_local_optimizer(local);
+  }
+  return opt;
+}
+
+}  // namespace
+
+const TuningRecord& GainTuner::Best() const {
+  return *std::min_element(
+      history_.begin(), history_.end(),
+      [](const TuningRecord& a, const TuningRecord& b) { return a.objective < b.objective; });
+}
+
+void GainTuner::RunStage(const std::string& stage, const std::string& algorithm_name, int budget,
+                         int dimension, int* last_result, std::string* message) {
+  const int used = static_cast<int>(history_.size());
+  if (algorithm_name == "none" || budget <= 0) return;
+  nlopt::algorithm algorithm = nlopt::LN_BOBYQA;  // validated in ValidateTunerOptions
+  if (!ParseAlgorithm(algorithm_name, &algorithm)) return;
+  nlopt::opt opt =
+      MakeStageOptimizer(algorithm, stage, algorithm_name, budget, dimension, options_);
+  struct Ctx {
+    GainTuner* self;
+    std::string stage;
+  } ctx{this, stage};
+  opt.set_min_objective(
+      [](unsigned dim, const double* x, double* grad, void* data) -> double {
+        (void)grad;
+        auto* c = static_cast<Ctx*>(data);
+        return c->self->Evaluate(std::vector<double>(x, x + dim), c->stage);
+      },
+      &ctx);
+  std::vector<double> x = Best().x;
+  double f = 0.0;
+  nlopt::result result = nlopt::FAILURE;
+  try {
+    result = opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    throw StopRequested{};
+  } catch (const nlopt::roundoff_limited&) {
+    result = nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::exception& e) {
+    // NLopt wraps exceptions thrown by the objective; a stop request is one of those.
+    if (stop_requested_ || time_exceeded_) throw StopRequested{};
+    *message += stage + " stage (" + algorithm_name + ") failed: " + e.what() + ". ";
+    result = nlopt::FAILURE;
+  }
+  *last_result = static_cast<int>(result);
+  *message += stage + " stage (" + algorithm_name +
+              "): " + nlopt_result_to_string(static_cast<nlopt_result>(result)) + " after " +
+              std::to_string(static_cast<int>(history_.size()) - used) + " evaluations. ";
+}
+
+TuningTermination GainTuner::RunStages(int dimension, std::string* message) {
+  const int remaining = options_.budget - 1;
+  int global_budget = options_.local_algorithm == "none"
+                          ? remaining
+                          : static_cast<int>(std::floor(options_.global_fraction * remaining));
+  if (options_.global_algorithm == "none") global_budget = 0;
+  int last_result = nlopt::MAXEVAL_REACHED;
+  RunStage("global", options_.global_algorithm, global_budget, dimension, &last_result, message);
+  RunStage("local", options_.local_algorithm, options_.budget - static_cast<int>(history_.size()),
+           dimension, &last_result, message);
+  const bool budget_used = static_cast<int>(history_.size()) >= options_.budget;
+  return last_result == nlopt::FAILURE ? TuningTermination::kFailure
+         : budget_used                 ? TuningTermination::kBudgetExhausted
+                                       : TuningTermination::kConverged;
+}
+
+void GainTuner::Summarize(std::string message, TuningSummary* s) const {
+  s->evaluations = static_cast<int>(history_.size());
+  for (const TuningRecord& r : history_) s->replayed_evaluations += r.replayed ? 1 : 0;
+  if (!history_.empty()) {
+    s->initial_objective = history_.front().objective;
+    s->final_objective = Best().objective;
+    s->best_x = Best().x;
+  }
+  s->wall_time = Now() - start_time_;
+  if (!message.empty() && message.back() == ' ') message.pop_back();
+  s->message = std::move(message);
+}
+
 TuningSummary GainTuner::Run(const std::vector<double>& x0) {
   TuningSummary s;
   start_time_ = Now();
   history_.clear();
   stop_requested_ = time_exceeded_ = false;
-  const int n = static_cast<int>(x0.size());
   s.initial_x = x0;
   std::string message;
-  nlopt::result last_result = nlopt::MAXEVAL_REACHED;
-  auto best = [&]() -> const TuningRecord& {
-    return *std::min_element(
-        history_.begin(), history_.end(),
-        [](const TuningRecord& a, const TuningRecord& b) { return a.objective < b.objective; });
-  };
   try {
     Evaluate(x0, "start");
-    const int remaining = options_.budget - 1;
-    int global_budget = options_.local_algorithm == "none"
-                            ? remaining
-                            : static_cast<int>(std::floor(options_.global_fraction * remaining));
-    if (options_.global_algorithm == "none") global_budget = 0;
-    struct Stage {
-      std::string name, algorithm;
-      int budget;
-    };
-    const std::vector<Stage> stages = {{"global", options_.global_algorithm, global_budget},
-                                       {"local", options_.local_algorithm, 0}};
-    for (const Stage& st : stages) {
-      const int used = static_cast<int>(history_.size());
-      const int budget = st.name == "local" ? options_.budget - used : st.budget;
-      if (st.algorithm == "none" || budget <= 0) continue;
-      nlopt::algorithm alg = nlopt::LN_BOBYQA;  // validated in ValidateTunerOptions
-      if (!ParseAlgorithm(st.algorithm, &alg)) continue;
-      nlopt::srand(options_.seed);
-      nlopt::opt opt(alg, static_cast<unsigned>(n));
-      opt.set_lower_bounds(std::vector<double>(static_cast<std::size_t>(n), 0.0));
-      opt.set_upper_bounds(std::vector<double>(static_cast<std::size_t>(n), 1.0));
-      opt.set_maxeval(budget);
-      if (st.name == "local") {
-        opt.set_initial_step(0.1);
-        opt.set_xtol_rel(1e-4);
-      }
-      if (st.algorithm.rfind("G_MLSL", 0) == 0) {
-        nlopt::algorithm local_alg = nlopt::LN_BOBYQA;
-        if (options_.local_algorithm != "none")
-          ParseAlgorithm(options_.local_algorithm, &local_alg);
-        nlopt::opt local(local_alg, static_cast<unsigned>(n));
-        local.set_xtol_rel(1e-3);
-        local.set_maxeval(std::max(10, budget / 10));
-        opt.set_local_optimizer(local);
-      }
-      struct Ctx {
-        GainTuner* self;
-        std::string stage;
-      } ctx{this, st.name};
-      opt.set_min_objective(
-          [](unsigned dim, const double* x, double* grad, void* data) -> double {
-            (void)grad;
-            auto* c = static_cast<Ctx*>(data);
-            return c->self->Evaluate(std::vector<double>(x, x + dim), c->stage);
-          },
-          &ctx);
-      std::vector<double> x = best().x;
-      double f = 0.0;
-      try {
-        last_result = opt.optimize(x, f);
-      } catch (const nlopt::forced_stop&) {
-        throw StopRequested{};
-      } catch (const nlopt::roundoff_limited&) {
-        last_result = nlopt::ROUNDOFF_LIMITED;
-      } catch (const std::exception& e) {
-        // NLopt wraps exceptions thrown by the objective; a stop request is one of those.
-        if (stop_requested_ || time_exceeded_) throw StopRequested{};
-        message += st.name + " stage (" + st.algorithm + ") failed: " + e.what() + ". ";
-        last_result = nlopt::FAILURE;
-      }
-      message += st.name + " stage (" + st.algorithm +
-                 "): " + nlopt_result_to_string(static_cast<nlopt_result>(last_result)) +
-                 " after " + std::to_string(static_cast<int>(history_.size()) - used) +
-                 " evaluations. ";
-    }
-    const bool budget_used = static_cast<int>(history_.size()) >= options_.budget;
-    s.termination = last_result == nlopt::FAILURE ? TuningTermination::kFailure
-                    : budget_used                 ? TuningTermination::kBudgetExhausted
-                                                  : TuningTermination::kConverged;
+    s.termination = RunStages(static_cast<int>(x0.size()), &message);
   } catch (const StopRequested&) {
     s.termination =
         time_exceeded_ ? TuningTermination::kTimeLimit : TuningTermination::kInterrupted;
     message += time_exceeded_ ? "Stopped: the time limit was reached. "
                               : "Stopped: interrupted by the user. ";
   }
-  s.evaluations = static_cast<int>(history_.size());
-  for (const TuningRecord& r : history_) s.replayed_evaluations += r.replayed ? 1 : 0;
-  if (!history_.empty()) {
-    s.initial_objective = history_.front().objective;
-    s.final_objective = best().objective;
-    s.best_x = best().x;
-  }
-  s.wall_time = Now() - start_time_;
-  if (!message.empty() && message.back() == ' ') message.pop_back();
-  s.message = message;
+  Summarize(std::move(message), &s);
   return s;
 }
 

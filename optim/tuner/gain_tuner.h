@@ -97,6 +97,18 @@ class GainTuner {
 
  private:
   double Evaluate(const std::vector<double>& x, const std::string& stage);
+  /// The global stage, then the local one from the best point so far (the rest of the
+  /// budget); how they ended.
+  TuningTermination RunStages(int dimension, std::string* message);
+  /// One stage of at most `budget` evaluations (skipped for "none" or no budget): sets
+  /// `last_result` to NLopt's result code (nlopt_result) and appends the stage's line to
+  /// `message`. Throws StopRequested (private) on a stop request or the time limit.
+  void RunStage(const std::string& stage, const std::string& algorithm, int budget, int dimension,
+                int* last_result, std::string* message);
+  /// The evaluation with the lowest objective (the first of equals); history_ not empty.
+  const TuningRecord& Best() const;
+  /// Fills the summary's counts, objectives, best point, wall time and message.
+  void Summarize(std::string message, TuningSummary* s) const;
 
   TuningFunction objective_;
   TunerOptions options_;

@@ -102,6 +102,46 @@ TEST(GainTuner, ShortTuneOnThePaperScenarioImprovesTrainingAndNotValidation) {
   EXPECT_LE(after, before);
 }
 
+// The stages in order: the start point, ⌊global_fraction · (budget − 1)⌋ global evaluations at
+// most, then the local stage up to the budget; a stage set to "none" is skipped and gives no
+// line in the message.
+TEST(GainTuner, RunsTheStartGlobalAndLocalStagesInOrderWithinTheirBudgets) {
+  TunerOptions o;
+  o.budget = 31;
+  o.global_fraction = 0.5;
+  GainTuner tuner(Quadratic({0.3, 0.72, 0.15}), o);
+  const TuningSummary s = tuner.Run({0.5, 0.5, 0.5});
+  const std::vector<TuningRecord>& h = tuner.history();
+  ASSERT_EQ(static_cast<int>(h.size()), s.evaluations);
+  ASSERT_LE(s.evaluations, o.budget);
+  EXPECT_EQ(h.front().stage, "start");
+  const auto first_local =
+      std::find_if(h.begin(), h.end(), [](const TuningRecord& r) { return r.stage == "local"; });
+  ASSERT_NE(first_local, h.end());
+  const auto globals =
+      std::count_if(h.begin(), h.end(), [](const TuningRecord& r) { return r.stage == "global"; });
+  EXPECT_GT(globals, 0);
+  EXPECT_LE(globals, 15);
+  EXPECT_EQ(first_local - h.begin(), 1 + globals);  // every global record before every local one
+  EXPECT_TRUE(
+      std::all_of(first_local, h.end(), [](const TuningRecord& r) { return r.stage == "local"; }));
+  EXPECT_EQ(s.message.find("global stage (GN_CRS2_LM): "), 0u) << s.message;
+  EXPECT_NE(s.message.find(". local stage (LN_BOBYQA): "), std::string::npos) << s.message;
+  EXPECT_EQ(s.message.back(), '.');
+  EXPECT_EQ(s.final_objective,
+            std::min_element(h.begin(), h.end(), [](const TuningRecord& a, const TuningRecord& b) {
+              return a.objective < b.objective;
+            })->objective);
+
+  o.global_algorithm = "none";
+  GainTuner local_only(Quadratic({0.3, 0.72, 0.15}), o);
+  const TuningSummary l = local_only.Run({0.5, 0.5, 0.5});
+  EXPECT_EQ(l.message.find("local stage (LN_BOBYQA): "), 0u) << l.message;
+  EXPECT_EQ(l.message.find("global"), std::string::npos) << l.message;
+  EXPECT_TRUE(std::none_of(local_only.history().begin(), local_only.history().end(),
+                           [](const TuningRecord& r) { return r.stage == "global"; }));
+}
+
 TEST(GainTuner, RejectsBadSettingsBeforeAnyWork) {
   TunerOptions o;
   o.global_algorithm = "GN_CRS3";
