@@ -6,11 +6,12 @@
 # history.csv and the "N s wall" of compare.txt. It is the check behind every change that must
 # not change behaviour (a refactoring): run it before and after.
 #
-# Usage: scripts/regenerate-results.sh [--quick] [--compare-only] [--adrc BIN] OUT_DIR
+# Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--adrc BIN] OUT_DIR
 #   --quick     only the fast folders (paper, paper-ahead, robustness-paper: about a minute);
 #               the default also reruns the six tunes and the tuned robustness reports
 #               (about 25 minutes on the 2-core machine)
 #   --adrc BIN  the program to run (default: build/adrc)
+#   --only F1,F2  only these folders of results/ (e.g. --only paper,tune-paper-adrc)
 #   --compare-only  do not run anything: compare OUT_DIR (from an earlier run) with results/
 # Exit status: 0 when every file matches, 1 when any differs or is missing (each is listed),
 # 2 on a usage error.
@@ -20,12 +21,14 @@ usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 quick=0
 compare_only=0
+only=""
 adrc=""
 out=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
     --compare-only) compare_only=1 ;;
+    --only) shift; only=",${1:?--only needs folder names},"; quick=0 ;;
     --adrc) shift; adrc="${1:?--adrc needs a program}" ;;
     -h|--help) usage; exit 0 ;;
     -*) echo "regenerate-results: unknown option '$1'" >&2; usage >&2; exit 2 ;;
@@ -42,8 +45,11 @@ adrc="${adrc:-$repo_root/build/adrc}"
 [[ -x "$adrc" ]] || { echo "regenerate-results: '$adrc' is not an executable (build first)" >&2; exit 2; }
 mkdir -p "$out"
 
+selected() { [[ -z "$only" || "$only" == *",$1,"* ]]; }
+
 run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
   local folder="$1"; shift
+  selected "$folder" || return 0
   [[ "$compare_only" -eq 1 ]] && return 0
   echo "== $folder: adrc $*"
   rm -rf "${out:?}/$folder"
@@ -108,6 +114,7 @@ normalize_fields() {
 status=0
 checked=0
 for folder in "${folders[@]}"; do
+  selected "$folder" || continue
   while IFS= read -r -d '' file; do
     rel="${file#results/}"
     # checkpoint.json is not committed (results/README.md); the job writes it.
@@ -121,7 +128,7 @@ for folder in "${folders[@]}"; do
   done < <(find "results/$folder" -type f -print0 | sort -z)
 done
 if [[ "$status" -eq 0 ]]; then
-  echo "regenerate-results: all $checked files of ${#folders[@]} folders match results/"
+  echo "regenerate-results: all $checked files compared match results/"
 else
   echo "regenerate-results: differences found ($checked files compared); see the lines above"
 fi
