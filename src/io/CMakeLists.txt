@@ -5,6 +5,9 @@ adrc_layer(io
   SOURCES
     fuzzy_export.cc
     gain_export.cc
+    gain_export_cpp.cc
+    gain_export_ros2.cc
+    gain_export_shared.cc
     gain_set_json.cc
     identification_json.cc
     identification_log.cc
@@ -24,6 +27,7 @@ adrc_layer(io
   HEADERS
     fuzzy_export.h
     gain_export.h
+    gain_export_shared.h
     gain_set_json.h
     identification_json.h
     identification_log.h
