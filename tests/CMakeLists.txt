@@ -12,6 +12,7 @@ add_executable(adrc_tests
   cli/workflow_test.cc
   common/atomic_file_test.cc
   control/computed_torque_controller_test.cc
+  control/controller_gains_test.cc
   control/controller_test.cc
   control/extended_state_observer_test.cc
   control/fal_test.cc
@@ -19,6 +20,7 @@ add_executable(adrc_tests
   control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
   control/linear_adrc_controller_test.cc
+  io/gain_export_test.cc
   io/json_schema_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc
