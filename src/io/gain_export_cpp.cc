@@ -5,7 +5,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <ostream>
 #include <sstream>
 
@@ -36,21 +35,10 @@ std::string CppDouble(double x) {
   return FormatNumberWithPoint(x);
 }
 
+// A C++ string literal: control and non-ASCII bytes as octal escapes.
 std::string CppString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\%03o", static_cast<unsigned char>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return gain_export::Quoted(
+      s, [](unsigned char byte) { return byte < 0x20 || byte >= 0x7f; }, "\\%03o");
 }
 
 const char* RuntimeKindName(ControllerKind kind) {

@@ -5,7 +5,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "adrc_runtime/gains.h"
@@ -131,21 +130,10 @@ std::string YamlDouble(double x) {
   return FormatNumberWithPoint(x);
 }
 
+// A double-quoted YAML scalar: control bytes as hex escapes.
 std::string YamlString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  return gain_export::Quoted(
+      s, [](unsigned char byte) { return byte < 0x20; }, "\\x%02x");
 }
 
 // The parameter's value as YAML: a scalar, a flow list, or the integer tables 7 to a line.

@@ -3,7 +3,8 @@
 //     named "<section>.<field>" holding exactly the config's four values, and every row of the
 //     model parameter table is there with the nominal model's value; names are unique;
 //   * ExportRos2Yaml: each of those numbers is written in the shortest form that reads back as
-//     the same double (one significant digit less does not), with a '.' or an exponent;
+//     the same double (one significant digit less does not), with a '.' or an exponent, and
+//     quotes strings with escapes so that they read back unchanged;
 //   * ExportCppHeader: one assignment "g.<key>[i].<field> = …;" per channel and per-channel gain,
 //     and one "m.<key>[k] = …;  // [unit]" per row of the model parameter table, each value
 //     reading back exactly;
@@ -188,6 +189,17 @@ TEST(GainExportTest, Ros2YamlWritesEveryNumberInItsShortestRoundTripForm) {
     }
   }
   EXPECT_GE(checked, 22 * 4 + static_cast<int>(kModelParameters.size()));
+}
+
+TEST(GainExportTest, Ros2YamlQuotesStringsSoTheyReadBackUnchanged) {
+  GainExportOptions options = Options();
+  options.source = "dir \"q\"\\gains\t1.json";
+  const std::string text = ExportRos2Yaml(GainSet{}, options);
+  EXPECT_NE(text.find("gain_set.source: \"dir \\\"q\\\"\\\\gains\\x091.json\"\n"),
+            std::string::npos)
+      << text;
+  const YAML::Node yaml = YAML::Load(text)[options.node_name]["ros__parameters"];
+  EXPECT_EQ(yaml["gain_set.source"].as<std::string>(), options.source);
 }
 
 // The number after "<lhs> = " in `text` (up to the ';'), or "" if the line is not there.
