@@ -20,6 +20,9 @@
 // (std::to_chars), always with a decimal point or exponent ("100.0", "1.0e-05") so that YAML
 // and ROS 2 type them as doubles; +infinity (no torque limit) is `.inf` in YAML and
 // std::numeric_limits<double>::infinity() in C++.
+//
+// Defined in gain_export.cc (formats, complete mode, hash, json, fis/fll), gain_export_cpp.cc
+// and gain_export_ros2.cc; gain_export_shared.h holds the per-channel gain table they share.
 
 #include <array>
 #include <nlohmann/json.hpp>
