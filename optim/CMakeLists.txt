@@ -14,7 +14,9 @@ adrc_layer(optim
     identification/equation_error.cc
     identification/equation_problem.cc
     identification/excitation.cc
+    identification/excitation_job.cc
     identification/identifiability.cc
+    identification/identification_job.cc
     identification/identification_options.cc
     identification/identification_parameters.cc
     identification/identifier.cc
@@ -32,7 +34,9 @@ adrc_layer(optim
     identification/equation_error.h
     identification/equation_problem.h
     identification/excitation.h
+    identification/excitation_job.h
     identification/identifiability.h
+    identification/identification_job.h
     identification/identification_log.h
     identification/identification_model.h
     identification/identification_options.h

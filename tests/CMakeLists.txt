@@ -19,6 +19,7 @@ add_executable(adrc_tests
   control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
   control/linear_adrc_controller_test.cc
+  io/identification_outputs_test.cc
   io/json_schema_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc
@@ -30,6 +31,7 @@ add_executable(adrc_tests
   optim/identification_bad_input_test.cc
   optim/identification_differentiator_test.cc
   optim/identification_identifiability_test.cc
+  optim/identification_job_test.cc
   optim/identification_stages_test.cc
   optim/identification_parameters_test.cc
   optim/identification_test.cc

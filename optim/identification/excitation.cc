@@ -229,19 +229,26 @@ ExcitationQuality EvaluateExcitationQuality(const ExcitationTrajectory& trajecto
   return q;
 }
 
+std::string ExcitationDesignOptions::Validate() const {
+  if (!(period > 0.0)) return "--period must be > 0";
+  if (harmonics < 1 || harmonics > 20) return "--harmonics must be in 1 … 20";
+  if (!(duration > 2.0 * ramp)) {
+    return "--duration = " + FormatNumber(duration) + " s: must be > " + FormatNumber(2.0 * ramp) +
+           " s (the motion fades in over the first " + FormatNumber(ramp) +
+           " s and out over the last " + FormatNumber(ramp) + " s)";
+  }
+  if (budget < 1) return "--budget must be >= 1";
+  if (starts < 1) return "--starts = " + std::to_string(starts) + ": must be >= 1";
+  if (points < 10) return "the design needs at least 10 points per period";
+  if (std::find(enabled.begin(), enabled.end(), true) == enabled.end()) {
+    return "the excitation has no enabled channel";
+  }
+  return "";
+}
+
 ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLimits& limits,
                                   const ExcitationDesignOptions& o) {
-  if (!(o.period > 0.0)) throw InputError("--period must be > 0");
-  if (o.harmonics < 1 || o.harmonics > 20) throw InputError("--harmonics must be in 1 … 20");
-  if (!(o.duration > 2.0 * o.ramp)) {
-    throw InputError("--duration = " + FormatNumber(o.duration) + " s: must be > " +
-                     FormatNumber(2.0 * o.ramp) + " s (the motion fades in over the first " +
-                     FormatNumber(o.ramp) + " s and out over the last " + FormatNumber(o.ramp) +
-                     " s)");
-  }
-  if (o.budget < 1) throw InputError("--budget must be >= 1");
-  if (o.starts < 1) throw InputError("--starts = " + std::to_string(o.starts) + ": must be >= 1");
-  if (o.points < 10) throw InputError("the design needs at least 10 points per period");
+  if (const std::string err = o.Validate(); !err.empty()) throw InputError(err);
   const std::vector<int> params =
       o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;
 
@@ -265,7 +272,6 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
       ++n;
     }
   }
-  if (n == 0) throw InputError("the excitation has no enabled channel");
 
   // Random starts: coefficients uniform in ±0.6 lim / N (so that the sum stays near the limit).
   std::uint64_t key = Mix64(o.seed ^ 0x6578636974652121ULL);  // "excite!!"

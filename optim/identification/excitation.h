@@ -99,6 +99,11 @@ struct ExcitationDesignOptions {
   std::vector<int> parameters;  ///< design set; empty = the default identification set
   /// Channels to excite (false: held at zero / the centre). All true by default.
   std::array<bool, 4> enabled = {true, true, true, true};
+
+  /// Empty when valid, otherwise the message naming the first bad field, in this order:
+  /// period > 0, harmonics in 1 … 20, duration > 2 ramp, budget ≥ 1, starts ≥ 1, points ≥ 10,
+  /// some channel enabled.
+  std::string Validate() const;
 };
 
 struct ExcitationDesign {
@@ -123,7 +128,8 @@ ExcitationQuality EvaluateExcitationQuality(const ExcitationTrajectory& trajecto
                                             const ExcitationLimits& limits,
                                             const std::vector<int>& parameters, int points);
 
-/// Runs the NLopt design. Throws InputError for invalid options.
+/// Runs the NLopt design. Throws InputError for invalid options (options.Validate()) and when no
+/// parameter can be excited with the enabled channels.
 ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLimits& limits,
                                   const ExcitationDesignOptions& options);
 

@@ -3,18 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
-#include <thread>
 
+#include "optim/identification/identification_job.h"
 #include "optim/identification/identifier.h"
-#include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/io/identification_figure.h"
 #include "src/io/identification_json.h"
 #include "src/io/identification_log.h"
-#include "src/io/json_reader.h"
-#include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
-#include "src/plot/gnuplot_figures.h"
 
 namespace adrc::cli {
 
@@ -76,12 +72,6 @@ void AddIdentifyCommand(CLI::App& app, IdentifyOptions* o) {
 
 namespace {
 
-void CheckPositive(const char* flag, double value) {
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    throw InputError(std::string(flag) + " = " + FormatNumber(value) + ": must be a number > 0");
-  }
-}
-
 std::string Sci(double x, int digits = 4) {
   if (!std::isfinite(x)) return "-";
   char buf[64];
@@ -89,121 +79,28 @@ std::string Sci(double x, int digits = 4) {
   return buf;
 }
 
-}  // namespace
+IdentificationJob JobOf(const IdentifyOptions& o) {
+  IdentificationJob job;
+  job.params = o.params;
+  job.method = o.method;
+  job.loss = o.loss;
+  job.window = o.window;
+  job.order = o.order;
+  job.stride = o.stride;
+  job.input_hold = o.input_hold;
+  job.skip_bad_rows = o.skip_bad_rows;
+  job.max_gap = o.max_gap;
+  job.max_relative_std = o.max_relative_std;
+  job.segment = o.segment;
+  job.coulomb_velocity = o.coulomb_velocity;
+  job.threads = o.threads;
+  job.strict = o.strict;
+  return job;
+}
 
-int RunIdentify(const IdentifyOptions& o) {
-  // Everything is checked before any work.
-  IdentificationOptions opt;
-  opt.parameters = ParseIdentificationParameterList(o.params);
-  opt.method = ParseIdentificationMethod(o.method);
-  opt.loss = ParseLossSpec(o.loss);
-  CheckPositive("--window", o.window);
-  CheckPositive("--max-gap", o.max_gap);
-  CheckPositive("--max-relative-std", o.max_relative_std);
-  CheckPositive("--segment", o.segment);
-  CheckPositive("--coulomb-velocity", o.coulomb_velocity);
-  if (o.order < 1 || o.order > 4)
-    throw InputError("--order = " + std::to_string(o.order) + ": must be in 1 … 4");
-  if (o.stride < 0) throw InputError("--stride = " + std::to_string(o.stride) + ": must be >= 0");
-  if (o.threads < 0) throw InputError("--threads must be >= 0");
-  if (o.input_hold == "zoh") {
-    opt.differentiator.hold = InputHold::kZeroOrderHold;
-  } else if (o.input_hold == "linear") {
-    opt.differentiator.hold = InputHold::kLinear;
-  } else {
-    throw InputError("--input-hold = \"" + o.input_hold + "\": allowed: zoh, linear");
-  }
-  opt.differentiator.window = o.window;
-  opt.differentiator.order = o.order;
-  opt.differentiator.stride = o.stride;
-  opt.identifiability.max_scaled_std = o.max_relative_std;
-  opt.segment_duration = o.segment;
-  opt.coulomb_velocity = o.coulomb_velocity;
-  opt.strict = o.strict;
-  opt.threads = o.threads > 0 ? o.threads
-                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-
-  IdentifiedParameters<double> prior;
-  std::string prior_source;
-  if (o.scenario) {
-    const Scenario scenario = LoadScenarioFile(*o.scenario);
-    prior.model = scenario.nominal;
-    prior_source = *o.scenario + " (nominal_model)";
-  }
-  LogReadOptions lo;
-  lo.skip_bad_rows = o.skip_bad_rows;
-  lo.max_gap_factor = o.max_gap;
-  const IdentificationLog log = LoadIdentificationLog(o.log, lo);
-
-  const IdentificationResult r = Identify(log, prior, opt);
-
-  // Outputs.
-  const std::filesystem::path out(o.out);
-  std::string figure;
-  if (!o.no_figures) {
-    const std::filesystem::path fig = out / "figures";
-    std::filesystem::create_directories(fig);
-    std::ostringstream csv;
-    csv << "t,tau_l,tau_r,tau_1,tau_2,model_tau_l,model_tau_r,model_tau_1,model_tau_2\n";
-    const auto& eq = r.equations.data.equations;
-    csv.precision(10);
-    for (std::size_t k = 0; k < eq.size(); ++k) {
-      csv << eq[k].t;
-      for (int i = 0; i < 4; ++i) csv << ',' << eq[k].tau[i];
-      for (int i = 0; i < 4; ++i) csv << ',' << r.predicted_torque[k][i];
-      csv << '\n';
-    }
-    const std::string data = (fig / "torques.csv").string();
-    WriteFileAtomically(data, csv.str());
-    const char* names[4] = {"tau_l", "tau_r", "tau_1", "tau_2"};
-    std::vector<LineSpec> lines;
-    // The pitch torque (gravity-loaded, several N m) on the right axis.
-    for (int i = 0; i < 4; ++i) {
-      const std::string axes = i == 3 ? " axes x1y2" : "";
-      const std::string label = std::string(names[i]) + (i == 3 ? " (right axis)" : "");
-      lines.push_back({label + " measured", data, "t", names[i], 1.0, 1.0,
-                       "lines lt " + std::to_string(i + 1) + " lw 1.5" + axes});
-      lines.push_back({label + " model", data, "t", std::string("model_") + names[i], 1.0, 1.0,
-                       "lines lt " + std::to_string(i + 1) + " dt 2 lw 1.5" + axes});
-    }
-    FigureOptions fo;
-    fo.title = "Measured vs model-predicted torques (" +
-               std::string(IdentificationMethodName(r.method)) +
-               ", filtered with the differentiator kernel)";
-    fo.x_label = "t [s]";
-    fo.y_label = "wheel and turret torque [N m]";
-    fo.extra_settings = "set ytics nomirror\nset y2tics\nset y2label 'pitch torque tau_2 [N m]'";
-    try {
-      figure = PlotLines(lines, fo, (fig / "torques").string()).png;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "warning: torque figure not drawn: %s\n", e.what());
-    }
-  }
-  IdentificationReportInput in;
-  in.log_file = o.log;
-  in.log = &log;
-  in.prior_source = prior_source;
-  in.options = &opt;
-  in.figure = figure;
-  WriteFileAtomically(out / "identified.json", DumpJson(IdentificationResultToJson(r, in)));
-  // The model alone (adrc.model/1, LoadModelFile reads it too), the object on one line so that
-  // shell scripts can splice it into a scenario's "nominal_model".
-  WriteFileAtomically(
-      out / "model.json",
-      std::string("{\n  \"schema\": \"") + kModelSchema + "\",\n  \"description\": " +
-          nlohmann::json("identified by adrc identify (" +
-                         std::string(IdentificationMethodName(r.method)) + ") from " + o.log)
-              .dump() +
-          ",\n  \"model\": " + ModelParamsToJson(r.estimate.model).dump() + "\n}\n");
-
-  // Summary.
-  std::printf(
-      "%s identification from %s: %zu samples, %zu equations (window %d samples = %.3g s, "
-      "stride %d), %.3f s\n",
-      IdentificationMethodName(r.method), o.log.c_str(), log.size(), r.num_equations,
-      2 * r.equations.half_width + 1, r.equations.window_seconds, r.equations.stride, r.seconds);
-  // std/scale is what the identifiability rule compares with --max-relative-std (the scale s_j
-  // is the prior's magnitude): unlike std/|estimate| it stays meaningful for estimates near 0.
+// std/scale is what the identifiability rule compares with --max-relative-std (the scale s_j
+// is the prior's magnitude): unlike std/|estimate| it stays meaningful for estimates near 0.
+void PrintParameterTable(const IdentificationResult& r) {
   std::printf("  %-10s %14s %12s %9s %12s  %s\n", "parameter", "estimate", "std", "std/scale",
               "prior", "status");
   for (const ParameterEstimate& e : r.parameters) {
@@ -219,6 +116,9 @@ int RunIdentify(const IdentifyOptions& o) {
     std::printf("  identifiable combination: %s = %s +- %s\n", c.expression.c_str(),
                 Sci(c.value, 7).c_str(), Sci(c.std, 3).c_str());
   }
+}
+
+void PrintFitQuality(const IdentificationResult& r) {
   std::printf("  condition number %s (identified parameters), %s (all requested); sigma^2 = %.4g\n",
               Sci(r.identifiability.condition_base).c_str(),
               std::isfinite(r.identifiability.condition_all)
@@ -237,9 +137,58 @@ int RunIdentify(const IdentifyOptions& o) {
     std::printf("  ceres [%s]: %s after %d iterations, cost %.6g -> %.6g\n", s.stage.c_str(),
                 s.termination.c_str(), s.iterations, s.initial_cost, s.final_cost);
   }
+}
+
+void PrintSummary(const IdentifyOptions& o, const IdentificationLog& log,
+                  const IdentificationResult& r, const std::string& figure) {
+  std::printf(
+      "%s identification from %s: %zu samples, %zu equations (window %d samples = %.3g s, "
+      "stride %d), %.3f s\n",
+      IdentificationMethodName(r.method), o.log.c_str(), log.size(), r.num_equations,
+      2 * r.equations.half_width + 1, r.equations.window_seconds, r.equations.stride, r.seconds);
+  PrintParameterTable(r);
+  PrintFitQuality(r);
   for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const std::filesystem::path out(o.out);
   std::printf("wrote %s and %s\n", (out / "identified.json").c_str(), (out / "model.json").c_str());
   if (!figure.empty()) std::printf("figure: %s (and .svg)\n", figure.c_str());
+}
+
+}  // namespace
+
+int RunIdentify(const IdentifyOptions& o) {
+  // Everything is checked before any work.
+  const IdentificationJob job = JobOf(o);
+  if (const std::string err = job.Validate(); !err.empty()) throw InputError(err);
+  const IdentificationOptions opt = ResolveIdentificationOptions(job);
+  IdentifiedParameters<double> prior;
+  std::string prior_source;
+  if (o.scenario) {
+    prior.model = LoadScenarioFile(*o.scenario).nominal;
+    prior_source = *o.scenario + " (nominal_model)";
+  }
+  LogReadOptions lo;
+  lo.skip_bad_rows = job.skip_bad_rows;
+  lo.max_gap_factor = job.max_gap;
+  const IdentificationLog log = LoadIdentificationLog(o.log, lo);
+
+  const IdentificationResult r = Identify(log, prior, opt);
+
+  TorqueFigure figure;
+  if (!o.no_figures) {
+    figure = WriteTorqueFigure(o.out, r);
+    if (!figure.warning.empty()) {
+      std::fprintf(stderr, "warning: torque figure not drawn: %s\n", figure.warning.c_str());
+    }
+  }
+  IdentificationReportInput in;
+  in.log_file = o.log;
+  in.log = &log;
+  in.prior_source = prior_source;
+  in.options = &opt;
+  in.figure = figure.png;
+  WriteIdentificationFiles(o.out, r, in);
+  PrintSummary(o, log, r, figure.png);
   return 0;
 }
 

@@ -3,9 +3,11 @@
 adrc_layer(io
   DIRS src/io
   SOURCES
+    excitation_json.cc
     fuzzy_export.cc
     gain_export.cc
     gain_set_json.cc
+    identification_figure.cc
     identification_json.cc
     identification_log.cc
     json_reader.cc
@@ -22,9 +24,11 @@ adrc_layer(io
     tune_job_json.cc
     tune_outputs.cc
   HEADERS
+    excitation_json.h
     fuzzy_export.h
     gain_export.h
     gain_set_json.h
+    identification_figure.h
     identification_json.h
     identification_log.h
     json_reader.h

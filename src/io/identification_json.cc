@@ -1,7 +1,9 @@
 #include "src/io/identification_json.h"
 
 #include <cmath>
+#include <filesystem>
 
+#include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/common/message_prefix.h"
 #include "src/io/json_reader.h"
@@ -31,6 +33,12 @@ ModelParams ReadFullModel(const JsonNode& node) {
 
 json ModelParamsToJson(const ModelParams& p) {
   return ModelParametersJson(p, [](const std::array<double, 4>& a) { return json(a); });
+}
+
+std::string ModelFileText(const ModelParams& model, const std::string& description) {
+  return std::string("{\n  \"schema\": \"") + kModelSchema +
+         "\",\n  \"description\": " + json(description).dump() +
+         ",\n  \"model\": " + ModelParamsToJson(model).dump() + "\n}\n";
 }
 
 ModelParams ModelFileFromJson(const json& j, const std::string& source) {
@@ -298,6 +306,17 @@ json IdentificationResultToJson(const IdentificationResult& r,
   j["warnings"] = r.warnings;
   j["model"] = ModelParamsToJson(r.estimate.model);
   return j;
+}
+
+void WriteIdentificationFiles(const std::string& dir, const IdentificationResult& result,
+                              const IdentificationReportInput& input) {
+  const std::filesystem::path out(dir);
+  WriteFileAtomically(out / "identified.json", DumpJson(IdentificationResultToJson(result, input)));
+  WriteFileAtomically(out / "model.json",
+                      ModelFileText(result.estimate.model,
+                                    "identified by adrc identify (" +
+                                        std::string(IdentificationMethodName(result.method)) +
+                                        ") from " + input.log_file));
 }
 
 }  // namespace adrc

@@ -37,6 +37,11 @@ ModelParams ModelFileFromJson(const nlohmann::json& json, const std::string& sou
 /// A "model" / "plant" object with every parameter (the scenario format).
 nlohmann::json ModelParamsToJson(const ModelParams& model);
 
+/// A plain model file (adrc.model/1, read by LoadModelFile): schema, description and the
+/// "model" object on one line, so that shell scripts can splice it into a scenario's
+/// "nominal_model".
+std::string ModelFileText(const ModelParams& model, const std::string& description);
+
 /// What the report needs besides the result.
 struct IdentificationReportInput {
   std::string log_file;
@@ -49,5 +54,11 @@ struct IdentificationReportInput {
 /// The whole identified.json document (deterministic: no wall-clock times).
 nlohmann::json IdentificationResultToJson(const IdentificationResult& result,
                                           const IdentificationReportInput& input);
+
+/// Writes DIR/identified.json (IdentificationResultToJson) and DIR/model.json (ModelFileText of
+/// the estimate, described as identified by `adrc identify` from input.log_file), atomically,
+/// in that order.
+void WriteIdentificationFiles(const std::string& dir, const IdentificationResult& result,
+                              const IdentificationReportInput& input);
 
 }  // namespace adrc
