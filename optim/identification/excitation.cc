@@ -246,13 +246,11 @@ std::string ExcitationDesignOptions::Validate() const {
   return "";
 }
 
-ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLimits& limits,
-                                  const ExcitationDesignOptions& o) {
-  if (const std::string err = o.Validate(); !err.empty()) throw InputError(err);
-  const std::vector<int> params =
-      o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;
+namespace {
 
-  ExcitationDesign design;
+// The trajectory's timing and the angle channels' centres (the pitch range's middle).
+ExcitationTrajectory InitialTrajectory(const ExcitationDesignOptions& o,
+                                       const ExcitationLimits& limits) {
   ExcitationTrajectory tr;
   tr.period = o.period;
   tr.harmonics = o.harmonics;
@@ -260,111 +258,176 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
   tr.duration = o.duration;
   tr.channel[kExciteTheta1].center = 0.0;
   tr.channel[kExciteTheta2].center = 0.5 * (limits.theta2_min + limits.theta2_max);
+  return tr;
+}
 
-  int n = 0;
+// Bounds of the design vector: every coefficient of an enabled channel within ± its limit.
+struct DesignBounds {
   std::vector<double> lo, hi;
+  int size() const { return static_cast<int>(lo.size()); }
+};
+
+DesignBounds Bounds(const ExcitationDesignOptions& o, const ExcitationLimits& limits) {
+  DesignBounds bounds;
   for (int c = 0; c < 4; ++c) {
     if (!o.enabled[static_cast<std::size_t>(c)]) continue;
     const double lim = ChannelLimit(limits, c);
     for (int h = 0; h < 2 * o.harmonics; ++h) {
-      lo.push_back(-lim);
-      hi.push_back(lim);
-      ++n;
+      bounds.lo.push_back(-lim);
+      bounds.hi.push_back(lim);
     }
   }
+  return bounds;
+}
 
-  // Random starts: coefficients uniform in ±0.6 lim / N (so that the sum stays near the limit).
-  std::uint64_t key = Mix64(o.seed ^ 0x6578636974652121ULL);  // "excite!!"
-  std::uint64_t counter = 0;
-  auto random_start = [&]() {
-    std::vector<double> x(static_cast<std::size_t>(n));
+// Random starts: coefficients uniform in ±0.6 lim / N (so that the sum stays near the limit),
+// drawn from one counter-based stream of the seed.
+class RandomStarts {
+ public:
+  RandomStarts(const ExcitationDesignOptions& o, const ExcitationLimits& limits, int n)
+      : o_(o), limits_(limits), n_(n), key_(Mix64(o.seed ^ 0x6578636974652121ULL)) {}  // "excite!!"
+
+  std::vector<double> Next() {
+    std::vector<double> x(static_cast<std::size_t>(n_));
     std::size_t k = 0;
     for (int c = 0; c < 4; ++c) {
-      if (!o.enabled[static_cast<std::size_t>(c)]) continue;
-      const double lim = ChannelLimit(limits, c);
-      for (int h = 0; h < 2 * o.harmonics; ++h) {
-        x[k++] = 0.6 * lim / o.harmonics * (2.0 * CounterUniform(key, counter++) - 1.0);
+      if (!o_.enabled[static_cast<std::size_t>(c)]) continue;
+      const double lim = ChannelLimit(limits_, c);
+      for (int h = 0; h < 2 * o_.harmonics; ++h) {
+        x[k++] = 0.6 * lim / o_.harmonics * (2.0 * CounterUniform(key_, counter_++) - 1.0);
       }
     }
     return x;
-  };
-
-  // The separable parameter set: drop the columns dependent for a random design.
-  std::vector<int> design_params = params;
-  {
-    std::vector<double> x = random_start();
-    Unpack(x, o.enabled, &tr);
-    const DesignPoints dp = SamplePeriod(tr, nominal, limits, o.points);
-    const Eigen::MatrixXd W = Regressor(dp.samples, nominal, params, RowScale(limits));
-    IdentifiabilityOptions io;
-    io.max_scaled_std = std::numeric_limits<double>::infinity();
-    const IdentifiabilityAnalysis ia = AnalyzeIdentifiability(W, 1.0, io);
-    design_params.clear();
-    for (int col : ia.base) design_params.push_back(params[static_cast<std::size_t>(col)]);
-    for (int col : ia.dependent) {
-      design.inseparable_parameters.emplace_back(
-          kIdentificationParameterNames[static_cast<std::size_t>(
-              params[static_cast<std::size_t>(col)])]);
-    }
-    for (int idx : design_params) {
-      design.design_parameters.emplace_back(
-          kIdentificationParameterNames[static_cast<std::size_t>(idx)]);
-    }
   }
-  if (design_params.empty()) throw InputError("no parameter can be excited with these channels");
 
-  int evaluations = 0;
-  auto objective = [&](const std::vector<double>& x) {
-    ++evaluations;
-    Unpack(x, o.enabled, &tr);
-    const DesignPoints dp = SamplePeriod(tr, nominal, limits, o.points);
-    const Eigen::MatrixXd W = Regressor(dp.samples, nominal, design_params, RowScale(limits));
+ private:
+  const ExcitationDesignOptions& o_;
+  const ExcitationLimits& limits_;
+  int n_;
+  std::uint64_t key_;
+  std::uint64_t counter_ = 0;
+};
+
+// The separable parameter set: the base columns of the regressor of one random design (the
+// dependent ones, such as m1 next to m0, no trajectory can fix). Fills the design's names.
+std::vector<int> SeparableParameters(const std::vector<double>& x, const ModelParams& nominal,
+                                     const ExcitationLimits& limits,
+                                     const ExcitationDesignOptions& o,
+                                     const std::vector<int>& params, ExcitationTrajectory* tr,
+                                     ExcitationDesign* design) {
+  Unpack(x, o.enabled, tr);
+  const DesignPoints dp = SamplePeriod(*tr, nominal, limits, o.points);
+  const Eigen::MatrixXd W = Regressor(dp.samples, nominal, params, RowScale(limits));
+  IdentifiabilityOptions io;
+  io.max_scaled_std = std::numeric_limits<double>::infinity();
+  const IdentifiabilityAnalysis ia = AnalyzeIdentifiability(W, 1.0, io);
+  std::vector<int> design_params;
+  for (int col : ia.base) design_params.push_back(params[static_cast<std::size_t>(col)]);
+  for (int col : ia.dependent) {
+    design->inseparable_parameters.emplace_back(
+        kIdentificationParameterNames[static_cast<std::size_t>(
+            params[static_cast<std::size_t>(col)])]);
+  }
+  for (int idx : design_params) {
+    design->design_parameters.emplace_back(
+        kIdentificationParameterNames[static_cast<std::size_t>(idx)]);
+  }
+  return design_params;
+}
+
+// f(a, b) = log10 κ(W̃) (20 when κ is not finite) + the limit penalty; counts its evaluations.
+class DesignObjective {
+ public:
+  DesignObjective(const ModelParams& nominal, const ExcitationLimits& limits,
+                  const ExcitationDesignOptions& o, const std::vector<int>& params,
+                  ExcitationTrajectory* tr)
+      : nominal_(nominal), limits_(limits), o_(o), params_(params), tr_(tr) {}
+
+  double operator()(const std::vector<double>& x) {
+    ++evaluations_;
+    Unpack(x, o_.enabled, tr_);
+    const DesignPoints dp = SamplePeriod(*tr_, nominal_, limits_, o_.points);
+    const Eigen::MatrixXd W = Regressor(dp.samples, nominal_, params_, RowScale(limits_));
     const double kappa = EquilibratedConditionNumber(W);
     const double f = std::isfinite(kappa) ? std::log10(kappa) : 20.0;
     return f + dp.penalty;
-  };
-  struct Data {
-    decltype(objective)* f;
-  } data{&objective};
-  auto trampoline = [](const std::vector<double>& x, std::vector<double>&, void* d) -> double {
-    return (*static_cast<Data*>(d)->f)(x);
-  };
+  }
+  int evaluations() const { return evaluations_; }
 
+  static double Trampoline(const std::vector<double>& x, std::vector<double>&, void* self) {
+    return (*static_cast<DesignObjective*>(self))(x);
+  }
+
+ private:
+  const ModelParams& nominal_;
+  const ExcitationLimits& limits_;
+  const ExcitationDesignOptions& o_;
+  const std::vector<int>& params_;
+  ExcitationTrajectory* tr_;
+  int evaluations_ = 0;
+};
+
+// One BOBYQA run from x (improved in place) with `max_evaluations`; returns the final f and
+// sets the result's name (or "stopped: …" when NLopt throws).
+double MinimizeFrom(DesignObjective* objective, const DesignBounds& bounds, int max_evaluations,
+                    double f0, std::vector<double>* x, std::string* nlopt_result) {
+  const int n = bounds.size();
+  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+  opt.set_lower_bounds(bounds.lo);
+  opt.set_upper_bounds(bounds.hi);
+  opt.set_min_objective(&DesignObjective::Trampoline, objective);
+  opt.set_maxeval(max_evaluations);
+  opt.set_xtol_rel(1e-6);
+  std::vector<double> step(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    step[static_cast<std::size_t>(i)] = 0.1 * bounds.hi[static_cast<std::size_t>(i)];
+  opt.set_initial_step(step);
+  double f = f0;
+  try {
+    const nlopt::result res = opt.optimize(*x, f);
+    *nlopt_result = res == nlopt::MAXEVAL_REACHED ? "MAXEVAL_REACHED"
+                    : res == nlopt::XTOL_REACHED  ? "XTOL_REACHED"
+                    : res == nlopt::FTOL_REACHED  ? "FTOL_REACHED"
+                                                  : "SUCCESS";
+  } catch (const std::exception& e) {
+    *nlopt_result = std::string("stopped: ") + e.what();
+  }
+  return f;
+}
+
+}  // namespace
+
+ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLimits& limits,
+                                  const ExcitationDesignOptions& o) {
+  if (const std::string err = o.Validate(); !err.empty()) throw InputError(err);
+  const std::vector<int> params =
+      o.parameters.empty() ? DefaultIdentificationParameters() : o.parameters;
+  ExcitationDesign design;
+  ExcitationTrajectory tr = InitialTrajectory(o, limits);
+  const DesignBounds bounds = Bounds(o, limits);
+  const int n = bounds.size();
+  RandomStarts random_starts(o, limits, n);
+  const std::vector<int> design_params =
+      SeparableParameters(random_starts.Next(), nominal, limits, o, params, &tr, &design);
+  if (design_params.empty()) throw InputError("no parameter can be excited with these channels");
+
+  DesignObjective objective(nominal, limits, o, design_params, &tr);
   const int starts = std::max(1, o.starts);
   const int per_start = std::max(2 * n + 2, o.budget / starts);
   double best_f = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
   double best_initial = std::numeric_limits<double>::infinity();
   for (int s = 0; s < starts; ++s) {
-    std::vector<double> x = random_start();
+    std::vector<double> x = random_starts.Next();
     const double f0 = objective(x);
     best_initial = std::min(best_initial, f0);
-    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
-    opt.set_lower_bounds(lo);
-    opt.set_upper_bounds(hi);
-    opt.set_min_objective(trampoline, &data);
-    opt.set_maxeval(per_start);
-    opt.set_xtol_rel(1e-6);
-    std::vector<double> step(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i)
-      step[static_cast<std::size_t>(i)] = 0.1 * hi[static_cast<std::size_t>(i)];
-    opt.set_initial_step(step);
-    double f = f0;
-    try {
-      const nlopt::result res = opt.optimize(x, f);
-      design.nlopt_result = res == nlopt::MAXEVAL_REACHED ? "MAXEVAL_REACHED"
-                            : res == nlopt::XTOL_REACHED  ? "XTOL_REACHED"
-                            : res == nlopt::FTOL_REACHED  ? "FTOL_REACHED"
-                                                          : "SUCCESS";
-    } catch (const std::exception& e) {
-      design.nlopt_result = std::string("stopped: ") + e.what();
-    }
+    const double f = MinimizeFrom(&objective, bounds, per_start, f0, &x, &design.nlopt_result);
     if (f < best_f) {
       best_f = f;
       best_x = x;
     }
   }
-  design.evaluations = evaluations;
+  design.evaluations = objective.evaluations();
   Unpack(best_x, o.enabled, &tr);
   design.trajectory = tr;
   const ExcitationQuality q =
@@ -375,6 +438,72 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
   return design;
 }
 
+namespace {
+
+// The scenario's disturbance force at a plant step: uniform in ± the amplitude, redrawn every
+// hold interval, from the seed's disturbance stream.
+class DisturbanceForce {
+ public:
+  DisturbanceForce(const DisturbanceConfig& dist, double plant_step, std::uint64_t seed)
+      : dist_(dist),
+        hold_steps_(std::max(1L, std::lround(dist.hold_interval / plant_step))),
+        key_(Mix64(seed ^ kDisturbanceStream)) {}
+
+  Eigen::Vector2d At(long plant_step) const {
+    if (!dist_.enabled) return Eigen::Vector2d::Zero();
+    const auto k = static_cast<std::uint64_t>(plant_step / hold_steps_);
+    return Eigen::Vector2d(dist_.amplitude[0] * (2.0 * CounterUniform(key_, 2 * k) - 1.0),
+                           dist_.amplitude[1] * (2.0 * CounterUniform(key_, 2 * k + 1) - 1.0));
+  }
+
+ private:
+  const DisturbanceConfig& dist_;
+  long hold_steps_;
+  std::uint64_t key_;
+};
+
+// The measured q, v of control step k: the state plus the scenario's measurement noise.
+void AddMeasurementNoise(const MeasurementNoiseConfig& noise, std::uint64_t noise_key, long k,
+                         LogSample* s) {
+  if (!noise.enabled) return;
+  const auto base = static_cast<std::uint64_t>(k) * 9;
+  for (int j = 0; j < 5; ++j)
+    s->q[j] += noise.q_sigma[static_cast<std::size_t>(j)] *
+               CounterNormal(noise_key, base + static_cast<std::uint64_t>(j));
+  for (int j = 0; j < 4; ++j)
+    s->v[j] += noise.v_sigma[static_cast<std::size_t>(j)] *
+               CounterNormal(noise_key, base + 5 + static_cast<std::uint64_t>(j));
+}
+
+// Joint-space computed torque on the nominal model, τ = M̂r (v̇_r + K_d e_v + K_p e_p) + ĥ,
+// clipped to ± tau_max; accumulates the peak torque, the squared velocity errors and the
+// saturated steps.
+Eigen::Vector4d TrackingTorque(const ModelParams& nominal, const ExcitationReference& ref,
+                               const LogSample& s, const Eigen::Vector2d& wheel_error, double kp,
+                               double kd, const std::array<double, 4>& tau_max,
+                               ExcitationRunStats* st, double* sq) {
+  const Eigen::Vector4d ev = ref.v - s.v;
+  Eigen::Vector4d ep;
+  ep << wheel_error[0], wheel_error[1], ref.theta1 - s.q[kTheta1], ref.theta2 - s.q[kTheta2];
+  const Eigen::Vector4d a = ref.vdot + kd * ev + kp * ep;
+  const ReducedDynamics<double> dyn = ComputeReducedDynamics(nominal, s.q, s.v);
+  Eigen::Vector4d tau = dyn.mass * a + dyn.bias;
+  bool saturated = false;
+  for (int i = 0; i < 4; ++i) {
+    const double lim = tau_max[static_cast<std::size_t>(i)];
+    if (std::abs(tau[i]) > lim) {
+      tau[i] = std::copysign(lim, tau[i]);
+      saturated = true;
+    }
+    st->peak_torque[i] = std::max(st->peak_torque[i], std::abs(tau[i]));
+    sq[i] += ev[i] * ev[i];
+  }
+  if (saturated) ++st->saturated_steps;
+  return tau;
+}
+
+}  // namespace
+
 std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
                                           const ExcitationTrajectory& trajectory,
                                           const ExcitationLimits& limits, std::uint64_t seed,
@@ -383,17 +512,8 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
   const double hc = scenario.controller.sample_time;
   const long substeps = std::max(1L, std::lround(hc / hp));
   const long steps = std::lround(trajectory.duration / hc) + 1;
-  const DisturbanceConfig& dist = scenario.disturbance;
-  const long hold_steps = std::max(1L, std::lround(dist.hold_interval / hp));
-  const std::uint64_t dist_key = Mix64(seed ^ kDisturbanceStream);
+  const DisturbanceForce force(scenario.disturbance, hp, seed);
   const std::uint64_t noise_key = Mix64(seed ^ kNoiseStream);
-  const MeasurementNoiseConfig& noise = scenario.noise;
-  auto force_at = [&](long plant_step) -> Eigen::Vector2d {
-    if (!dist.enabled) return Eigen::Vector2d::Zero();
-    const auto k = static_cast<std::uint64_t>(plant_step / hold_steps);
-    return Eigen::Vector2d(dist.amplitude[0] * (2.0 * CounterUniform(dist_key, 2 * k) - 1.0),
-                           dist.amplitude[1] * (2.0 * CounterUniform(dist_key, 2 * k + 1) - 1.0));
-  };
   const double kp = natural_frequency * natural_frequency, kd = 2.0 * natural_frequency;
   std::array<double, 4> tau_max;
   for (int i = 0; i < 4; ++i)
@@ -416,40 +536,16 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
     s.t = t;
     s.q = x.q;
     s.v = x.v;
-    if (noise.enabled) {
-      const auto base = static_cast<std::uint64_t>(k) * 9;
-      for (int j = 0; j < 5; ++j)
-        s.q[j] += noise.q_sigma[static_cast<std::size_t>(j)] *
-                  CounterNormal(noise_key, base + static_cast<std::uint64_t>(j));
-      for (int j = 0; j < 4; ++j)
-        s.v[j] += noise.v_sigma[static_cast<std::size_t>(j)] *
-                  CounterNormal(noise_key, base + 5 + static_cast<std::uint64_t>(j));
-    }
+    AddMeasurementNoise(scenario.noise, noise_key, k, &s);
     const ExcitationReference ref = EvaluateExcitation(trajectory, scenario.nominal, t);
-    const Eigen::Vector4d ev = ref.v - s.v;
-    Eigen::Vector4d ep;
-    ep << wheel_error[0], wheel_error[1], ref.theta1 - s.q[kTheta1], ref.theta2 - s.q[kTheta2];
-    const Eigen::Vector4d a = ref.vdot + kd * ev + kp * ep;
-    const ReducedDynamics<double> dyn = ComputeReducedDynamics(scenario.nominal, s.q, s.v);
-    Eigen::Vector4d tau = dyn.mass * a + dyn.bias;
-    bool saturated = false;
-    for (int i = 0; i < 4; ++i) {
-      const double lim = tau_max[static_cast<std::size_t>(i)];
-      if (std::abs(tau[i]) > lim) {
-        tau[i] = std::copysign(lim, tau[i]);
-        saturated = true;
-      }
-      st.peak_torque[i] = std::max(st.peak_torque[i], std::abs(tau[i]));
-      sq[i] += ev[i] * ev[i];
-    }
-    if (saturated) ++st.saturated_steps;
+    const Eigen::Vector4d tau =
+        TrackingTorque(scenario.nominal, ref, s, wheel_error, kp, kd, tau_max, &st, sq);
     s.tau = tau;
-    s.force = force_at(k * substeps);
+    s.force = force.At(k * substeps);
     log.push_back(s);
-    wheel_error += hc * ev.head<2>();
-    for (long j = 0; j < substeps; ++j) {
-      Rk4Step(scenario.plant, hp, tau, force_at(k * substeps + j), &x);
-    }
+    wheel_error += hc * (ref.v - s.v).head<2>();
+    for (long j = 0; j < substeps; ++j)
+      Rk4Step(scenario.plant, hp, tau, force.At(k * substeps + j), &x);
     if (!x.q.allFinite() || !x.v.allFinite()) {
       throw std::runtime_error("the excitation simulation diverged at t = " + FormatNumber(t) +
                                " s (lower the limits or the disturbance)");

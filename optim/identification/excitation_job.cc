@@ -5,20 +5,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "optim/identification/identification_options.h"
 #include "src/common/closest_match.h"
 #include "src/common/input_error.h"
-#include "src/common/number_format.h"
 
 namespace adrc {
 
 namespace {
-
-std::string NotPositive(const char* flag, double v) {
-  if (!std::isfinite(v) || !(v > 0.0)) {
-    return std::string(flag) + " = " + FormatNumber(v) + ": must be a number > 0";
-  }
-  return "";
-}
 
 // printf into a std::string (the warnings keep the wording and number formats they had).
 template <typename... Args>
@@ -41,7 +34,7 @@ std::string ExcitationJob::Validate() const {
                                                      {"--max-torque", limits.max_torque[3]},
                                                      {"--duration", design.duration}};
   for (const auto& [flag, value] : positive) {
-    if (std::string err = NotPositive(flag, value); !err.empty()) return err;
+    if (std::string err = NotPositiveNumber(flag, value); !err.empty()) return err;
   }
   return design.Validate();
 }

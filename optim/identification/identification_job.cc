@@ -6,16 +6,13 @@
 
 #include "optim/identification/identification_parameters.h"
 #include "src/common/input_error.h"
-#include "src/common/number_format.h"
 
 namespace adrc {
 
 namespace {
 
 void CheckPositive(const char* flag, double value) {
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    throw InputError(std::string(flag) + " = " + FormatNumber(value) + ": must be a number > 0");
-  }
+  if (std::string err = NotPositiveNumber(flag, value); !err.empty()) throw InputError(err);
 }
 
 void CheckNumbers(const IdentificationJob& job) {

@@ -22,6 +22,11 @@ IdentificationMethod ParseIdentificationMethod(const std::string& name) {
   throw InputError(msg + "; allowed: equation-error, output-error");
 }
 
+std::string NotPositiveNumber(const std::string& flag, double value) {
+  if (std::isfinite(value) && value > 0.0) return "";
+  return flag + " = " + FormatNumber(value) + ": must be a number > 0";
+}
+
 std::string LossSpec::ToString() const {
   switch (kind) {
     case LossKind::kNone:

@@ -25,6 +25,9 @@ struct LossSpec {
 /// "none", "huber:K", "cauchy:K" (K > 0); throws InputError with the accepted forms.
 LossSpec ParseLossSpec(const std::string& text);
 
+/// "" when `value` is a finite number > 0, else "<flag> = <value>: must be a number > 0".
+std::string NotPositiveNumber(const std::string& flag, double value);
+
 struct IdentificationOptions {
   std::vector<int> parameters;  ///< indices (kIdentificationParameterNames); empty = default set
   IdentificationMethod method = IdentificationMethod::kEquationError;

@@ -79,6 +79,33 @@ TEST(Differentiator, EstimatesTheWhiteMeasurementNoiseOfTheRates) {
   EXPECT_LT(set.noise_std[2], 1e-5);
 }
 
+TEST(Differentiator, KernelWeightsSumToOneInDisjointWindowsWithinEachSegment) {
+  const auto f = [](double t) { return std::sin(t); };
+  const auto F = [](double t) { return -std::cos(t); };
+  IdentificationLog log = MakeLog(Rows(1500, 1e-3, 0.3, f, F));
+  log.segment_starts = {0, 700};  // a gap after row 699: no window may cross it
+  const EquationSampleSet set = BuildEquationSamples(log, DifferentiatorOptions{});
+  const int n = 2 * set.half_width + 1;
+  EXPECT_EQ(set.stride, n);  // default: the window length
+  ASSERT_GT(set.data.equations.size(), 10u);
+  const EquationSample* previous = nullptr;
+  for (const EquationSample& e : set.data.equations) {
+    ASSERT_EQ(e.count, n - 1);
+    double sum = 0.0;
+    for (int j = 0; j < e.count; ++j) sum += set.data.weights[e.weight_offset + j];
+    EXPECT_NEAR(sum, 1.0, 1e-12) << "t = " << e.t;  // Σ w_j = 1 on irregular steps
+    EXPECT_EQ(e.row, e.first + static_cast<std::size_t>(set.half_width));
+    const bool in_first = e.first + static_cast<std::size_t>(n) <= 700;
+    EXPECT_TRUE(in_first || e.first >= 700) << "window at " << e.first << " crosses the gap";
+    if (previous != nullptr && (previous->first >= 700) == (e.first >= 700)) {
+      EXPECT_EQ(e.first - previous->first, static_cast<std::size_t>(n));  // disjoint
+    }
+    previous = &e;
+  }
+  EXPECT_GT(set.value_noise_gain, 0.0);
+  EXPECT_GT(set.derivative_noise_gain, set.value_noise_gain);  // differentiating amplifies
+}
+
 TEST(Differentiator, UnwrapsJumpsOfTwoPiInTheAngles) {
   const auto f = [](double) { return 0.0; };
   const auto F = [](double) { return 0.0; };
