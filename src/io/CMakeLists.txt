@@ -3,12 +3,14 @@
 adrc_layer(io
   DIRS src/io
   SOURCES
+    excitation_json.cc
     fuzzy_export.cc
     gain_export.cc
     gain_export_cpp.cc
     gain_export_ros2.cc
     gain_export_shared.cc
     gain_set_json.cc
+    identification_figure.cc
     identification_json.cc
     identification_log.cc
     json_reader.cc
@@ -26,10 +28,12 @@ adrc_layer(io
     tune_job_json.cc
     tune_outputs.cc
   HEADERS
+    excitation_json.h
     fuzzy_export.h
     gain_export.h
     gain_export_shared.h
     gain_set_json.h
+    identification_figure.h
     identification_json.h
     identification_log.h
     json_reader.h
