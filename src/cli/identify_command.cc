@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 
 #include "optim/identification/identification_job.h"
@@ -11,6 +12,7 @@
 #include "src/io/identification_json.h"
 #include "src/io/identification_log.h"
 #include "src/io/scenario_json.h"
+#include "src/plot/identification_figures.h"
 
 namespace adrc::cli {
 
@@ -154,6 +156,19 @@ void PrintSummary(const IdentifyOptions& o, const IdentificationLog& log,
   if (!figure.empty()) std::printf("figure: %s (and .svg)\n", figure.c_str());
 }
 
+// Writes figures/torques.csv and draws figures/torques.{png,svg}; returns the PNG, or "" with a
+// warning on stderr when gnuplot could not draw it (the CSV is written either way).
+std::string DrawTorqueFigure(const std::string& dir, const IdentificationResult& r) {
+  const std::string data = WriteTorqueComparisonCsv(dir, r);
+  const std::string stem = (std::filesystem::path(dir) / "figures" / "torques").string();
+  try {
+    return PlotTorqueComparison(data, stem, std::string(IdentificationMethodName(r.method))).png;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: torque figure not drawn: %s\n", e.what());
+    return "";
+  }
+}
+
 }  // namespace
 
 int RunIdentify(const IdentifyOptions& o) {
@@ -174,21 +189,15 @@ int RunIdentify(const IdentifyOptions& o) {
 
   const IdentificationResult r = Identify(log, prior, opt);
 
-  TorqueFigure figure;
-  if (!o.no_figures) {
-    figure = WriteTorqueFigure(o.out, r);
-    if (!figure.warning.empty()) {
-      std::fprintf(stderr, "warning: torque figure not drawn: %s\n", figure.warning.c_str());
-    }
-  }
+  const std::string figure = o.no_figures ? std::string() : DrawTorqueFigure(o.out, r);
   IdentificationReportInput in;
   in.log_file = o.log;
   in.log = &log;
   in.prior_source = prior_source;
   in.options = &opt;
-  in.figure = figure.png;
+  in.figure = figure;
   WriteIdentificationFiles(o.out, r, in);
-  PrintSummary(o, log, r, figure.png);
+  PrintSummary(o, log, r, figure);
   return 0;
 }
 

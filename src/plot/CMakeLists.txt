@@ -5,12 +5,14 @@ adrc_layer(plot
   SOURCES
     compare_figures.cc
     gnuplot_figures.cc
+    identification_figures.cc
     robustness_figures.cc
     run_figures.cc
     tune_figures.cc
   HEADERS
     compare_figures.h
     gnuplot_figures.h
+    identification_figures.h
     robustness_figures.h
     run_figures.h
     tune_figures.h
