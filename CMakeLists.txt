@@ -38,7 +38,7 @@ set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 # One static library per layer, each linking only the layers it may use (cmake/adrc_layer.cmake
 # checks every include at build time). From the bottom:
 #   common ← model ← trajectory ← control ← sim ← batch ← optim ← io ← cli
-#                                                        plot ←┘     ↑
+#   common ← plot ←─────────────────────────────────────────────────────┘
 # (runtime, the deployment controller, stands apart: standard library only; model and control
 # use its headers). README.md § "What is where" draws the same.
 include(cmake/adrc_layer.cmake)
