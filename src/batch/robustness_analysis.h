@@ -1,7 +1,8 @@
 #pragma once
 // Summaries of a Monte Carlo batch (several controllers on the same perturbed runs) for the
 // robustness report (src/io/robustness_report_json.h and robustness_report_markdown.h render
-// them; docs/robustness.md documents them). All statistics are defined in src/batch/run_statistics.h.
+// them; docs/robustness.md documents them). All statistics are defined in
+// src/batch/run_statistics.h.
 //
 // Which runs count where:
 //   metric statistics (ITAE, IAE, RMS, max |e| per channel, control effort, peak torque) and
