@@ -64,6 +64,224 @@ IdentificationLog LoadIdentificationLog(const std::string& path, const LogReadOp
   return ParseIdentificationLog(text, path, options);
 }
 
+namespace {
+
+// The non-blank lines of a text with their 1-based line numbers.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : text_(text) {}
+  bool Next(std::string_view* line) {
+    while (pos_ < text_.size()) {
+      const std::size_t nl = text_.find('\n', pos_);
+      const std::size_t end = nl == std::string_view::npos ? text_.size() : nl;
+      *line = text_.substr(pos_, end - pos_);
+      pos_ = nl == std::string_view::npos ? text_.size() : nl + 1;
+      ++line_no_;
+      if (!Trim(*line).empty()) return true;
+    }
+    return false;
+  }
+  std::size_t line_no() const { return line_no_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t line_no_ = 0;
+};
+
+// Where the header puts each value a sample needs.
+struct LogColumns {
+  std::size_t num_fields = 0;      ///< fields per row
+  std::vector<std::size_t> index;  ///< field of each required column (then F_x, F_y)
+  bool has_force = false;
+  std::vector<std::string> ignored;
+};
+
+// "missing required column(s) …; a log needs …", with a did-you-mean among the other columns.
+std::string MissingColumnsMessage(const std::string& where, const std::vector<std::string>& missing,
+                                  const std::map<std::string, std::size_t, std::less<>>& column) {
+  const std::vector<std::string>& required = RequiredLogColumns();
+  std::ostringstream os;
+  os << where << ": missing required column" << (missing.size() > 1 ? "s" : "") << " ";
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    os << (i ? ", " : "") << missing[i];
+    std::vector<std::string> present;  // columns that are not required: possible typos
+    for (const auto& [name, unused] : column) {
+      if (std::find(required.begin(), required.end(), name) == required.end())
+        present.push_back(name);
+    }
+    const std::string near = ClosestMatch(missing[i], present);
+    if (!near.empty()) os << " (is \"" << near << "\" meant?)";
+  }
+  os << "; a log needs";
+  for (const std::string& name : required) os << " " << name;
+  os << " (and optionally F_x, F_y)";
+  return os.str();
+}
+
+// The header row's columns by name: every field named once, the required ones present, the
+// force columns both or neither.
+std::map<std::string, std::size_t, std::less<>> HeaderColumns(
+    const std::vector<std::string_view>& fields, const std::string& at) {
+  std::map<std::string, std::size_t, std::less<>> column;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::string name(fields[i]);
+    if (name.empty()) {
+      throw InputError(at + ": header field " + std::to_string(i + 1) +
+                       " is empty (the first row must name every column)");
+    }
+    if (!column.emplace(name, i).second) {
+      throw InputError(at + ": column \"" + name + "\" appears twice in the header");
+    }
+  }
+  return column;
+}
+
+LogColumns ReadHeader(const std::vector<std::string_view>& fields, const std::string& where,
+                      std::size_t line_no) {
+  const auto column = HeaderColumns(fields, where + ":" + std::to_string(line_no));
+  LogColumns out;
+  out.num_fields = fields.size();
+  std::vector<std::string> missing;
+  for (const std::string& name : RequiredLogColumns()) {
+    const auto it = column.find(name);
+    if (it == column.end()) {
+      missing.push_back(name);
+    } else {
+      out.index.push_back(it->second);
+    }
+  }
+  if (!missing.empty()) throw InputError(MissingColumnsMessage(where, missing, column));
+  const bool has_fx = column.count("F_x") > 0, has_fy = column.count("F_y") > 0;
+  if (has_fx != has_fy) {
+    throw InputError(where + ": column " + (has_fx ? "F_x" : "F_y") + " without " +
+                     (has_fx ? "F_y" : "F_x") + ": give both force columns or neither");
+  }
+  out.has_force = has_fx;
+  if (out.has_force) {
+    out.index.push_back(column.find("F_x")->second);
+    out.index.push_back(column.find("F_y")->second);
+  }
+  for (const auto& [name, i] : column) {
+    if (std::find(out.index.begin(), out.index.end(), i) == out.index.end())
+      out.ignored.push_back(name);
+  }
+  return out;
+}
+
+// The values of one data row into *values, or what is wrong with the row ("" if nothing).
+std::string ParseRow(const std::vector<std::string_view>& fields, const LogColumns& columns,
+                     std::vector<double>* values) {
+  if (fields.size() != columns.num_fields) {
+    return std::to_string(fields.size()) + " fields, the header has " +
+           std::to_string(columns.num_fields);
+  }
+  const std::vector<std::string>& required = RequiredLogColumns();
+  for (std::size_t k = 0; k < columns.index.size(); ++k) {
+    const std::string name =
+        k < required.size() ? required[k] : (k == required.size() ? "F_x" : "F_y");
+    const std::string_view f = fields[columns.index[k]];
+    if (!ParseDouble(f, &(*values)[k])) return name + " = \"" + Shorten(f) + "\": not a number";
+    if (!std::isfinite((*values)[k])) return name + " = " + Shorten(f) + ": not a finite number";
+  }
+  return "";
+}
+
+LogSample SampleOf(const std::vector<double>& values, bool has_force) {
+  LogSample s;
+  s.t = values[0];
+  for (int i = 0; i < 5; ++i) s.q[i] = values[static_cast<std::size_t>(1 + i)];
+  for (int i = 0; i < 4; ++i) s.v[i] = values[static_cast<std::size_t>(6 + i)];
+  for (int i = 0; i < 4; ++i) s.tau[i] = values[static_cast<std::size_t>(10 + i)];
+  if (has_force) s.force << values[14], values[15];
+  return s;
+}
+
+// Reads every data row into log->samples (bad rows refused, or skipped and splitting the log
+// into segments), time strictly increasing.
+void ReadRows(LineReader* lines, const LogColumns& columns, const std::string& where,
+              const LogReadOptions& options, IdentificationLog* log) {
+  std::vector<std::string_view> fields;
+  std::vector<double> values(columns.index.size());
+  bool break_pending = false;  // a skipped row since the last kept sample
+  std::string_view line;
+  while (lines->Next(&line)) {
+    ++log->data_rows;
+    SplitFields(line, &fields);
+    const std::string at = where + ":" + std::to_string(lines->line_no());
+    if (const std::string problem = ParseRow(fields, columns, &values); !problem.empty()) {
+      if (!options.skip_bad_rows) {
+        throw InputError(at + ": " + problem + " (--skip-bad-rows drops such rows)");
+      }
+      log->skipped.push_back("line " + std::to_string(lines->line_no()) + ": " + problem);
+      break_pending = true;
+      continue;
+    }
+    const LogSample s = SampleOf(values, log->has_force);
+    if (!log->samples.empty() && !(s.t > log->samples.back().t)) {
+      throw InputError(
+          at + ": t = " + FormatNumber(s.t) +
+          ": must be greater than the previous t = " + FormatNumber(log->samples.back().t) +
+          " (line " + std::to_string(log->lines.back()) + "): time must be strictly increasing");
+    }
+    if (log->samples.empty() || break_pending) log->segment_starts.push_back(log->samples.size());
+    break_pending = false;
+    log->samples.push_back(s);
+    log->lines.push_back(lines->line_no());
+  }
+}
+
+// The median of the steps within segments.
+double MedianStep(const IdentificationLog& log, const std::vector<char>& is_start,
+                  const std::string& where) {
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < log.samples.size(); ++k) {
+    if (!is_start[k]) steps.push_back(log.samples[k].t - log.samples[k - 1].t);
+  }
+  if (steps.empty()) throw InputError(where + ": too few samples: no two consecutive rows");
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  return steps[steps.size() / 2];
+}
+
+// Steps within segments, their median and range, and gaps (refused, or splitting the log).
+void SplitAtGaps(const std::string& where, const LogReadOptions& options, IdentificationLog* log) {
+  std::vector<char> is_start(log->samples.size(), 0);
+  for (std::size_t s : log->segment_starts) is_start[s] = 1;
+  log->median_step = MedianStep(*log, is_start, where);
+  const double gap = options.max_gap_factor * log->median_step;
+  std::vector<std::size_t> starts;
+  log->min_step = std::numeric_limits<double>::infinity();
+  log->max_step = 0.0;
+  for (std::size_t k = 0; k < log->samples.size(); ++k) {
+    if (is_start[k]) {
+      starts.push_back(k);
+      continue;
+    }
+    const double dt = log->samples[k].t - log->samples[k - 1].t;
+    if (dt > gap) {
+      std::ostringstream os;
+      os << "t = " << FormatNumber(log->samples[k].t) << ": gap of " << FormatNumber(dt)
+         << " s after t = " << FormatNumber(log->samples[k - 1].t) << " (line " << log->lines[k - 1]
+         << "), more than " << FormatNumber(options.max_gap_factor) << " x the median step "
+         << FormatNumber(log->median_step) << " s";
+      if (!options.skip_bad_rows) {
+        throw InputError(where + ":" + std::to_string(log->lines[k]) + ": " + os.str() +
+                         " (--skip-bad-rows splits the log at gaps)");
+      }
+      log->skipped.push_back("line " + std::to_string(log->lines[k]) + ": " + os.str() +
+                             " (log split here)");
+      starts.push_back(k);
+      continue;
+    }
+    log->min_step = std::min(log->min_step, dt);
+    log->max_step = std::max(log->max_step, dt);
+  }
+  log->segment_starts = starts;
+  if (!std::isfinite(log->min_step)) log->min_step = log->max_step = log->median_step;
+}
+
+}  // namespace
+
 IdentificationLog ParseIdentificationLog(std::string_view text, const std::string& source,
                                          const LogReadOptions& options) {
   IdentificationLog log;
@@ -73,184 +291,22 @@ IdentificationLog ParseIdentificationLog(std::string_view text, const std::strin
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
     text.remove_prefix(3);  // UTF-8 byte-order mark
   }
-
-  // Lines (1-based numbers), blank lines skipped.
-  std::size_t pos = 0, line_no = 0;
-  auto next_line = [&](std::string_view* line) -> bool {
-    while (pos < text.size()) {
-      const std::size_t nl = text.find('\n', pos);
-      const std::size_t end = nl == std::string_view::npos ? text.size() : nl;
-      *line = text.substr(pos, end - pos);
-      pos = nl == std::string_view::npos ? text.size() : nl + 1;
-      ++line_no;
-      if (!Trim(*line).empty()) return true;
-    }
-    return false;
-  };
-
-  std::string_view line;
-  if (!next_line(&line)) throw InputError(where + ": empty log (no header row)");
+  LineReader lines(text);
+  std::string_view header;
+  if (!lines.Next(&header)) throw InputError(where + ": empty log (no header row)");
   std::vector<std::string_view> fields;
-  SplitFields(line, &fields);
-  const std::size_t num_fields = fields.size();
-  std::map<std::string, std::size_t, std::less<>> column;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    const std::string name(fields[i]);
-    if (name.empty()) {
-      throw InputError(where + ":" + std::to_string(line_no) + ": header field " +
-                       std::to_string(i + 1) + " is empty (the first row must name every column)");
-    }
-    if (!column.emplace(name, i).second) {
-      throw InputError(where + ":" + std::to_string(line_no) + ": column \"" + name +
-                       "\" appears twice in the header");
-    }
-  }
-  const std::vector<std::string>& required = RequiredLogColumns();
-  std::vector<std::string> missing;
-  std::vector<std::size_t> index;
-  for (const std::string& name : required) {
-    const auto it = column.find(name);
-    if (it == column.end()) {
-      missing.push_back(name);
-    } else {
-      index.push_back(it->second);
-    }
-  }
-  if (!missing.empty()) {
-    std::ostringstream os;
-    os << where << ": missing required column" << (missing.size() > 1 ? "s" : "") << " ";
-    for (std::size_t i = 0; i < missing.size(); ++i) {
-      os << (i ? ", " : "") << missing[i];
-      std::vector<std::string> present;  // columns that are not required: possible typos
-      for (const auto& [name, unused] : column) {
-        if (std::find(required.begin(), required.end(), name) == required.end())
-          present.push_back(name);
-      }
-      const std::string near = ClosestMatch(missing[i], present);
-      if (!near.empty()) os << " (is \"" << near << "\" meant?)";
-    }
-    os << "; a log needs";
-    for (const std::string& name : required) os << " " << name;
-    os << " (and optionally F_x, F_y)";
-    throw InputError(os.str());
-  }
-  const bool has_fx = column.count("F_x") > 0, has_fy = column.count("F_y") > 0;
-  if (has_fx != has_fy) {
-    throw InputError(where + ": column " + (has_fx ? "F_x" : "F_y") + " without " +
-                     (has_fx ? "F_y" : "F_x") + ": give both force columns or neither");
-  }
-  log.has_force = has_fx;
-  if (log.has_force) {
-    index.push_back(column.find("F_x")->second);
-    index.push_back(column.find("F_y")->second);
-  }
-  for (const auto& [name, i] : column) {
-    if (std::find(index.begin(), index.end(), i) == index.end())
-      log.ignored_columns.push_back(name);
-  }
-
-  // Rows.
-  const std::size_t n_values = index.size();
-  std::vector<double> values(n_values);
-  bool break_pending = false;  // a skipped row since the last kept sample
-  auto column_name = [&](std::size_t k) -> std::string {
-    return k < required.size() ? required[k] : (k == required.size() ? "F_x" : "F_y");
-  };
-  while (next_line(&line)) {
-    ++log.data_rows;
-    SplitFields(line, &fields);
-    std::string problem;
-    if (fields.size() != num_fields) {
-      problem =
-          std::to_string(fields.size()) + " fields, the header has " + std::to_string(num_fields);
-    } else {
-      for (std::size_t k = 0; k < n_values; ++k) {
-        const std::string_view f = fields[index[k]];
-        if (!ParseDouble(f, &values[k])) {
-          problem = column_name(k) + " = \"" + Shorten(f) + "\": not a number";
-          break;
-        }
-        if (!std::isfinite(values[k])) {
-          problem = column_name(k) + " = " + Shorten(f) + ": not a finite number";
-          break;
-        }
-      }
-    }
-    if (!problem.empty()) {
-      if (!options.skip_bad_rows) {
-        throw InputError(where + ":" + std::to_string(line_no) + ": " + problem +
-                         " (--skip-bad-rows drops such rows)");
-      }
-      log.skipped.push_back("line " + std::to_string(line_no) + ": " + problem);
-      break_pending = true;
-      continue;
-    }
-    LogSample s;
-    s.t = values[0];
-    for (int i = 0; i < 5; ++i) s.q[i] = values[static_cast<std::size_t>(1 + i)];
-    for (int i = 0; i < 4; ++i) s.v[i] = values[static_cast<std::size_t>(6 + i)];
-    for (int i = 0; i < 4; ++i) s.tau[i] = values[static_cast<std::size_t>(10 + i)];
-    if (log.has_force) s.force << values[14], values[15];
-    if (!log.samples.empty() && !(s.t > log.samples.back().t)) {
-      throw InputError(
-          where + ":" + std::to_string(line_no) + ": t = " + FormatNumber(s.t) +
-          ": must be greater than the previous t = " + FormatNumber(log.samples.back().t) +
-          " (line " + std::to_string(log.lines.back()) + "): time must be strictly increasing");
-    }
-    if (log.samples.empty() || break_pending) log.segment_starts.push_back(log.samples.size());
-    break_pending = false;
-    log.samples.push_back(s);
-    log.lines.push_back(line_no);
-  }
-  if (log.samples.size() < std::max<std::size_t>(options.min_samples, 2)) {
+  SplitFields(header, &fields);
+  const LogColumns columns = ReadHeader(fields, where, lines.line_no());
+  log.has_force = columns.has_force;
+  log.ignored_columns = columns.ignored;
+  ReadRows(&lines, columns, where, options, &log);
+  const std::size_t min_samples = std::max<std::size_t>(options.min_samples, 2);
+  if (log.samples.size() < min_samples) {
     throw InputError(where + ": too few samples: " + std::to_string(log.samples.size()) +
                      " usable data row" + (log.samples.size() == 1 ? "" : "s") + " (at least " +
-                     std::to_string(std::max<std::size_t>(options.min_samples, 2)) +
-                     " are needed)");
+                     std::to_string(min_samples) + " are needed)");
   }
-
-  // Steps within segments, their median, and gaps.
-  std::vector<double> steps;
-  std::vector<char> is_start(log.samples.size(), 0);
-  for (std::size_t s : log.segment_starts) is_start[s] = 1;
-  for (std::size_t k = 1; k < log.samples.size(); ++k) {
-    if (!is_start[k]) steps.push_back(log.samples[k].t - log.samples[k - 1].t);
-  }
-  if (steps.empty()) throw InputError(where + ": too few samples: no two consecutive rows");
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                   sorted.end());
-  log.median_step = sorted[sorted.size() / 2];
-  const double gap = options.max_gap_factor * log.median_step;
-  std::vector<std::size_t> starts;
-  log.min_step = std::numeric_limits<double>::infinity();
-  log.max_step = 0.0;
-  for (std::size_t k = 0; k < log.samples.size(); ++k) {
-    if (is_start[k]) {
-      starts.push_back(k);
-      continue;
-    }
-    const double dt = log.samples[k].t - log.samples[k - 1].t;
-    if (dt > gap) {
-      std::ostringstream os;
-      os << "t = " << FormatNumber(log.samples[k].t) << ": gap of " << FormatNumber(dt)
-         << " s after t = " << FormatNumber(log.samples[k - 1].t) << " (line " << log.lines[k - 1]
-         << "), more than " << FormatNumber(options.max_gap_factor) << " x the median step "
-         << FormatNumber(log.median_step) << " s";
-      if (!options.skip_bad_rows) {
-        throw InputError(where + ":" + std::to_string(log.lines[k]) + ": " + os.str() +
-                         " (--skip-bad-rows splits the log at gaps)");
-      }
-      log.skipped.push_back("line " + std::to_string(log.lines[k]) + ": " + os.str() +
-                            " (log split here)");
-      starts.push_back(k);
-      continue;
-    }
-    log.min_step = std::min(log.min_step, dt);
-    log.max_step = std::max(log.max_step, dt);
-  }
-  log.segment_starts = starts;
-  if (!std::isfinite(log.min_step)) log.min_step = log.max_step = log.median_step;
+  SplitAtGaps(where, options, &log);
   return log;
 }
 
