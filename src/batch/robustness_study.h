@@ -26,7 +26,7 @@
 
 namespace adrc {
 
-/// Upper bound of RobustnessStudyOptions::runs.
+/// Upper bound on the number of runs per controller, wherever runs are given (options, JSON).
 inline constexpr long long kMaxStudyRuns = 10'000'000;
 
 /// The decimation of the envelope and worst-run traces of a study on `base`: every 10th control

@@ -101,15 +101,15 @@ struct LogColumns {
 std::string MissingColumnsMessage(const std::string& where, const std::vector<std::string>& missing,
                                   const std::map<std::string, std::size_t, std::less<>>& column) {
   const std::vector<std::string>& required = RequiredLogColumns();
+  std::vector<std::string> present;  // columns that are not required: possible typos
+  for (const auto& [name, unused] : column) {
+    if (std::find(required.begin(), required.end(), name) == required.end())
+      present.push_back(name);
+  }
   std::ostringstream os;
   os << where << ": missing required column" << (missing.size() > 1 ? "s" : "") << " ";
   for (std::size_t i = 0; i < missing.size(); ++i) {
     os << (i ? ", " : "") << missing[i];
-    std::vector<std::string> present;  // columns that are not required: possible typos
-    for (const auto& [name, unused] : column) {
-      if (std::find(required.begin(), required.end(), name) == required.end())
-        present.push_back(name);
-    }
     const std::string near = ClosestMatch(missing[i], present);
     if (!near.empty()) os << " (is \"" << near << "\" meant?)";
   }
@@ -177,12 +177,14 @@ std::string ParseRow(const std::vector<std::string_view>& fields, const LogColum
            std::to_string(columns.num_fields);
   }
   const std::vector<std::string>& required = RequiredLogColumns();
+  // The column's name, built only for a message (this loop runs for every field of the log).
+  const auto name = [&](std::size_t k) -> std::string {
+    return k < required.size() ? required[k] : (k == required.size() ? "F_x" : "F_y");
+  };
   for (std::size_t k = 0; k < columns.index.size(); ++k) {
-    const std::string name =
-        k < required.size() ? required[k] : (k == required.size() ? "F_x" : "F_y");
     const std::string_view f = fields[columns.index[k]];
-    if (!ParseDouble(f, &(*values)[k])) return name + " = \"" + Shorten(f) + "\": not a number";
-    if (!std::isfinite((*values)[k])) return name + " = " + Shorten(f) + ": not a finite number";
+    if (!ParseDouble(f, &(*values)[k])) return name(k) + " = \"" + Shorten(f) + "\": not a number";
+    if (!std::isfinite((*values)[k])) return name(k) + " = " + Shorten(f) + ": not a finite number";
   }
   return "";
 }
@@ -208,10 +210,10 @@ void ReadRows(LineReader* lines, const LogColumns& columns, const std::string& w
   while (lines->Next(&line)) {
     ++log->data_rows;
     SplitFields(line, &fields);
-    const std::string at = where + ":" + std::to_string(lines->line_no());
+    const auto at = [&] { return where + ":" + std::to_string(lines->line_no()); };
     if (const std::string problem = ParseRow(fields, columns, &values); !problem.empty()) {
       if (!options.skip_bad_rows) {
-        throw InputError(at + ": " + problem + " (--skip-bad-rows drops such rows)");
+        throw InputError(at() + ": " + problem + " (--skip-bad-rows drops such rows)");
       }
       log->skipped.push_back("line " + std::to_string(lines->line_no()) + ": " + problem);
       break_pending = true;
@@ -220,7 +222,7 @@ void ReadRows(LineReader* lines, const LogColumns& columns, const std::string& w
     const LogSample s = SampleOf(values, log->has_force);
     if (!log->samples.empty() && !(s.t > log->samples.back().t)) {
       throw InputError(
-          at + ": t = " + FormatNumber(s.t) +
+          at() + ": t = " + FormatNumber(s.t) +
           ": must be greater than the previous t = " + FormatNumber(log->samples.back().t) +
           " (line " + std::to_string(log->lines.back()) + "): time must be strictly increasing");
     }

@@ -289,7 +289,7 @@ RobustnessSettings RobustnessSettingsFromJson(const json& scenario_json,
   const JsonNode node(scenario_json.at("robustness"), "$.robustness", source);
   JsonObjectReader obj = node.Object();
   if (const std::optional<JsonNode> runs = obj.Get("runs")) {
-    settings.runs = static_cast<int>(runs->Integer(1, kMaxRobustnessRuns));
+    settings.runs = static_cast<int>(runs->Integer(1, kMaxStudyRuns));
   }
   if (const std::optional<JsonNode> sampling = obj.Get("sampling")) {
     SamplingMethod m;

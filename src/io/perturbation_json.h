@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "src/batch/plant_perturbation.h"
+#include "src/batch/robustness_study.h"  // kMaxStudyRuns
 #include "src/common/input_error.h"
 #include "src/io/json_reader.h"
 
@@ -40,9 +41,6 @@ struct RobustnessSettings {
   std::optional<std::vector<std::string>> controllers;
   std::optional<PerturbationSpec> perturbation;
 };
-
-/// Upper bound on the number of runs accepted anywhere.
-inline constexpr long long kMaxRobustnessRuns = 10'000'000;
 
 /// Reads a "perturbation" object (see above). Throws InputError.
 PerturbationSpec PerturbationSpecFromJson(const JsonNode& node);
