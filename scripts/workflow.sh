@@ -54,7 +54,6 @@ write_scenario() {
   },
   "initial_state": {"from_reference": true, "heading": null},
   "disturbance": {"enabled": true, "amplitude": [5, 5], "hold_interval": 0.01},
-  "noise": {"enabled": true, "q_sigma": 0.0001, "v_sigma": 0.001},
   "simulation": {"duration": $SIM_S, "plant_step": 0.001, "divergence_bound": 5},
   "controller": {"name": "fuzzy-adrc", "sample_time": 0.001}
 }
@@ -62,7 +61,7 @@ EOF
 }
 
 paper='{"m0": 22, "m1": 8, "m2": 4, "l1": 0.5, "l2": 0.35, "J0": 1.15, "J1": 0.04, "J2": 0.03, "r": 0.1, "b": 0.25, "d": 0.1, "g": 9.81, "viscous": [0, 0, 0, 0]}'
-robot='{"m0": 24.2, "m1": 8, "m2": 5.2, "l1": 0.5, "l2": 0.35, "J0": 0.92, "J1": 0.04, "J2": 0.0375, "r": 0.1, "b": 0.25, "d": 0.1, "g": 9.81, "viscous": [0.05, 0.05, 0.02, 0.03]}'
+robot='{"m0": 24.2, "m1": 8, "m2": 5.2, "l1": 0.5, "l2": 0.35, "J0": 0.92, "J1": 0.04, "J2": 0.0375, "r": 0.1, "b": 0.25, "d": 0.1, "g": 9.81, "viscous": [0.05, 0.05, 0.02, 0.03], "sensors": {"q": {"noise": 0.0001}, "v": {"noise": 0.001}}}'
 write_scenario "$OUT/off-nominal-paper-model.json" "$robot" "$paper" off-nominal-paper-model \
   "the paper's values"
 

@@ -17,6 +17,8 @@
 #include "src/common/number_format.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/counter_random.h"
+#include "src/sim/disturbance_force.h"
+#include "src/sim/robot_plant.h"
 
 namespace adrc {
 
@@ -440,41 +442,6 @@ ExcitationDesign DesignExcitation(const ModelParams& nominal, const ExcitationLi
 
 namespace {
 
-// The scenario's disturbance force at a plant step: uniform in ± the amplitude, redrawn every
-// hold interval, from the seed's disturbance stream.
-class DisturbanceForce {
- public:
-  DisturbanceForce(const DisturbanceConfig& dist, double plant_step, std::uint64_t seed)
-      : dist_(dist),
-        hold_steps_(std::max(1L, std::lround(dist.hold_interval / plant_step))),
-        key_(Mix64(seed ^ kDisturbanceStream)) {}
-
-  Eigen::Vector2d At(long plant_step) const {
-    if (!dist_.enabled) return Eigen::Vector2d::Zero();
-    const auto k = static_cast<std::uint64_t>(plant_step / hold_steps_);
-    return Eigen::Vector2d(dist_.amplitude[0] * (2.0 * CounterUniform(key_, 2 * k) - 1.0),
-                           dist_.amplitude[1] * (2.0 * CounterUniform(key_, 2 * k + 1) - 1.0));
-  }
-
- private:
-  const DisturbanceConfig& dist_;
-  long hold_steps_;
-  std::uint64_t key_;
-};
-
-// The measured q, v of control step k: the state plus the scenario's measurement noise.
-void AddMeasurementNoise(const MeasurementNoiseConfig& noise, std::uint64_t noise_key, long k,
-                         LogSample* s) {
-  if (!noise.enabled) return;
-  const auto base = static_cast<std::uint64_t>(k) * 9;
-  for (int j = 0; j < 5; ++j)
-    s->q[j] += noise.q_sigma[static_cast<std::size_t>(j)] *
-               CounterNormal(noise_key, base + static_cast<std::uint64_t>(j));
-  for (int j = 0; j < 4; ++j)
-    s->v[j] += noise.v_sigma[static_cast<std::size_t>(j)] *
-               CounterNormal(noise_key, base + 5 + static_cast<std::uint64_t>(j));
-}
-
 // Joint-space computed torque on the nominal model, τ = M̂r (v̇_r + K_d e_v + K_p e_p) + ĥ,
 // clipped to ± tau_max; accumulates the peak torque, the squared velocity errors and the
 // saturated steps.
@@ -513,16 +480,17 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
   const long substeps = std::max(1L, std::lround(hc / hp));
   const long steps = std::lround(trajectory.duration / hc) + 1;
   const DisturbanceForce force(scenario.disturbance, hp, seed);
-  const std::uint64_t noise_key = Mix64(seed ^ kNoiseStream);
   const double kp = natural_frequency * natural_frequency, kd = 2.0 * natural_frequency;
   std::array<double, 4> tau_max;
   for (int i = 0; i < 4; ++i)
     tau_max[static_cast<std::size_t>(i)] = 1.5 * limits.max_torque[static_cast<std::size_t>(i)];
 
-  PlantState x;
-  x.q << 0.0, 0.0, 0.0, trajectory.channel[kExciteTheta1].center,
+  PlantState start;
+  start.q << 0.0, 0.0, 0.0, trajectory.channel[kExciteTheta1].center,
       trajectory.channel[kExciteTheta2].center;
-  x.v.setZero();
+  start.v.setZero();
+  RobotPlant robot(scenario, seed, start);
+  const PlantState& x = robot.x;
   Eigen::Vector2d wheel_error = Eigen::Vector2d::Zero();  // ∫ (v_r − v) for the wheels
   std::vector<LogSample> log;
   log.reserve(static_cast<std::size_t>(steps));
@@ -534,18 +502,24 @@ std::vector<LogSample> SimulateExcitation(const Scenario& scenario,
     const double t = static_cast<double>(k) * hc;
     LogSample s;
     s.t = t;
-    s.q = x.q;
-    s.v = x.v;
-    AddMeasurementNoise(scenario.noise, noise_key, k, &s);
+    const SensorReading& reading = robot.Measure(k);
+    s.q = reading.q;
+    s.v = reading.v;
     const ExcitationReference ref = EvaluateExcitation(trajectory, scenario.nominal, t);
     const Eigen::Vector4d tau =
         TrackingTorque(scenario.nominal, ref, s, wheel_error, kp, kd, tau_max, &st, sq);
-    s.tau = tau;
+    robot.drives.Command(tau);
     s.force = force.At(k * substeps);
-    log.push_back(s);
     wheel_error += hc * (ref.v - s.v).head<2>();
-    for (long j = 0; j < substeps; ++j)
-      Rk4Step(scenario.plant, hp, tau, force.At(k * substeps + j), &x);
+    Eigen::Vector4d applied_sum = Eigen::Vector4d::Zero();
+    for (long j = 0; j < substeps; ++j) {
+      const Eigen::Vector4d& applied = robot.drives.Step();
+      applied_sum += applied;
+      robot.Advance(scenario.plant, hp, applied, force.At(k * substeps + j));
+    }
+    // The torque the drives applied, averaged over the period (what a current sensor logs).
+    s.tau = robot.drives.ideal() ? tau : (applied_sum / static_cast<double>(substeps)).eval();
+    log.push_back(s);
     if (!x.q.allFinite() || !x.v.allFinite()) {
       throw std::runtime_error("the excitation simulation diverged at t = " + FormatNumber(t) +
                                " s (lower the limits or the disturbance)");

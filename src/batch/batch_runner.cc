@@ -68,7 +68,7 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
     w.scenario = base;
     w.controllers.reserve(n_configs);
     for (const ControllerConfig& config : configs) {
-      w.controllers.push_back(MakeController(config, base.nominal));
+      w.controllers.push_back(MakeController(ControllerForPlant(config, base.hardware), base.nominal));
     }
     return w;
   });

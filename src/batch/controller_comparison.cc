@@ -28,7 +28,7 @@ std::vector<std::vector<RunResult>> RunAll(const Scenario& base,
       const int k = idx % o.seeds;
       Scenario s = base;
       s.controller = configs[c];
-      auto controller = MakeController(s.controller, s.nominal);
+      auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
       TraceSink* trace =
           k == 0 && c < o.first_seed_traces.size() ? o.first_seed_traces[c] : nullptr;
       results[c][static_cast<std::size_t>(k)] =

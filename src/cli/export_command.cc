@@ -10,6 +10,7 @@
 #include "src/common/input_error.h"
 #include "src/io/gain_export.h"
 #include "src/io/identification_json.h"
+#include "src/io/plant_hardware_json.h"
 #include "src/io/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
 
@@ -33,9 +34,11 @@ void AddExportCommand(CLI::App& app, ExportOptions* o) {
                   "channel, PATH's stem + _<channel>");
   cmd->add_flag("--force", o->force, "Replace existing output files");
   cmd->add_option("--scenario", o->scenario,
-                  "Take the nominal model (cpp-header, ros2-yaml) from this scenario's "
-                  "nominal_model (default: the gain set's provenance.nominal_model, written by "
-                  "adrc tune, else the built-in paper robot)");
+                  "The robot the gains are deployed on: its torque limits "
+                  "(plant.actuators, which the controller clips to) and the nominal model "
+                  "(cpp-header, ros2-yaml; default: the gain set's provenance.nominal_model, "
+                  "written by adrc tune, else the built-in paper robot; without it the "
+                  "controller has no torque limits)");
   AddModelOption(cmd, &o->model);
   cmd->add_option("--node-name", o->node_name, "ros2-yaml: the node the parameters are for")
       ->capture_default_str();
@@ -102,6 +105,10 @@ GainExportOptions ExportOptionsFor(const ExportOptions& o, const GainSet& gains)
   }
   if (o.scenario) {  // read (and so checked) even when --model wins
     const Scenario s = LoadScenarioFile(*o.scenario);
+    options.torque_limit =
+        ControllerForPlant(gains.controller, s.hardware).linearization.torque_limit;
+    options.torque_limit_source =
+        "$.plant.actuators of " + *o.scenario + " (" + HardwareSummary(s.hardware) + ")";
     options.nominal = s.nominal;
     options.nominal_source =
         "nominal_model of " + *o.scenario + " (scenario hash " + ScenarioHash(s) + ")";
@@ -119,23 +126,26 @@ std::vector<std::pair<fs::path, std::string>> RenderExport(const ExportOptions& 
                                                            const ExportTarget& target,
                                                            const GainSet& gains) {
   const GainExportOptions options = ExportOptionsFor(o, gains);
+  GainSet deployed = gains;  // with the robot's torque limits, for the runtime formats
+  deployed.controller.linearization.torque_limit = options.torque_limit;
   const fs::path out = o.out ? fs::path(*o.out) : fs::path();
   switch (target.format) {
     case ExportFormat::kJson:
-      return {{out, ExportJson(gains, options)}};
+      return {{out, ExportJson(deployed, options)}};
     case ExportFormat::kCppHeader:
-      return {{out, ExportCppHeader(gains, options)}};
+      return {{out, ExportCppHeader(deployed, options)}};
     case ExportFormat::kRos2Yaml:
-      return {{out, ExportRos2Yaml(gains, options)}};
+      return {{out, ExportRos2Yaml(deployed, options)}};
     case ExportFormat::kFis:
     case ExportFormat::kFll:
       break;
   }
-  if (target.channel >= 0) return {{out, ExportFuzzyChannel(gains, target.channel, target.format)}};
+  if (target.channel >= 0)
+    return {{out, ExportFuzzyChannel(deployed, target.channel, target.format)}};
   std::vector<std::pair<fs::path, std::string>> files;
   for (int i = 0; i < kChannels; ++i) {
     files.emplace_back(WithSuffix(out, kChannelNames[i]),
-                       ExportFuzzyChannel(gains, i, target.format));
+                       ExportFuzzyChannel(deployed, i, target.format));
   }
   return files;
 }

@@ -78,7 +78,7 @@ SimulationInput LoadSimulation(const SimulateOptions& o) {
 // `wall` gets the run's wall time [s] (the trace's writing included).
 RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& trace_path,
                        double* wall) {
-  auto controller = MakeController(in.scenario.controller, in.scenario.nominal);
+  auto controller = MakeController(ControllerForPlant(in.scenario.controller, in.scenario.hardware), in.scenario.nominal);
   const auto t0 = std::chrono::steady_clock::now();
   RunResult result;
   if (trace_path.empty()) {

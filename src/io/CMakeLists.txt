@@ -16,6 +16,7 @@ adrc_layer(io
     json_reader.cc
     model_parameters_json.cc
     perturbation_json.cc
+    plant_hardware_json.cc
     compare_json.cc
     robustness_report_json.cc
     robustness_report_markdown.cc
@@ -39,6 +40,7 @@ adrc_layer(io
     json_reader.h
     model_parameters_json.h
     perturbation_json.h
+    plant_hardware_json.h
     compare_json.h
     robustness_report_json.h
     robustness_report_markdown.h

@@ -43,7 +43,7 @@ std::vector<FieldSpec> RequiredControllerFields(ControllerKind kind) {
   std::vector<FieldSpec> fields = {
       {"name", {}},
       {"sample_time", {}},
-      Leaves("linearization", {"dls_threshold", "dls_max_damping", "torque_limit"})};
+      Leaves("linearization", {"dls_threshold", "dls_max_damping"})};
   const FieldSpec eso = SectionSpec(GainSection::kEso);
   const FieldSpec feedback = SectionSpec(GainSection::kFeedback);
   switch (kind) {

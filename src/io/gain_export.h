@@ -65,6 +65,11 @@ struct GainExportOptions {
   std::string source;   ///< the gain-set file (for provenance and comments)
   ModelParams nominal;  ///< nominal model for cpp-header and ros2-yaml
   std::string nominal_source = "built-in defaults (the paper robot, src/model/model_parameters.h)";
+  /// The torque limits the deployed controller clips to: the robot's (a gain set has none).
+  std::array<double, 4> torque_limit = {
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  std::string torque_limit_source = "none given (no --scenario): the controller does not clip";
   std::string node_name = "adrc_controller";  ///< ros2-yaml: the node (may include a namespace)
   std::string cpp_namespace = "adrc_gains";   ///< cpp-header: namespace of the constants
 };

@@ -86,6 +86,7 @@ void WriteHeaderComment(std::ostream& o, const ControllerConfig& c, const std::s
     << "// Schema:        " << kGainSetSchema << "\n"
     << "// Gains hash:    " << hash << " (FNV-1a 64 of the canonical controller JSON)\n"
     << "// Nominal model: " << OneLine(options.nominal_source) << "\n"
+    << "// Torque limits: " << OneLine(options.torque_limit_source) << "\n"
     << "//\n"
     << "// C++17, needs only the runtime library's headers (runtime/include) on the include path:\n"
     << "//   #include \"adrc_runtime/controller.h\"\n"

@@ -16,6 +16,7 @@
 #include "src/common/message_prefix.h"
 #include "src/io/json_reader.h"
 #include "src/io/model_parameters_json.h"
+#include "src/io/plant_hardware_json.h"
 
 namespace adrc {
 
@@ -141,20 +142,13 @@ DisturbanceConfig ReadDisturbance(JsonObjectReader& obj) {
   return d;
 }
 
-MeasurementNoiseConfig ReadNoise(JsonObjectReader& obj) {
-  MeasurementNoiseConfig n;
-  obj.Read("enabled", &n.enabled);
-  obj.Read("q_sigma", &n.q_sigma, NumberRange::NonNegative(), ArrayForm::kScalarOrArray);
-  obj.Read("v_sigma", &n.v_sigma, NumberRange::NonNegative(), ArrayForm::kScalarOrArray);
-  obj.Finish();
-  return n;
-}
-
 SimulationConfig ReadSimulation(JsonObjectReader& obj) {
   SimulationConfig s;
   obj.Read("duration", &s.duration, NumberRange::Positive());
   obj.Read("plant_step", &s.plant_step, NumberRange::Positive());
   obj.Read("divergence_bound", &s.divergence_bound, NumberRange::Positive());
+  obj.Read("evaluation_start", &s.evaluation_start, NumberRange::NonNegative());
+  s.failure = ReadFailureCriteria(obj.Object("failure"));
   obj.Finish();
   return s;
 }
@@ -225,7 +219,12 @@ void ReadControllerKind(JsonObjectReader& obj, ControllerKind* kind) {
 void ReadLinearization(JsonObjectReader lin, FeedbackLinearizationOptions* l) {
   lin.Read("dls_threshold", &l->dls_threshold, kNonNegative);
   lin.Read("dls_max_damping", &l->dls_max_damping, kNonNegative);
-  lin.Read("torque_limit", &l->torque_limit, kPositive, ArrayForm::kScalarOrArray, kInf);
+  if (const auto node = lin.Get("torque_limit")) {
+    node->Fail(
+        "the torque limits are the robot's, not the controller's: set them in the "
+        "scenario's $.plant.actuators.torque_limit (a gain set holds controller "
+        "parameters only; docs/scenario-format.md#actuators)");
+  }
   lin.Finish();
 }
 
@@ -400,10 +399,8 @@ json ControllerToJson(const ControllerConfig& c) {
   json out;
   out["name"] = std::string(kControllerNames[static_cast<std::size_t>(c.kind)]);
   out["sample_time"] = c.sample_time;
-  out["linearization"] = {
-      {"dls_threshold", c.linearization.dls_threshold},
-      {"dls_max_damping", c.linearization.dls_max_damping},
-      {"torque_limit", ScalarOrArray(c.linearization.torque_limit, /*inf_as_null=*/true)}};
+  out["linearization"] = {{"dls_threshold", c.linearization.dls_threshold},
+                          {"dls_max_damping", c.linearization.dls_max_damping}};
   const auto& e = c.adrc.eso;
   const auto& f = c.adrc.feedback;
   const auto& z = c.adrc.fuzzy;
@@ -544,8 +541,13 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std:
   // and checked by src/io/perturbation_json.h, not here.
   for (const char* key :
        {"name", "description", "seed", "plant", "nominal_model", "trajectory", "initial_state",
-        "disturbance", "noise", "simulation", "controller", "robustness"}) {
+        "disturbance", "simulation", "controller", "robustness"}) {
     root.Allow(key);
+  }
+  if (const auto noise = root.Get("noise")) {
+    noise->Fail(
+        "measurement noise is part of the robot's sensors now: use $.plant.sensors.q.noise "
+        "and $.plant.sensors.v.noise (docs/scenario-format.md#sensors)");
   }
   root.Finish();
 
@@ -555,6 +557,7 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std:
   root.Read("seed", &s.seed);
   {
     JsonObjectReader plant = root.Object("plant");
+    s.hardware = ReadPlantHardware(plant);
     ReadModel(plant, &s.plant);
   }
   s.nominal = s.plant;  // the keys given in nominal_model override the plant's values
@@ -573,10 +576,6 @@ Scenario ScenarioFromJson(const json& j, const std::string& base_dir, const std:
   {
     JsonObjectReader disturbance = root.Object("disturbance");
     s.disturbance = ReadDisturbance(disturbance);
-  }
-  {
-    JsonObjectReader noise = root.Object("noise");
-    s.noise = ReadNoise(noise);
   }
   {
     JsonObjectReader simulation = root.Object("simulation");
@@ -609,6 +608,8 @@ json ScenarioToJson(const Scenario& s) {
   out["description"] = s.description;
   out["seed"] = s.seed;
   out["plant"] = ModelToJson(s.plant);
+  out["plant"]["actuators"] = ActuatorsToJson(s.hardware.actuators);
+  out["plant"]["sensors"] = SensorsToJson(s.hardware.sensors);
   out["nominal_model"] = ModelToJson(s.nominal);
   out["trajectory"] = TrajectoryToJson(s.trajectory);
   const InitialStateConfig& is = s.initial_state;
@@ -619,12 +620,11 @@ json ScenarioToJson(const Scenario& s) {
   out["disturbance"] = {{"enabled", s.disturbance.enabled},
                         {"amplitude", ScalarOrArray(s.disturbance.amplitude)},
                         {"hold_interval", s.disturbance.hold_interval}};
-  out["noise"] = {{"enabled", s.noise.enabled},
-                  {"q_sigma", ScalarOrArray(s.noise.q_sigma)},
-                  {"v_sigma", ScalarOrArray(s.noise.v_sigma)}};
   out["simulation"] = {{"duration", s.simulation.duration},
                        {"plant_step", s.simulation.plant_step},
-                       {"divergence_bound", s.simulation.divergence_bound}};
+                       {"divergence_bound", s.simulation.divergence_bound},
+                       {"evaluation_start", s.simulation.evaluation_start},
+                       {"failure", FailureCriteriaToJson(s.simulation.failure)}};
   out["controller"] = ControllerToJson(s.controller);
   return out;
 }

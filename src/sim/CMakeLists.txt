@@ -3,11 +3,21 @@
 adrc_layer(sim
   DIRS src/sim
   SOURCES
+    actuator_model.cc
     closed_loop_simulator.cc
+    failure_criteria.cc
+    robot_plant.cc
     scenario.cc
+    sensor_model.cc
   HEADERS
+    actuator_model.h
     closed_loop_simulator.h
     counter_random.h
+    deployment_metrics.h
+    disturbance_force.h
+    failure_criteria.h
+    robot_plant.h
     run_metrics.h
     scenario.h
+    sensor_model.h
   LAYERS control)

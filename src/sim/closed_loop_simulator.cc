@@ -8,6 +8,8 @@
 #include "src/model/mobile_manipulator.h"
 #include "src/model/small_linear_solve.h"
 #include "src/sim/counter_random.h"
+#include "src/sim/disturbance_force.h"
+#include "src/sim/robot_plant.h"
 
 namespace adrc {
 
@@ -19,6 +21,8 @@ std::string_view RunStatusName(RunStatus status) {
       return "diverged";
     case RunStatus::kInterrupted:
       return "interrupted";
+    case RunStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -111,6 +115,52 @@ namespace {
 
 long RoundToLong(double x) { return std::lround(x); }
 
+// Ends the run as diverged or failed when a bound is crossed at this control step.
+bool StopsHere(const SimulationConfig& sim, const Eigen::Vector4d& error,
+               const DeploymentMetricsAccumulator& deployment, RunResult* result) {
+  const double worst = error.cwiseAbs().maxCoeff();
+  if (worst > sim.divergence_bound) {
+    result->status = RunStatus::kDiverged;
+    result->divergence = DivergenceReason::kErrorBound;
+  } else if (worst > sim.failure.tracking_error) {
+    result->failure = FailureReason::kTrackingError;
+  } else if (deployment.saturated_run() > sim.failure.saturation_time) {
+    result->failure = FailureReason::kSaturation;
+  } else if (deployment.heading_change() > sim.failure.heading_change) {
+    result->failure = FailureReason::kHeading;
+  } else {
+    return false;
+  }
+  if (result->failure != FailureReason::kNone) result->status = RunStatus::kFailed;
+  return true;
+}
+
+ControllerOutput NoControllerOutputYet() {
+  ControllerOutput out;
+  out.eso_state.setConstant(std::numeric_limits<double>::quiet_NaN());
+  out.b1.setConstant(std::numeric_limits<double>::quiet_NaN());
+  out.b2.setConstant(std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
+void FillTraceRow(double t, const PlantState& x, const Eigen::Vector4d& task,
+                  const ControllerInput& in, const Eigen::Vector4d& error,
+                  const ControllerOutput& out, const Eigen::Vector2d& force,
+                  const Eigen::Vector4d& applied, const std::array<bool, 4>& saturated,
+                  TraceRow* row) {
+  row->time = t;
+  row->state = x;
+  row->task = task;
+  row->reference = in.reference;
+  row->error = error;
+  row->control = out;
+  row->disturbance = force;
+  row->measured.q = in.q;
+  row->measured.v = in.v;
+  row->applied_torque = applied;
+  row->saturated = saturated;
+}
+
 }  // namespace
 
 RunResult RunClosedLoop(const Scenario& scenario, Controller& controller, std::uint64_t seed,
@@ -120,92 +170,62 @@ RunResult RunClosedLoop(const Scenario& scenario, Controller& controller, std::u
   const double hc = scenario.controller.sample_time;
   const long substeps = std::max(1L, RoundToLong(hc / hp));
   const long control_steps = RoundToLong(sim.duration / hc);
-  const DisturbanceConfig& dist = scenario.disturbance;
-  const long hold_steps = std::max(1L, RoundToLong(dist.hold_interval / hp));
-  const std::uint64_t dist_key = Mix64(seed ^ kDisturbanceStream);
-  const std::uint64_t noise_key = Mix64(seed ^ kNoiseStream);
-  const MeasurementNoiseConfig& noise = scenario.noise;
+  const DisturbanceForce force(scenario.disturbance, hp, seed);
+  RobotPlant plant(scenario, seed);
+  MetricsAccumulator metrics(hc, sim.evaluation_start);
+  DeploymentMetricsAccumulator deployment(hc, hp, sim.evaluation_start);
 
   RunResult result;
   result.seed = seed;
-  PlantState x = ResolveInitialState(scenario);
-  MetricsAccumulator metrics(hc);
-
-  auto force_at = [&](long plant_step_index) -> Eigen::Vector2d {
-    if (!dist.enabled) return Eigen::Vector2d::Zero();
-    const auto k = static_cast<std::uint64_t>(plant_step_index / hold_steps);
-    return Eigen::Vector2d(dist.amplitude[0] * (2.0 * CounterUniform(dist_key, 2 * k) - 1.0),
-                           dist.amplitude[1] * (2.0 * CounterUniform(dist_key, 2 * k + 1) - 1.0));
-  };
-  auto measure = [&](long k, const PlantState& s, ControllerInput* in) {
-    in->q = s.q;
-    in->v = s.v;
-    if (!noise.enabled) return;
-    const auto base = static_cast<std::uint64_t>(k) * 9;
-    for (int j = 0; j < 5; ++j)
-      in->q[j] += noise.q_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + j);
-    for (int j = 0; j < 4; ++j)
-      in->v[j] +=
-          noise.v_sigma[static_cast<std::size_t>(j)] * CounterNormal(noise_key, base + 5 + j);
-  };
-
   ControllerInput in;
-  ControllerOutput out;
-  out.eso_state.setConstant(std::numeric_limits<double>::quiet_NaN());
-  out.b1.setConstant(std::numeric_limits<double>::quiet_NaN());
-  out.b2.setConstant(std::numeric_limits<double>::quiet_NaN());
-  in.time = 0.0;
-  in.reference = scenario.trajectory.Evaluate(0.0);
-  measure(0, x, &in);
-  controller.Reset(in);
-
+  ControllerOutput out = NoControllerOutputYet();
   TraceRow row;
   for (long k = 0; k < control_steps; ++k) {
     if (stop != nullptr && *stop) {
       result.status = RunStatus::kInterrupted;
       break;
     }
+    const PlantState& x = plant.x;
     const double t = static_cast<double>(k) * hc;
     in.time = t;
     in.reference = scenario.trajectory.Evaluate(t);
-    measure(k, x, &in);
+    const SensorReading& reading = plant.Measure(k);
+    in.q = reading.q;
+    in.v = reading.v;
+    if (k == 0) controller.Reset(in);
     controller.Compute(in, &out);
 
     const Eigen::Vector4d task = TaskPosition(scenario.plant, x.q);
     const Eigen::Vector4d error = in.reference.position - task;
-    const Eigen::Vector2d force0 = force_at(k * substeps);
     if (!x.q.allFinite() || !x.v.allFinite() || !out.torque.allFinite()) {
       result.status = RunStatus::kDiverged;
       result.divergence = DivergenceReason::kNonFiniteState;
       break;
     }
+    const std::array<bool, 4> saturated = plant.drives.Command(out.torque);
+    const Eigen::Vector4d applied = plant.drives.Step();
     metrics.Add(t, error, out.torque, out.jacobian_sigma_min);
+    deployment.AddControl(t, out.torque, saturated, x.q[2], PlatformTwist(scenario.plant, x.v)[1]);
     if (trace != nullptr) {
-      row.time = t;
-      row.state = x;
-      row.task = task;
-      row.reference = in.reference;
-      row.error = error;
-      row.control = out;
-      row.disturbance = force0;
+      FillTraceRow(t, x, task, in, error, out, force.At(k * substeps), applied, saturated, &row);
       trace->Append(row);
     }
     result.steps = k + 1;
-    if (error.cwiseAbs().maxCoeff() > sim.divergence_bound) {
-      result.status = RunStatus::kDiverged;
-      result.divergence = DivergenceReason::kErrorBound;
-      break;
-    }
+    if (StopsHere(sim, error, deployment, &result)) break;
     for (long j = 0; j < substeps; ++j) {
-      Rk4Step(scenario.plant, hp, out.torque, force_at(k * substeps + j), &x);
+      const Eigen::Vector4d& tau = j == 0 ? applied : plant.drives.Step();
+      deployment.AddApplied(tau);
+      plant.Advance(scenario.plant, hp, tau, force.At(k * substeps + j));
     }
   }
-  if (result.status == RunStatus::kCompleted && (!x.q.allFinite() || !x.v.allFinite())) {
+  if (result.status == RunStatus::kCompleted &&
+      (!plant.x.q.allFinite() || !plant.x.v.allFinite())) {
     result.status = RunStatus::kDiverged;
     result.divergence = DivergenceReason::kNonFiniteState;
   }
   result.metrics = metrics.Finish();
-  result.final_state = x;
+  result.metrics.deployment = deployment.Finish();
+  result.final_state = plant.x;
   return result;
 }
 

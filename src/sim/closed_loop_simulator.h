@@ -1,15 +1,18 @@
 #pragma once
 // Closed-loop simulation of one scenario with one controller: fixed-step RK4 on the plant
-// state (q, v) with the torque held over each control period (zero-order hold) and the
-// disturbance force held over its own interval.
+// state (q, v) with the applied torque held over each plant step and the disturbance force
+// held over its own interval.
 //
-//   plant:       q̇ = S(q) v,  Mr(q) v̇ = τ + J_a(q)ᵀ F(t) − h(q, v)       (true parameters)
-//   controller:  τ_k = controller(q̃_k, ṽ_k, X_d(t_k), Ẋ_d(t_k), Ẍ_d(t_k))  every h_c seconds
-//   q̃, ṽ:        q, v plus optional Gaussian noise (counter-based, see counter_random.h)
+//   plant:       q̇ = S(q) v,  Mr(q) v̇ = τ_a + J_a(q)ᵀ F(t) − h(q, v)     (true parameters)
+//   controller:  τ_c,k = controller(q̃_k, ṽ_k, X_d(t_k), Ẋ_d(t_k), Ẍ_d(t_k))  every h_c seconds
+//   q̃, ṽ:        what the sensors report (SensorModel: noise, bias, encoders, sampling, latency)
+//   τ_a:         what the drives apply of τ_c (ActuatorModel: limits, rate, lag, delay)
+// The wheel angles (for encoder velocities) are integrated by the trapezoidal rule per plant step.
 //
 // A run is a pure function of (scenario, controller config, seed): Run() allocates nothing
-// per step and never throws; a non-finite state or an error beyond the divergence bound ends
-// the run with Status::kDiverged and the metrics so far.
+// per step and never throws. A non-finite state or an error beyond the divergence bound ends
+// the run as kDiverged, a tripped failure criterion (failure_criteria.h) as kFailed, both with
+// the metrics so far.
 
 #include <cstdint>
 #include <string_view>
@@ -20,7 +23,7 @@
 
 namespace adrc {
 
-enum class RunStatus { kCompleted, kDiverged, kInterrupted };
+enum class RunStatus { kCompleted, kDiverged, kInterrupted, kFailed };
 std::string_view RunStatusName(RunStatus status);
 
 /// Why a diverged run stopped.
@@ -39,9 +42,12 @@ struct TraceRow {
   PlantState state;      ///< true state at t_k
   Eigen::Vector4d task;  ///< X(q) true
   TaskSample reference;
-  Eigen::Vector4d error;        ///< X_d − X
-  ControllerOutput control;     ///< τ, u, ESO states, b1, b2, σ_min
-  Eigen::Vector2d disturbance;  ///< F at t_k [N]
+  Eigen::Vector4d error;            ///< X_d − X
+  ControllerOutput control;         ///< τ_c (the command), u, ESO states, b1, b2, σ_min
+  Eigen::Vector2d disturbance;      ///< F at t_k [N]
+  SensorReading measured;           ///< what the controller saw at t_k
+  Eigen::Vector4d applied_torque;   ///< τ_a over the first plant step of the period [N·m]
+  std::array<bool, 4> saturated{};  ///< |τ_c,i| at or beyond the drive's limit
 };
 
 /// Receives every control step of a run (for traces). Not called when no sink is given.
@@ -54,6 +60,7 @@ class TraceSink {
 struct RunResult {
   RunStatus status = RunStatus::kCompleted;
   DivergenceReason divergence = DivergenceReason::kNone;
+  FailureReason failure = FailureReason::kNone;
   RunMetrics metrics;
   std::uint64_t seed = 0;
   long steps = 0;  ///< control steps completed

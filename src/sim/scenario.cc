@@ -76,19 +76,57 @@ std::string CheckReach(const Scenario& s) {
   return {};
 }
 
+// The drives and sensors on their own.
+std::string CheckHardware(const Scenario& s) {
+  if (auto e = s.hardware.actuators.Validate(); !e.empty()) return "$.plant.actuators." + e;
+  if (auto e = s.hardware.sensors.Validate(); !e.empty()) return "$.plant.sensors." + e;
+  return {};
+}
+
+// The sensors' sample time and latency against the control period.
+std::string CheckSensorTiming(const Scenario& s) {
+  if (auto e = s.hardware.sensors.ValidateTiming(s.controller.sample_time); !e.empty())
+    return "$.plant.sensors." + e;
+  return {};
+}
+
+// The evaluation window and the failure criteria.
+std::string CheckEvaluation(const Scenario& s) {
+  const SimulationConfig& sim = s.simulation;
+  if (!(sim.evaluation_start >= 0) || !std::isfinite(sim.evaluation_start))
+    return "$.simulation.evaluation_start = " + FormatNumber(sim.evaluation_start) +
+           ": must be >= 0 [s] (at or beyond the duration the window is empty)";
+  if (auto e = sim.failure.Validate(); !e.empty()) return "$.simulation.failure." + e;
+  return {};
+}
+
 }  // namespace
+
+ControllerConfig ControllerForPlant(const ControllerConfig& config, const PlantHardware& hardware) {
+  ControllerConfig c = config;
+  if (hardware.actuators.known_to_controller) {
+    c.linearization.torque_limit = hardware.actuators.torque_limit;
+  } else {
+    c.linearization.torque_limit.fill(ActuatorConfig::kNone);
+  }
+  return c;
+}
 
 std::string ValidateScenarioController(const Scenario& s) {
   if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
   if (auto e = CheckSampleTime(s); !e.empty()) return e;
-  return CheckDurationSteps(s);
+  if (auto e = CheckDurationSteps(s); !e.empty()) return e;
+  return CheckSensorTiming(s);
 }
 
 std::string ValidateScenario(const Scenario& s) {
   if (auto e = ValidateModelParameters(s.plant); !e.empty()) return "$.plant." + e;
+  if (auto e = CheckHardware(s); !e.empty()) return e;
   if (auto e = ValidateModelParameters(s.nominal); !e.empty()) return "$.nominal_model." + e;
   if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
   if (auto e = CheckSimulationTimes(s); !e.empty()) return e;
+  if (auto e = CheckSensorTiming(s); !e.empty()) return e;
+  if (auto e = CheckEvaluation(s); !e.empty()) return e;
   return CheckReach(s);
 }
 

@@ -10,6 +10,9 @@
 
 #include "src/control/controller_gains.h"
 #include "src/model/model_parameters.h"
+#include "src/sim/actuator_model.h"
+#include "src/sim/failure_criteria.h"
+#include "src/sim/sensor_model.h"
 #include "src/trajectory/task_trajectory.h"
 
 namespace adrc {
@@ -20,13 +23,6 @@ struct DisturbanceConfig {
   bool enabled = true;
   std::array<double, 2> amplitude = {5.0, 5.0};  ///< [N]
   double hold_interval = 0.01;                   ///< [s], a multiple of the plant step
-};
-
-/// Gaussian measurement noise added to the controller's q and v (off in the paper scenario).
-struct MeasurementNoiseConfig {
-  bool enabled = false;
-  std::array<double, 5> q_sigma = {0, 0, 0, 0, 0};  ///< [m, m, rad, rad, rad]
-  std::array<double, 4> v_sigma = {0, 0, 0, 0};     ///< [rad/s]
 };
 
 /// Where the run starts. By default at rest at the desired initial position (the paper does
@@ -48,17 +44,28 @@ struct SimulationConfig {
   double plant_step = 1e-3;  ///< RK4 step [s]
   /// A run stops as diverged when any |e_i| exceeds this bound [m] or the state is not finite.
   double divergence_bound = 5.0;
+  /// Start of the evaluation window [s]: the window metrics and the peak torque after the start
+  /// cover t ≥ evaluation_start (the start-up transient apart).
+  double evaluation_start = 1.0;
+  FailureCriteria failure;
+};
+
+/// The robot's hardware beside its dynamics: drives and sensors. Part of the plant: a gain set
+/// never changes it (docs/scenario-format.md#hardware).
+struct PlantHardware {
+  ActuatorConfig actuators;
+  SensorConfig sensors;
 };
 
 struct Scenario {
   std::string name;
   std::string description;
-  ModelParams plant;    ///< the simulated robot
-  ModelParams nominal;  ///< the controller's model (may differ from the plant)
+  ModelParams plant;       ///< the simulated robot's dynamics
+  PlantHardware hardware;  ///< its drives and sensors (ideal in the paper scenarios)
+  ModelParams nominal;     ///< the controller's model (may differ from the plant)
   TaskTrajectory trajectory;
   InitialStateConfig initial_state;
   DisturbanceConfig disturbance;
-  MeasurementNoiseConfig noise;
   SimulationConfig simulation;
   ControllerConfig controller;
   std::uint64_t seed = 1;  ///< default disturbance seed
@@ -81,6 +88,11 @@ std::string ValidateScenario(const Scenario& scenario);
 /// that passed ValidateScenario and then got another controller, this returns exactly what
 /// ValidateScenario would, without re-checking the rest (the trajectory's reach, …).
 std::string ValidateScenarioController(const Scenario& scenario);
+
+/// The controller configuration as it runs on this hardware: it knows the drives' torque limits
+/// (clips its command and feeds its ESO the clipped torque) when known_to_controller, else
+/// none. A gain set never carries the limits: they are the plant's.
+ControllerConfig ControllerForPlant(const ControllerConfig& config, const PlantHardware& hardware);
 
 /// The paper's scenario as the struct defaults give it (same as scenarios/paper.json).
 Scenario PaperScenario();

@@ -129,7 +129,8 @@ TEST(BatchRunner, AStopFlagLeavesRunsInterrupted) {
 }
 
 TEST(BatchRunner, AnUnstableGainSetDivergesAndTheBatchCompletes) {
-  const Scenario base = ShortScenario();
+  Scenario base = ShortScenario();
+  base.simulation.failure = FailureCriteria::Off();  // divergence is what this test is about
   ControllerConfig unstable = base.controller;
   unstable.kind = ControllerKind::kCtcPd;
   for (auto& g : unstable.ctc_pd) {
@@ -209,7 +210,8 @@ TEST(BatchRunner, ResultsDoNotDependOnTheThreadsOption) {
 }
 
 TEST(BatchRunner, ADivergingRunIsReportedAndLeavesTheOthersUntouched) {
-  const Scenario base = ShortScenario(1.0);
+  Scenario base = ShortScenario(1.0);
+  base.simulation.failure = FailureCriteria::Off();
   const auto calm =
       SamplePerturbations(MassesAndInertias(), base.plant, 5, 7, SamplingMethod::kLhs);
   std::vector<PerturbationSample> runs = calm;

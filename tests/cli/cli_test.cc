@@ -239,6 +239,8 @@ TEST(CliSimulateTest, UnstableGainsDivergeWithExitCode3) {
   const TempDir dir;
   const fs::path scenario = WriteScenario(dir, "unstable.json", [](json& j) {
     j["simulation"]["duration"] = 5;
+    j["simulation"]["failure"] = {
+        {"tracking_error", nullptr}, {"saturation_time", nullptr}, {"heading_change", nullptr}};
     j["controller"] = {
         {"name", "ctc-pd"}, {"sample_time", 0.001}, {"ctc_pd", {{"kp", 4e6}, {"kd", 4e3}}}};
   });

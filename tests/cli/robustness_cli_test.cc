@@ -197,8 +197,12 @@ TEST(RobustnessCli, AnUnstableGainSetReportsDivergedRunsAndCompletes) {
             R"({"schema": "adrc.gains/1",
                 "controller": {"name": "ctc-pd", "ctc_pd": {"kp": 4e6, "kd": 4e3}},
                 "provenance": {"note": "deliberately unstable: kp h^2 >> 1"}})");
+  const std::string scenario = Scenario(dir, 2.0, [](json& j) {
+    j["simulation"]["failure"] = {
+        {"tracking_error", nullptr}, {"saturation_time", nullptr}, {"heading_change", nullptr}};
+  });
   const CommandResult r = RunAdrc(
-      dir, "robustness " + Scenario(dir) +
+      dir, "robustness " + scenario +
                " --controllers fuzzy-adrc,ctc-pd --runs 4 --perturb masses=10% "
                "--gains " +
                Quote((dir / "unstable.json").string()) + " --out " + Quote((dir / "out").string()));

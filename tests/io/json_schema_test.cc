@@ -282,12 +282,15 @@ TEST(JsonSchemaTest, ResolvedScenariosAdrcWritesValidate) {
   for (std::size_t k = 0; k < kControllerNames.size(); ++k) {
     Scenario s = paper;
     s.controller.kind = static_cast<ControllerKind>(k);
-    s.controller.linearization.torque_limit = {10.0, 10.0, std::numeric_limits<double>::infinity(),
-                                               5.0};
+    s.hardware.actuators.torque_limit = {10.0, 10.0, std::numeric_limits<double>::infinity(), 5.0};
+    s.hardware.actuators.lag = {0.002, 0.002, 0.001, 0.001};
+    s.hardware.sensors.encoder_counts = {4096, 4096, 16384, 16384};
+    s.hardware.sensors.velocity_source = VelocitySource::kEncoder;
+    s.hardware.sensors.latency = 0.002;
+    s.simulation.failure.heading_change = 1.0;
     s.controller.adrc.feedback[2].b1 = 99.0;
     s.controller.ladrc[1].omega_o = 150.0;
-    s.noise.enabled = true;
-    s.noise.q_sigma = {1e-4, 1e-4, 0.0, 1e-3, 1e-3};
+    s.hardware.sensors.q_noise = {1e-4, 1e-4, 0.0, 1e-3, 1e-3};
     EXPECT_EQ(Join(v.Validate(ScenarioToJson(s), kScenarioSchema)), "") << k;
   }
   // A sampled trajectory with inline knots.
@@ -301,7 +304,6 @@ TEST(JsonSchemaTest, ResolvedScenariosAdrcWritesValidate) {
 ControllerConfig NonDefaultConfig(ControllerKind kind) {
   ControllerConfig c;
   c.kind = kind;
-  c.linearization.torque_limit[3] = 12.5;
   for (std::size_t i = 0; i < 4; ++i) {
     c.adrc.fuzzy[i].ke = 800.0 + 10.0 * static_cast<double>(i);
     c.ctc_pd[i].kd = 40.0 + static_cast<double>(i);

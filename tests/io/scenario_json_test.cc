@@ -107,7 +107,6 @@ void ExpectSameController(const ControllerConfig& a, const ControllerConfig& b) 
   EXPECT_EQ(a.sample_time, b.sample_time);
   EXPECT_EQ(a.linearization.dls_threshold, b.linearization.dls_threshold);
   EXPECT_EQ(a.linearization.dls_max_damping, b.linearization.dls_max_damping);
-  EXPECT_EQ(a.linearization.torque_limit, b.linearization.torque_limit);
   for (std::size_t i = 0; i < 4; ++i) {
     SCOPED_TRACE("channel " + std::to_string(i));
     const EsoGains &ea = a.adrc.eso[i], &eb = b.adrc.eso[i];
@@ -160,9 +159,25 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.disturbance.enabled, b.disturbance.enabled);
   EXPECT_EQ(a.disturbance.amplitude, b.disturbance.amplitude);
   EXPECT_EQ(a.disturbance.hold_interval, b.disturbance.hold_interval);
-  EXPECT_EQ(a.noise.enabled, b.noise.enabled);
-  EXPECT_EQ(a.noise.q_sigma, b.noise.q_sigma);
-  EXPECT_EQ(a.noise.v_sigma, b.noise.v_sigma);
+  const ActuatorConfig &aa = a.hardware.actuators, &ba = b.hardware.actuators;
+  EXPECT_EQ(aa.torque_limit, ba.torque_limit);
+  EXPECT_EQ(aa.rate_limit, ba.rate_limit);
+  EXPECT_EQ(aa.lag, ba.lag);
+  EXPECT_EQ(aa.known_to_controller, ba.known_to_controller);
+  EXPECT_EQ(aa.computation_delay, ba.computation_delay);
+  const SensorConfig &as = a.hardware.sensors, &bs = b.hardware.sensors;
+  EXPECT_EQ(as.q_noise, bs.q_noise);
+  EXPECT_EQ(as.q_bias, bs.q_bias);
+  EXPECT_EQ(as.v_noise, bs.v_noise);
+  EXPECT_EQ(as.v_bias, bs.v_bias);
+  EXPECT_EQ(as.encoder_counts, bs.encoder_counts);
+  EXPECT_EQ(as.velocity_source, bs.velocity_source);
+  EXPECT_EQ(as.sample_time, bs.sample_time);
+  EXPECT_EQ(as.latency, bs.latency);
+  EXPECT_EQ(a.simulation.evaluation_start, b.simulation.evaluation_start);
+  EXPECT_EQ(a.simulation.failure.tracking_error, b.simulation.failure.tracking_error);
+  EXPECT_EQ(a.simulation.failure.saturation_time, b.simulation.failure.saturation_time);
+  EXPECT_EQ(a.simulation.failure.heading_change, b.simulation.failure.heading_change);
   EXPECT_EQ(a.simulation.duration, b.simulation.duration);
   EXPECT_EQ(a.simulation.plant_step, b.simulation.plant_step);
   EXPECT_EQ(a.simulation.divergence_bound, b.simulation.divergence_bound);
@@ -197,9 +212,23 @@ Scenario Unusual() {
   s.disturbance.enabled = false;
   s.disturbance.amplitude = {3, 7.5};
   s.disturbance.hold_interval = 0.02;
-  s.noise.enabled = true;
-  s.noise.q_sigma = {1e-3, 1e-3, 1e-4, 2e-4, 3e-4};
-  s.noise.v_sigma = {0.01, 0.01, 0.01, 0.01};
+  s.hardware.actuators.torque_limit = {20, 20, std::numeric_limits<double>::infinity(), 15};
+  s.hardware.actuators.rate_limit = {1e4, 1e4, 5e3, 5e3};
+  s.hardware.actuators.lag = {0.002, 0.002, 0.001, 0.003};
+  s.hardware.actuators.known_to_controller = false;
+  s.hardware.actuators.computation_delay = true;
+  s.hardware.sensors.q_noise = {1e-3, 1e-3, 1e-4, 2e-4, 3e-4};
+  s.hardware.sensors.q_bias = {0, 1e-3, 0, 0, -2e-4};
+  s.hardware.sensors.v_noise = {0.01, 0.01, 0.01, 0.01};
+  s.hardware.sensors.v_bias = {0.5, 0, 0, 0};
+  s.hardware.sensors.encoder_counts = {4096, 4096, 1LL << 20, 0};
+  s.hardware.sensors.velocity_source = VelocitySource::kEncoder;
+  s.hardware.sensors.sample_time = 4e-3;
+  s.hardware.sensors.latency = 6e-3;
+  s.simulation.evaluation_start = 2.5;
+  s.simulation.failure.tracking_error = 0.05;
+  s.simulation.failure.saturation_time = std::numeric_limits<double>::infinity();
+  s.simulation.failure.heading_change = 0.7;
   s.simulation.duration = 12.5;
   s.simulation.plant_step = 5e-4;
   s.simulation.divergence_bound = 2;
@@ -208,8 +237,6 @@ Scenario Unusual() {
   c.sample_time = 2e-3;
   c.linearization.dls_threshold = 0.02;
   c.linearization.dls_max_damping = 0.005;
-  c.linearization.torque_limit[1] = 40;
-  c.linearization.torque_limit[3] = 12.5;
   for (std::size_t i = 0; i < 4; ++i) {
     const double k = 1.0 + 0.1 * static_cast<double>(i);
     c.adrc.eso[i].gamma1 *= k;
@@ -252,7 +279,8 @@ TEST(ScenarioJsonTest, PaperScenarioHasThePaperValues) {
   EXPECT_TRUE(s.disturbance.enabled);
   EXPECT_EQ(s.disturbance.amplitude, (std::array<double, 2>{5, 5}));
   EXPECT_EQ(s.disturbance.hold_interval, 0.01);
-  EXPECT_FALSE(s.noise.enabled);
+  EXPECT_TRUE(s.hardware.actuators.ideal());
+  EXPECT_TRUE(s.hardware.sensors.ideal());
   EXPECT_EQ(s.simulation.duration, 60.0);
   EXPECT_EQ(s.simulation.plant_step, 0.001);
   EXPECT_EQ(s.controller.kind, ControllerKind::kFuzzyAdrc);
@@ -325,8 +353,8 @@ TEST(ScenarioJsonTest, RoundTripEveryField) {
   EXPECT_EQ(ScenarioToJson(back).dump(), ScenarioToJson(s).dump());
   // Infinite torque limits are written as null, finite ones as numbers.
   const json j = ScenarioToJson(s);
-  EXPECT_EQ(j["controller"]["linearization"]["torque_limit"],
-            json::parse("[null, 40.0, null, 12.5]"));
+  EXPECT_EQ(j["plant"]["actuators"]["torque_limit"], json::parse("[20.0, 20.0, null, 15.0]"));
+  EXPECT_FALSE(j["controller"]["linearization"].contains("torque_limit"));
   EXPECT_EQ(j["controller"]["name"], "ladrc");
   EXPECT_EQ(j["initial_state"]["heading"], 0.25);
   EXPECT_EQ(j["schema"], kScenarioSchema);
@@ -368,9 +396,8 @@ TEST(ScenarioJsonTest, PerChannelScalarBroadcastsAndArraySetsEachChannel) {
     "schema": "adrc.scenario/1",
     "controller": {"adrc": {"eso": {"gamma1": 30, "gamma2": [100, 110, 120, 130]},
                             "feedback": {"theta1": 0.5}},
-                   "ctc_pd": {"kp": [1, 2, 3, 4]},
-                   "linearization": {"torque_limit": 50}},
-    "plant": {"viscous": 0.5}
+                   "ctc_pd": {"kp": [1, 2, 3, 4]}},
+    "plant": {"viscous": 0.5, "actuators": {"torque_limit": 50}}
   })"),
                                       "");
   for (std::size_t i = 0; i < 4; ++i) {
@@ -380,7 +407,7 @@ TEST(ScenarioJsonTest, PerChannelScalarBroadcastsAndArraySetsEachChannel) {
     EXPECT_EQ(s.controller.adrc.feedback[i].theta1, 0.5);
     EXPECT_EQ(s.controller.ctc_pd[i].kp, static_cast<double>(i + 1));
     EXPECT_EQ(s.controller.ctc_pd[i].kd, CtcPdChannelGains{}.kd);
-    EXPECT_EQ(s.controller.linearization.torque_limit[i], 50.0);
+    EXPECT_EQ(s.hardware.actuators.torque_limit[i], 50.0);
     EXPECT_EQ(s.plant.viscous[i], 0.5);
   }
   // The nominal model copies the plant, viscous friction included.
@@ -514,13 +541,25 @@ const BadCase kBadCases[] = {
     {"missing_schema.json", {"$.schema", "missing required key", "adrc.scenario/1"}},
     {"wrong_schema_version.json",
      {"$.schema = \"adrc.scenario/2\"", "unsupported schema", "\"adrc.scenario/1\""}},
-    {"torque_limit_negative.json",
-     {"$.controller.linearization.torque_limit[2] = -1", "must be > 0"}},
+    {"torque_limit_negative.json", {"$.plant.actuators.torque_limit[2] = -1", "must be > 0"}},
+    {"torque_limit_in_controller.json",
+     {"$.controller.linearization.torque_limit = 20", "the torque limits are the robot's",
+      "$.plant.actuators.torque_limit"}},
+    {"noise_outside_plant.json", {"$.noise = {", "$.plant.sensors.q.noise"}},
+    {"negative_encoder_counts.json", {"$.plant.sensors.encoder_counts[1] = -4096"}},
+    {"latency_not_whole.json",
+     {"$.plant.sensors.latency = 0.0015", "must be a whole number of control periods"}},
+    {"negative_lag.json", {"$.plant.actuators.lag[3] = -0.001", "must be >= 0"}},
+    {"zero_rate_limit.json", {"$.plant.actuators.rate_limit = 0", "must be > 0"}},
+    {"unknown_velocity_source.json",
+     {"$.plant.sensors.v.source = \"tacho\"", "allowed: \"measured\", \"encoder\""}},
+    {"failure_bound_zero.json", {"$.simulation.failure.tracking_error = 0", "must be > 0"}},
+    {"evaluation_start_negative.json", {"$.simulation.evaluation_start = -1", "must be >= 0"}},
     {"hold_interval_not_multiple.json",
      {"$.disturbance.hold_interval = 0.0025", "whole multiple", "$.simulation.plant_step"}},
     {"duration_not_multiple.json",
      {"$.simulation.duration = 1.0005", "whole multiple", "$.controller.sample_time = 0.001"}},
-    {"negative_noise_sigma.json", {"$.noise.v_sigma[3] = -0.1", "must be >= 0"}},
+    {"negative_noise_sigma.json", {"$.plant.sensors.v.noise[3] = -0.1", "must be >= 0"}},
     {"negative_friction.json", {"$.plant.viscous[1] = -0.5", "must be >= 0"}},
     {"negative_disturbance_amplitude.json", {"$.disturbance.amplitude = -5", "must be >= 0"}},
     {"bad_rule_term.json",

@@ -165,10 +165,11 @@ Scenario MakeScenario(Variant variant, ControllerKind kind, double duration) {
   s.simulation.duration = duration;
   ControllerConfig& c = s.controller;
   if (variant == Variant::kAheadSaturatedNoisy) {
-    c.linearization.torque_limit = {6.0, 6.0, 0.6, 4.0};
-    s.noise.enabled = true;
-    s.noise.q_sigma = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
-    s.noise.v_sigma = {1e-3, 1e-3, 1e-3, 1e-3};
+    s.hardware.actuators.torque_limit = {6.0, 6.0, 0.6, 4.0};
+    s.simulation.failure = FailureCriteria::Off();
+    s.hardware.sensors.q_noise = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
+    s.hardware.sensors.v_noise = {1e-3, 1e-3, 1e-3, 1e-3};
+    c = ControllerForPlant(c, s.hardware);  // the controllers here are built from s.controller
   }
   if (variant == Variant::kAheadTunedPerChannel) {
     c.linearization.dls_threshold = 0.02;

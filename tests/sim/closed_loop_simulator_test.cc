@@ -105,6 +105,7 @@ TEST(ClosedLoopSimulator, SameSeedSameResultDifferentSeedDifferentResult) {
 
 TEST(ClosedLoopSimulator, UnstableGainsEndAsDivergedWithMetricsSoFar) {
   Scenario s = LoadScenarioFile("scenarios/paper-ahead.json");
+  s.simulation.failure = FailureCriteria::Off();  // else it fails first (tracking error)
   s.controller.kind = ControllerKind::kCtcPd;
   for (auto& g : s.controller.ctc_pd) {
     g.kp = 4.0e6;  // ω h ≫ 1: the sampled loop is unstable

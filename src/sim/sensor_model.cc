@@ -1,0 +1,146 @@
+#include "src/sim/sensor_model.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "src/common/number_format.h"
+#include "src/sim/counter_random.h"
+
+namespace adrc {
+
+const char* VelocitySourceName(VelocitySource source) {
+  return source == VelocitySource::kEncoder ? "encoder" : "measured";
+}
+
+bool SensorConfig::noisy() const {
+  for (double s : q_noise)
+    if (s != 0.0) return true;
+  for (double s : v_noise)
+    if (s != 0.0) return true;
+  return false;
+}
+
+bool SensorConfig::ideal() const {
+  for (double b : q_bias)
+    if (b != 0.0) return false;
+  for (double b : v_bias)
+    if (b != 0.0) return false;
+  for (long long c : encoder_counts)
+    if (c != 0) return false;
+  return !noisy() && velocity_source == VelocitySource::kMeasured && sample_time == 0.0 &&
+         latency == 0.0;
+}
+
+namespace {
+
+template <std::size_t N>
+std::string CheckArray(const char* field, const std::array<double, N>& a, bool sigma) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!std::isfinite(a[i]) || (sigma && a[i] < 0)) {
+      return std::string(field) + "[" + std::to_string(i) + "] = " + FormatNumber(a[i]) +
+             (sigma ? ": must be >= 0 (a standard deviation)" : ": must be finite");
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string SensorConfig::Validate() const {
+  if (auto e = CheckArray("q.noise", q_noise, true); !e.empty()) return e;
+  if (auto e = CheckArray("q.bias", q_bias, false); !e.empty()) return e;
+  if (auto e = CheckArray("v.noise", v_noise, true); !e.empty()) return e;
+  if (auto e = CheckArray("v.bias", v_bias, false); !e.empty()) return e;
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (encoder_counts[i] < 0 || encoder_counts[i] > kMaxEncoderCounts)
+      return "encoder_counts[" + std::to_string(i) + "] = " + std::to_string(encoder_counts[i]) +
+             ": must be a whole number in [0, 2^40] counts per revolution (0 = continuous)";
+  }
+  if (!(sample_time >= 0) || !std::isfinite(sample_time))
+    return "sample_time = " + FormatNumber(sample_time) +
+           ": must be >= 0 [s] (0 = every control period)";
+  if (!(latency >= 0) || !std::isfinite(latency))
+    return "latency = " + FormatNumber(latency) + ": must be >= 0 [s]";
+  return {};
+}
+
+std::string SensorConfig::ValidateTiming(double h) const {
+  const double n = latency / h;
+  if (latency != 0.0 && !(std::abs(n - std::round(n)) < 1e-6 && n >= 1.0 - 1e-9))
+    return "latency = " + FormatNumber(latency) +
+           ": must be a whole number of control periods (0, " + FormatNumber(h) + ", " +
+           FormatNumber(2 * h) + ", … s)";
+  if (std::round(n) > kMaxSensorLatencyPeriods)
+    return "latency = " + FormatNumber(latency) + ": must be at most " +
+           std::to_string(kMaxSensorLatencyPeriods) + " control periods (" +
+           FormatNumber(kMaxSensorLatencyPeriods * h) + " s)";
+  const double m = sample_time / h;
+  if (sample_time != 0.0 && !(std::abs(m - std::round(m)) < 1e-6 && m >= 1.0 - 1e-9))
+    return "sample_time = " + FormatNumber(sample_time) +
+           ": must be a whole multiple (>= 1) of the control period " + FormatNumber(h) + " s";
+  return {};
+}
+
+SensorModel::SensorModel(const SensorConfig& config, double control_period, std::uint64_t noise_key)
+    : config_(config), ideal_(config.ideal()), noisy_(config.noisy()), noise_key_(noise_key) {
+  if (config.sample_time > 0)
+    sample_steps_ = std::max(1L, std::lround(config.sample_time / control_period));
+  latency_steps_ = std::lround(config.latency / control_period);
+  sample_time_ = static_cast<double>(sample_steps_) * control_period;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const long long c = config.encoder_counts[i];
+    quantum_[i] = c > 0 ? 2.0 * std::numbers::pi / static_cast<double>(c) : 0.0;
+  }
+}
+
+namespace {
+
+double Quantize(double a, double quantum) {
+  return quantum > 0 ? quantum * std::round(a / quantum) : a;
+}
+
+}  // namespace
+
+void SensorModel::TakeSample(long m, const Eigen::Matrix<double, 5, 1>& q, const Eigen::Vector4d& v,
+                             const Eigen::Vector2d& wheel_angle) {
+  const auto base = static_cast<std::uint64_t>(m) * 9;
+  for (int j = 0; j < 5; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    double value = q[j] + config_.q_bias[jj];
+    if (noisy_) value += config_.q_noise[jj] * CounterNormal(noise_key_, base + jj);
+    sample_.q[j] = j >= 3 ? Quantize(value, quantum_[jj - 1]) : value;
+  }
+  if (config_.velocity_source == VelocitySource::kEncoder) {
+    const Eigen::Vector4d angle(Quantize(wheel_angle[0], quantum_[0]),
+                                Quantize(wheel_angle[1], quantum_[1]), sample_.q[3], sample_.q[4]);
+    sample_.v = m == 0 ? Eigen::Vector4d::Zero() : ((angle - last_angle_) / sample_time_).eval();
+    last_angle_ = angle;
+  } else {
+    sample_.v = v;
+  }
+  for (int j = 0; j < 4; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    sample_.v[j] += config_.v_bias[jj];
+    if (noisy_) sample_.v[j] += config_.v_noise[jj] * CounterNormal(noise_key_, base + 5 + jj);
+  }
+}
+
+const SensorReading& SensorModel::Measure(long k, const Eigen::Matrix<double, 5, 1>& q,
+                                          const Eigen::Vector4d& v,
+                                          const Eigen::Vector2d& wheel_angle) {
+  if (ideal_) {
+    output_.q = q;
+    output_.v = v;
+    return output_;
+  }
+  if (k % sample_steps_ == 0) TakeSample(k / sample_steps_, q, v, wheel_angle);
+  const long slots = latency_steps_ + 1;
+  if (k == 0) {
+    for (long i = 0; i < slots; ++i) delay_line_[static_cast<std::size_t>(i)] = sample_;
+  }
+  delay_line_[static_cast<std::size_t>(k % slots)] = sample_;
+  output_ = delay_line_[static_cast<std::size_t>((k + 1) % slots)];
+  return output_;
+}
+
+}  // namespace adrc
