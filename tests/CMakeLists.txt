@@ -46,6 +46,7 @@ add_executable(adrc_tests
   plot/run_figures_test.cc
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc
+  sim/feedforward_test.cc
   sim/scenario_test.cc
   trajectory/task_trajectory_test.cc
 )

@@ -415,6 +415,7 @@ void Controller::Step(const Measurement& measured, const Reference& ref, Output*
       }
       u[i] = b1 * Fal(e1, c.fal1_theta, c.fal1_delta, c.fal1_slope) +
              b2 * Fal(e2, c.fal2_theta, c.fal2_delta, c.fal2_slope) - c.z[2];
+      if (gains_.feedforward) u[i] += ref.acceleration[k];  // as the workbench: after − z3
       out->b1[k] = b1;
       out->b2[k] = b2;
     }

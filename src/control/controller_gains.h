@@ -117,6 +117,10 @@ struct CtcPdChannelGains {
 struct ControllerConfig {
   ControllerKind kind = ControllerKind::kFuzzyAdrc;
   double sample_time = 1e-3;  ///< control period [s]
+  /// Ẍ_d feed-forward (our extension of eq. 12, off in the paper): fuzzy-adrc and adrc use
+  /// u = b1 fal(e1) + b2 fal(e2) − z3 + Ẍ_d. No effect on ladrc and ctc-pd, whose textbook
+  /// laws always contain Ẍ_d (docs/controllers.md).
+  bool feedforward = false;
   FeedbackLinearizationOptions linearization;
   AdrcGains adrc;
   PerChannel<LadrcChannelGains> ladrc;

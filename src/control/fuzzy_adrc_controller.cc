@@ -23,7 +23,9 @@ PerChannel<ExtendedStateObserver> PaperObservers(const ControllerConfig& config)
 
 FuzzyAdrcController::FuzzyAdrcController(const ControllerConfig& config, const ModelParams& nominal,
                                          bool use_fuzzy)
-    : observers_(nominal, config.linearization, PaperObservers(config)), use_fuzzy_(use_fuzzy) {
+    : observers_(nominal, config.linearization, PaperObservers(config)),
+      use_fuzzy_(use_fuzzy),
+      feedforward_(config.feedforward) {
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     const NonlinearFeedbackGains& f = config.adrc.feedback[i];
     Channel& c = channels_[i];
@@ -53,6 +55,7 @@ void FuzzyAdrcController::Compute(const ControllerInput& in, ControllerOutput* o
       b2 = std::max(0.0, b2 + db2);
     }
     u[i] = b1 * c.fal1(e1) + b2 * c.fal2(e2) - z[2];
+    if (feedforward_) u[i] += in.reference.acceleration[i];  // the runtime adds it the same way
     out->b1[i] = b1;
     out->b2[i] = b2;
   }

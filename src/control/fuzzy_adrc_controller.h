@@ -8,9 +8,10 @@
 //   fuzzy (14):    b1 = max(0, b'1 + Δb1(e1, e2)),  b2 = max(0, b'2 + Δb2(e1, e2))   (fuzzy-adrc)
 //                  b1 = b'1, b2 = b'2                                                (adrc)
 //   NLSEF (12):    u0 = b1 fal(e1, θ1, δ1) + b2 fal(e2, θ2, δ2),   u = u0 − z3
+//                  u = u0 − z3 + Ẍ_d,i with config.feedforward (our extension, off by default)
 //   linearize (8): τ = Mr J^#(u − J̇ v) + h     (nominal model, see FeedbackLinearization)
 // X_i and Ẋ_i come from the measured q, v through the nominal kinematics. As in the paper
-// there is no Ẍ_d feedforward.
+// there is no Ẍ_d feed-forward unless config.feedforward is set.
 
 #include <array>
 
@@ -40,6 +41,7 @@ class FuzzyAdrcController final : public Controller {
   };
   AdrcObserverBank observers_;  // ESOs (11) and the linearization (8)
   bool use_fuzzy_;
+  bool feedforward_;  // add Ẍ_d to u
   PerChannel<Channel> channels_;
 };
 

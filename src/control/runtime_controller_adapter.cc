@@ -22,6 +22,7 @@ adrc_runtime::Gains ToRuntimeGains(const ControllerConfig& c) {
   adrc_runtime::Gains g;
   g.kind = static_cast<adrc_runtime::ControllerKind>(static_cast<int>(c.kind));
   g.sample_time = c.sample_time;
+  g.feedforward = c.feedforward;
   g.linearization.dls_threshold = c.linearization.dls_threshold;
   g.linearization.dls_max_damping = c.linearization.dls_max_damping;
   g.linearization.torque_limit = c.linearization.torque_limit;

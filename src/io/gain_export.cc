@@ -126,6 +126,8 @@ std::string GainSetHash(const ControllerConfig& config) {
 
 std::string ExportJson(const GainSet& gains, const GainExportOptions& options) {
   json j = GainSetToJson(gains);
+  // Explicit even when off (the canonical controller JSON, and so the hash, omit it then).
+  j["controller"]["feedforward"] = gains.controller.feedforward;
   j["provenance"]["export"] = {{"tool", "adrc export"},
                                {"program", ProgramInfoJson()},
                                {"source", options.source},

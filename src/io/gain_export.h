@@ -1,7 +1,8 @@
 #pragma once
 // Export of a tuned gain set ("adrc.gains/1") to deployment formats (docs/deployment.md):
 //
-//   json        the canonical gain set: every controller field explicit (GainSetToJson), keys
+//   json        the canonical gain set: every controller field explicit (GainSetToJson, plus
+//               `feedforward`, which the canonical JSON omits when off), keys
 //               sorted, 2-space indent; the input's provenance kept, plus provenance.export =
 //               {tool, program, source, gains_hash}
 //   cpp-header  a self-contained C++17 header for the runtime library (runtime/): the gains and
@@ -84,11 +85,11 @@ std::string ExportFuzzyChannel(const GainSet& gains, int channel, ExportFormat f
 
 /// One ROS 2 parameter of the ros2-yaml export.
 struct Ros2Parameter {
-  enum class Type { kString, kDouble, kInteger, kDoubleArray, kIntegerArray, kStringArray };
+  enum class Type { kString, kBool, kDouble, kInteger, kDoubleArray, kIntegerArray, kStringArray };
   std::string name;  ///< flat dotted name, e.g. "adrc.eso.gamma1"
   Type type;
   std::string doc;                   ///< meaning and unit (the comment above it)
-  std::vector<double> numbers;       ///< kDouble (1), kDoubleArray, kInteger(Array)
+  std::vector<double> numbers;       ///< kDouble (1), kDoubleArray, kInteger(Array), kBool (0/1)
   std::vector<std::string> strings;  ///< kString (1), kStringArray
 };
 /// Every parameter of the ros2-yaml export, in file order (also the table of

@@ -120,6 +120,8 @@ void WriteOpening(std::ostream& o, const std::string& guard, const ControllerCon
 
 void WriteLinearization(std::ostream& o, const ControllerConfig& c) {
   o << "  g.sample_time = " << CppDouble(c.sample_time) << ";  // [s]\n"
+    << "  g.feedforward = " << (c.feedforward ? "true" : "false")
+    << ";  // fuzzy-adrc, adrc: + Xdd_d in u (our extension of eq. 12)\n"
     << "  g.linearization.dls_threshold = " << CppDouble(c.linearization.dls_threshold)
     << ";  // [m/rad]\n"
     << "  g.linearization.dls_max_damping = " << CppDouble(c.linearization.dls_max_damping)

@@ -62,11 +62,17 @@ void AddProvenance(Parameters* p, const ControllerConfig& c, const GainExportOpt
                 {"x_a", "y_a", "x_c", "y_c"}});
 }
 
-// controller, sample_time and linearization.*.
+// controller, sample_time, feedforward and linearization.*.
 void AddControllerAndLinearization(Parameters* p, const ControllerConfig& c) {
   AddString(p, "controller", "control law: fuzzy-adrc, adrc, ladrc or ctc-pd",
             std::string(ControllerName(c.kind)));
   AddDouble(p, "sample_time", "[s] control period h (call the controller every h)", c.sample_time);
+  p->push_back({"feedforward",
+                T::kBool,
+                "fuzzy-adrc, adrc: add the reference acceleration to u (our extension of eq. 12); "
+                "ladrc and ctc-pd always do",
+                {c.feedforward ? 1.0 : 0.0},
+                {}});
   AddDouble(p, "linearization.dls_threshold",
             "[m/rad] epsilon: damped least squares below this smallest singular value of J",
             c.linearization.dls_threshold);
@@ -143,6 +149,8 @@ std::string YamlValue(const Ros2Parameter& p) {
   switch (p.type) {
     case T::kString:
       return YamlString(p.strings.at(0));
+    case T::kBool:
+      return p.numbers.at(0) != 0.0 ? "true" : "false";
     case T::kDouble:
       return YamlDouble(p.numbers.at(0));
     case T::kInteger:

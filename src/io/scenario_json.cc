@@ -82,6 +82,8 @@ TaskTrajectory ReadTrajectory(JsonObjectReader& obj, const std::string& base_dir
                  kSampled + "\"");
     }
   }
+  // The smooth start's upper bound (< $.simulation.duration) is checked by ValidateScenario.
+  obj.Read("smooth_start", &t.smooth_start, NumberRange::NonNegative());
   if (type == kLinearPlusSine) {
     t.kind = TaskTrajectory::Kind::kLinearPlusSine;
     for (std::size_t i = 0; i < kChannels; ++i) {
@@ -299,6 +301,7 @@ ControllerConfig ReadController(JsonObjectReader& obj) {
   ControllerConfig c;
   ReadControllerKind(obj, &c.kind);
   obj.Read("sample_time", &c.sample_time, kPositive);
+  obj.Read("feedforward", &c.feedforward);
   ReadLinearization(obj.Object("linearization"), &c.linearization);
   ReadAdrc(obj.Object("adrc"), &c.adrc);
   ReadLadrc(obj.Object("ladrc"), &c.ladrc);
@@ -353,7 +356,7 @@ json ModelToJson(const ModelParams& p) {
   return ModelParametersJson(p, [](const std::array<double, 4>& a) { return ScalarOrArray(a); });
 }
 
-json TrajectoryToJson(const TaskTrajectory& t) {
+json TrajectoryShapeToJson(const TaskTrajectory& t) {
   json out;
   if (t.kind == TaskTrajectory::Kind::kLinearPlusSine) {
     out["type"] = kLinearPlusSine;
@@ -375,6 +378,14 @@ json TrajectoryToJson(const TaskTrajectory& t) {
     knots.push_back(json::array({t.sampled.time[k], x[0], x[1], x[2], x[3]}));
   }
   out["knots"] = std::move(knots);
+  return out;
+}
+
+// The trajectory section; smooth_start only when on, so that a scenario without it (the
+// paper's) keeps its resolved form and its hash.
+json TrajectoryToJson(const TaskTrajectory& t) {
+  json out = TrajectoryShapeToJson(t);
+  if (t.smooth_start != 0.0) out["smooth_start"] = t.smooth_start;
   return out;
 }
 
@@ -400,6 +411,8 @@ json ControllerToJson(const ControllerConfig& c) {
   json out;
   out["name"] = std::string(kControllerNames[static_cast<std::size_t>(c.kind)]);
   out["sample_time"] = c.sample_time;
+  // Only when on, so that a gain set or scenario without it keeps its form and hash.
+  if (c.feedforward) out["feedforward"] = true;
   out["linearization"] = {
       {"dls_threshold", c.linearization.dls_threshold},
       {"dls_max_damping", c.linearization.dls_max_damping},

@@ -38,14 +38,18 @@ std::string_view DivergenceReasonName(DivergenceReason reason) {
 PlantState InitialStateAtReference(const ModelParams& model, const TaskTrajectory& trajectory,
                                    double heading) {
   const TaskSample ref = trajectory.Evaluate(0.0);
+  // The directions the reference leaves in: with a smooth start Ẋ_d^s(0) = 0, but
+  // Ẋ_d^s = X_d'(s) ṡ with ṡ > 0 just after 0, so the direction is that of X_d'(0).
+  const Eigen::Vector4d direction =
+      trajectory.smooth_start > 0.0 ? trajectory.EvaluateUnwarped(0.0).velocity : ref.velocity;
   PlantState s;
   const Eigen::Vector2d rel(ref.position[kXa] - ref.position[kXcTask],
                             ref.position[kYa] - ref.position[kYcTask]);
-  const Eigen::Vector2d rel_velocity(ref.velocity[kXa] - ref.velocity[kXcTask],
-                                     ref.velocity[kYa] - ref.velocity[kYcTask]);
+  const Eigen::Vector2d rel_velocity(direction[kXa] - direction[kXcTask],
+                                     direction[kYa] - direction[kYcTask]);
   double phi = heading;
   if (!std::isfinite(phi)) {
-    const double vx = ref.velocity[kXcTask], vy = ref.velocity[kYcTask];
+    const double vx = direction[kXcTask], vy = direction[kYcTask];
     phi = (vx == 0.0 && vy == 0.0) ? 0.0 : std::atan2(vy, vx);
   }
   const double reach = rel.norm();

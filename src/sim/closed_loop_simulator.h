@@ -60,7 +60,9 @@ struct RunResult {
   PlantState final_state;
 };
 
-/// q0 at rest at X_d(0) (see InitialStateConfig); returns the plant state.
+/// q0 at rest at X_d(0) (see InitialStateConfig); returns the plant state. With a smooth
+/// start X_d^s(0) = X_d(0) and the headings follow the direction of X_d'(0), which the warped
+/// reference leaves in (its own velocity is 0 at t = 0).
 PlantState InitialStateAtReference(const ModelParams& model, const TaskTrajectory& trajectory,
                                    double heading);
 PlantState ResolveInitialState(const Scenario& scenario);

@@ -60,6 +60,14 @@ std::string CheckSimulationTimes(const Scenario& s) {
   return CheckDurationSteps(s);
 }
 
+// The smooth start must end within the run (trajectory.h: the blend lasts smooth_start).
+std::string CheckSmoothStart(const Scenario& s) {
+  const double t = s.trajectory.smooth_start;
+  if (std::isfinite(t) && t >= 0.0 && t < s.simulation.duration) return {};
+  return "$.trajectory.smooth_start = " + FormatNumber(t) + ": must be >= 0 and < " +
+         "$.simulation.duration = " + FormatNumber(s.simulation.duration) + " [s] (0 = off)";
+}
+
 // The end effector must stay within reach of the platform point C along the whole reference.
 std::string CheckReach(const Scenario& s) {
   const auto num = FormatNumber;
@@ -89,6 +97,7 @@ std::string ValidateScenario(const Scenario& s) {
   if (auto e = ValidateModelParameters(s.nominal); !e.empty()) return "$.nominal_model." + e;
   if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
   if (auto e = CheckSimulationTimes(s); !e.empty()) return e;
+  if (auto e = CheckSmoothStart(s); !e.empty()) return e;
   return CheckReach(s);
 }
 

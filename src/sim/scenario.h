@@ -73,7 +73,8 @@ bool IsWholeMultiple(double a, double b);
 /// their own validation; plant step, duration and divergence bound are > 0; the control
 /// period is a whole multiple of the plant step, the disturbance hold interval too (even when
 /// the disturbance is disabled), and the duration a whole multiple of the control period; the
-/// reference stays within the arm's reach of the platform over the whole run.
+/// trajectory's smooth start is >= 0 and shorter than the duration; the reference stays within
+/// the arm's reach of the platform over the whole run.
 std::string ValidateScenario(const Scenario& scenario);
 
 /// The checks of ValidateScenario that involve the controller (its configuration, its sample

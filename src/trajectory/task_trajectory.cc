@@ -40,7 +40,32 @@ std::string SampledTrajectory::Prepare() {
   return {};
 }
 
+TimeWarp SmoothStartWarp(double t, double duration) {
+  TimeWarp w;
+  if (t >= duration) {
+    w.s = t - 0.5 * duration;
+    w.rate = 1.0;
+    return w;
+  }
+  if (t <= 0.0) return w;
+  const double tau = t / duration;
+  const double tau2 = tau * tau, tau3 = tau2 * tau;
+  w.s = duration * tau * tau3 * (2.5 - 3.0 * tau + tau2);
+  w.rate = tau3 * (10.0 - 15.0 * tau + 6.0 * tau2);
+  w.acceleration = 30.0 * tau2 * (1.0 - tau) * (1.0 - tau) / duration;
+  return w;
+}
+
 TaskSample TaskTrajectory::Evaluate(double t) const {
+  if (!(smooth_start > 0.0)) return EvaluateUnwarped(t);
+  const TimeWarp w = SmoothStartWarp(t, smooth_start);
+  TaskSample s = EvaluateUnwarped(w.s);
+  s.acceleration = s.acceleration * (w.rate * w.rate) + s.velocity * w.acceleration;
+  s.velocity *= w.rate;
+  return s;
+}
+
+TaskSample TaskTrajectory::EvaluateUnwarped(double t) const {
   TaskSample s;
   if (kind == Kind::kLinearPlusSine) {
     for (int i = 0; i < kChannels; ++i) {

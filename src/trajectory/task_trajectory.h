@@ -7,6 +7,16 @@
 // Paper:   x_ad = 0.5 t, y_ad = 0.3 sin(0.2 t), x_cd = 0.5 t, y_cd = 0.
 // Sampled: knots (t_k, X_k) from a CSV file, interpolated per channel by a natural cubic spline
 // (C² so that Ẍ_d exists); held constant (zero velocity) outside [t_0, t_N].
+//
+// Smooth start (our option, off in the paper): with T = smooth_start > 0 [s] the reference is
+// time-warped, X_d^s(t) = X_d(s(t)), so that it leaves rest instead of asking for a step in
+// velocity at t = 0. The warp's rate is the quintic blend from 0 to 1 (τ = t/T):
+//   ṡ(t) = 10τ³ − 15τ⁴ + 6τ⁵,     s̈(t) = 30τ²(1 − τ)² / T,     s(t) = T (2.5τ⁴ − 3τ⁵ + τ⁶)
+// for 0 ≤ t < T, and s(t) = t − T/2, ṡ = 1, s̈ = 0 for t ≥ T (s = ṡ = s̈ = 0 for t < 0). Then
+//   Ẋ_d^s = X_d'(s) ṡ,   Ẍ_d^s = X_d''(s) ṡ² + X_d'(s) s̈.
+// s is C³ at T (ṡ = 1, s̈ = 0 and the jerk of s vanish there), so X, Ẋ, Ẍ are continuous; at
+// t = 0 Ẋ_d^s = Ẍ_d^s = 0. After the blend the reference runs T/2 behind the unwarped one:
+// X_d^s(t) = X_d(t − T/2) for t ≥ T. smooth_start = 0 evaluates X_d(t) itself (same bits).
 
 #include <Eigen/Core>
 #include <string>
@@ -41,10 +51,21 @@ struct TaskTrajectory {
   PerChannel<SineChannel> sine;  ///< used when kind == kLinearPlusSine
   SampledTrajectory sampled;     ///< used when kind == kSampled
   std::string source;            ///< CSV path for kSampled (for provenance)
+  double smooth_start = 0.0;     ///< T [s] of the smooth start; 0 = off (the paper)
 
-  /// X_d, Ẋ_d, Ẍ_d at time t. Allocation-free.
+  /// X_d^s, Ẋ_d^s, Ẍ_d^s at time t [s] (X_d itself when smooth_start = 0). Allocation-free.
   TaskSample Evaluate(double t) const;
+  /// The unwarped X_d, Ẋ_d, Ẍ_d at time t (smooth_start ignored). Allocation-free.
+  TaskSample EvaluateUnwarped(double t) const;
 };
+
+/// The smooth start's time warp at t [s] for T = `duration` > 0 [s]: s [s], ṡ [-], s̈ [1/s].
+struct TimeWarp {
+  double s = 0.0;
+  double rate = 0.0;
+  double acceleration = 0.0;
+};
+TimeWarp SmoothStartWarp(double t, double duration);
 
 /// The paper's eq. (15).
 TaskTrajectory PaperTrajectory();

@@ -52,6 +52,7 @@ ControllerConfig TunedConfig(ControllerKind kind = ControllerKind::kFuzzyAdrc) {
   ControllerConfig c;
   c.kind = kind;
   c.sample_time = 0.001;
+  c.feedforward = true;
   c.linearization.dls_threshold = 0.012;
   c.linearization.dls_max_damping = 0.0095;
   c.linearization.torque_limit = {20.0, 20.0, std::numeric_limits<double>::infinity(), 7.5};
@@ -159,6 +160,7 @@ int main() {
   std::printf("schema %s\nhash %s\nname %s\nkind %d\n", test_ns::kGainSetSchema,
               test_ns::kGainSetHash, test_ns::kControllerName, static_cast<int>(g.kind));
   std::printf("sample_time %a\n", g.sample_time);
+  std::printf("feedforward %d\n", g.feedforward ? 1 : 0);
   std::printf("dls_threshold %a\ndls_max_damping %a\n", g.linearization.dls_threshold,
               g.linearization.dls_max_damping);
   for (int i = 0; i < 4; ++i) {
@@ -263,6 +265,8 @@ TEST(ExportCliTest, CppHeaderCompilesStandaloneAndCarriesTheSameValues) {
   EXPECT_EQ(next("name").at(1), "fuzzy-adrc");
   EXPECT_EQ(next("kind").at(1), "0");
   expect(next("sample_time").at(1), g.sample_time, "sample_time");
+  EXPECT_EQ(next("feedforward").at(1), g.feedforward ? "1" : "0");
+  EXPECT_TRUE(g.feedforward);
   expect(next("dls_threshold").at(1), g.linearization.dls_threshold, "dls_threshold");
   expect(next("dls_max_damping").at(1), g.linearization.dls_max_damping, "dls_max_damping");
   for (std::size_t i = 0; i < 4; ++i) {
@@ -436,6 +440,7 @@ TEST(ExportCliTest, Ros2YamlRoundTripsThroughYamlCpp) {
   ControllerConfig back;
   ASSERT_TRUE(ParseControllerKind(params["controller"].as<std::string>(), &back.kind));
   back.sample_time = params["sample_time"].as<double>();
+  back.feedforward = params["feedforward"].as<bool>();
   back.linearization.dls_threshold = params["linearization.dls_threshold"].as<double>();
   back.linearization.dls_max_damping = params["linearization.dls_max_damping"].as<double>();
   const std::vector<double> limits = Doubles(params["linearization.torque_limit"]);

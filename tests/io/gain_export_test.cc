@@ -8,7 +8,9 @@
 //   * ExportCppHeader: one assignment "g.<key>[i].<field> = …;" per channel and per-channel gain,
 //     and one "m.<key>[k] = …;  // [unit]" per row of the model parameter table, each value
 //     reading back exactly;
-//   * MissingControllerFields: the exact key list each controller kind asks for.
+//   * MissingControllerFields: the exact key list each controller kind asks for;
+//   * the feed-forward flag: explicit in every format (json, cpp-header, ros2-yaml) whether on
+//     or off, while the gains hash of a set with it off is that of the set without the key.
 
 #include "src/io/gain_export.h"
 
@@ -22,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "src/io/scenario_json.h"
 #include "src/model/model_parameter_table.h"
 
 namespace adrc {
@@ -235,6 +238,30 @@ TEST(GainExportTest, CppHeaderAssignsEveryPerChannelGainAndModelParameterOnce) {
     ASSERT_FALSE(value.empty()) << lhs;
     EXPECT_TRUE(IsShortestForm(value, field.Of(options.nominal))) << lhs << " = " << value;
   }
+}
+
+TEST(GainExportTest, FeedforwardIsExplicitInEveryFormatAndOffKeepsTheHash) {
+  for (const bool on : {false, true}) {
+    ControllerConfig c = DistinctGains();
+    c.feedforward = on;
+    const GainSet g{c, json::object(), ""};
+    const json exported = json::parse(ExportJson(g, Options()));
+    EXPECT_EQ(exported.at("controller").at("feedforward"), on);
+    const std::string header = ExportCppHeader(g, Options());
+    EXPECT_NE(header.find(std::string("\n  g.feedforward = ") + (on ? "true;" : "false;")),
+              std::string::npos);
+    const YAML::Node params =
+        YAML::Load(ExportRos2Yaml(g, Options()))["adrc_controller"]["ros__parameters"];
+    EXPECT_EQ(params["feedforward"].as<bool>(), on);
+    // Read back, the export is the same gain set with the same hash.
+    EXPECT_EQ(GainSetHash(GainSetFromJson(exported, "export").controller), GainSetHash(c));
+  }
+  // Off: the canonical controller JSON has no key, so gain sets from before the flag keep
+  // their hash; on: the hash changes.
+  ControllerConfig off = DistinctGains(), on = off;
+  on.feedforward = true;
+  EXPECT_FALSE(ControllerToJson(off).contains("feedforward"));
+  EXPECT_NE(GainSetHash(on), GainSetHash(off));
 }
 
 TEST(GainExportTest, MissingControllerFieldsListsWhatEachKindNeeds) {

@@ -84,6 +84,7 @@ void ExpectSameModel(const ModelParams& a, const ModelParams& b) {
 void ExpectSameTrajectory(const TaskTrajectory& a, const TaskTrajectory& b) {
   ASSERT_EQ(a.kind, b.kind);
   EXPECT_EQ(a.source, b.source);
+  EXPECT_EQ(a.smooth_start, b.smooth_start);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(a.sine[i].offset, b.sine[i].offset) << i;
     EXPECT_EQ(a.sine[i].slope, b.sine[i].slope) << i;
@@ -105,6 +106,7 @@ void ExpectSameTrajectory(const TaskTrajectory& a, const TaskTrajectory& b) {
 void ExpectSameController(const ControllerConfig& a, const ControllerConfig& b) {
   EXPECT_EQ(a.kind, b.kind);
   EXPECT_EQ(a.sample_time, b.sample_time);
+  EXPECT_EQ(a.feedforward, b.feedforward);
   EXPECT_EQ(a.linearization.dls_threshold, b.linearization.dls_threshold);
   EXPECT_EQ(a.linearization.dls_max_damping, b.linearization.dls_max_damping);
   EXPECT_EQ(a.linearization.torque_limit, b.linearization.torque_limit);
@@ -190,6 +192,7 @@ Scenario Unusual() {
   s.trajectory = PaperTrajectory();
   s.trajectory.sine[0].offset = 0.15;
   s.trajectory.sine[1].phase = -0.7;
+  s.trajectory.smooth_start = 1.25;
   s.initial_state.from_reference = false;
   s.initial_state.q = {1, 2, 0.3, -0.4, 0.5};
   s.initial_state.v = {0.1, -0.2, 0.3, 1e-300};
@@ -206,6 +209,7 @@ Scenario Unusual() {
   ControllerConfig& c = s.controller;
   c.kind = ControllerKind::kLadrc;
   c.sample_time = 2e-3;
+  c.feedforward = true;
   c.linearization.dls_threshold = 0.02;
   c.linearization.dls_max_damping = 0.005;
   c.linearization.torque_limit[1] = 40;
@@ -330,6 +334,28 @@ TEST(ScenarioJsonTest, RoundTripEveryField) {
   EXPECT_EQ(j["controller"]["name"], "ladrc");
   EXPECT_EQ(j["initial_state"]["heading"], 0.25);
   EXPECT_EQ(j["schema"], kScenarioSchema);
+  EXPECT_EQ(j["trajectory"]["smooth_start"], 1.25);
+  EXPECT_EQ(j["controller"]["feedforward"], true);
+}
+
+// The two options are written only when on: a scenario without them (the paper's) keeps its
+// resolved form and hash, and the options, when on, change the hash.
+TEST(ScenarioJsonTest, SmoothStartAndFeedforwardAreWrittenOnlyWhenOn) {
+  const Scenario paper = LoadScenarioFile((SourceDir() / "scenarios/paper.json").string());
+  const json j = ScenarioToJson(paper);
+  EXPECT_FALSE(j["trajectory"].contains("smooth_start"));
+  EXPECT_FALSE(j["controller"].contains("feedforward"));
+  Scenario smooth = paper, forward = paper;
+  smooth.trajectory.smooth_start = 0.5;
+  forward.controller.feedforward = true;
+  EXPECT_NE(ScenarioHash(smooth), ScenarioHash(paper));
+  EXPECT_NE(ScenarioHash(forward), ScenarioHash(paper));
+  EXPECT_NE(ScenarioHash(forward), ScenarioHash(smooth));
+  // Given explicitly at their defaults they read as absent.
+  json explicit_defaults = j;
+  explicit_defaults["trajectory"]["smooth_start"] = 0;
+  explicit_defaults["controller"]["feedforward"] = false;
+  EXPECT_EQ(ScenarioHash(ScenarioFromJson(explicit_defaults, "")), ScenarioHash(paper));
 }
 
 TEST(ScenarioJsonTest, RoundTripSampledTrajectoryInline) {
@@ -343,6 +369,7 @@ TEST(ScenarioJsonTest, RoundTripSampledTrajectoryInline) {
                                                0.5 * t, 0.0);
   }
   ASSERT_EQ(s.trajectory.sampled.Prepare(), "");
+  s.trajectory.smooth_start = 0.75;
   s.simulation.duration = 2.0;
   const json j = ScenarioToJson(s);
   EXPECT_EQ(j["trajectory"]["type"], "sampled");
@@ -543,6 +570,10 @@ const BadCase kBadCases[] = {
     {"seed_negative.json", {"$.seed = -1", "must be an integer"}},
     {"not_an_object.json", {"$ = [1,2,3]", "must be an object"}},
     {"section_not_object.json", {"$.plant = [22,8,4]", "must be an object"}},
+    {"smooth_start_negative.json", {"$.trajectory.smooth_start = -0.5", "must be >= 0"}},
+    {"smooth_start_not_shorter_than_run.json",
+     {"$.trajectory.smooth_start = 2", "must be >= 0 and < $.simulation.duration = 2 [s]"}},
+    {"feedforward_not_bool.json", {"$.controller.feedforward = 1", "must be"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(ScenarioBadFiles, ScenarioBadFileTest, ::testing::ValuesIn(kBadCases),

@@ -144,7 +144,12 @@ adrc_runtime::Reference Ref(const ControllerInput& in) {
 
 // ---- scenario variants ----
 
-enum class Variant { kPaperSingular, kAheadSaturatedNoisy, kAheadTunedPerChannel };
+enum class Variant {
+  kPaperSingular,
+  kAheadSaturatedNoisy,
+  kAheadTunedPerChannel,
+  kPaperFeedforwardSmoothStart
+};
 
 const char* VariantName(Variant v) {
   switch (v) {
@@ -154,16 +159,24 @@ const char* VariantName(Variant v) {
       return "AheadSaturatedNoisy";
     case Variant::kAheadTunedPerChannel:
       return "AheadTunedPerChannel";
+    case Variant::kPaperFeedforwardSmoothStart:
+      return "PaperFeedforwardSmoothStart";
   }
   return "?";
 }
 
 Scenario MakeScenario(Variant variant, ControllerKind kind, double duration) {
-  Scenario s = LoadScenarioFile(variant == Variant::kPaperSingular ? "scenarios/paper.json"
-                                                                   : "scenarios/paper-ahead.json");
+  const bool paper =
+      variant == Variant::kPaperSingular || variant == Variant::kPaperFeedforwardSmoothStart;
+  Scenario s = LoadScenarioFile(paper ? "scenarios/paper.json" : "scenarios/paper-ahead.json");
   s.controller.kind = kind;
   s.simulation.duration = duration;
   ControllerConfig& c = s.controller;
+  if (variant == Variant::kPaperFeedforwardSmoothStart) {
+    // Ẍ_d ≠ 0 on every moving channel during the 1 s blend, then on y_a.
+    c.feedforward = true;
+    s.trajectory.smooth_start = 1.0;
+  }
   if (variant == Variant::kAheadSaturatedNoisy) {
     c.linearization.torque_limit = {6.0, 6.0, 0.6, 4.0};
     s.noise.enabled = true;
@@ -221,7 +234,8 @@ TEST_P(RuntimeReplayTest, SameOutputsAsTheWorkbenchOnALoggedTrace) {
   ASSERT_EQ(result.status, RunStatus::kCompleted);
   ASSERT_EQ(recorder.resets.size(), 1u);
   ASSERT_EQ(recorder.inputs.size(), 16000u);
-  if (tc.variant == Variant::kPaperSingular) {
+  if (tc.variant == Variant::kPaperSingular ||
+      tc.variant == Variant::kPaperFeedforwardSmoothStart) {
     EXPECT_GT(recorder.dls_steps, 0) << "the damped-least-squares branch was not exercised";
   }
   if (tc.variant == Variant::kAheadSaturatedNoisy) {
@@ -288,7 +302,9 @@ INSTANTIATE_TEST_SUITE_P(
                       ReplayCase{ControllerKind::kFuzzyAdrc, Variant::kAheadTunedPerChannel},
                       ReplayCase{ControllerKind::kAdrc, Variant::kAheadTunedPerChannel},
                       ReplayCase{ControllerKind::kLadrc, Variant::kAheadTunedPerChannel},
-                      ReplayCase{ControllerKind::kCtcPd, Variant::kAheadTunedPerChannel}),
+                      ReplayCase{ControllerKind::kCtcPd, Variant::kAheadTunedPerChannel},
+                      ReplayCase{ControllerKind::kFuzzyAdrc, Variant::kPaperFeedforwardSmoothStart},
+                      ReplayCase{ControllerKind::kAdrc, Variant::kPaperFeedforwardSmoothStart}),
     CaseName);
 
 // ---- in the loop ----
@@ -348,6 +364,11 @@ TEST(RuntimeControllerTest, DefaultsAreTheWorkbenchDefaults) {
   const adrc_runtime::Gains w = ToRuntimeGains(ControllerConfig{});
   EXPECT_EQ(static_cast<int>(r.kind), static_cast<int>(w.kind));
   EXPECT_EQ(r.sample_time, w.sample_time);
+  EXPECT_EQ(r.feedforward, w.feedforward);
+  EXPECT_FALSE(r.feedforward);
+  ControllerConfig forward;
+  forward.feedforward = true;
+  EXPECT_TRUE(ToRuntimeGains(forward).feedforward);
   EXPECT_EQ(r.linearization.dls_threshold, w.linearization.dls_threshold);
   EXPECT_EQ(r.linearization.dls_max_damping, w.linearization.dls_max_damping);
   EXPECT_EQ(r.linearization.torque_limit, w.linearization.torque_limit);

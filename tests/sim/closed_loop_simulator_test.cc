@@ -147,5 +147,26 @@ TEST(ClosedLoopSimulator, StartsAtRestAtTheDesiredInitialPosition) {
             1e-15);
 }
 
+// The smooth start (trajectory.smooth_start) starts from the same state (X_d^s(0) = X_d(0), the
+// headings along X_d'(0)) and removes the start's torque peak: on the paper's trajectory the
+// peak falls from 40.8 N·m (fuzzy-adrc, first 33 ms) to the ≈ 6.9 N·m joint 2 needs to hold
+// link 2 against gravity.
+TEST(ClosedLoopSimulator, SmoothStartStartsFromTheSameStateWithoutTheTorquePeak) {
+  for (const char* file : {"scenarios/paper.json", "scenarios/paper-ahead.json"}) {
+    Scenario s = LoadScenarioFile(file);
+    s.simulation.duration = 3.0;
+    Scenario smooth = s;
+    smooth.trajectory.smooth_start = 1.0;
+    ASSERT_EQ(ValidateScenario(smooth), "");
+    const PlantState a = ResolveInitialState(s), b = ResolveInitialState(smooth);
+    EXPECT_EQ(a.q, b.q) << file;
+    EXPECT_EQ(a.v, b.v) << file;
+    const RunResult sharp = RunScenario(s, 1), soft = RunScenario(smooth, 1);
+    ASSERT_EQ(soft.status, RunStatus::kCompleted) << file;
+    EXPECT_GT(sharp.metrics.peak_torque, 25.0) << file;
+    EXPECT_LT(soft.metrics.peak_torque, 8.0) << file;
+  }
+}
+
 }  // namespace
 }  // namespace adrc

@@ -1,7 +1,11 @@
 // Desired trajectories (src/trajectory/task_trajectory.h): the analytic Ẋ_d, Ẍ_d of both forms
 // against central differences of X_d; the sampled natural spline interpolates its knots, is C²
 // across them with zero second derivative at both ends, and holds the end values (zero
-// velocity and acceleration) outside [t_0, t_N]; Prepare() names bad tables.
+// velocity and acceleration) outside [t_0, t_N]; Prepare() names bad tables. The smooth start
+// (smooth_start = T): the warped reference starts at rest (no velocity step), is continuous in
+// X, Ẋ, Ẍ where the blend ends, runs T/2 behind the unwarped one after it, and its Ẋ, Ẍ are the
+// derivatives of its X; the warp is monotone with its rate in [0, 1]; T = 0 is the unwarped
+// reference.
 #include "src/trajectory/task_trajectory.h"
 
 #include <gtest/gtest.h>
@@ -116,6 +120,110 @@ TEST(TaskTrajectory, PrepareNamesTheBadRow) {
   s = Knots();
   s.position.pop_back();
   EXPECT_EQ(s.Prepare(), "time and position have different lengths");
+}
+
+// ---- smooth start ----
+
+// The paper's eq. (15) plus a term on every channel, with a smooth start of T.
+TaskTrajectory Smooth(double T) {
+  TaskTrajectory tr = PaperTrajectory();
+  tr.sine[3] = {0.1, -0.2, 0.4, 1.3, 0.7};
+  tr.smooth_start = T;
+  return tr;
+}
+
+TEST(SmoothStart, StartsAtRestWithoutAVelocityStep) {
+  const TaskTrajectory tr = Smooth(2.0);
+  const TaskSample s0 = tr.Evaluate(0.0);
+  EXPECT_EQ(s0.position, tr.EvaluateUnwarped(0.0).position);
+  EXPECT_EQ(s0.velocity, Eigen::Vector4d::Zero());
+  EXPECT_EQ(s0.acceleration, Eigen::Vector4d::Zero());
+  // The unwarped reference asks for 0.5 m/s at once; the warped one only ~ (t/T)³ of it.
+  EXPECT_EQ(tr.EvaluateUnwarped(0.0).velocity[0], 0.5);
+  const TaskSample early = tr.Evaluate(0.02);  // τ = 0.01
+  EXPECT_LT(early.velocity.norm(), 1e-5);
+  EXPECT_LT(early.acceleration.norm(), 1e-2);
+}
+
+TEST(SmoothStart, IsContinuousInPositionVelocityAndAccelerationWhereTheBlendEnds) {
+  for (double T : {0.5, 2.0, 7.0}) {
+    const TaskTrajectory tr = Smooth(T);
+    const double eps = 1e-9;
+    const TaskSample left = tr.Evaluate(T - eps), at = tr.Evaluate(T), right = tr.Evaluate(T + eps);
+    EXPECT_LT((left.position - right.position).norm(), 1e-8) << T;
+    EXPECT_LT((left.velocity - right.velocity).norm(), 1e-8) << T;
+    EXPECT_LT((left.acceleration - right.acceleration).norm(), 1e-7) << T;
+    // At T the warp has caught up with the unwarped rate: Ẋ^s(T) = X'(T/2).
+    EXPECT_LT((at.velocity - tr.EvaluateUnwarped(T / 2).velocity).norm(), 1e-15) << T;
+  }
+}
+
+TEST(SmoothStart, DerivativesMatchFiniteDifferencesInAndAfterTheBlend) {
+  const TaskTrajectory tr = Smooth(2.0);
+  for (double t : {0.01, 0.3, 1.0, 1.7, 1.99, 2.01, 5.0, 40.0})
+    ExpectDerivativesMatchDifferences(tr, t, 1e-5, 1e-8);
+}
+
+TEST(SmoothStart, LagsByHalfTheBlendAfterIt) {
+  TaskTrajectory line;  // linear: X_d(t) = offset + slope t
+  for (std::size_t i = 0; i < 4; ++i) {
+    line.sine[i].offset = 0.1 * static_cast<double>(i);
+    line.sine[i].slope = 0.5 - 0.2 * static_cast<double>(i);
+  }
+  line.smooth_start = 3.0;
+  for (double t : {3.0, 3.1, 10.0, 59.999}) {
+    const TaskSample warped = line.Evaluate(t), late = line.EvaluateUnwarped(t - 1.5);
+    EXPECT_LT((warped.position - late.position).norm(), 1e-14) << t;
+    EXPECT_LT((warped.velocity - late.velocity).norm(), 1e-15) << t;
+    EXPECT_EQ(warped.acceleration, Eigen::Vector4d::Zero()) << t;
+  }
+  // During the blend the warped line is behind the unwarped one and never faster.
+  for (int k = 1; k < 60; ++k) {
+    const double t = 0.05 * k;
+    const TaskSample warped = line.Evaluate(t), unwarped = line.EvaluateUnwarped(t);
+    EXPECT_LT(warped.position[0], unwarped.position[0]) << t;
+    EXPECT_LE(warped.velocity[0], unwarped.velocity[0] * (1.0 + 1e-15)) << t;
+  }
+}
+
+TEST(SmoothStart, WarpIsMonotoneWithItsRateInZeroOne) {
+  const double T = 1.5;
+  double previous = SmoothStartWarp(0.0, T).s;
+  for (int k = 1; k <= 200; ++k) {
+    const double t = 0.01 * k;
+    const TimeWarp w = SmoothStartWarp(t, T);
+    EXPECT_GE(w.s, previous) << t;
+    EXPECT_GE(w.rate, 0.0) << t;
+    EXPECT_LE(w.rate, 1.0 + 1e-15) << t;
+    EXPECT_GE(w.acceleration, 0.0) << t;
+    // Peak of s̈ = 30 τ²(1 − τ)² / T at τ = 1/2: 1.875 / T.
+    EXPECT_LE(w.acceleration, 1.875 / T + 1e-12) << t;
+    previous = w.s;
+  }
+  EXPECT_EQ(SmoothStartWarp(T, T).s, T / 2);
+  EXPECT_EQ(SmoothStartWarp(-1.0, T).rate, 0.0);
+}
+
+TEST(SmoothStart, ZeroIsTheUnwarpedReference) {
+  const TaskTrajectory tr = Smooth(0.0);
+  for (double t : {0.0, 0.37, 2.0, 59.0}) {
+    const TaskSample a = tr.Evaluate(t), b = tr.EvaluateUnwarped(t);
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.velocity, b.velocity);
+    EXPECT_EQ(a.acceleration, b.acceleration);
+  }
+}
+
+TEST(SmoothStart, WarpsASampledTrajectoryToo) {
+  TaskTrajectory tr;
+  tr.kind = TaskTrajectory::Kind::kSampled;
+  tr.sampled.time = {0.0, 1.0, 2.5, 4.0};
+  tr.sampled.position = {Eigen::Vector4d(0, 0, 0, 0), Eigen::Vector4d(0.5, 0.1, 0.5, 0.0),
+                         Eigen::Vector4d(1.2, 0.0, 1.1, 0.1), Eigen::Vector4d(2.0, -0.1, 2.0, 0.0)};
+  ASSERT_EQ(tr.sampled.Prepare(), "");
+  tr.smooth_start = 1.0;
+  EXPECT_EQ(tr.Evaluate(0.0).velocity, Eigen::Vector4d::Zero());
+  for (double t : {0.2, 0.8, 1.3, 3.0}) ExpectDerivativesMatchDifferences(tr, t, 1e-6, 1e-6);
 }
 
 }  // namespace

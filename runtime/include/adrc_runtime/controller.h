@@ -24,6 +24,7 @@
 //                               (7 triangular terms per input, 49 rules, zero-order Sugeno;
 //                               evaluated as the bilinear interpolation it reduces to)
 //     NLSEF:                    u_i = b1 fal(e1, θ1, δ1) + b2 fal(e2, θ2, δ2) − z3
+//                               (+ Ẍ_d,i with Gains::feedforward, our extension)
 //                               fal(ξ) = |ξ|^θ sgn ξ if |ξ| > δ, else ξ δ^(θ−1)
 //   ladrc:   ESO with L_d placing the poles at e^{−ω_o h} (position only), b0;
 //            u_i = (ω_c² (X_d,i − z1) + 2ω_c (Ẋ_d,i − z2) + Ẍ_d,i − z3) / b0
@@ -44,7 +45,7 @@
 //
 // Cost (bench/runtime_controller_bench.cc, one core of the 2-core reference machine): about
 // 0.3 µs of CPU time per Step() for fuzzy-adrc; Step()'s object code is about 11 KB of text at
-// -O2 (8 KB at -Os). sizeof(Controller) = 5520 bytes, no heap.
+// -O2 (8 KB at -Os). sizeof(Controller) = 5528 bytes, no heap.
 
 #include <array>
 
@@ -81,7 +82,7 @@ struct Measurement {
 struct Reference {
   std::array<double, 4> position{};      ///< X_d [m]
   std::array<double, 4> velocity{};      ///< Ẋ_d [m/s]
-  std::array<double, 4> acceleration{};  ///< Ẍ_d [m/s²] (used by ladrc and ctc-pd)
+  std::array<double, 4> acceleration{};  ///< Ẍ_d [m/s²] (ladrc, ctc-pd; adrc with feedforward)
 };
 
 /// What Step() returns: the torque plus internals for logging.

@@ -128,6 +128,9 @@ struct CtcPdGains {
 struct Gains {
   ControllerKind kind = ControllerKind::kFuzzyAdrc;
   double sample_time = 1e-3;  ///< control period h [s]
+  /// fuzzy-adrc and adrc: add Ẍ_d to u (our extension of eq. 12, off in the paper); ladrc and
+  /// ctc-pd always contain Ẍ_d, the flag does not change them.
+  bool feedforward = false;
   Linearization linearization;
   std::array<EsoGains, kChannels> eso{};
   std::array<FeedbackGains, kChannels> feedback{};
