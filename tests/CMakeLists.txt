@@ -44,6 +44,8 @@ add_executable(adrc_tests
   plot/gnuplot_figures_test.cc
   plot/robustness_figures_test.cc
   plot/run_figures_test.cc
+  plot/torque_and_compare_figures_test.cc
+  plot/tracking_error_test.cc
   runtime/runtime_controller_test.cc
   sim/closed_loop_simulator_test.cc
   sim/scenario_test.cc

@@ -121,8 +121,7 @@ int RunCompare(const CompareOptions& o) {
     const CompareFigureData figure_data{job.controllers, data_dir.string(), job.base.name,
                                         options.first_seed};
     const auto f = DrawCompareFigures(figure_data, (out / "figures").string());
-    std::printf("figures: %s, %s, %s (and .svg)\n", f[0].png.c_str(), f[1].png.c_str(),
-                f[2].png.c_str());
+    std::printf("figures: %s (and .svg)\n", PngPaths(f).c_str());
   }
   int total_diverged = 0;
   for (int d : cmp.diverged) total_diverged += d;

@@ -4,8 +4,9 @@
 //                        [--threads T] [--out DIR]`
 // Runs every controller on the same seeds S, S+1, …, S+N−1 (paired comparison), prints a table
 // of ITAE per channel (mean ± std, the best marked with *) and writes DIR/compare.json, the
-// figure data of the first seed per controller (DIR/figure-data/<controller>.csv: t, X, X_d, e
-// every 20th control step) and the paper's figures 2–4 (DIR/figures/).
+// figure data of the first seed per controller (DIR/figure-data/<controller>.csv: t, X, X_d, e,
+// Ẋ_d, φ every 20th control step), the paper's figures 2–4 and the tracking-error and heading
+// figures (DIR/figures/, src/plot/compare_figures.h).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>

@@ -124,10 +124,9 @@ void PrintReplayCheck(const ReplayCheck& check) {
 
 void DrawFigures(const std::filesystem::path& trace_path, const std::filesystem::path& out,
                  const std::string& controller_name, const std::string& scenario_name) {
-  const std::array<FigureFiles, 3> f = DrawRunFigures(
+  const std::vector<FigureFiles> f = DrawRunFigures(
       {trace_path.string(), controller_name, scenario_name}, (out / "figures").string());
-  std::printf("figures: %s, %s, %s (and .svg)\n", f[0].png.c_str(), f[1].png.c_str(),
-              f[2].png.c_str());
+  std::printf("figures: %s (and .svg)\n", PngPaths(f).c_str());
 }
 
 }  // namespace

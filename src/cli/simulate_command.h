@@ -3,8 +3,9 @@
 //                         [--no-trace] [--no-figures]`
 // `adrc simulate --replay DIR/runs.json#K [--controller NAME] [--out DIR] …`
 // One closed-loop run. Writes DIR/result.json (status, metrics, resolved configuration, seed,
-// program version and commit), DIR/trace.csv (every control step) and DIR/figures/ (paths and
-// end-effector errors), all atomically.
+// program version and commit), DIR/trace.csv (every control step) and DIR/figures/ (paths,
+// end-effector errors, tracking error, heading, torques: src/plot/run_figures.h), all
+// atomically.
 // --replay re-runs run K of an `adrc robustness` batch from its runs.json (scenario, controller
 // configuration, perturbed plant and seed all come from the file; SCENARIO, --gains and --seed
 // are refused) and checks that the result reproduces the record exactly: result.json gets

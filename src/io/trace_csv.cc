@@ -78,15 +78,18 @@ void CsvTraceWriter::Append(const TraceRow& r) {
 }
 
 FigureDataWriter::FigureDataWriter(std::ostream& out) : out_(out) {
-  out_ << "t,X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,e_xa,e_ya,e_xc,e_yc\n";
+  out_ << "t,X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,e_xa,e_ya,e_xc,e_yc,"
+          "dXd_xa,dXd_ya,dXd_xc,dXd_yc,q_phi\n";
 }
 
 void FigureDataWriter::Append(const TraceRow& r) {
   char buf[512];
   int n = std::snprintf(buf, sizeof(buf), "%.9g", r.time);
-  for (const Eigen::Vector4d* v : {&r.task, &r.reference.position, &r.error}) {
+  for (const Eigen::Vector4d* v :
+       {&r.task, &r.reference.position, &r.error, &r.reference.velocity}) {
     for (int i = 0; i < 4; ++i) n += std::snprintf(buf + n, sizeof(buf) - n, ",%.9g", (*v)[i]);
   }
+  n += std::snprintf(buf + n, sizeof(buf) - n, ",%.9g", r.state.q[2]);
   buf[n++] = '\n';
   out_.write(buf, n);
 }

@@ -37,7 +37,8 @@ class CsvTraceWriter final : public TraceSink {
   std::string line_;
 };
 
-/// A small CSV for figures: t, X_*, Xd_*, e_* (the trace's names), 9 significant digits.
+/// A small CSV for figures: t, X_*, Xd_*, e_*, dXd_*, q_phi (the trace's names), 9 significant
+/// digits.
 class FigureDataWriter final : public TraceSink {
  public:
   explicit FigureDataWriter(std::ostream& out);

@@ -21,6 +21,7 @@
 #include <system_error>
 
 #include "src/common/atomic_file.h"
+#include "src/plot/csv_columns.h"
 
 extern char** environ;
 
@@ -65,14 +66,6 @@ struct CsvInfo {
   long rows = 0;
 };
 
-std::string Trim(std::string s) {
-  const auto not_space = [](unsigned char c) { return !std::isspace(c); };
-  s.erase(s.begin(), std::find_if(s.begin(), s.end(), not_space));
-  s.erase(std::find_if(s.rbegin(), s.rend(), not_space).base(), s.end());
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
-  return s;
-}
-
 CsvInfo InspectCsv(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -81,9 +74,7 @@ CsvInfo InspectCsv(const std::string& path) {
   std::string header;
   if (!std::getline(in, header)) Fail("CSV file '" + path + "' is empty (no header row)");
   CsvInfo info;
-  std::stringstream ss(header);
-  std::string name;
-  while (std::getline(ss, name, ',')) info.columns.push_back(Trim(name));
+  info.columns = SplitCsvHeader(header);
   // Count the non-empty lines after the header, in large chunks.
   std::vector<char> buf(1 << 20);
   bool line_has_content = false;
@@ -268,6 +259,9 @@ std::string ComposeScript(const OutputPaths& out, const FigureOptions& o, const 
   for (int i = 0; i < 8; ++i) {
     s << "set linetype " << (i + 1) << " lc rgb " << Quote(kColours[i]) << " lw 1.5 dt solid\n";
   }
+  for (std::size_t i = 0; i < o.line_styles.size(); ++i) {
+    s << "set linetype " << (i + 1) << " " << o.line_styles[i] << "\n";
+  }
   s << "set linetype cycle 8\n";
   if (!o.title.empty()) s << "set title " << Quote(o.title) << "\n";
   if (!o.x_label.empty()) s << "set xlabel " << Quote(o.x_label) << "\n";
@@ -293,7 +287,8 @@ std::string ComposeScript(const OutputPaths& out, const FigureOptions& o, const 
     << "set terminal svg size " << o.width << "," << o.height
     << " dynamic noenhanced font 'sans,11' background rgb 'white'\n"
     << "set output svg_out\n"
-    << "replot\n"
+    // A multiplot cannot be replotted: its commands are repeated.
+    << (plot_command.rfind("set multiplot", 0) == 0 ? plot_command : "replot") << "\n"
     << "unset output\n";
   return s.str();
 }
@@ -333,8 +328,8 @@ FigureFiles Render(const OutputPaths& out, const FigureOptions& options, const s
     what += run.exit_status != 0 ? "exited with status " + std::to_string(run.exit_status)
                                  : std::string("wrote no (or an empty) PNG/SVG");
     what += " on script '" + script.string() + "'";
-    what +=
-        run.error_text.empty() ? std::string(" (no stderr output)") : ": " + Trim(run.error_text);
+    what += run.error_text.empty() ? std::string(" (no stderr output)")
+                                   : ": " + TrimCsvField(run.error_text);
     Fail(what);
   }
   try {
@@ -373,6 +368,12 @@ void WriteDataFile(const fs::path& path, const std::vector<std::string>& header,
 
 }  // namespace
 
+std::string PngPaths(const std::vector<FigureFiles>& files) {
+  std::string list;
+  for (const FigureFiles& f : files) list += (list.empty() ? "" : ", ") + f.png;
+  return list;
+}
+
 std::string FindGnuplot() {
   const char* env = std::getenv("PATH");
   const std::string path = env ? env : "/usr/local/bin:/usr/bin:/bin";
@@ -393,6 +394,30 @@ std::string FindGnuplot() {
   return "";
 }
 
+namespace {
+
+// The `plot` command of `lines` (whose columns the caller checked); `titles` false (or an empty
+// label) draws a line without a legend entry.
+std::string PlotCommand(const std::vector<LineSpec>& lines, const OutputPaths& out,
+                        int max_points_per_line, bool titles, CsvCatalog* catalog) {
+  std::string plot = "plot";
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const LineSpec& line = lines[k];
+    const long rows = catalog->Get(line.csv_path).rows;
+    plot +=
+        (k ? ", \\\n     " : " ") + Quote(ScriptDataPath(out.dir, line.csv_path)) +
+        EveryClause(rows, max_points_per_line) + " using " +
+        ColumnExpr(line.x_column, line.x_scale) + ":" +
+        (line.y_expression.empty() ? ColumnExpr(line.y_column, line.y_scale)
+                                   : "(" + line.y_expression + ")") +
+        " with " + (line.with.empty() ? "lines lt " + std::to_string(k + 1) : line.with) +
+        (titles && !line.label.empty() ? " title " + Quote(line.label) : std::string(" notitle"));
+  }
+  return plot;
+}
+
+}  // namespace
+
 FigureFiles PlotLines(const std::vector<LineSpec>& lines, const FigureOptions& options,
                       const std::string& out_stem) {
   if (lines.empty()) Fail("PlotLines: no lines to plot for '" + out_stem + "'");
@@ -402,19 +427,86 @@ FigureFiles PlotLines(const std::vector<LineSpec>& lines, const FigureOptions& o
     catalog.RequireColumn(line.csv_path, line.y_column);
   }
   const OutputPaths out = ResolveOutput(out_stem);
-  std::string plot = "plot";
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    const LineSpec& line = lines[k];
-    const long rows = catalog.Get(line.csv_path).rows;
-    plot += (k ? ", \\\n     " : " ") + Quote(ScriptDataPath(out.dir, line.csv_path)) +
-            EveryClause(rows, options.max_points_per_line) + " using " +
-            ColumnExpr(line.x_column, line.x_scale) + ":" +
-            ColumnExpr(line.y_column, line.y_scale) + " with " +
-            (line.with.empty() ? "lines lt " + std::to_string(k + 1) : line.with) + " title " +
-            Quote(line.label);
-  }
+  const std::string plot = PlotCommand(lines, out, options.max_points_per_line, true, &catalog);
   return Render(out, options, "", plot, static_cast<int>(lines.size()));
 }
+
+FigureFiles PlotPanels(const std::vector<PanelSpec>& panels, int rows, int columns,
+                       const FigureOptions& options, const std::string& out_stem) {
+  if (panels.empty() || rows < 1 || columns < 1 ||
+      panels.size() > static_cast<std::size_t>(rows * columns)) {
+    Fail("PlotPanels: " + std::to_string(panels.size()) + " panels do not fit a " +
+         std::to_string(rows) + " × " + std::to_string(columns) + " grid for '" + out_stem + "'");
+  }
+  CsvCatalog catalog;
+  for (const PanelSpec& p : panels) {
+    if (p.lines.empty()) Fail("PlotPanels: panel '" + p.title + "' has no lines");
+    for (const LineSpec& line : p.lines) {
+      catalog.RequireColumn(line.csv_path, line.x_column);
+      catalog.RequireColumn(line.csv_path, line.y_column);
+    }
+  }
+  const OutputPaths out = ResolveOutput(out_stem);
+  std::size_t keyed = 0;  // the panel whose lines make the key: the first with the most lines
+  for (std::size_t k = 1; k < panels.size(); ++k) {
+    if (panels[k].lines.size() > panels[keyed].lines.size()) keyed = k;
+  }
+  int entries = 0;
+  for (const LineSpec& line : panels[keyed].lines) entries += line.label.empty() ? 0 : 1;
+  const double bottom = std::min(0.5, 0.06 + 0.035 * ((entries + 1) / 2));
+  std::string plot = "set multiplot layout " + std::to_string(rows) + "," +
+                     std::to_string(columns) + " title " + Quote(options.title) +
+                     " margins 0.08,0.97," + Number(bottom + 0.05) + ",0.9 spacing 0.08,0.12\n";
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const PanelSpec& p = panels[k];
+    plot += "set title " + Quote(p.title) + "\nset ylabel " + Quote(p.y_label) +
+            "\nset autoscale y\nunset logscale y\n" +
+            (p.extra_settings.empty() ? "" : p.extra_settings + "\n") +
+            PlotCommand(p.lines, out, options.max_points_per_line, k == keyed, &catalog) + "\n";
+  }
+  plot += "unset multiplot";
+  FigureOptions o = options;
+  o.title.clear();
+  return Render(out, o, "", plot, entries);
+}
+
+namespace {
+
+// 1, 2 or 5 × 10^k, the smallest such ≥ x > 0.
+double NiceStep(double x) {
+  const double decade = std::pow(10.0, std::floor(std::log10(x)));
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (m * decade >= x * (1 - 1e-12)) return m * decade;
+  }
+  return 10.0 * decade;
+}
+
+// Equal scales on both axes (`set size ratio -1`: a circle stays round). The canvas height
+// follows the paths' aspect ratio (a long straight path gives a low figure, not a strip in a
+// blank page), and the y tics are spaced for the height the plot gets (≥ 40 px apart).
+void EqualAspectLayout(const std::string& trace_csv, FigureOptions* o) {
+  const auto c = ReadCsvColumns(
+      trace_csv, {"X_xa", "X_ya", "X_xc", "X_yc", "Xd_xa", "Xd_ya", "Xd_xc", "Xd_yc"});
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    for (const double v : c[k]) {
+      if (!std::isfinite(v)) continue;
+      double& lo = k % 2 == 0 ? x_lo : y_lo;
+      double& hi = k % 2 == 0 ? x_hi : y_hi;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  o->extra_settings = "set size ratio -1";
+  if (!(x_hi > x_lo) || !(y_hi > y_lo)) return;
+  const double plot_width = o->width - 140.0;
+  const double plot_height = std::min(plot_width * (y_hi - y_lo) / (x_hi - x_lo), 700.0);
+  o->height = static_cast<int>(std::clamp(plot_height + 230.0, 320.0, 930.0));
+  const double tics = std::max(1.0, std::floor(plot_height / 40.0));
+  o->extra_settings += "\nset ytics " + Number(NiceStep((y_hi - y_lo) / tics));
+}
+
+}  // namespace
 
 FigureFiles PlotPlanarPaths(const std::string& trace_csv, const std::string& out_stem,
                             const std::string& title, int max_points_per_line) {
@@ -423,6 +515,7 @@ FigureFiles PlotPlanarPaths(const std::string& trace_csv, const std::string& out
   o.x_label = "x [m]";
   o.y_label = "y [m]";
   o.max_points_per_line = max_points_per_line;
+  EqualAspectLayout(trace_csv, &o);
   // Actual paths solid, desired dashed on top (the tracking error is millimetres, so the two
   // usually overlap).
   std::vector<LineSpec> lines = {
@@ -438,13 +531,15 @@ FigureFiles PlotPlanarPaths(const std::string& trace_csv, const std::string& out
 
 FigureFiles PlotErrorComparison(const std::vector<FigureSeries>& series, const std::string& column,
                                 const std::string& y_label, const std::string& out_stem,
-                                const std::string& title, int max_points_per_line) {
+                                const std::string& title, int max_points_per_line,
+                                const std::vector<std::string>& line_styles) {
   if (series.empty()) Fail("PlotErrorComparison: no series to plot for '" + out_stem + "'");
   FigureOptions o;
   o.title = title;
   o.x_label = "t [s]";
   o.y_label = y_label;
   o.max_points_per_line = max_points_per_line;
+  o.line_styles = line_styles;
   std::vector<LineSpec> lines;
   for (const FigureSeries& s : series) {
     lines.push_back({s.label, s.csv_path, "t", column, 1.0, 1000.0, ""});
@@ -454,7 +549,8 @@ FigureFiles PlotErrorComparison(const std::vector<FigureSeries>& series, const s
 
 FigureFiles PlotHistogram(const std::vector<std::pair<std::string, std::vector<double>>>& samples,
                           const std::string& x_label, const std::string& out_stem,
-                          const std::string& title, int bins) {
+                          const std::string& title, int bins,
+                          const std::vector<std::string>& line_styles) {
   if (samples.empty()) Fail("PlotHistogram: no samples to plot for '" + out_stem + "'");
   double lo = INFINITY, hi = -INFINITY;
   std::size_t largest = 0;
@@ -512,6 +608,7 @@ FigureFiles PlotHistogram(const std::vector<std::pair<std::string, std::vector<d
   o.title = title;
   o.x_label = x_label;
   o.y_label = "count";
+  o.line_styles = line_styles;
   const std::string body =
       "set style fill transparent solid 0.35 border\nset yrange [0:*]\nset xrange [" +
       Number(lo - width) + ":" + Number(hi + width) + "]\n";

@@ -47,6 +47,9 @@ struct FigureFiles {
   std::string data;
 };
 
+/// The PNG paths of `files`, comma-separated (what the commands print).
+std::string PngPaths(const std::vector<FigureFiles>& files);
+
 /// Layout shared by all figures.
 struct FigureOptions {
   std::string title;
@@ -61,6 +64,9 @@ struct FigureOptions {
   bool grid = true;
   /// Further gnuplot commands inserted before the plot command (ranges, tics, offsets …).
   std::string extra_settings;
+  /// Line type k + 1 (`lt k+1`) is redefined as line_styles[k], e.g. "lc rgb '#0072b2' lw 3
+  /// dt solid" (see controller_styles.h); the others keep the default colour cycle.
+  std::vector<std::string> line_styles = {};
 };
 
 /// One line of a PlotLines figure: (x_column · x_scale, y_column · y_scale) from a CSV.
@@ -74,31 +80,57 @@ struct LineSpec {
   /// gnuplot style after `with`, e.g. "lines lt 2 dt 2 lw 2"; empty = "lines lt <k>" with k the
   /// 1-based index of the line (the colour cycle set up in every script).
   std::string with;
+  /// A gnuplot expression drawn instead of y_column · y_scale, e.g.
+  /// "(column('sat_l') > 0.5 ? column('tau_l') : NaN)"; y_column must still name a column of
+  /// the CSV (it is checked), normally one the expression reads.
+  std::string y_expression = {};
+};
+
+/// One panel of a PlotPanels figure: its lines, title, y label and gnuplot settings.
+struct PanelSpec {
+  std::string title;
+  std::string y_label;
+  std::vector<LineSpec> lines;
+  std::string extra_settings;  ///< e.g. "set yrange [-30:30]"
 };
 
 /// Generic x–y line plot of CSV columns.
 FigureFiles PlotLines(const std::vector<LineSpec>& lines, const FigureOptions& options,
                       const std::string& out_stem);
 
+/// Panels in a grid of `rows` × `columns` (gnuplot multiplot), filled row by row, sharing
+/// options' x label, size, decimation and line styles; options.title is the title over all
+/// panels. The key (legend) is drawn once, under the panels, from the lines of the first panel
+/// with the most lines (the other panels are expected to use the same styles); the lines of the
+/// other panels, and lines with an empty label, are drawn without legend entries. A panel's
+/// y range and y log scale are reset before its extra_settings.
+FigureFiles PlotPanels(const std::vector<PanelSpec>& panels, int rows, int columns,
+                       const FigureOptions& options, const std::string& out_stem);
+
 /// The paper's Fig. 2: desired and actual paths in the x–y plane of the end effector
 /// (Xd_xa, Xd_ya vs X_xa, X_ya) and of the platform (Xd_xc, Xd_yc vs X_xc, X_yc), from a trace
-/// CSV. Axes in metres, not equally scaled (the path is long and narrow).
+/// CSV. Axes in metres, equally scaled (`set size ratio -1`: a circle is drawn round, so a long
+/// straight path gives a flat figure).
 FigureFiles PlotPlanarPaths(const std::string& trace_csv, const std::string& out_stem,
                             const std::string& title, int max_points_per_line = 3000);
 
 /// The paper's Figs. 3–4: `column` (an error in metres, e.g. "e_xa") × 1000, i.e. in mm,
-/// against "t" for each series, one line per series with its label.
+/// against "t" for each series, one line per series with its label; series k is drawn with
+/// line type k (`line_styles`, see FigureOptions).
 FigureFiles PlotErrorComparison(const std::vector<FigureSeries>& series, const std::string& column,
                                 const std::string& y_label, const std::string& out_stem,
-                                const std::string& title, int max_points_per_line = 3000);
+                                const std::string& title, int max_points_per_line = 3000,
+                                const std::vector<std::string>& line_styles = {});
 
 /// Overlaid histograms (translucent boxes on common bins) of one sample per series. Writes the
 /// bin counts to `<out_stem>.data.csv` (columns bin_lo, bin_hi, bin_mid, count_1 … count_k).
 /// Non-finite values are left out (and counted in the legend). `bins` = 0 chooses
-/// ⌈2 n^(1/3)⌉ (Rice's rule, n the largest sample) clamped to [5, 60].
+/// ⌈2 n^(1/3)⌉ (Rice's rule, n the largest sample) clamped to [5, 60]. Series k is drawn
+/// with line type k (FigureOptions::line_styles, `line_styles`).
 FigureFiles PlotHistogram(const std::vector<std::pair<std::string, std::vector<double>>>& samples,
                           const std::string& x_label, const std::string& out_stem,
-                          const std::string& title, int bins = 0);
+                          const std::string& title, int bins = 0,
+                          const std::vector<std::string>& line_styles = {});
 
 /// Percentile envelope of one quantity for one series (e.g. a Monte Carlo error), sampled at
 /// the times given to PlotEnvelope.

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "src/common/atomic_file.h"
+#include "src/plot/controller_styles.h"
 #include "src/plot/gnuplot_figures.h"
 
 namespace adrc {
@@ -17,6 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::vector<std::string> Names(const RobustnessFigureData& d) {
+  std::vector<std::string> names;
+  for (const RobustnessFigureController& c : d.controllers) names.push_back(c.name);
+  return names;
+}
+
 // ITAE distributions: empirical CDFs on a logarithmic axis (controllers often differ by far more
 // than their spread, which overlaid histograms on common bins cannot show), and a histogram of
 // log10 ITAE.
@@ -24,6 +31,7 @@ void DrawItaeFigures(const RobustnessFigureData& d, const fs::path& fig_dir,
                      const std::string& title_suffix, RobustnessFigures* fig) {
   std::vector<std::pair<std::string, std::vector<double>>> samples;
   std::vector<LineSpec> ecdf;
+  std::vector<std::string> ecdf_names;
   for (std::size_t c = 0; c < d.controllers.size(); ++c) {
     const RobustnessFigureController& ctrl = d.controllers[c];
     std::vector<double> v;
@@ -42,7 +50,8 @@ void DrawItaeFigures(const RobustnessFigureData& d, const fs::path& fig_dir,
       }
       WriteFileAtomically(csv, text);
       ecdf.push_back({ctrl.name + " (n = " + std::to_string(v.size()) + ")", csv.string(), "itae",
-                      "fraction", 1.0, 1.0, "steps lt " + std::to_string(c + 1) + " lw 2"});
+                      "fraction", 1.0, 1.0, "steps lt " + std::to_string(ecdf.size() + 1)});
+      ecdf_names.push_back(ctrl.name);
     }
     std::vector<double> logs(v.size());
     for (std::size_t k = 0; k < v.size(); ++k) logs[k] = std::log10(v[k]);
@@ -55,19 +64,20 @@ void DrawItaeFigures(const RobustnessFigureData& d, const fs::path& fig_dir,
   options.y_label = "fraction of completed runs with ITAE ≤ x";
   options.key = "inside bottom right";
   options.extra_settings = "set logscale x\nset yrange [0:1]";
+  options.line_styles = ControllerLineStyles(ecdf_names);
   PlotLines(ecdf, options, (fig_dir / "itae-distribution").string());
   fig->itae_png = "figures/itae-distribution.png";
   fig->itae_svg = "figures/itae-distribution.svg";
   PlotHistogram(samples, "log10(ITAE sum [m·s²])", (fig_dir / "itae-histogram").string(),
-                "ITAE histogram" + title_suffix, 60);
+                "ITAE histogram" + title_suffix, 60, ControllerLineStyles(Names(d)));
   fig->histogram_png = "figures/itae-histogram.png";
   fig->histogram_svg = "figures/itae-histogram.svg";
 }
 
 // The envelopes of ‖e_a‖ in mm at the sample times of the first controller that has one (the
 // envelopes at other times are left out); `time` receives those times.
-std::vector<EnvelopeSeries> EnvelopesInMm(const RobustnessFigureData& d,
-                                          std::vector<double>* time) {
+std::vector<EnvelopeSeries> EnvelopesInMm(const RobustnessFigureData& d, std::vector<double>* time,
+                                          std::vector<std::string>* names) {
   std::vector<EnvelopeSeries> series;
   for (const RobustnessFigureController& c : d.controllers) {
     if (c.envelope_time.empty()) continue;
@@ -75,6 +85,7 @@ std::vector<EnvelopeSeries> EnvelopesInMm(const RobustnessFigureData& d,
     if (c.envelope_time.size() != time->size()) continue;
     EnvelopeSeries s;
     s.label = c.name + " (" + std::to_string(c.envelope_traces) + " runs)";
+    names->push_back(c.name);
     for (std::size_t k = 0; k < c.envelope_time.size(); ++k) {
       s.p5.push_back(1000.0 * c.envelope_p5[k]);
       s.p50.push_back(1000.0 * c.envelope_p50[k]);
@@ -120,8 +131,10 @@ void DrawWorstRuns(const RobustnessFigureData& d, const fs::path& fig_dir,
                    const std::string& title_suffix, const std::string& y_floor,
                    RobustnessFigures* fig) {
   std::vector<LineSpec> lines;
+  std::vector<std::string> names;
   for (const RobustnessFigureController& c : d.controllers) {
     if (c.worst_time.empty()) continue;
+    names.push_back(c.name);
     const fs::path csv = fig_dir / ("worst-" + c.name + ".csv");
     std::string text = "t,e_a_mm,e_c_mm\n";
     char row[96];
@@ -135,8 +148,9 @@ void DrawWorstRuns(const RobustnessFigureData& d, const fs::path& fig_dir,
                      1.0, 1.0, ""});
   }
   if (lines.empty()) return;
-  PlotLines(lines, ErrorNormOptions("Worst run per controller" + title_suffix, y_floor),
-            (fig_dir / "worst-runs").string());
+  FigureOptions options = ErrorNormOptions("Worst run per controller" + title_suffix, y_floor);
+  options.line_styles = ControllerLineStyles(names);
+  PlotLines(lines, options, (fig_dir / "worst-runs").string());
   fig->worst_png = "figures/worst-runs.png";
   fig->worst_svg = "figures/worst-runs.svg";
 }
@@ -147,13 +161,14 @@ void DrawAll(const RobustnessFigureData& d, const fs::path& fig_dir, RobustnessF
   fs::create_directories(fig_dir);
   DrawItaeFigures(d, fig_dir, title_suffix, fig);
   std::vector<double> time;
-  const std::vector<EnvelopeSeries> series = EnvelopesInMm(d, &time);
+  std::vector<std::string> names;
+  const std::vector<EnvelopeSeries> series = EnvelopesInMm(d, &time, &names);
   const std::string y_floor = LogAxisFloor(series, time);
   if (!series.empty()) {
-    PlotEnvelope(
-        time, series,
-        ErrorNormOptions("End-effector error, median and 5–95 % envelope" + title_suffix, y_floor),
-        (fig_dir / "error-envelope").string());
+    FigureOptions options =
+        ErrorNormOptions("End-effector error, median and 5–95 % envelope" + title_suffix, y_floor);
+    options.line_styles = ControllerLineStyles(names);
+    PlotEnvelope(time, series, options, (fig_dir / "error-envelope").string());
     fig->envelope_png = "figures/error-envelope.png";
     fig->envelope_svg = "figures/error-envelope.svg";
   }
@@ -169,7 +184,12 @@ RobustnessFigures DrawRobustnessFigures(const RobustnessFigureData& data, const 
     return fig;
   }
   try {
-    DrawAll(data, fs::path(dir) / "figures", &fig);
+    RobustnessFigureData widest_first = data;  // thinner lines drawn over wider ones
+    widest_first.controllers.clear();
+    for (const std::size_t k : WidestFirst(Names(data))) {
+      widest_first.controllers.push_back(data.controllers[k]);
+    }
+    DrawAll(widest_first, fs::path(dir) / "figures", &fig);
   } catch (const std::exception& e) {
     fig.error = e.what();
   }

@@ -1,11 +1,18 @@
 #pragma once
 // The figures of `adrc simulate` (see gnuplot_figures.h), from the run's trace CSV:
-//   paths      desired and actual paths of the end effector and the platform (x–y plane, m)
-//   error-x    end-effector x error [mm] against t
-//   error-y    end-effector y error [mm] against t
+//   paths           desired and actual paths of the end effector and the platform (x–y plane,
+//                   m, equal scales)
+//   error-x         end-effector x error [mm] against t
+//   error-y         end-effector y error [mm] against t
+//   tracking-error  along- and cross-track error [mm] of both points (motion_figures.h)
+//   heading         platform heading [deg] and heading rate [deg/s] (motion_figures.h)
+//   torques         demanded and applied torque per actuator, limits, saturation
+//                   (torque_figures.h; the optional columns are found in the trace's header)
 
 #include <array>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "src/plot/gnuplot_figures.h"
 
@@ -15,9 +22,14 @@ struct RunFigureData {
   std::string trace_csv;      ///< the run's trace.csv
   std::string controller;     ///< its name, the legend of the error lines
   std::string scenario_name;  ///< for the titles
+  /// Torque limits [N·m] of the actuators l, r, 1, 2 drawn in `torques`; +inf = none.
+  std::array<double, 4> torque_limits = {
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 };
 
-/// Draws the three figures into `fig_dir` (created). Throws as gnuplot_figures.h says.
-std::array<FigureFiles, 3> DrawRunFigures(const RunFigureData& data, const std::string& fig_dir);
+/// Draws the six figures, in the order above, into `fig_dir` (created). Throws as
+/// gnuplot_figures.h says.
+std::vector<FigureFiles> DrawRunFigures(const RunFigureData& data, const std::string& fig_dir);
 
 }  // namespace adrc

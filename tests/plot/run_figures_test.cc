@@ -1,6 +1,7 @@
 // The figures of `adrc simulate` and `adrc tune`, drawn from small CSV files when gnuplot is
-// installed: the run's three figures land in the figure folder under their names, with the
-// controller and scenario in the titles and the end-effector error columns in mm; the tune's
+// installed: the run's six figures land in the figure folder under their names, with the
+// controller and scenario in the titles, the paths on equal scales and the end-effector error
+// columns in mm; the tune's
 // convergence figure creates its folder and plots the best-so-far line and the evaluations'
 // points on a log axis with the given title and label.
 #include "src/plot/run_figures.h"
@@ -40,21 +41,27 @@ TEST(DrawRunFigures, DrawsPathsAndBothErrorsOfTheRunWithItsNames) {
   const fs::path dir = ScratchDir();
   {
     std::ofstream trace(dir / "trace.csv");
-    trace << "t,X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,e_xa,e_ya\n";
+    trace << "t,X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,e_xa,e_ya,e_xc,e_yc,dXd_xa,dXd_ya,"
+             "dXd_xc,dXd_yc,q_phi,tau_l,tau_r,tau_1,tau_2\n";
     for (int i = 0; i < 20; ++i) {
       const double t = 0.1 * i;
       trace << t << "," << t << ",0.1," << t << ",0," << t << ",0.1," << t << ",0," << 0.001 * i
-            << "," << -0.002 * i << "\n";
+            << "," << -0.002 * i << ",0,0,1,0,1,0," << 0.01 * i << ",1,2,3," << 0.5 * i << "\n";
     }
   }
-  const std::array<FigureFiles, 3> f =
+  const std::vector<FigureFiles> f =
       DrawRunFigures({(dir / "trace.csv").string(), "ladrc", "demo"}, (dir / "figs").string());
+  ASSERT_EQ(f.size(), 6u);
+  EXPECT_EQ(f[3].png, (dir / "figs" / "tracking-error.png").string());
+  EXPECT_EQ(f[4].png, (dir / "figs" / "heading.png").string());
+  EXPECT_EQ(f[5].png, (dir / "figs" / "torques.png").string());
   EXPECT_EQ(f[0].png, (dir / "figs" / "paths.png").string());
   EXPECT_EQ(f[1].svg, (dir / "figs" / "error-x.svg").string());
   EXPECT_EQ(f[2].script, (dir / "figs" / "error-y.gp").string());
   for (const FigureFiles& file : f) EXPECT_TRUE(fs::exists(file.png)) << file.png;
-  EXPECT_NE(ReadAll(f[0].script).find("ladrc on demo: desired and actual paths"),
-            std::string::npos);
+  const std::string paths = ReadAll(f[0].script);
+  EXPECT_NE(paths.find("ladrc on demo: desired and actual paths"), std::string::npos);
+  EXPECT_NE(paths.find("set size ratio -1"), std::string::npos) << paths;  // equal scales
   const std::string ex = ReadAll(f[1].script);
   EXPECT_NE(ex.find("End-effector x error (demo)"), std::string::npos) << ex;
   EXPECT_NE(ex.find("column('e_xa')*1000"), std::string::npos) << ex;  // mm
