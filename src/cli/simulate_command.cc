@@ -78,7 +78,8 @@ SimulationInput LoadSimulation(const SimulateOptions& o) {
 // `wall` gets the run's wall time [s] (the trace's writing included).
 RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& trace_path,
                        double* wall) {
-  auto controller = MakeController(ControllerForPlant(in.scenario.controller, in.scenario.hardware), in.scenario.nominal);
+  auto controller = MakeController(ControllerForPlant(in.scenario.controller, in.scenario.hardware),
+                                   in.scenario.nominal);
   const auto t0 = std::chrono::steady_clock::now();
   RunResult result;
   if (trace_path.empty()) {
@@ -123,9 +124,10 @@ void PrintReplayCheck(const ReplayCheck& check) {
 }
 
 void DrawFigures(const std::filesystem::path& trace_path, const std::filesystem::path& out,
-                 const std::string& controller_name, const std::string& scenario_name) {
-  const std::vector<FigureFiles> f = DrawRunFigures(
-      {trace_path.string(), controller_name, scenario_name}, (out / "figures").string());
+                 const std::string& controller_name, const Scenario& scenario) {
+  RunFigureData data{trace_path.string(), controller_name, scenario.name};
+  data.torque_limits = scenario.hardware.actuators.torque_limit;
+  const std::vector<FigureFiles> f = DrawRunFigures(data, (out / "figures").string());
   std::printf("figures: %s (and .svg)\n", PngPaths(f).c_str());
 }
 
@@ -161,7 +163,7 @@ int RunSimulate(const SimulateOptions& o) {
   std::printf("wrote %s\n", (out / "result.json").c_str());
   if (!o.no_trace) {
     std::printf("wrote %s\n", trace_path.c_str());
-    if (!o.no_figures) DrawFigures(trace_path, out, controller_name, in.scenario.name);
+    if (!o.no_figures) DrawFigures(trace_path, out, controller_name, in.scenario);
   }
   if (check && !check->matches_record) return 4;
   return result.status == RunStatus::kCompleted ? 0 : 3;

@@ -26,6 +26,11 @@ const std::vector<std::string>& TraceColumnNames() {
     }
     n.push_back("sigma_min_J");
     n.push_back("saturated");
+    // What the controller measured, what the drives applied and where they saturated.
+    for (const char* q : {"qm_xc", "qm_yc", "qm_phi", "qm_theta1", "qm_theta2", "vm_wl", "vm_wr",
+                          "vm_j1", "vm_j2", "tau_applied_l", "tau_applied_r", "tau_applied_1",
+                          "tau_applied_2", "sat_l", "sat_r", "sat_1", "sat_2"})
+      n.push_back(q);
     return n;
   }();
   return names;
@@ -73,6 +78,10 @@ void CsvTraceWriter::Append(const TraceRow& r) {
   }
   AppendField(&line_, r.control.jacobian_sigma_min);
   line_ += r.control.saturated ? ",1" : ",0";
+  AppendAll(&line_, r.measured.q);
+  AppendAll(&line_, r.measured.v);
+  AppendAll(&line_, r.applied_torque);
+  for (bool s : r.saturated) line_ += s ? ",1" : ",0";
   line_.push_back('\n');
   out_ << line_;
 }

@@ -9,10 +9,13 @@
 //   e_xa, e_ya, e_xc, e_yc,                          X_d − X
 //   z1_xa, z2_xa, z3_xa, …, z1_yc, z2_yc, z3_yc,     ESO states per channel (nan for ctc-pd)
 //   u_xa, …, u_yc,                                   auxiliary input u (desired Ẍ)
-//   tau_l, tau_r, tau_1, tau_2,                      applied torque
+//   tau_l, tau_r, tau_1, tau_2,                      torque the controller commanded
 //   F_x, F_y,                                        end-effector disturbance force
 //   b1_xa, b2_xa, …, b1_yc, b2_yc,                   feedback gains used (fuzzy-corrected)
-//   sigma_min_J, saturated
+//   sigma_min_J, saturated,
+//   qm_xc, …, qm_theta2, vm_wl, …, vm_j2,            what the sensors reported (q̃, ṽ)
+//   tau_applied_l, …, tau_applied_2,                 torque the drives applied (1st plant step)
+//   sat_l, sat_r, sat_1, sat_2                       1 where the command is at/over the limit
 // The same file is a valid identification log (time, q, v, τ, force).
 
 #include <ostream>

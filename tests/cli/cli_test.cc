@@ -202,7 +202,9 @@ TEST(CliSimulateTest, TraceCsvHasTheDocumentedHeaderAndOneRowPerStep) {
       "ddXd_xa,ddXd_ya,ddXd_xc,ddXd_yc,e_xa,e_ya,e_xc,e_yc,"
       "z1_xa,z2_xa,z3_xa,z1_ya,z2_ya,z3_ya,z1_xc,z2_xc,z3_xc,z1_yc,z2_yc,z3_yc,"
       "u_xa,u_ya,u_xc,u_yc,tau_l,tau_r,tau_1,tau_2,F_x,F_y,"
-      "b1_xa,b2_xa,b1_ya,b2_ya,b1_xc,b2_xc,b1_yc,b2_yc,sigma_min_J,saturated";
+      "b1_xa,b2_xa,b1_ya,b2_ya,b1_xc,b2_xc,b1_yc,b2_yc,sigma_min_J,saturated,"
+      "qm_xc,qm_yc,qm_phi,qm_theta1,qm_theta2,vm_wl,vm_wr,vm_j1,vm_j2,"
+      "tau_applied_l,tau_applied_r,tau_applied_1,tau_applied_2,sat_l,sat_r,sat_1,sat_2";
   EXPECT_EQ(lines[0], header);
   const std::vector<std::string> names = SplitFields(header);
   EXPECT_EQ(names, TraceColumnNames());

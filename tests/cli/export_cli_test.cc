@@ -210,9 +210,13 @@ TEST(ExportCliTest, CppHeaderCompilesStandaloneAndCarriesTheSameValues) {
   const ControllerConfig config = TunedConfig();
   const fs::path gains = WriteGainSet(dir, "g.json", config);
   const fs::path header = dir / "exported_gains.h";
+  // The robot's torque limits come from its scenario (a gain set has none).
+  json robot = json::parse(ReadFile(SourceDir() / "scenarios/paper.json"));
+  robot["plant"]["actuators"] = {{"torque_limit", {20.0, 20.0, nullptr, 7.5}}};
+  WriteFile(dir / "robot.json", robot.dump());
   const CommandResult r =
       RunAdrc(dir, "export " + Quote(gains) + " --format cpp-header --namespace test_ns --out " +
-                       Quote(header));
+                       Quote(header) + " --scenario " + Quote(dir / "robot.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = ReadFile(header);
   EXPECT_TRUE(Contains(
@@ -739,7 +743,7 @@ TEST(ExportCliTest, CompleteModeOnlyAsksForTheChosenLawsFields) {
   // A ctc-pd set needs name, sample_time, linearization and ctc_pd only.
   const json j = json::parse(R"({"schema": "adrc.gains/1",
       "controller": {"name": "ctc-pd", "sample_time": 0.002,
-        "linearization": {"dls_threshold": 0.01, "dls_max_damping": 0.01, "torque_limit": null},
+        "linearization": {"dls_threshold": 0.01, "dls_max_damping": 0.01},
         "ctc_pd": {"kp": [600, 600, 500, 500], "kd": 49}}})");
   WriteFile(dir / "ctc.json", j.dump());
   const CommandResult r = RunAdrc(dir, "export " + Quote(dir / "ctc.json") + " --format json");
@@ -754,9 +758,9 @@ TEST(ExportCliTest, CompleteModeOnlyAsksForTheChosenLawsFields) {
   // MissingControllerFields lists sections once and leaves once.
   json f = GainSetToJson(GainSet{TunedConfig(), json::object(), ""});
   f["controller"]["adrc"].erase("fuzzy");
-  f["controller"]["linearization"].erase("torque_limit");
+  f["controller"]["linearization"].erase("dls_threshold");
   EXPECT_EQ(MissingControllerFields(f, ControllerKind::kFuzzyAdrc),
-            (std::vector<std::string>{"$.controller.linearization.torque_limit",
+            (std::vector<std::string>{"$.controller.linearization.dls_threshold",
                                       "$.controller.adrc.fuzzy"}));
   EXPECT_TRUE(MissingControllerFields(f, ControllerKind::kAdrc).size() == 1u);
 }

@@ -259,7 +259,11 @@ TEST(RobustnessCli, ResumingATruncatedBatchGivesTheSameBytesAsAnUninterruptedOne
                 "controller": {"name": "ctc-pd", "ctc_pd": {"kp": 4e6, "kd": 4e3}}})");
   const std::string out = Quote((dir / "out").string());
   // ctc-pd diverges: its records hold non-finite numbers (null), which are simulated again.
-  const std::string args = "robustness " + Scenario(dir) +
+  const std::string scenario = Scenario(dir, 2.0, [](json& j) {
+    j["simulation"]["failure"] = {
+        {"tracking_error", nullptr}, {"saturation_time", nullptr}, {"heading_change", nullptr}};
+  });
+  const std::string args = "robustness " + scenario +
                            " --controllers fuzzy-adrc,ladrc,ctc-pd --runs 12 --envelope-runs 3 "
                            "--perturb masses=20%,inertias=normal:5% --gains " +
                            Quote((dir / "unstable.json").string()) + " --quiet --out " + out;

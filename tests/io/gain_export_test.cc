@@ -290,18 +290,16 @@ TEST(GainExportTest, MissingControllerFieldsListsWhatEachKindNeeds) {
   EXPECT_EQ(
       MissingControllerFields(partial, ControllerKind::kFuzzyAdrc),
       (std::vector<std::string>{
-          "$.controller.linearization.dls_max_damping", "$.controller.linearization.torque_limit",
-          "$.controller.adrc.eso.gamma1", "$.controller.adrc.eso.gamma2",
-          "$.controller.adrc.eso.gamma3", "$.controller.adrc.eso.eta1",
-          "$.controller.adrc.eso.eta2", "$.controller.adrc.feedback", "$.controller.adrc.fuzzy.ke",
-          "$.controller.adrc.fuzzy.kec", "$.controller.adrc.fuzzy.kb2",
-          "$.controller.adrc.fuzzy.input_shape", "$.controller.adrc.fuzzy.output_shape",
-          "$.controller.adrc.rules"}));
-  EXPECT_EQ(
-      MissingControllerFields(partial, ControllerKind::kLadrc),
-      (std::vector<std::string>{
-          "$.controller.linearization.dls_max_damping", "$.controller.linearization.torque_limit",
-          "$.controller.ladrc.omega_o", "$.controller.ladrc.omega_c", "$.controller.ladrc.b0"}));
+          "$.controller.linearization.dls_max_damping", "$.controller.adrc.eso.gamma1",
+          "$.controller.adrc.eso.gamma2", "$.controller.adrc.eso.gamma3",
+          "$.controller.adrc.eso.eta1", "$.controller.adrc.eso.eta2", "$.controller.adrc.feedback",
+          "$.controller.adrc.fuzzy.ke", "$.controller.adrc.fuzzy.kec",
+          "$.controller.adrc.fuzzy.kb2", "$.controller.adrc.fuzzy.input_shape",
+          "$.controller.adrc.fuzzy.output_shape", "$.controller.adrc.rules"}));
+  EXPECT_EQ(MissingControllerFields(partial, ControllerKind::kLadrc),
+            (std::vector<std::string>{"$.controller.linearization.dls_max_damping",
+                                      "$.controller.ladrc.omega_o", "$.controller.ladrc.omega_c",
+                                      "$.controller.ladrc.b0"}));
 }
 
 }  // namespace
