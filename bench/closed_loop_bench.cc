@@ -6,6 +6,11 @@
 //                                "Time" is the wall time of one run, items_per_second the
 //                                control steps per second. Target: >= 1e6 steps/s for
 //                                fuzzy-adrc (the 60 s run in < 60 ms).
+//   BM_ClosedLoopHardware/<controller>   the same with the full hardware model of the plant on
+//                                (torque, rate limits and lag of the drives, a computation
+//                                delay, sensor noise and bias, encoders with velocities from
+//                                their counts, one period of latency): its cost per step is
+//                                the difference to BM_ClosedLoop. Target: >= 1e6 steps/s.
 //   BM_PlantDerivative, BM_Rk4Step, BM_FeedbackLinearizationPrepare,
 //   BM_SmallestSingularValue, BM_ControllerCompute/<controller>
 //                                one call per iteration.
@@ -105,16 +110,35 @@ bool CheckSamples(benchmark::State& state, const std::vector<Sample>& samples) {
 
 // ---- the whole closed loop ----
 
-void BM_ClosedLoop(benchmark::State& state, ControllerKind kind) {
+// Every option of the drives and sensors on, with values a robot of this size has.
+PlantHardware FullHardware() {
+  PlantHardware h;
+  h.actuators.torque_limit = {60, 60, 25, 25};
+  h.actuators.rate_limit = {2e4, 2e4, 1e4, 1e4};
+  h.actuators.lag = {5e-4, 5e-4, 5e-4, 5e-4};
+  h.actuators.computation_delay = true;
+  h.sensors.q_noise = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+  h.sensors.q_bias = {1e-5, 0, 0, 0, 0};
+  h.sensors.v_noise = {1e-4, 1e-4, 1e-4, 1e-4};
+  h.sensors.encoder_counts = {1 << 16, 1 << 16, 1 << 18, 1 << 18};
+  h.sensors.velocity_source = VelocitySource::kEncoder;
+  h.sensors.latency = 1e-3;
+  return h;
+}
+
+void ClosedLoopRuns(benchmark::State& state, ControllerKind kind, bool hardware) {
   Scenario s = PaperScenarioFromFile();
   s.controller.kind = kind;
-  auto controller = MakeController(s.controller, s.nominal);
+  if (hardware) s.hardware = FullHardware();
+  auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
   std::uint64_t seed = s.seed;
   std::int64_t steps = 0;
   for (auto _ : state) {
     RunResult r = RunClosedLoop(s, *controller, seed++);
     if (r.status != RunStatus::kCompleted) {
-      state.SkipWithError("the paper scenario did not complete");
+      state.SkipWithError(("the paper scenario did not complete: " +
+                           std::string(RunStatusName(r.status)))
+                              .c_str());
       break;
     }
     steps += r.steps;
@@ -125,7 +149,17 @@ void BM_ClosedLoop(benchmark::State& state, ControllerKind kind) {
       static_cast<double>(steps) /
       static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
 }
+void BM_ClosedLoop(benchmark::State& state, ControllerKind kind) {
+  ClosedLoopRuns(state, kind, false);
+}
+void BM_ClosedLoopHardware(benchmark::State& state, ControllerKind kind) {
+  ClosedLoopRuns(state, kind, true);
+}
 BENCHMARK_CAPTURE(BM_ClosedLoop, fuzzy_adrc, ControllerKind::kFuzzyAdrc)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopHardware, fuzzy_adrc, ControllerKind::kFuzzyAdrc)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopHardware, ladrc, ControllerKind::kLadrc)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoop, adrc, ControllerKind::kAdrc)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoop, ladrc, ControllerKind::kLadrc)->Unit(benchmark::kMillisecond);

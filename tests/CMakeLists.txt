@@ -47,9 +47,12 @@ add_executable(adrc_tests
   plot/torque_and_compare_figures_test.cc
   plot/tracking_error_test.cc
   runtime/runtime_controller_test.cc
+  sim/actuator_model_test.cc
   sim/closed_loop_simulator_test.cc
+  sim/hardware_in_the_loop_test.cc
   sim/feedforward_test.cc
   sim/scenario_test.cc
+  sim/sensor_model_test.cc
   trajectory/task_trajectory_test.cc
 )
 target_link_libraries(adrc_tests PRIVATE adrc_cli GTest::gtest GTest::gtest_main)

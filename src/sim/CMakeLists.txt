@@ -13,6 +13,7 @@ adrc_layer(sim
     actuator_model.h
     closed_loop_simulator.h
     counter_random.h
+    counter_ziggurat.h
     deployment_metrics.h
     disturbance_force.h
     failure_criteria.h

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "src/common/number_format.h"
-#include "src/sim/counter_random.h"
+#include "src/sim/counter_ziggurat.h"
 
 namespace adrc {
 
@@ -107,7 +107,7 @@ void SensorModel::TakeSample(long m, const Eigen::Matrix<double, 5, 1>& q, const
   for (int j = 0; j < 5; ++j) {
     const auto jj = static_cast<std::size_t>(j);
     double value = q[j] + config_.q_bias[jj];
-    if (noisy_) value += config_.q_noise[jj] * CounterNormal(noise_key_, base + jj);
+    if (noisy_) value += config_.q_noise[jj] * CounterZigguratNormal(noise_key_, base + jj);
     sample_.q[j] = j >= 3 ? Quantize(value, quantum_[jj - 1]) : value;
   }
   if (config_.velocity_source == VelocitySource::kEncoder) {
@@ -121,7 +121,7 @@ void SensorModel::TakeSample(long m, const Eigen::Matrix<double, 5, 1>& q, const
   for (int j = 0; j < 4; ++j) {
     const auto jj = static_cast<std::size_t>(j);
     sample_.v[j] += config_.v_bias[jj];
-    if (noisy_) sample_.v[j] += config_.v_noise[jj] * CounterNormal(noise_key_, base + 5 + jj);
+    if (noisy_) sample_.v[j] += config_.v_noise[jj] * CounterZigguratNormal(noise_key_, base + 5 + jj);
   }
 }
 

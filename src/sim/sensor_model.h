@@ -11,7 +11,7 @@
 //                      wheels (their angles integrated by the simulator) and the joints (q̃),
 //                      ṽ = 0 at the first sample (the robot starts at rest)
 // with Q(a) = Δ round(a / Δ), Δ = 2π / counts (counts = 0: no quantization), and
-// n_j = CounterNormal(noise_key, 9 m + j) for j = 0…4 (q) and 5…8 (v) (counter_random.h), so
+// n_j = CounterZigguratNormal(noise_key, 9 m + j) for j = 0…4 (q), 5…8 (v) (counter_ziggurat.h), so
 // the draws of sample m are a pure function of the run's seed. Between samples the last one is
 // held. The controller at control step k sees the output of step k − L (L = latency / h_c
 // whole periods; the first sample before that).
