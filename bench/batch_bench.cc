@@ -42,8 +42,8 @@ void BM_BatchPaper(benchmark::State& state) {
   double seconds = 0.0;  // wall time inside Run() (the same as the benchmark's real time)
   for (auto _ : state) {
     state.PauseTiming();
-    const auto samples =
-        SamplePerturbations(spec, base.plant, kRunsPerBatch, seed, SamplingMethod::kLhs);
+    const auto samples = SamplePerturbations(spec, base.plant, base.hardware, kRunsPerBatch, seed,
+                                             SamplingMethod::kLhs);
     seed += kRunsPerBatch;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();

@@ -56,7 +56,8 @@ void BM_TuningObjectivePaper(benchmark::State& state) {
   for (const char* n : {"m0", "m1", "m2", "J0", "J1", "J2"}) {
     spec.parameters.push_back({n, PerturbationKind::kUniform, 20.0});
   }
-  const auto runs = SamplePerturbations(spec, base.plant, kTrainingRuns, 1, SamplingMethod::kLhs);
+  const auto runs =
+      SamplePerturbations(spec, base.plant, base.hardware, kTrainingRuns, 1, SamplingMethod::kLhs);
   const BatchRunner runner(threads);
   const TuningObjective objective(base, space, runs, ObjectiveOptions{}, runner);
   const auto points = BenchmarkPoints(space.StartPoint(base.controller));

@@ -3,11 +3,13 @@
 add_executable(adrc_tests
   batch/batch_runner_test.cc
   batch/controller_comparison_test.cc
+  batch/hardware_perturbation_test.cc
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
   cli/cli_test.cc
   cli/export_cli_test.cc
+  cli/hardware_cli_test.cc
   cli/robustness_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
@@ -21,8 +23,10 @@ add_executable(adrc_tests
   control/fuzzy_gain_scheduler_test.cc
   control/linear_adrc_controller_test.cc
   io/gain_export_test.cc
+  io/hardware_provenance_test.cc
   io/identification_outputs_test.cc
   io/json_schema_test.cc
+  io/perturbation_json_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc
   io/simulation_result_json_test.cc

@@ -18,7 +18,8 @@ std::string ValidateRunCount(const char* option, int n) {
 
 // The job's runs (training or validation): n LHS draws of the perturbation from `seed` on.
 std::vector<PerturbationSample> JobRuns(const TuneJob& job, int n, std::uint64_t seed) {
-  return SamplePerturbations(job.perturbation, job.scenario.plant, n, seed, SamplingMethod::kLhs);
+  return SamplePerturbations(job.perturbation, job.scenario.plant, job.scenario.hardware, n, seed,
+                             SamplingMethod::kLhs);
 }
 
 }  // namespace

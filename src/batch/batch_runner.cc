@@ -13,12 +13,22 @@ namespace adrc {
 
 namespace {
 
-// What one worker thread owns: a scenario copy whose plant and disturbance are overwritten per
-// run, and one controller per configuration (Reset() by RunClosedLoop at the start of a run).
+// What one worker thread owns: a scenario copy whose plant, hardware and disturbance are
+// overwritten per run, and one controller per configuration (Reset() by RunClosedLoop at the
+// start of a run).
 struct WorkerState {
   Scenario scenario;
   std::vector<std::unique_ptr<Controller>> controllers;
 };
+
+// A controller of its own for a run whose drives have other torque limits than the base's (a
+// hardware perturbation): the controller knows the limits of the drives it runs on
+// (ControllerForPlant), as in a replay. Null otherwise: the worker's controller serves.
+std::unique_ptr<Controller> ControllerForRun(const ControllerConfig& config, const Scenario& base,
+                                             const Scenario& run) {
+  if (run.hardware.actuators.torque_limit == base.hardware.actuators.torque_limit) return nullptr;
+  return MakeController(ControllerForPlant(config, run.hardware), base.nominal);
+}
 
 }  // namespace
 
@@ -68,7 +78,8 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
     w.scenario = base;
     w.controllers.reserve(n_configs);
     for (const ControllerConfig& config : configs) {
-      w.controllers.push_back(MakeController(ControllerForPlant(config, base.hardware), base.nominal));
+      w.controllers.push_back(
+          MakeController(ControllerForPlant(config, base.hardware), base.nominal));
     }
     return w;
   });
@@ -79,11 +90,14 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
     const std::size_t c = job % n_configs;
     if (options.stop != nullptr && *options.stop) return;  // left kInterrupted
     w.scenario.plant = base.plant;
+    w.scenario.hardware = base.hardware;
     w.scenario.disturbance = base.disturbance;
     ApplyPerturbation(runs[i], &w.scenario);
     w.scenario.controller = configs[c];
     TraceSink* sink = options.trace ? options.trace(c, i) : nullptr;
-    results[c][i] = RunClosedLoop(w.scenario, *w.controllers[c], runs[i].seed, sink, options.stop);
+    const std::unique_ptr<Controller> own = ControllerForRun(configs[c], base, w.scenario);
+    Controller& controller = own ? *own : *w.controllers[c];
+    results[c][i] = RunClosedLoop(w.scenario, controller, runs[i].seed, sink, options.stop);
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;

@@ -103,9 +103,32 @@ std::vector<std::string> PerturbableParameterNames() {
   return names;
 }
 
-std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
-  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
-    const ParameterPerturbation& p = spec.parameters[k];
+namespace {
+
+// "<field>.percent = 95: must be in (0, 90] for a uniform perturbation (…)", or empty.
+std::string PercentError(const std::string& field, const ParameterPerturbation& p) {
+  const bool uniform = p.kind == PerturbationKind::kUniform;
+  const double hi = uniform ? kMaxUniformPercent : kMaxNormalPercent;
+  if (std::isfinite(p.percent) && p.percent > 0.0 && p.percent <= hi) return {};
+  std::string msg = field + ".percent = " + FormatNumber(p.percent) + ": must be in (0, " +
+                    FormatNumber(hi) + "] for a " + std::string(PerturbationKindName(p.kind)) +
+                    " perturbation";
+  if (std::isfinite(p.percent) && p.percent > hi) {
+    msg += uniform ? " (a larger one can make " + p.name + " zero or negative)"
+                   : " (its ±3σ truncation must keep " + p.name + " positive)";
+  }
+  return msg;
+}
+
+std::string AllowedList(const std::vector<std::string>& allowed) {
+  std::string msg = "; allowed:";
+  for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
+  return msg;
+}
+
+std::string ValidateParameters(const std::vector<ParameterPerturbation>& parameters) {
+  for (std::size_t k = 0; k < parameters.size(); ++k) {
+    const ParameterPerturbation& p = parameters[k];
     const std::string field = "parameters[" + std::to_string(k) + "]";
     const int index = ParameterIndex(p.name);
     if (index < 0 || p.name == "g") {
@@ -115,30 +138,21 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
       msg +=
           p.name == "g" ? "gravity is not a plant parameter to perturb" : "unknown plant parameter";
       if (!best.empty() && p.name != "g") msg += " (did you mean \"" + best + "\"?)";
-      msg += "; allowed:";
-      for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
-      return msg;
+      return msg + AllowedList(allowed);
     }
     for (std::size_t j = 0; j < k; ++j) {
-      if (spec.parameters[j].name == p.name) {
+      if (parameters[j].name == p.name) {
         return field + ".name = \"" + p.name + "\": perturbed twice (also parameters[" +
                std::to_string(j) + "])";
       }
     }
-    const bool uniform = p.kind == PerturbationKind::kUniform;
-    const double hi = uniform ? kMaxUniformPercent : kMaxNormalPercent;
-    if (!std::isfinite(p.percent) || p.percent <= 0.0 || p.percent > hi) {
-      std::string msg = field + ".percent = " + FormatNumber(p.percent) + ": must be in (0, " +
-                        FormatNumber(hi) + "] for a " + std::string(PerturbationKindName(p.kind)) +
-                        " perturbation";
-      if (std::isfinite(p.percent) && p.percent > hi) {
-        msg += uniform ? " (a larger one can make " + p.name + " zero or negative)"
-                       : " (its ±3σ truncation must keep " + p.name + " positive)";
-      }
-      return msg;
-    }
+    if (std::string err = PercentError(field, p); !err.empty()) return err;
   }
-  if (const auto& a = spec.disturbance.amplitude) {
+  return {};
+}
+
+std::string ValidateDisturbanceSweep(const DisturbanceSweep& d) {
+  if (const auto& a = d.amplitude) {
     if (!std::isfinite(a->min) || a->min < 0.0) {
       return "disturbance.amplitude.min = " + FormatNumber(a->min) +
              ": must be a finite number >= 0 [N]";
@@ -148,14 +162,69 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
              ": must be a finite number >= disturbance.amplitude.min = " + FormatNumber(a->min);
     }
   }
-  const std::vector<double>& holds = spec.disturbance.hold_intervals;
-  for (std::size_t k = 0; k < holds.size(); ++k) {
-    if (!std::isfinite(holds[k]) || holds[k] <= 0.0) {
-      return "disturbance.hold_interval[" + std::to_string(k) + "] = " + FormatNumber(holds[k]) +
-             ": must be > 0 [s]";
+  for (std::size_t k = 0; k < d.hold_intervals.size(); ++k) {
+    if (!std::isfinite(d.hold_intervals[k]) || d.hold_intervals[k] <= 0.0) {
+      return "disturbance.hold_interval[" + std::to_string(k) +
+             "] = " + FormatNumber(d.hold_intervals[k]) + ": must be > 0 [s]";
     }
   }
   return {};
+}
+
+std::string ValidateHardwareSweep(const HardwareSweep& h) {
+  for (std::size_t k = 0; k < h.scaled.size(); ++k) {
+    const ParameterPerturbation& p = h.scaled[k];
+    const std::string field = "hardware.scaled[" + std::to_string(k) + "]";
+    if (!IsHardwareScaleName(p.name)) {
+      const std::vector<std::string> allowed = HardwareScaleNames();
+      const std::string best = ClosestMatch(p.name, allowed);
+      std::string msg = field + ".name = \"" + p.name + "\": unknown hardware quantity";
+      if (!best.empty()) msg += " (did you mean \"" + best + "\"?)";
+      return msg + AllowedList(allowed);
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      if (HardwareScalesOverlap(h.scaled[j].name, p.name)) {
+        return field + ".name = \"" + p.name + "\": scales a value that hardware.scaled[" +
+               std::to_string(j) + "] (\"" + h.scaled[j].name + "\") scales too";
+      }
+    }
+    if (std::string err = PercentError(field, p); !err.empty()) return err;
+  }
+  for (std::size_t k = 0; k < h.latencies.size(); ++k) {
+    if (!std::isfinite(h.latencies[k]) || h.latencies[k] < 0.0) {
+      return "hardware.latency[" + std::to_string(k) + "] = " + FormatNumber(h.latencies[k]) +
+             ": must be >= 0 [s] (a whole number of control periods)";
+    }
+  }
+  return {};
+}
+
+// The hardware rules that need the scenario: each scaled quantity is there (finite, > 0), each
+// latency a whole number of the controller's periods.
+std::string ValidateHardwareForScenario(const HardwareSweep& h, const Scenario& scenario) {
+  for (std::size_t k = 0; k < h.scaled.size(); ++k) {
+    const std::string& name = h.scaled[k].name;
+    if (std::string err = CheckHardwareScalable(name, scenario.hardware); !err.empty()) {
+      return "hardware.scaled[" + std::to_string(k) + "].name = \"" + name + "\": " + err;
+    }
+  }
+  for (std::size_t k = 0; k < h.latencies.size(); ++k) {
+    SensorConfig sensors = scenario.hardware.sensors;
+    sensors.latency = h.latencies[k];
+    const std::string err = sensors.ValidateTiming(scenario.controller.sample_time);
+    if (!err.empty()) {  // "latency = 0.0015: must be …" → "hardware.latency[k] = 0.0015: must …"
+      return "hardware.latency[" + std::to_string(k) + "]" + err.substr(err.find(" = "));
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
+  if (std::string err = ValidateParameters(spec.parameters); !err.empty()) return err;
+  if (std::string err = ValidateDisturbanceSweep(spec.disturbance); !err.empty()) return err;
+  return ValidateHardwareSweep(spec.hardware);
 }
 
 std::string ValidatePerturbationForScenario(const PerturbationSpec& spec,
@@ -183,7 +252,7 @@ std::string ValidatePerturbationForScenario(const PerturbationSpec& spec,
              FormatNumber(scenario.simulation.plant_step) + " s";
     }
   }
-  return {};
+  return ValidateHardwareForScenario(spec.hardware, scenario);
 }
 
 double NormalQuantile(double u) {
@@ -223,9 +292,80 @@ double NormalQuantile(double u) {
   return x;
 }
 
+namespace {
+
+// One of `list` per run, uniformly: value ⌊u m⌋ of the m listed (LHS splits the strata evenly).
+std::vector<double> ListChoices(const std::vector<double>& list, std::uint64_t key, int n,
+                                SamplingMethod sampling) {
+  const std::vector<double> u = DimensionUniforms(key, n, sampling);
+  std::vector<double> out(u.size());
+  const double m = static_cast<double>(list.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    out[i] = list[std::min(static_cast<std::size_t>(u[i] * m), list.size() - 1)];
+  }
+  return out;
+}
+
+void SampleParameters(const PerturbationSpec& spec, std::uint64_t base_seed, int n,
+                      SamplingMethod sampling, std::vector<PerturbationSample>* out) {
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+    const ParameterPerturbation& p = spec.parameters[k];
+    const int index = ParameterIndex(p.name);
+    const std::vector<double> u = DimensionUniforms(DimensionKey(base_seed, p.name), n, sampling);
+    for (int i = 0; i < n; ++i) {
+      PerturbationSample& s = (*out)[static_cast<std::size_t>(i)];
+      const double delta = RelativeChange(p, u[static_cast<std::size_t>(i)]);
+      double& value = ParameterByIndex(s.plant, index);
+      value = value * (1.0 + delta);
+      s.relative[k] = delta;
+      s.value[k] = value;
+    }
+  }
+}
+
+void SampleDisturbance(const DisturbanceSweep& d, std::uint64_t base_seed, int n,
+                       SamplingMethod sampling, std::vector<PerturbationSample>* out) {
+  if (const auto& a = d.amplitude) {
+    const std::vector<double> u =
+        DimensionUniforms(DimensionKey(base_seed, kAmplitudeDimension), n, sampling);
+    for (int i = 0; i < n; ++i) {
+      const double f = a->min + (a->max - a->min) * u[static_cast<std::size_t>(i)];
+      (*out)[static_cast<std::size_t>(i)].disturbance_amplitude = std::array<double, 2>{f, f};
+    }
+  }
+  if (!d.hold_intervals.empty()) {
+    const std::vector<double> h =
+        ListChoices(d.hold_intervals, DimensionKey(base_seed, kHoldDimension), n, sampling);
+    for (std::size_t i = 0; i < h.size(); ++i) (*out)[i].hold_interval = h[i];
+  }
+}
+
+void SampleHardware(const HardwareSweep& h, const PlantHardware& nominal, std::uint64_t base_seed,
+                    int n, SamplingMethod sampling, std::vector<PerturbationSample>* out) {
+  for (std::size_t k = 0; k < h.scaled.size(); ++k) {
+    const ParameterPerturbation& p = h.scaled[k];
+    const std::vector<double> u = DimensionUniforms(DimensionKey(base_seed, p.name), n, sampling);
+    for (int i = 0; i < n; ++i) {
+      (*out)[static_cast<std::size_t>(i)].hardware_relative[k] =
+          RelativeChange(p, u[static_cast<std::size_t>(i)]);
+    }
+  }
+  if (!h.latencies.empty()) {
+    const std::vector<double> l =
+        ListChoices(h.latencies, DimensionKey(base_seed, kLatencyDimension), n, sampling);
+    for (std::size_t i = 0; i < l.size(); ++i) (*out)[i].latency = l[i];
+  }
+  for (PerturbationSample& s : *out) {
+    s.hardware = PerturbedHardware(h, nominal, s.hardware_relative, s.latency);
+  }
+}
+
+}  // namespace
+
 std::vector<PerturbationSample> SamplePerturbations(const PerturbationSpec& spec,
-                                                    const ModelParams& nominal_plant, int n_runs,
-                                                    std::uint64_t base_seed,
+                                                    const ModelParams& nominal_plant,
+                                                    const PlantHardware& nominal_hardware,
+                                                    int n_runs, std::uint64_t base_seed,
                                                     SamplingMethod sampling) {
   const int n = std::max(0, n_runs);
   std::vector<PerturbationSample> out(static_cast<std::size_t>(n));
@@ -236,46 +376,33 @@ std::vector<PerturbationSample> SamplePerturbations(const PerturbationSpec& spec
     s.plant = nominal_plant;
     s.relative.resize(spec.parameters.size());
     s.value.resize(spec.parameters.size());
+    s.hardware_relative.resize(spec.hardware.scaled.size());
   }
   if (n == 0) return out;
-  for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
-    const ParameterPerturbation& p = spec.parameters[k];
-    const int index = ParameterIndex(p.name);
-    const std::vector<double> u = DimensionUniforms(DimensionKey(base_seed, p.name), n, sampling);
-    for (int i = 0; i < n; ++i) {
-      PerturbationSample& s = out[static_cast<std::size_t>(i)];
-      const double delta = RelativeChange(p, u[static_cast<std::size_t>(i)]);
-      double& value = ParameterByIndex(s.plant, index);
-      value = value * (1.0 + delta);
-      s.relative[k] = delta;
-      s.value[k] = value;
-    }
-  }
-  if (const auto& a = spec.disturbance.amplitude) {
-    const std::vector<double> u =
-        DimensionUniforms(DimensionKey(base_seed, kAmplitudeDimension), n, sampling);
-    for (int i = 0; i < n; ++i) {
-      const double f = a->min + (a->max - a->min) * u[static_cast<std::size_t>(i)];
-      out[static_cast<std::size_t>(i)].disturbance_amplitude = std::array<double, 2>{f, f};
-    }
-  }
-  if (const std::vector<double>& holds = spec.disturbance.hold_intervals; !holds.empty()) {
-    const std::vector<double> u =
-        DimensionUniforms(DimensionKey(base_seed, kHoldDimension), n, sampling);
-    const double m = static_cast<double>(holds.size());
-    for (int i = 0; i < n; ++i) {
-      std::size_t j = static_cast<std::size_t>(u[static_cast<std::size_t>(i)] * m);
-      j = std::min(j, holds.size() - 1);
-      out[static_cast<std::size_t>(i)].hold_interval = holds[j];
-    }
+  SampleParameters(spec, base_seed, n, sampling, &out);
+  SampleDisturbance(spec.disturbance, base_seed, n, sampling, &out);
+  if (!spec.hardware.empty()) {
+    SampleHardware(spec.hardware, nominal_hardware, base_seed, n, sampling, &out);
   }
   return out;
+}
+
+PlantHardware PerturbedHardware(const HardwareSweep& sweep, const PlantHardware& nominal,
+                                const std::vector<double>& relative,
+                                std::optional<double> latency) {
+  PlantHardware h = nominal;
+  for (std::size_t k = 0; k < sweep.scaled.size() && k < relative.size(); ++k) {
+    ScaleHardware(sweep.scaled[k].name, 1.0 + relative[k], &h);
+  }
+  if (latency) h.sensors.latency = *latency;
+  return h;
 }
 
 void ApplyPerturbation(const PerturbationSample& sample, Scenario* scenario) {
   scenario->plant = sample.plant;
   if (sample.disturbance_amplitude) scenario->disturbance.amplitude = *sample.disturbance_amplitude;
   if (sample.hold_interval) scenario->disturbance.hold_interval = *sample.hold_interval;
+  if (sample.hardware) scenario->hardware = *sample.hardware;
 }
 
 Scenario ApplyPerturbation(const Scenario& base, const PerturbationSample& sample) {

@@ -10,6 +10,9 @@
 // mismatch to reject. Optionally the disturbance is swept too:
 //   amplitude: F_max uniform in [min, max] N, applied to both axes (F_x, F_y);
 //   hold interval: one of a list of values [s] (each a multiple of the plant step), uniformly.
+// and the hardware (src/batch/hardware_perturbation.h): a quantity of plant.actuators or
+// plant.sensors (torque_limit, lag, q_noise, …) scaled by f = 1 + δ with δ drawn as a
+// parameter's; the sensor latency one of a list of whole control periods [s], uniformly.
 //
 // Sampling. Each run i ∈ [0, N) and each dimension j (a parameter, the amplitude, the hold)
 // gets a uniform u_ij ∈ [0, 1), mapped as above:
@@ -18,7 +21,8 @@
 //           Fisher–Yates from stream k_j (one run per stratum [s/N, (s+1)/N) in every dimension)
 // with the stream key of dimension j
 //   k_j = Mix64(base_seed ^ 0x7065727475726221 ("perturb!") ^ Mix64(FNV-1a-64(name_j)))
-// (name_j is the parameter name, "disturbance.amplitude" or "disturbance.hold_interval"), so a
+// (name_j is the parameter name, "disturbance.amplitude", "disturbance.hold_interval", the
+// hardware quantity's name such as "torque_limit", or "latency"), so a
 // dimension's draws do not depend on which other dimensions are listed. A random-sampled run is
 // a pure function of (spec, base_seed, i); an LHS run of (spec, base_seed, N, i). The
 // disturbance seed of run i is base_seed + i (as for `adrc compare`).
@@ -30,6 +34,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/batch/hardware_perturbation.h"
 #include "src/model/model_parameters.h"
 #include "src/sim/scenario.h"
 
@@ -67,12 +72,23 @@ struct DisturbanceSweep {
   std::vector<double> hold_intervals;     ///< [s], > 0; empty: the scenario's
 };
 
+struct HardwareSweep {
+  /// name: one of HardwareScaleNames(); kind and percent as a parameter's. No two entries scale
+  /// a common value ("torque_limit" and "torque_limit.tau_2" are refused together).
+  std::vector<ParameterPerturbation> scaled;
+  std::vector<double> latencies;  ///< sensor latency [s], ≥ 0; empty: the scenario's
+
+  bool empty() const { return scaled.empty() && latencies.empty(); }
+};
+
 struct PerturbationSpec {
   std::vector<ParameterPerturbation> parameters;  ///< each name at most once
   DisturbanceSweep disturbance;
+  HardwareSweep hardware;
 
   bool empty() const {
-    return parameters.empty() && !disturbance.amplitude && disturbance.hold_intervals.empty();
+    return parameters.empty() && !disturbance.amplitude && disturbance.hold_intervals.empty() &&
+           hardware.empty();
   }
 };
 
@@ -84,7 +100,9 @@ std::string ValidatePerturbationSpec(const PerturbationSpec& spec);
 
 /// Empty when the spec suits `scenario`, otherwise a message: a perturbed parameter whose
 /// nominal value is 0 (a relative perturbation would do nothing), hold intervals that are not
-/// multiples of the plant step, a disturbance sweep on a scenario whose disturbance is off.
+/// multiples of the plant step, a disturbance sweep on a scenario whose disturbance is off, a
+/// scaled hardware quantity that is none or 0 in the scenario's plant, a latency that is not a
+/// whole number of the controller's periods (scenario.controller.sample_time).
 /// Assumes ValidatePerturbationSpec passed.
 std::string ValidatePerturbationForScenario(const PerturbationSpec& spec, const Scenario& scenario);
 
@@ -98,19 +116,30 @@ struct PerturbationSample {
   ModelParams plant;                                           ///< the perturbed plant
   std::optional<std::array<double, 2>> disturbance_amplitude;  ///< [N] if swept
   std::optional<double> hold_interval;                         ///< [s] if swept
+  /// Per spec.hardware.scaled entry, in spec order: δ = f − 1 of its factor f.
+  std::vector<double> hardware_relative;
+  std::optional<double> latency;          ///< [s] if swept
+  std::optional<PlantHardware> hardware;  ///< the perturbed hardware if the spec perturbs any
 };
 
-/// Draws n_runs samples (see the header comment) around `nominal_plant` (the scenario's
-/// "plant"). Deterministic; the result does not depend on threads or call order. An empty spec
-/// gives the nominal plant with seeds base_seed + i. Preconditions: n_runs ≥ 0 and the spec
-/// validated.
+/// Draws n_runs samples (see the header comment) around `nominal_plant` and
+/// `nominal_hardware` (the scenario's "plant" and its hardware). Deterministic; the result does
+/// not depend on threads or call order. An empty spec gives the nominal plant with seeds
+/// base_seed + i. Preconditions: n_runs ≥ 0 and the spec validated.
 std::vector<PerturbationSample> SamplePerturbations(const PerturbationSpec& spec,
-                                                    const ModelParams& nominal_plant, int n_runs,
-                                                    std::uint64_t base_seed,
+                                                    const ModelParams& nominal_plant,
+                                                    const PlantHardware& nominal_hardware,
+                                                    int n_runs, std::uint64_t base_seed,
                                                     SamplingMethod sampling);
 
-/// The base scenario with the sample's plant and disturbance overrides applied (the nominal
-/// model and the controller are unchanged).
+/// The nominal hardware with a run's hardware draws applied: spec.hardware.scaled[k] scaled by
+/// 1 + relative[k], the latency if given. SamplePerturbations builds a sample's hardware so;
+/// a replay rebuilds it from the recorded values, to the same bits.
+PlantHardware PerturbedHardware(const HardwareSweep& sweep, const PlantHardware& nominal,
+                                const std::vector<double>& relative, std::optional<double> latency);
+
+/// The base scenario with the sample's plant, hardware and disturbance overrides applied (the
+/// nominal model and the controller are unchanged).
 void ApplyPerturbation(const PerturbationSample& sample, Scenario* scenario);
 Scenario ApplyPerturbation(const Scenario& base, const PerturbationSample& sample);
 

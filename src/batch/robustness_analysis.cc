@@ -39,6 +39,8 @@ std::vector<std::string> PerturbationDimensions(const PerturbationSpec& spec) {
   for (const ParameterPerturbation& p : spec.parameters) d.push_back(p.name);
   if (spec.disturbance.amplitude) d.emplace_back("disturbance.amplitude");
   if (!spec.disturbance.hold_intervals.empty()) d.emplace_back("disturbance.hold_interval");
+  for (const ParameterPerturbation& p : spec.hardware.scaled) d.push_back(p.name);
+  if (!spec.hardware.latencies.empty()) d.emplace_back(kLatencyDimension);
   return d;
 }
 
@@ -48,6 +50,8 @@ std::vector<double> DimensionValues(const PerturbationSpec& spec, const Perturba
     v.push_back(s.disturbance_amplitude ? (*s.disturbance_amplitude)[0] : kNaN);
   }
   if (!spec.disturbance.hold_intervals.empty()) v.push_back(s.hold_interval.value_or(kNaN));
+  v.insert(v.end(), s.hardware_relative.begin(), s.hardware_relative.end());
+  if (!spec.hardware.latencies.empty()) v.push_back(s.latency.value_or(kNaN));
   return v;
 }
 

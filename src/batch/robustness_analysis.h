@@ -37,10 +37,12 @@ std::string_view ReportChannelName(int channel);  ///< x_a, y_a, x_c, y_c, sum
 double MetricValue(const RunMetrics& metrics, TrackingMetric metric, int channel);
 
 /// The sampled dimensions of a spec, in sample order: the parameter names, then
-/// "disturbance.amplitude" and "disturbance.hold_interval" if swept.
+/// "disturbance.amplitude" and "disturbance.hold_interval" if swept, then the scaled hardware
+/// quantities and "latency".
 std::vector<std::string> PerturbationDimensions(const PerturbationSpec& spec);
 /// A sample's coordinates in those dimensions: the relative change δ for a parameter, the
-/// amplitude [N] and the hold interval [s] for the disturbance.
+/// amplitude [N] and the hold interval [s] for the disturbance, δ of a hardware factor, the
+/// latency [s].
 std::vector<double> DimensionValues(const PerturbationSpec& spec, const PerturbationSample& s);
 
 struct WorstRun {

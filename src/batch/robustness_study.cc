@@ -124,7 +124,8 @@ RobustnessStudy PlanRobustnessStudy(const Scenario& base,
   study.reference = o.reference;
   study.bootstrap_resamples = o.bootstrap;
   study.trace_shape = ErrorTraceShapeFor(base);
-  study.samples = SamplePerturbations(o.spec, base.plant, o.runs, o.base_seed, o.sampling);
+  study.samples =
+      SamplePerturbations(o.spec, base.plant, base.hardware, o.runs, o.base_seed, o.sampling);
   RunResult not_run;
   not_run.status = RunStatus::kInterrupted;
   study.results.assign(controllers.size(), std::vector<RunResult>(study.samples.size(), not_run));

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "src/cli/gain_files.h"
 #include "src/common/closest_match.h"
 #include "src/common/input_error.h"
 #include "src/io/gain_set_json.h"
@@ -30,7 +31,9 @@ Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::st
   std::optional<ControllerKind> kind;
   if (controller) kind = ParseControllerOrThrow(*controller, "--controller");
   if (gains) {
-    ApplyGainSet(LoadGainSetFile(*gains), kind, &s);  // checks the new controller
+    const GainSet g = LoadGainSetFile(*gains);
+    ApplyGainSet(g, kind, &s);  // checks the new controller; the plant and hardware stay
+    WarnIfTunedOnOtherHardware(g, s.hardware);
   } else if (kind) {
     s.controller.kind = *kind;
     if (const std::string err = ValidateScenarioController(s); !err.empty()) {

@@ -15,7 +15,8 @@ namespace adrc::cli {
 /// Loads and validates a scenario file; `controller` (if given) replaces its controller kind,
 /// `gains` (a gain-set file, if given) its whole controller configuration (refused when made for
 /// another controller than `controller`). The scenario is validated once, by its loader; a
-/// replaced controller is checked against it (ValidateScenarioController). Throws InputError.
+/// replaced controller is checked against it (ValidateScenarioController). A gain set tuned on
+/// other hardware prints one warning line (WarnIfTunedOnOtherHardware). Throws InputError.
 Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::string>& controller,
                             const std::optional<std::string>& gains = std::nullopt);
 

@@ -9,6 +9,7 @@
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/gain_export.h"
+#include "src/io/hardware_provenance.h"
 #include "src/io/identification_json.h"
 #include "src/io/plant_hardware_json.h"
 #include "src/io/scenario_json.h"
@@ -38,7 +39,8 @@ void AddExportCommand(CLI::App& app, ExportOptions* o) {
                   "(plant.actuators, which the controller clips to) and the nominal model "
                   "(cpp-header, ros2-yaml; default: the gain set's provenance.nominal_model, "
                   "written by adrc tune, else the built-in paper robot; without it the "
-                  "controller has no torque limits)");
+                  "torque limits come from the gain set's provenance.hardware, else the "
+                  "controller has none)");
   AddModelOption(cmd, &o->model);
   cmd->add_option("--node-name", o->node_name, "ros2-yaml: the node the parameters are for")
       ->capture_default_str();
@@ -91,7 +93,8 @@ std::string ParseExportTarget(const ExportOptions& o, ExportTarget* target) {
 }
 
 // The export options with the nominal model chosen by precedence: --model, then --scenario,
-// then the gain set's provenance.nominal_model (adrc tune writes it), else the built-in robot.
+// then the gain set's provenance.nominal_model (adrc tune writes it), else the built-in robot;
+// the torque limits from --scenario, else the gain set's provenance.hardware, else none.
 GainExportOptions ExportOptionsFor(const ExportOptions& o, const GainSet& gains) {
   GainExportOptions options;
   options.source = o.gains;
@@ -102,6 +105,12 @@ GainExportOptions ExportOptionsFor(const ExportOptions& o, const GainSet& gains)
                                         o.gains + " ($.provenance.nominal_model)");
     options.nominal_source =
         "the model the gains were tuned with ($.provenance.nominal_model of " + o.gains + ")";
+  }
+  if (const auto limits = o.scenario ? std::nullopt : ProvenanceTorqueLimits(gains)) {
+    options.torque_limit = *limits;
+    options.torque_limit_source =
+        "the hardware the gains were tuned on ($.provenance.hardware of " + o.gains + ": " +
+        ProvenanceHardwareSummary(gains) + ")";
   }
   if (o.scenario) {  // read (and so checked) even when --model wins
     const Scenario s = LoadScenarioFile(*o.scenario);

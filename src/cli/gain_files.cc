@@ -1,8 +1,16 @@
 #include "src/cli/gain_files.h"
 
+#include <cstdio>
+
 #include "src/common/input_error.h"
+#include "src/io/hardware_provenance.h"
 
 namespace adrc::cli {
+
+void WarnIfTunedOnOtherHardware(const GainSet& gains, const PlantHardware& hardware) {
+  const std::string warning = TunedOnOtherHardwareWarning(gains, hardware);
+  if (!warning.empty()) std::fprintf(stderr, "%s\n", warning.c_str());
+}
 
 std::vector<std::optional<GainSet>> LoadGainFiles(const std::vector<std::string>& files,
                                                   const std::vector<ControllerKind>& kinds,
@@ -22,6 +30,7 @@ std::vector<std::optional<GainSet>> LoadGainFiles(const std::vector<std::string>
       ApplyGainSet(g, kinds[c], &check);  // validates against this scenario
       gain_sets[c] = g;
       used = true;
+      WarnIfTunedOnOtherHardware(g, base.hardware);
     }
     if (!used) {
       throw InputError("--gains " + file + ": gain set for " +

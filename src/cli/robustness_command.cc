@@ -200,13 +200,18 @@ std::size_t ResolveReference(const RobustnessOptions& o, const std::vector<Contr
 // The study's options: the command line's, else the scenario's robustness section's, else the
 // defaults. Throws InputError for a perturbation the scenario cannot take.
 RobustnessStudyOptions ResolveOptions(const RobustnessOptions& o, const GivenOptions& given,
-                                      const RobustnessSettings& settings, const Scenario& base) {
+                                      const RobustnessSettings& settings, const Scenario& base,
+                                      const std::vector<RobustnessController>& controllers) {
   RobustnessStudyOptions study = given.study;
   study.spec = given.spec ? *given.spec : settings.perturbation.value_or(PerturbationSpec{});
-  if (const std::string err = ValidatePerturbationForScenario(study.spec, base); !err.empty()) {
-    throw InputError(
-        (given.spec ? std::string("--perturb: ") : o.scenario + ": $.robustness.perturbation.") +
-        err);
+  Scenario with = base;  // each controller's sample time (a latency is whole periods of it)
+  for (const RobustnessController& c : controllers) {
+    with.controller = c.config;
+    if (const std::string err = ValidatePerturbationForScenario(study.spec, with); !err.empty()) {
+      throw InputError(
+          (given.spec ? std::string("--perturb: ") : o.scenario + ": $.robustness.perturbation.") +
+          err);
+    }
   }
   study.runs = o.runs.value_or(settings.runs.value_or(100));
   study.sampling = given.sampling.value_or(settings.sampling.value_or(SamplingMethod::kLhs));
@@ -225,7 +230,7 @@ RobustnessStudy PlanStudy(const RobustnessOptions& o, RobustnessStudyOptions* op
   const std::vector<ControllerKind> kinds = ParseControllerList(list);
   const std::vector<RobustnessController> controllers = ResolveControllers(o, kinds, list, base);
   const std::size_t reference = ResolveReference(o, kinds, list);
-  *options = ResolveOptions(o, given, settings, base);
+  *options = ResolveOptions(o, given, settings, base, controllers);
   options->reference = reference;
   RobustnessStudy study = PlanRobustnessStudy(base, controllers, *options);
   study.scenario_file = o.scenario;

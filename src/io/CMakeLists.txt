@@ -10,6 +10,7 @@ adrc_layer(io
     gain_export_ros2.cc
     gain_export_shared.cc
     gain_set_json.cc
+    hardware_provenance.cc
     identification_figure.cc
     identification_json.cc
     identification_log.cc
@@ -34,6 +35,7 @@ adrc_layer(io
     gain_export.h
     gain_export_shared.h
     gain_set_json.h
+    hardware_provenance.h
     identification_figure.h
     identification_json.h
     identification_log.h

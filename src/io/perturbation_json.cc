@@ -34,10 +34,33 @@ bool KnownName(const std::string& name) {
   return std::find(allowed.begin(), allowed.end(), name) != allowed.end();
 }
 
-// Checks one entry (after group expansion) on its own; returns the message for `percent`.
-std::string CheckPercent(const ParameterPerturbation& p) {
+// Empty for a hardware quantity, else "unknown hardware quantity (did you mean …?); allowed: …".
+std::string UnknownHardwareMessage(const std::string& name) {
+  if (IsHardwareScaleName(name)) return {};
+  const std::vector<std::string> allowed = HardwareScaleNames();
+  std::string msg = "unknown hardware quantity";
+  if (const std::string best = ClosestMatch(name, allowed); !best.empty())
+    msg += " (did you mean \"" + best + "\"?)";
+  msg += "; allowed:";
+  for (std::size_t i = 0; i < allowed.size(); ++i) msg += (i ? ", " : " ") + allowed[i];
+  return msg;
+}
+
+// Empty unless `name` scales a value an entry of `sweep` scales already.
+std::string OverlapMessage(const std::string& name, const HardwareSweep& sweep) {
+  for (const ParameterPerturbation& existing : sweep.scaled) {
+    if (HardwareScalesOverlap(existing.name, name)) {
+      return "\"" + name + "\" scales a value that \"" + existing.name + "\" scales too";
+    }
+  }
+  return {};
+}
+
+// Checks one entry (after group expansion; a hardware quantity's if `hardware`) on its own;
+// returns the message for `percent`.
+std::string CheckPercent(const ParameterPerturbation& p, bool hardware = false) {
   PerturbationSpec one;
-  one.parameters.push_back(p);
+  (hardware ? one.hardware.scaled : one.parameters).push_back(p);
   const std::string err = ValidatePerturbationSpec(one);
   // "parameters[0].percent = 95: must be in …" → "must be in …".
   const std::size_t colon = err.find(": ");
@@ -75,39 +98,94 @@ std::optional<double> ParseNumber(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+// One {"name", "kind", "percent"} entry, its name checked by `check_name` (which fails the
+// node) and its percent against the rule of every name it stands for.
+struct JsonEntry {
+  JsonNode name_node;
+  ParameterPerturbation p;
+};
+
+template <typename CheckName>
+JsonEntry ReadJsonEntry(const JsonNode& entry_node, const char* name_hint, bool hardware,
+                        CheckName check_name) {
+  JsonObjectReader entry = entry_node.Object();
+  JsonEntry e{entry.Required("name", name_hint), {}};
+  ParameterPerturbation& p = e.p;
+  p.name = e.name_node.String();
+  check_name(e.name_node, p.name);
+  if (const std::optional<JsonNode> kind_node = entry.Get("kind")) {
+    const std::string k_name = kind_node->String();
+    if (k_name == "normal") {
+      p.kind = PerturbationKind::kNormal;
+    } else if (k_name != "uniform") {
+      kind_node->Fail("must be \"uniform\" (±percent) or \"normal\" (σ = percent)");
+    }
+  }
+  const JsonNode percent_node =
+      entry.Required("percent", "the half-width (uniform) or σ (normal) in %");
+  p.percent = percent_node.Number();
+  const std::vector<std::string> names =
+      hardware ? std::vector<std::string>{p.name} : ExpandParameterGroup(p.name);
+  for (const std::string& n1 : names) {
+    if (const std::string err = CheckPercent({n1, p.kind, p.percent}, hardware); !err.empty()) {
+      percent_node.Fail(err);
+    }
+  }
+  entry.Finish();
+  return e;
+}
+
+// "parameters": [{"name", "kind", "percent"}, …]
+void ReadParameters(const JsonNode& params, PerturbationSpec* spec) {
+  const auto check = [](const JsonNode& n, const std::string& name) {
+    if (!KnownName(name)) {
+      n.Fail(UnknownNameMessage(name) +
+             (IsHardwareScaleName(name) ? " (a hardware quantity: list it under hardware.scaled)"
+                                        : ""));
+    }
+  };
+  for (std::size_t k = 0; k < params.ArraySize(); ++k) {
+    const JsonEntry e =
+        ReadJsonEntry(params.Element(k), "a plant parameter such as \"m0\"", false, check);
+    AddParameters(e.p.name, e.p.kind, e.p.percent, spec,
+                  [&](const std::string& what) { e.name_node.Fail(what); });
+  }
+}
+
+// "hardware": {"scaled": [{"name", "kind", "percent"}, …], "latency": [s, …]}
+void ReadHardware(JsonObjectReader& hw, HardwareSweep* sweep) {
+  const auto check = [](const JsonNode& n, const std::string& name) {
+    if (const std::string err = UnknownHardwareMessage(name); !err.empty()) n.Fail(err);
+  };
+  if (const std::optional<JsonNode> scaled = hw.Get("scaled")) {
+    for (std::size_t k = 0; k < scaled->ArraySize(); ++k) {
+      const JsonEntry e = ReadJsonEntry(
+          scaled->Element(k), "a hardware quantity such as \"torque_limit\"", true, check);
+      if (const std::string err = OverlapMessage(e.p.name, *sweep); !err.empty()) {
+        e.name_node.Fail(err);
+      }
+      sweep->scaled.push_back(e.p);
+    }
+  }
+  if (const std::optional<JsonNode> latency = hw.Get("latency")) {
+    const std::size_t n = latency->ArraySize(1);
+    for (std::size_t k = 0; k < n; ++k) {
+      sweep->latencies.push_back(latency->Element(k).Number(NumberRange::NonNegative()));
+    }
+  }
+  hw.Finish();
+}
+
+}  // namespace
+
 PerturbationSpec PerturbationSpecFromJson(const JsonNode& node) {
   PerturbationSpec spec;
   JsonObjectReader obj = node.Object();
-  if (const std::optional<JsonNode> params = obj.Get("parameters")) {
-    const std::size_t n = params->ArraySize();
-    for (std::size_t k = 0; k < n; ++k) {
-      const JsonNode entry_node = params->Element(k);
-      JsonObjectReader entry = entry_node.Object();
-      const JsonNode name_node = entry.Required("name", "a plant parameter such as \"m0\"");
-      const std::string name = name_node.String();
-      if (!KnownName(name)) name_node.Fail(UnknownNameMessage(name));
-      PerturbationKind kind = PerturbationKind::kUniform;
-      if (const std::optional<JsonNode> kind_node = entry.Get("kind")) {
-        const std::string k_name = kind_node->String();
-        if (k_name == "normal") {
-          kind = PerturbationKind::kNormal;
-        } else if (k_name != "uniform") {
-          kind_node->Fail("must be \"uniform\" (±percent) or \"normal\" (σ = percent)");
-        }
-      }
-      const JsonNode percent_node =
-          entry.Required("percent", "the half-width (uniform) or σ (normal) in %");
-      const double percent = percent_node.Number();
-      for (const std::string& n1 : ExpandParameterGroup(name)) {
-        if (const std::string err = CheckPercent({n1, kind, percent}); !err.empty()) {
-          percent_node.Fail(err);
-        }
-      }
-      entry.Finish();
-      AddParameters(name, kind, percent, &spec,
-                    [&](const std::string& what) { name_node.Fail(what); });
-    }
-  }
+  if (const std::optional<JsonNode> params = obj.Get("parameters")) ReadParameters(*params, &spec);
+  JsonObjectReader hw = obj.Object("hardware");
+  ReadHardware(hw, &spec.hardware);
   JsonObjectReader dist = obj.Object("disturbance");
   if (const std::optional<JsonNode> amp = dist.Get("amplitude")) {
     JsonObjectReader a = amp->Object();
@@ -134,13 +212,27 @@ PerturbationSpec PerturbationSpecFromJson(const JsonNode& node) {
   return spec;
 }
 
-json PerturbationSpecToJson(const PerturbationSpec& spec) {
-  json params = json::array();
-  for (const ParameterPerturbation& p : spec.parameters) {
-    params.push_back(
+namespace {
+
+json EntriesJson(const std::vector<ParameterPerturbation>& entries) {
+  json out = json::array();
+  for (const ParameterPerturbation& p : entries) {
+    out.push_back(
         {{"name", p.name}, {"kind", PerturbationKindName(p.kind)}, {"percent", p.percent}});
   }
-  json out = {{"parameters", params}};
+  return out;
+}
+
+}  // namespace
+
+json PerturbationSpecToJson(const PerturbationSpec& spec) {
+  json out = {{"parameters", EntriesJson(spec.parameters)}};
+  if (!spec.hardware.empty()) {  // absent without hardware: older files keep their form
+    json hw = json::object();
+    if (!spec.hardware.scaled.empty()) hw["scaled"] = EntriesJson(spec.hardware.scaled);
+    if (!spec.hardware.latencies.empty()) hw["latency"] = spec.hardware.latencies;
+    out["hardware"] = hw;
+  }
   json dist = json::object();
   if (const auto& a = spec.disturbance.amplitude)
     dist["amplitude"] = {{"min", a->min}, {"max", a->max}};
@@ -169,17 +261,33 @@ void ParseAmplitudeItem(const std::string& value, const ItemFail& fail, Perturba
   spec->disturbance.amplitude = UniformRange{*lo, *hi};
 }
 
-// hold=H1/H2/…: the disturbance hold intervals drawn from [s].
-void ParseHoldItem(const std::string& value, const ItemFail& fail, PerturbationSpec* spec) {
-  if (!spec->disturbance.hold_intervals.empty()) fail("the hold interval is given twice");
+// V1/V2/…: a list of values [s], each > 0 (>= 0 if `zero_allowed`), into *list (empty before).
+void ParseListItem(const std::string& value, const ItemFail& fail, const std::string& what,
+                   bool zero_allowed, const std::string& usage, std::vector<double>* list) {
+  if (!list->empty()) fail("the " + what + " is given twice");
   std::stringstream hs(value);
   std::string h;
   while (std::getline(hs, h, '/')) {
     const std::optional<double> v = ParseNumber(Trim(h));
-    if (!v || *v <= 0) fail("expected hold=H1/H2/… with each H > 0 in s, e.g. hold=0.005/0.01");
-    spec->disturbance.hold_intervals.push_back(*v);
+    if (!v || *v < 0 || (*v == 0 && !zero_allowed)) fail(usage);
+    list->push_back(*v);
   }
-  if (spec->disturbance.hold_intervals.empty()) fail("no hold interval given");
+  if (list->empty()) fail("no " + what + " given");
+}
+
+// hold=H1/H2/…: the disturbance hold intervals drawn from [s].
+void ParseHoldItem(const std::string& value, const ItemFail& fail, PerturbationSpec* spec) {
+  ParseListItem(value, fail, "hold interval", false,
+                "expected hold=H1/H2/… with each H > 0 in s, e.g. hold=0.005/0.01",
+                &spec->disturbance.hold_intervals);
+}
+
+// latency=L1/L2/…: the sensor latencies drawn from [s], whole control periods.
+void ParseLatencyItem(const std::string& value, const ItemFail& fail, PerturbationSpec* spec) {
+  ParseListItem(value, fail, "latency", true,
+                "expected latency=L1/L2/… with each L >= 0 in s (whole control periods), e.g. "
+                "latency=0/0.001/0.002",
+                &spec->hardware.latencies);
 }
 
 // "\"NAME\": unknown plant parameter (did you mean …?); allowed: …".
@@ -189,6 +297,8 @@ std::string UnknownParameterMessage(const std::string& name) {
   std::vector<std::string> allowed = PerturbableParameterNames();
   allowed.emplace_back("amplitude");
   allowed.emplace_back("hold");
+  for (std::string& n : HardwareScaleNames()) allowed.push_back(std::move(n));
+  allowed.emplace_back(kLatencyDimension);
   const std::string best = ClosestMatch(name, allowed);
   msg += "unknown plant parameter";
   if (!best.empty()) msg += " (did you mean \"" + best + "\"?)";
@@ -197,15 +307,14 @@ std::string UnknownParameterMessage(const std::string& name) {
   return msg;
 }
 
-// NAME=[uniform:|normal:]PERCENT[%]: a plant parameter (or group) perturbed by PERCENT.
-void ParseParameterItem(const std::string& name, std::string value, const ItemFail& fail,
-                        PerturbationSpec* spec) {
-  if (!KnownName(name)) fail(UnknownParameterMessage(name));
-  PerturbationKind kind = PerturbationKind::kUniform;
+// [uniform:|normal:]PERCENT[%] → kind and percent (not yet checked against the limits).
+ParameterPerturbation ParseKindAndPercent(const std::string& name, std::string value,
+                                          const ItemFail& fail) {
+  ParameterPerturbation p{name, PerturbationKind::kUniform, 0.0};
   if (const std::size_t colon = value.find(':'); colon != std::string::npos) {
     const std::string k = Trim(value.substr(0, colon));
     if (k == "normal") {
-      kind = PerturbationKind::kNormal;
+      p.kind = PerturbationKind::kNormal;
     } else if (k != "uniform") {
       fail("unknown distribution \"" + k + "\"; allowed: uniform, normal");
     }
@@ -214,12 +323,32 @@ void ParseParameterItem(const std::string& name, std::string value, const ItemFa
   if (!value.empty() && value.back() == '%') value = Trim(value.substr(0, value.size() - 1));
   const std::optional<double> percent = ParseNumber(value);
   if (!percent) fail("expected a percentage, e.g. " + name + "=20%");
+  p.percent = *percent;
+  return p;
+}
+
+// NAME=[uniform:|normal:]PERCENT[%]: a plant parameter (or group) perturbed by PERCENT.
+void ParseParameterItem(const std::string& name, const std::string& value, const ItemFail& fail,
+                        PerturbationSpec* spec) {
+  if (!KnownName(name)) fail(UnknownParameterMessage(name));
+  const ParameterPerturbation p = ParseKindAndPercent(name, value, fail);
   for (const std::string& n1 : ExpandParameterGroup(name)) {
-    if (const std::string err = CheckPercent({n1, kind, *percent}); !err.empty()) {
-      fail("percentage " + FormatNumber(*percent) + " " + err);
+    if (const std::string err = CheckPercent({n1, p.kind, p.percent}); !err.empty()) {
+      fail("percentage " + FormatNumber(p.percent) + " " + err);
     }
   }
-  AddParameters(name, kind, *percent, spec, fail);
+  AddParameters(name, p.kind, p.percent, spec, fail);
+}
+
+// QUANTITY=[uniform:|normal:]PERCENT[%]: a hardware quantity scaled by 1 ± PERCENT.
+void ParseHardwareItem(const std::string& name, const std::string& value, const ItemFail& fail,
+                       PerturbationSpec* spec) {
+  const ParameterPerturbation p = ParseKindAndPercent(name, value, fail);
+  if (const std::string err = CheckPercent(p, true); !err.empty()) {
+    fail("percentage " + FormatNumber(p.percent) + " " + err);
+  }
+  if (const std::string err = OverlapMessage(name, spec->hardware); !err.empty()) fail(err);
+  spec->hardware.scaled.push_back(p);
 }
 
 }  // namespace
@@ -238,7 +367,9 @@ PerturbationSpec ParsePerturbationText(const std::string& text, const std::strin
     };
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos) {
-      fail("expected NAME=PERCENT%, NAME=normal:SIGMA%, amplitude=MIN..MAX or hold=H1/H2/…");
+      fail(
+          "expected NAME=PERCENT%, NAME=normal:SIGMA%, amplitude=MIN..MAX, hold=H1/H2/… or "
+          "latency=L1/L2/…");
     }
     const std::string name = Trim(item.substr(0, eq));
     const std::string value = Trim(item.substr(eq + 1));
@@ -246,6 +377,10 @@ PerturbationSpec ParsePerturbationText(const std::string& text, const std::strin
       ParseAmplitudeItem(value, fail, &spec);
     } else if (name == "hold" || name == "hold_interval" || name == "disturbance.hold_interval") {
       ParseHoldItem(value, fail, &spec);
+    } else if (name == kLatencyDimension) {
+      ParseLatencyItem(value, fail, &spec);
+    } else if (IsHardwareScaleName(name)) {
+      ParseHardwareItem(name, value, fail, &spec);
     } else {
       ParseParameterItem(name, value, fail, &spec);
     }
@@ -262,23 +397,27 @@ std::string PerturbationSpecToText(const PerturbationSpec& spec) {
   const auto sep = [&] {
     if (!out.empty()) out += ',';
   };
-  for (const ParameterPerturbation& p : spec.parameters) {
+  const auto entry = [&](const ParameterPerturbation& p) {
     sep();
     out += p.name + "=" + (p.kind == PerturbationKind::kNormal ? "normal:" : "") +
            FormatNumber(p.percent) + "%";
-  }
+  };
+  const auto list = [&](const char* name, const std::vector<double>& values) {
+    sep();
+    out += std::string(name) + "=";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (k > 0) out += '/';
+      out += FormatNumber(values[k]);
+    }
+  };
+  for (const ParameterPerturbation& p : spec.parameters) entry(p);
   if (const auto& a = spec.disturbance.amplitude) {
     sep();
     out += "amplitude=" + FormatNumber(a->min) + ".." + FormatNumber(a->max);
   }
-  if (!spec.disturbance.hold_intervals.empty()) {
-    sep();
-    out += "hold=";
-    for (std::size_t k = 0; k < spec.disturbance.hold_intervals.size(); ++k) {
-      if (k > 0) out += '/';
-      out += FormatNumber(spec.disturbance.hold_intervals[k]);
-    }
-  }
+  if (!spec.disturbance.hold_intervals.empty()) list("hold", spec.disturbance.hold_intervals);
+  for (const ParameterPerturbation& p : spec.hardware.scaled) entry(p);
+  if (!spec.hardware.latencies.empty()) list(kLatencyDimension, spec.hardware.latencies);
   return out;
 }
 

@@ -9,12 +9,17 @@
 //       "perturbation": {
 //         "parameters": [{"name": "masses", "kind": "uniform", "percent": 20},
 //                        {"name": "J0", "kind": "normal", "percent": 5}],
+//         "hardware": {"scaled": [{"name": "torque_limit", "percent": 20},
+//                                 {"name": "q_noise", "kind": "normal", "percent": 30}],
+//                      "latency": [0, 0.001, 0.002]},
 //         "disturbance": {"amplitude": {"min": 2, "max": 8}, "hold_interval": [0.005, 0.01]}}}
 //   on the command line (--perturb), the same as a comma-separated list:
-//     masses=20%,J0=normal:5%,amplitude=2..8,hold=0.005/0.01
-//     NAME=[uniform:|normal:]P[%]   (uniform ±P %, or normal with σ = P %)
+//     masses=20%,J0=normal:5%,amplitude=2..8,hold=0.005/0.01,torque_limit=20%,latency=0/0.001
+//     NAME=[uniform:|normal:]P[%]   (uniform ±P %, or normal with σ = P %; NAME a plant
+//                                   parameter or a hardware quantity, HardwareScaleNames())
 //     amplitude=MIN..MAX            (disturbance amplitude [N], both axes)
 //     hold=H1/H2/…                  (disturbance hold intervals [s])
+//     latency=L1/L2/…               (sensor latencies [s], whole control periods)
 //   "masses", "inertias" and "viscous" stand for their parameters (ExpandParameterGroup).
 //
 // Every error is an InputError naming the JSON path or the --perturb item, with a did-you-mean
@@ -44,7 +49,7 @@ struct RobustnessSettings {
 
 /// Reads a "perturbation" object (see above). Throws InputError.
 PerturbationSpec PerturbationSpecFromJson(const JsonNode& node);
-/// The spec in the same JSON form (groups expanded).
+/// The spec in the same JSON form (groups expanded; "hardware" only when it perturbs any).
 nlohmann::json PerturbationSpecToJson(const PerturbationSpec& spec);
 /// Parses the --perturb text form. `what` names the option in messages. Throws InputError.
 PerturbationSpec ParsePerturbationText(const std::string& text,

@@ -25,9 +25,13 @@ ojson SampleJson(const RobustnessStudy& b, const PerturbationSample& s) {
   for (std::size_t k = 0; k < b.spec.parameters.size(); ++k) {
     rel[b.spec.parameters[k].name] = s.relative[k];
   }
+  for (std::size_t k = 0; k < b.spec.hardware.scaled.size(); ++k) {
+    rel[b.spec.hardware.scaled[k].name] = s.hardware_relative[k];
+  }
   ojson j = {{"relative", rel}};
   if (s.disturbance_amplitude) j["disturbance_amplitude"] = (*s.disturbance_amplitude)[0];
   if (s.hold_interval) j["hold_interval"] = *s.hold_interval;
+  if (s.latency) j["latency"] = *s.latency;
   return j;
 }
 

@@ -32,7 +32,7 @@ std::string SignedPercent(double fraction) {
   return std::isnan(fraction) ? "–" : Fmt(100.0 * fraction, "%+.1f") + " %";
 }
 
-// "m0 +12.3 %, J0 −4.1 %, amplitude 6.2 N".
+// "m0 +12.3 %, J0 −4.1 %, amplitude 6.2 N, torque_limit −8.0 %, latency 2 ms".
 std::string PerturbationText(const RobustnessStudy& b, const PerturbationSample& s) {
   std::string out;
   for (std::size_t k = 0; k < b.spec.parameters.size(); ++k) {
@@ -45,6 +45,12 @@ std::string PerturbationText(const RobustnessStudy& b, const PerturbationSample&
   }
   if (s.hold_interval)
     out += (out.empty() ? "" : ", ") + std::string("hold ") + Fmt(*s.hold_interval, "%.3g") + " s";
+  for (std::size_t k = 0; k < b.spec.hardware.scaled.size(); ++k) {
+    out += (out.empty() ? "" : ", ") + b.spec.hardware.scaled[k].name + " " +
+           SignedPercent(s.hardware_relative[k]);
+  }
+  if (s.latency)
+    out += (out.empty() ? "" : ", ") + ("latency " + Fmt(*s.latency * 1e3, "%.3g")) + " ms";
   return out.empty() ? "nominal" : out;
 }
 

@@ -215,9 +215,26 @@ std::optional<JsonNode> FindRunRecord(const JsonNode& runs, std::size_t n_runs, 
   return std::nullopt;
 }
 
-// The run's seed, perturbed plant and disturbance, and its record for run->controller.
+// The run's hardware: the header's hardware sweep applied to the nominal hardware with the
+// record's hardware_relative and latency (as SamplePerturbations built it, to the same bits).
+void ReadReplayHardware(JsonObjectReader& rec, const HardwareSweep& sweep, ReplayRun* run) {
+  std::vector<double> relative;
+  if (const std::optional<JsonNode> r = rec.Get("hardware_relative")) {
+    const std::size_t n = r->ArraySize(sweep.scaled.size(), sweep.scaled.size());
+    for (std::size_t k = 0; k < n; ++k) relative.push_back(r->Element(k).Number());
+  }
+  std::optional<double> latency;
+  if (const std::optional<JsonNode> l = rec.Get("latency")) {
+    latency = l->Number(NumberRange::NonNegative());
+  }
+  run->scenario.hardware = PerturbedHardware(sweep, run->scenario.hardware, relative, latency);
+}
+
+// The run's seed, perturbed plant, hardware and disturbance, and its record for
+// run->controller.
 void ReadReplayRecord(JsonObjectReader& rec, const std::vector<int>& param_index,
-                      const std::string& argument, const std::string& index_text, ReplayRun* run) {
+                      const HardwareSweep& sweep, const std::string& argument,
+                      const std::string& index_text, ReplayRun* run) {
   rec.Allow("index");
   rec.Allow("relative");
   run->seed = rec.Required("seed").Uint64();
@@ -233,6 +250,7 @@ void ReadReplayRecord(JsonObjectReader& rec, const std::vector<int>& param_index
   if (const std::optional<JsonNode> h = rec.Get("hold_interval")) {
     run->scenario.disturbance.hold_interval = h->Number(NumberRange::Positive());
   }
+  ReadReplayHardware(rec, sweep, run);
   const JsonNode results = rec.Required("results");
   if (!results.value().is_object() || !results.value().contains(run->controller)) {
     throw InputError("--replay " + argument + ": run " + index_text + " has no result for " +
@@ -309,11 +327,18 @@ ojson RobustnessRunsHeaderJson(const RobustnessStudy& b) {
   }
   h["controllers"] = controllers;
   h["scenario"] = ScenarioToJson(b.scenario);
-  h["record_fields"] =
+  std::string fields =
       "per run: index, seed (disturbance), relative (p/p0 - 1 per parameter), value (p per "
-      "parameter), disturbance_amplitude [N] and hold_interval [s] if swept, results per "
-      "controller: status, steps, itae/iae/ise/rms/max_abs per channel [x_a, y_a, x_c, y_c], "
-      "control_effort, peak_torque, jacobian_sigma_min, duration";
+      "parameter), disturbance_amplitude [N] and hold_interval [s] if swept, ";
+  if (!b.spec.hardware.empty()) {  // (absent otherwise: the header of older batches stays)
+    fields +=
+        "hardware_relative (f - 1 per perturbation.hardware.scaled quantity, scaled by f) and "
+        "latency [s] if swept, ";
+  }
+  h["record_fields"] =
+      fields +
+      "results per controller: status, steps, itae/iae/ise/rms/max_abs per channel [x_a, y_a, "
+      "x_c, y_c], control_effort, peak_torque, jacobian_sigma_min, duration";
   return h;
 }
 
@@ -339,6 +364,8 @@ std::string RobustnessRunsJsonText(const RobustnessStudy& b) {
         {"index", s.index}, {"seed", s.seed}, {"relative", s.relative}, {"value", s.value}};
     if (s.disturbance_amplitude) rec["disturbance_amplitude"] = (*s.disturbance_amplitude)[0];
     if (s.hold_interval) rec["hold_interval"] = *s.hold_interval;
+    if (!s.hardware_relative.empty()) rec["hardware_relative"] = s.hardware_relative;
+    if (s.latency) rec["latency"] = *s.latency;
     rec["results"] = results;
     text += first ? "\n    " : ",\n    ";
     text += rec.dump();
@@ -380,9 +407,8 @@ ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::st
   const json j = ParseJsonStrict(ReadTextFile(source, "runs file"), source);
   const JsonNode root(j, "$", source);
   JsonObjectReader obj = root.Object();
-  for (const char* key :
-       {"program", "partial", "scenario_file", "model_file", "base_seed", "sampling",
-        "runs_requested", "perturbation", "nominal_values", "record_fields"}) {
+  for (const char* key : {"program", "partial", "scenario_file", "model_file", "base_seed",
+                          "sampling", "runs_requested", "nominal_values", "record_fields"}) {
     obj.Allow(key);
   }
   const JsonNode schema = obj.Required("schema");
@@ -400,6 +426,10 @@ ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::st
   run.scenario = ScenarioFromJson(scenario, "", source + " ($.scenario)");
 
   const std::vector<int> param_index = ParameterIndices(obj.Required("parameters"));
+  HardwareSweep sweep;  // the hardware dimensions the record's hardware_relative is for
+  if (const std::optional<JsonNode> spec = obj.Get("perturbation")) {
+    sweep = PerturbationSpecFromJson(*spec).hardware;
+  }
   const JsonNode runs = obj.Required("runs");
   const std::size_t n_runs = runs.ArraySize();
   const std::optional<JsonNode> record = FindRunRecord(runs, n_runs, run.index);
@@ -408,7 +438,7 @@ ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::st
                      index_text + " (" + std::to_string(n_runs) + " runs recorded)");
   }
   JsonObjectReader rec = record->Object();
-  ReadReplayRecord(rec, param_index, argument, index_text, &run);
+  ReadReplayRecord(rec, param_index, sweep, argument, index_text, &run);
   obj.Finish();
   ValidateReplayRun(run, index_text);
   return run;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "src/common/atomic_file.h"
+#include "src/io/hardware_provenance.h"
 #include "src/io/identification_json.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
@@ -84,6 +85,7 @@ GainSet TunedGainSet(const TuneJob& job, const TuneJobResult& result,
                           (job.model_file.empty() ? "nominal_model of " + job.scenario_file
                                                   : "model file " + job.model_file)},
       {"model", ModelParamsToJson(job.scenario.nominal)}};
+  gains.provenance["hardware"] = HardwareProvenanceJson(job.scenario.hardware);  // the plant's
   return gains;
 }
 

@@ -52,8 +52,8 @@ void ExpectSameResult(const RunResult& a, const RunResult& b) {
 
 TEST(BatchRunner, ResultsAreInRunOrderAndEqualToDirectRunsWhateverTheThreads) {
   const Scenario base = ShortScenario();
-  const auto runs =
-      SamplePerturbations(MassesAndInertias(), base.plant, 6, 21, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations(MassesAndInertias(), base.plant, base.hardware, 6, 21,
+                                        SamplingMethod::kLhs);
   BatchOptions one, two;
   one.threads = 1;
   two.threads = 2;
@@ -74,8 +74,8 @@ TEST(BatchRunner, ResultsAreInRunOrderAndEqualToDirectRunsWhateverTheThreads) {
 
 TEST(BatchRunner, SeveralConfigurationsShareTheRunsAndReportProgress) {
   const Scenario base = ShortScenario(1.0);
-  const auto runs =
-      SamplePerturbations(MassesAndInertias(), base.plant, 5, 1, SamplingMethod::kRandom);
+  const auto runs = SamplePerturbations(MassesAndInertias(), base.plant, base.hardware, 5, 1,
+                                        SamplingMethod::kRandom);
   std::vector<ControllerConfig> configs(2, base.controller);
   configs[1].kind = ControllerKind::kLadrc;
   std::vector<long> done;
@@ -114,7 +114,7 @@ TEST(BatchRunner, SeveralConfigurationsShareTheRunsAndReportProgress) {
 
 TEST(BatchRunner, AStopFlagLeavesRunsInterrupted) {
   const Scenario base = ShortScenario(1.0);
-  const auto runs = SamplePerturbations({}, base.plant, 4, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations({}, base.plant, base.hardware, 4, 1, SamplingMethod::kLhs);
   const volatile bool stop = true;
   BatchOptions options;
   options.threads = 2;
@@ -137,8 +137,8 @@ TEST(BatchRunner, AnUnstableGainSetDivergesAndTheBatchCompletes) {
     g.kp = 4.0e6;
     g.kd = 4.0e3;
   }
-  const auto runs =
-      SamplePerturbations(MassesAndInertias(), base.plant, 4, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations(MassesAndInertias(), base.plant, base.hardware, 4, 1,
+                                        SamplingMethod::kLhs);
   const std::vector<ControllerConfig> configs = {base.controller, unstable};
   const auto results = BatchRunner(2).Run(base, configs, runs);
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -161,7 +161,7 @@ TEST(BatchRunner, AnUnstableGainSetDivergesAndTheBatchCompletes) {
 // worker thread, inside the arena, once per run).
 std::set<int> ConcurrencySeen(const BatchRunner& runner, int option_threads) {
   const Scenario base = ShortScenario(0.05);
-  const auto runs = SamplePerturbations({}, base.plant, 4, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations({}, base.plant, base.hardware, 4, 1, SamplingMethod::kLhs);
   std::mutex mutex;
   std::set<int> seen;
   BatchOptions options;
@@ -184,7 +184,7 @@ TEST(BatchRunner, TheThreadsOptionSetsTheArenaOfTheCall) {
   EXPECT_EQ(ConcurrencySeen(two, 3), std::set<int>{3});
   // The one-shot form too.
   const Scenario base = ShortScenario(0.05);
-  const auto runs = SamplePerturbations({}, base.plant, 2, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations({}, base.plant, base.hardware, 2, 1, SamplingMethod::kLhs);
   int seen = 0;
   BatchOptions options;
   options.threads = 1;
@@ -195,8 +195,8 @@ TEST(BatchRunner, TheThreadsOptionSetsTheArenaOfTheCall) {
 
 TEST(BatchRunner, ResultsDoNotDependOnTheThreadsOption) {
   const Scenario base = ShortScenario(1.0);
-  const auto runs =
-      SamplePerturbations(MassesAndInertias(), base.plant, 5, 3, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations(MassesAndInertias(), base.plant, base.hardware, 5, 3,
+                                        SamplingMethod::kLhs);
   const BatchRunner runner(1);
   BatchOptions two;
   two.threads = 2;
@@ -212,8 +212,8 @@ TEST(BatchRunner, ResultsDoNotDependOnTheThreadsOption) {
 TEST(BatchRunner, ADivergingRunIsReportedAndLeavesTheOthersUntouched) {
   Scenario base = ShortScenario(1.0);
   base.simulation.failure = FailureCriteria::Off();
-  const auto calm =
-      SamplePerturbations(MassesAndInertias(), base.plant, 5, 7, SamplingMethod::kLhs);
+  const auto calm = SamplePerturbations(MassesAndInertias(), base.plant, base.hardware, 5, 7,
+                                        SamplingMethod::kLhs);
   std::vector<PerturbationSample> runs = calm;
   runs[2].disturbance_amplitude = std::array<double, 2>{1e5, 1e5};  // [N]: throws the arm away
   BatchOptions options;
@@ -235,7 +235,8 @@ TEST(BatchRunner, ADivergingRunIsReportedAndLeavesTheOthersUntouched) {
 TEST(BatchRunner, AnalysisStatisticsMatchADirectComputation) {
   const Scenario base = ShortScenario(1.0);
   const PerturbationSpec spec = MassesAndInertias();
-  const auto runs = SamplePerturbations(spec, base.plant, 12, 5, SamplingMethod::kLhs);
+  const auto runs =
+      SamplePerturbations(spec, base.plant, base.hardware, 12, 5, SamplingMethod::kLhs);
   std::vector<ControllerConfig> configs(2, base.controller);
   configs[1].kind = ControllerKind::kAdrc;
   const auto results = BatchRunner(2).Run(base, configs, runs);
@@ -304,8 +305,8 @@ TEST(BatchRunner, AnalysisStatisticsMatchADirectComputation) {
 
 TEST(BatchRunner, EnvelopeIsThePointwisePercentileOfTheTraces) {
   const Scenario base = ShortScenario(1.0);
-  const auto runs =
-      SamplePerturbations(MassesAndInertias(), base.plant, 5, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations(MassesAndInertias(), base.plant, base.hardware, 5, 1,
+                                        SamplingMethod::kLhs);
   std::vector<ErrorNormTrace> traces;
   for (std::size_t i = 0; i < runs.size(); ++i) traces.emplace_back(10);
   BatchOptions options;

@@ -33,7 +33,7 @@ TEST(PlantPerturbation, LhsFillsEveryStratumOnceInEveryDimension) {
   ASSERT_EQ(ValidatePerturbationSpec(spec), "");
   const ModelParams nominal;
   const int n = 60;
-  const auto runs = SamplePerturbations(spec, nominal, n, 7, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations(spec, nominal, PlantHardware{}, n, 7, SamplingMethod::kLhs);
   ASSERT_EQ(runs.size(), static_cast<std::size_t>(n));
   std::set<int> m0_strata, j0_strata, l2_strata, amp_strata;
   std::array<int, 3> hold_count{};
@@ -74,7 +74,8 @@ TEST(PlantPerturbation, LhsFillsEveryStratumOnceInEveryDimension) {
 TEST(PlantPerturbation, RandomSamplingCoversTheRangesAndHasTheRequestedMoments) {
   const PerturbationSpec spec = MixedSpec();
   const int n = 4000;
-  const auto runs = SamplePerturbations(spec, ModelParams{}, n, 3, SamplingMethod::kRandom);
+  const auto runs =
+      SamplePerturbations(spec, ModelParams{}, PlantHardware{}, n, 3, SamplingMethod::kRandom);
   std::vector<double> m0, j0;
   for (const auto& s : runs) {
     m0.push_back(s.relative[0]);
@@ -93,29 +94,36 @@ TEST(PlantPerturbation, RandomSamplingCoversTheRangesAndHasTheRequestedMoments) 
 
 TEST(PlantPerturbation, RunsArePureFunctionsOfSeedAndIndex) {
   const PerturbationSpec spec = MixedSpec();
-  const auto a = SamplePerturbations(spec, ModelParams{}, 50, 11, SamplingMethod::kRandom);
-  const auto b = SamplePerturbations(spec, ModelParams{}, 20, 11, SamplingMethod::kRandom);
+  const auto a =
+      SamplePerturbations(spec, ModelParams{}, PlantHardware{}, 50, 11, SamplingMethod::kRandom);
+  const auto b =
+      SamplePerturbations(spec, ModelParams{}, PlantHardware{}, 20, 11, SamplingMethod::kRandom);
   for (std::size_t i = 0; i < b.size(); ++i) {  // random: a prefix does not depend on n
     EXPECT_EQ(a[i].relative, b[i].relative);
     EXPECT_EQ(a[i].seed, 11u + i);
     EXPECT_EQ(a[i].index, static_cast<int>(i));
   }
-  const auto l1 = SamplePerturbations(spec, ModelParams{}, 30, 11, SamplingMethod::kLhs);
-  const auto l2 = SamplePerturbations(spec, ModelParams{}, 30, 11, SamplingMethod::kLhs);
+  const auto l1 =
+      SamplePerturbations(spec, ModelParams{}, PlantHardware{}, 30, 11, SamplingMethod::kLhs);
+  const auto l2 =
+      SamplePerturbations(spec, ModelParams{}, PlantHardware{}, 30, 11, SamplingMethod::kLhs);
   for (std::size_t i = 0; i < l1.size(); ++i) EXPECT_EQ(l1[i].relative, l2[i].relative);
-  const auto other = SamplePerturbations(spec, ModelParams{}, 30, 12, SamplingMethod::kLhs);
+  const auto other =
+      SamplePerturbations(spec, ModelParams{}, PlantHardware{}, 30, 12, SamplingMethod::kLhs);
   EXPECT_NE(l1[0].relative, other[0].relative);
 
   // A dimension's draws do not depend on which other dimensions are listed.
   PerturbationSpec only_j0;
   only_j0.parameters.push_back(spec.parameters[1]);
-  const auto c = SamplePerturbations(only_j0, ModelParams{}, 30, 11, SamplingMethod::kLhs);
+  const auto c =
+      SamplePerturbations(only_j0, ModelParams{}, PlantHardware{}, 30, 11, SamplingMethod::kLhs);
   for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(c[i].relative[0], l1[i].relative[1]);
 }
 
 TEST(PlantPerturbation, ApplyChangesThePlantOnlyNeverTheNominalModel) {
   Scenario base = PaperScenario();
-  const auto runs = SamplePerturbations(MixedSpec(), base.plant, 3, 1, SamplingMethod::kLhs);
+  const auto runs =
+      SamplePerturbations(MixedSpec(), base.plant, base.hardware, 3, 1, SamplingMethod::kLhs);
   const Scenario s = ApplyPerturbation(base, runs[1]);
   EXPECT_EQ(s.plant.m0, runs[1].value[0]);
   EXPECT_EQ(s.nominal.m0, base.nominal.m0);
@@ -127,14 +135,15 @@ TEST(PlantPerturbation, ApplyChangesThePlantOnlyNeverTheNominalModel) {
 
 TEST(PlantPerturbation, EmptySpecGivesTheNominalPlantAndConsecutiveSeeds) {
   const ModelParams nominal;
-  const auto runs = SamplePerturbations({}, nominal, 4, 100, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations({}, nominal, PlantHardware{}, 4, 100, SamplingMethod::kLhs);
   ASSERT_EQ(runs.size(), 4u);
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(runs[static_cast<std::size_t>(i)].seed, 100u + static_cast<unsigned>(i));
     EXPECT_EQ(runs[static_cast<std::size_t>(i)].plant.m0, nominal.m0);
     EXPECT_FALSE(runs[static_cast<std::size_t>(i)].hold_interval);
   }
-  EXPECT_TRUE(SamplePerturbations({}, nominal, 0, 1, SamplingMethod::kLhs).empty());
+  EXPECT_TRUE(
+      SamplePerturbations({}, nominal, PlantHardware{}, 0, 1, SamplingMethod::kLhs).empty());
 }
 
 TEST(PlantPerturbation, NormalQuantileInvertsTheCdf) {

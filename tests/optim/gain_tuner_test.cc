@@ -87,10 +87,11 @@ TEST(GainTuner, ShortTuneOnThePaperScenarioImprovesTrainingAndNotValidation) {
   const BatchRunner runner(2);
   const ObjectiveOptions obj;
   const TuningObjective train(
-      s, space, SamplePerturbations(perturb, s.plant, 3, 1, SamplingMethod::kLhs), obj, runner);
-  const TuningObjective validation(
-      s, space, SamplePerturbations(perturb, s.plant, 4, 1000001, SamplingMethod::kLhs), obj,
+      s, space, SamplePerturbations(perturb, s.plant, s.hardware, 3, 1, SamplingMethod::kLhs), obj,
       runner);
+  const TuningObjective validation(
+      s, space, SamplePerturbations(perturb, s.plant, s.hardware, 4, 1000001, SamplingMethod::kLhs),
+      obj, runner);
   TunerOptions o;
   o.budget = 25;
   GainTuner tuner(train, o);

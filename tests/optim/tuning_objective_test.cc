@@ -96,7 +96,7 @@ TEST(TuningObjective, GainsTheControllerRejectsCostTwiceThePenaltyForEveryRun) {
   const Scenario s = PaperScenario();
   const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kAdrc));
   const BatchRunner runner(1);
-  const auto runs = SamplePerturbations({}, s.plant, 3, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations({}, s.plant, s.hardware, 3, 1, SamplingMethod::kLhs);
   ObjectiveOptions o;
   o.diverged_penalty = 7.0;
   const TuningObjective objective(s, space, runs, o, runner);
@@ -158,7 +158,7 @@ TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
   s.simulation.duration = 2.0;
   const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
   const BatchRunner runner(2);
-  const auto runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
+  const auto runs = SamplePerturbations({}, s.plant, s.hardware, 2, 1, SamplingMethod::kLhs);
   const ObjectiveOptions free_options;
   const TuningObjective unconstrained(s, space, runs, free_options, runner);
   const TuningObjective::Evaluation a = unconstrained.EvaluateConfig(s.controller);
