@@ -218,10 +218,18 @@ void ReadControllerKind(JsonObjectReader& obj, ControllerKind* kind) {
   name_node->Fail(what);
 }
 
+bool AllNull(const json& value) {
+  if (value.is_null()) return true;
+  return value.is_array() && std::all_of(value.begin(), value.end(),
+                                         [](const json& v) { return v.is_null(); });
+}
+
 void ReadLinearization(JsonObjectReader lin, FeedbackLinearizationOptions* l) {
   lin.Read("dls_threshold", &l->dls_threshold, kNonNegative);
   lin.Read("dls_max_damping", &l->dls_max_damping, kNonNegative);
-  if (const auto node = lin.Get("torque_limit")) {
+  // The torque limits are the plant's. Gain sets and scenarios written before they moved carry
+  // `"torque_limit": null` (no limit), which claims nothing and is accepted; any limit is refused.
+  if (const auto node = lin.Get("torque_limit"); node && !AllNull(node->value())) {
     node->Fail(
         "the torque limits are the robot's, not the controller's: set them in the "
         "scenario's $.plant.actuators.torque_limit (a gain set holds controller "
