@@ -3,11 +3,13 @@
 add_executable(adrc_tests
   batch/batch_runner_test.cc
   batch/controller_comparison_test.cc
+  batch/deployment_summary_test.cc
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
   cli/cli_test.cc
   cli/export_cli_test.cc
+  cli/failure_cli_test.cc
   cli/robustness_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc

@@ -148,10 +148,12 @@ TuningObjective::Evaluation TuningObjective::EvaluateConfig(const ControllerConf
   for (const RunResult& r : results) {
     if (r.status == RunStatus::kInterrupted) e.interrupted = true;
     if (r.status == RunStatus::kDiverged) ++e.diverged;
+    if (r.status == RunStatus::kFailed) ++e.failed;
     costs.push_back(RunCost(r, base_.simulation.duration, options_));
     itae.push_back(RunCost(r, base_.simulation.duration, unconstrained));
     e.peak_torque = std::max(e.peak_torque, r.metrics.peak_torque);
   }
+  e.worst_deployment = SummarizeDeployment(results).worst;
   e.objective = AggregateCosts(std::move(costs), options_);
   e.itae = AggregateCosts(std::move(itae), unconstrained);
   return e;

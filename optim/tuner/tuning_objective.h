@@ -21,6 +21,7 @@
 
 #include "optim/tuner/search_space.h"
 #include "src/batch/batch_runner.h"
+#include "src/batch/deployment_summary.h"
 #include "src/batch/plant_perturbation.h"
 
 namespace adrc {
@@ -67,7 +68,11 @@ class TuningObjective {
     double itae = 0.0;
     double peak_torque = 0.0;  ///< the largest peak torque over the runs [N·m]
     int diverged = 0;          ///< runs that diverged (or all, for rejected gains)
-    bool rejected = false;     ///< the gains failed ValidateControllerConfig
+    int failed = 0;            ///< runs a failure criterion stopped (kFailed)
+    /// The deployment metrics, field by field the largest over the runs (deployment_summary.h;
+    /// zero for rejected gains).
+    DeploymentMetrics worst_deployment;
+    bool rejected = false;  ///< the gains failed ValidateControllerConfig
     bool interrupted = false;
   };
 

@@ -5,6 +5,7 @@ adrc_layer(batch
   SOURCES
     batch_runner.cc
     controller_comparison.cc
+    deployment_summary.cc
     plant_perturbation.cc
     robustness_analysis.cc
     robustness_study.cc
@@ -12,6 +13,7 @@ adrc_layer(batch
   HEADERS
     batch_runner.h
     controller_comparison.h
+    deployment_summary.h
     plant_perturbation.h
     robustness_analysis.h
     robustness_study.h

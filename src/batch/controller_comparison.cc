@@ -7,6 +7,7 @@
 #include <chrono>
 #include <thread>
 
+#include "src/batch/deployment_summary.h"
 #include "src/batch/run_statistics.h"
 #include "src/control/controller.h"
 
@@ -72,10 +73,15 @@ ControllerComparison CompareControllers(const Scenario& base,
   for (int k = 0; k < o.seeds; ++k) out.seeds.push_back(ComparisonSeed(o.first_seed, k));
   for (const std::vector<RunResult>& runs : out.results) {
     out.itae.push_back(ItaeSummary(runs));
+    out.failed.push_back(
+        static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunResult& r) {
+          return r.status == RunStatus::kFailed;
+        })));
     out.diverged.push_back(
         static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const RunResult& r) {
-          return r.status != RunStatus::kCompleted;
+          return r.status != RunStatus::kCompleted && r.status != RunStatus::kFailed;
         })));
+    out.deployment.push_back(SummarizeDeployment(runs));
   }
   for (std::size_t ch = 0; ch < kComparisonChannels; ++ch) {
     std::size_t b = 0;

@@ -3,13 +3,16 @@
 // controller runs the nominal plant with seeds S, S+1, …, S+N−1, in parallel; per controller the
 // ITAE of each channel and of their sum, as mean and sample standard deviation over the seeds
 //   mean = (1/N) Σ_k ITAE_k,   std = sqrt(Σ_k (ITAE_k − mean)² / (N − 1))   (0 for N = 1),
-// the diverged runs, and per channel the controller with the lowest mean (the first on ties).
+// the diverged and the failed runs, the deployment metrics' mean and worst over the seeds
+// (deployment_summary.h), and per channel the controller with the lowest mean (the first on
+// ties).
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "src/batch/deployment_summary.h"
 #include "src/control/controller_gains.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/scenario.h"
@@ -44,9 +47,11 @@ struct ControllerComparison {
   std::vector<std::uint64_t> seeds;
   std::vector<std::vector<RunResult>> results;                 ///< [controller][seed]
   std::vector<std::array<MeanStd, kComparisonChannels>> itae;  ///< [controller][channel]
-  std::vector<int> diverged;                                   ///< runs not completed
-  std::array<std::size_t, kComparisonChannels> best{};         ///< lowest mean ITAE
-  int threads = 0;                                             ///< worker threads used
+  std::vector<int> diverged;  ///< runs neither completed nor failed
+  std::vector<int> failed;    ///< runs that ended kFailed (a failure criterion tripped)
+  std::vector<DeploymentSummary> deployment;            ///< over the seeds
+  std::array<std::size_t, kComparisonChannels> best{};  ///< lowest mean ITAE
+  int threads = 0;                                      ///< worker threads used
   double wall_seconds = 0.0;
 };
 

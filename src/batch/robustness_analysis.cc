@@ -51,6 +51,86 @@ std::vector<double> DimensionValues(const PerturbationSpec& spec, const Perturba
   return v;
 }
 
+namespace {
+
+using PairedItae = std::array<std::vector<double>, kReportChannels>;
+
+// Counts the runs of one controller into r; its ITAE per channel for the paired comparison (+inf
+// for a run that diverged or failed, NaN for one that did not finish); the completed runs and
+// their positions.
+void CountRuns(const std::vector<RunResult>& runs, std::size_t n, ControllerRobustness* r,
+               PairedItae* paired, std::vector<const RunResult*>* completed,
+               std::vector<std::size_t>* completed_pos) {
+  for (int ch = 0; ch < kReportChannels; ++ch) (*paired)[ch].assign(n, kNaN);
+  for (std::size_t i = 0; i < n && i < runs.size(); ++i) {
+    const RunResult& run = runs[i];
+    if (run.status == RunStatus::kInterrupted) continue;
+    ++r->finished;
+    if (run.status == RunStatus::kDiverged || run.status == RunStatus::kFailed) {
+      ++(run.status == RunStatus::kDiverged ? r->diverged : r->failed);
+      for (int ch = 0; ch < kReportChannels; ++ch) (*paired)[ch][i] = kInf;
+      continue;
+    }
+    ++r->completed;
+    completed->push_back(&run);
+    completed_pos->push_back(i);
+    for (int ch = 0; ch < kReportChannels; ++ch) {
+      (*paired)[ch][i] = MetricValue(run.metrics, TrackingMetric::kItae, ch);
+    }
+  }
+}
+
+// The statistics of every metric over the completed runs.
+void SummarizeCompleted(const std::vector<const RunResult*>& completed, ControllerRobustness* r) {
+  std::vector<double> x(completed.size());
+  const auto summarize = [&](auto value) {
+    for (std::size_t k = 0; k < completed.size(); ++k) x[k] = value(completed[k]->metrics);
+    return Summarize(x);
+  };
+  for (int ch = 0; ch < kReportChannels; ++ch) {
+    for (int m = 0; m < 4; ++m) {
+      r->metrics[static_cast<std::size_t>(ch)][static_cast<std::size_t>(m)] =
+          summarize([&](const RunMetrics& rm) {
+            return MetricValue(rm, static_cast<TrackingMetric>(m), ch);
+          });
+    }
+  }
+  r->control_effort = summarize([](const RunMetrics& m) { return m.control_effort; });
+  r->peak_torque = summarize([](const RunMetrics& m) { return m.peak_torque; });
+  for (std::size_t f = 0; f < kRecordedActuatorField.size(); ++f) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      r->deployment.actuator[f][i] = summarize(
+          [&](const RunMetrics& m) { return m.deployment.actuator[i].*kRecordedActuatorField[f]; });
+    }
+  }
+  r->deployment.heading_excursion =
+      summarize([](const RunMetrics& m) { return m.deployment.heading_excursion; });
+}
+
+// Diverged runs first, then failed ones (each the earliest first), then the largest ITAE sum.
+int StopRank(RunStatus status) {
+  return status == RunStatus::kDiverged ? 0 : status == RunStatus::kFailed ? 1 : 2;
+}
+
+std::vector<WorstRun> WorstRuns(const std::vector<RunResult>& runs, std::size_t n, int count) {
+  std::vector<WorstRun> all;
+  for (std::size_t i = 0; i < n && i < runs.size(); ++i) {
+    if (runs[i].status == RunStatus::kInterrupted) continue;
+    all.push_back({i, runs[i].status, runs[i].metrics.sum.itae, runs[i].steps});
+  }
+  std::sort(all.begin(), all.end(), [](const WorstRun& a, const WorstRun& b) {
+    const int ra = StopRank(a.status), rb = StopRank(b.status);
+    if (ra != rb) return ra < rb;
+    if (ra < 2 && a.steps != b.steps) return a.steps < b.steps;
+    if (ra == 2 && a.itae_sum != b.itae_sum) return a.itae_sum > b.itae_sum;
+    return a.position < b.position;
+  });
+  all.resize(std::min(all.size(), static_cast<std::size_t>(std::max(0, count))));
+  return all;
+}
+
+}  // namespace
+
 std::vector<ControllerRobustness> AnalyzeRobustness(
     const std::vector<std::vector<RunResult>>& results, std::span<const PerturbationSample> samples,
     const PerturbationSpec& spec, const RobustnessAnalysisOptions& options) {
@@ -60,60 +140,15 @@ std::vector<ControllerRobustness> AnalyzeRobustness(
   std::vector<std::vector<double>> dim_values(n);
   for (std::size_t i = 0; i < n; ++i) dim_values[i] = DimensionValues(spec, samples[i]);
 
-  // Per controller: ITAE per channel with +inf for diverged and NaN for unfinished runs.
-  std::vector<std::array<std::vector<double>, kReportChannels>> paired(n_ctrl);
+  std::vector<PairedItae> paired(n_ctrl);
   std::vector<ControllerRobustness> out(n_ctrl);
   for (std::size_t c = 0; c < n_ctrl; ++c) {
     ControllerRobustness& r = out[c];
-    const std::vector<RunResult>& runs = results[c];
     std::vector<const RunResult*> completed;
     std::vector<std::size_t> completed_pos;
-    for (int ch = 0; ch < kReportChannels; ++ch) paired[c][ch].assign(n, kNaN);
-    for (std::size_t i = 0; i < n && i < runs.size(); ++i) {
-      const RunResult& run = runs[i];
-      if (run.status == RunStatus::kInterrupted) continue;
-      ++r.finished;
-      if (run.status == RunStatus::kDiverged) {
-        ++r.diverged;
-        for (int ch = 0; ch < kReportChannels; ++ch) paired[c][ch][i] = kInf;
-        continue;
-      }
-      ++r.completed;
-      completed.push_back(&run);
-      completed_pos.push_back(i);
-      for (int ch = 0; ch < kReportChannels; ++ch) {
-        paired[c][ch][i] = MetricValue(run.metrics, TrackingMetric::kItae, ch);
-      }
-    }
-    std::vector<double> x(completed.size());
-    for (int ch = 0; ch < kReportChannels; ++ch) {
-      for (int m = 0; m < 4; ++m) {
-        for (std::size_t k = 0; k < completed.size(); ++k) {
-          x[k] = MetricValue(completed[k]->metrics, static_cast<TrackingMetric>(m), ch);
-        }
-        r.metrics[static_cast<std::size_t>(ch)][static_cast<std::size_t>(m)] = Summarize(x);
-      }
-    }
-    for (std::size_t k = 0; k < completed.size(); ++k) x[k] = completed[k]->metrics.control_effort;
-    r.control_effort = Summarize(x);
-    for (std::size_t k = 0; k < completed.size(); ++k) x[k] = completed[k]->metrics.peak_torque;
-    r.peak_torque = Summarize(x);
-
-    // Worst runs.
-    std::vector<WorstRun> all;
-    for (std::size_t i = 0; i < n && i < runs.size(); ++i) {
-      if (runs[i].status == RunStatus::kInterrupted) continue;
-      all.push_back({i, runs[i].status, runs[i].metrics.sum.itae, runs[i].steps});
-    }
-    std::sort(all.begin(), all.end(), [](const WorstRun& a, const WorstRun& b) {
-      const bool ad = a.status == RunStatus::kDiverged, bd = b.status == RunStatus::kDiverged;
-      if (ad != bd) return ad;
-      if (ad && a.steps != b.steps) return a.steps < b.steps;
-      if (!ad && a.itae_sum != b.itae_sum) return a.itae_sum > b.itae_sum;
-      return a.position < b.position;
-    });
-    all.resize(std::min(all.size(), static_cast<std::size_t>(std::max(0, options.worst_runs))));
-    r.worst = std::move(all);
+    CountRuns(results[c], n, &r, &paired[c], &completed, &completed_pos);
+    SummarizeCompleted(completed, &r);
+    r.worst = WorstRuns(results[c], n, options.worst_runs);
 
     // Sensitivity: Spearman ρ of each dimension with the ITAE sum.
     std::vector<double> itae(completed.size()), dim(completed.size());

@@ -5,12 +5,15 @@
 // src/batch/run_statistics.h.
 //
 // Which runs count where:
-//   metric statistics (ITAE, IAE, RMS, max |e| per channel, control effort, peak torque) and
-//   sensitivities: over the COMPLETED runs of the controller (a diverged run's metrics cover
-//   only the time before it diverged, so they are counted, not averaged);
+//   metric statistics (ITAE, IAE, RMS, max |e| per channel, control effort, peak torque, the
+//   recorded deployment metrics) and sensitivities: over the COMPLETED runs of the controller
+//   (a diverged or failed run's metrics cover only the time before it stopped, so they are
+//   counted, not averaged);
 //   paired comparison: differences over the runs both controllers completed; wins over the
-//   runs both finished, a diverged run losing against a completed one;
-//   worst runs: diverged runs first (earliest divergence first), then the largest ITAE sum.
+//   runs both finished, a diverged or failed run losing against a completed one (both enter
+//   as +inf: two runs that did not complete tie, whichever way each stopped);
+//   worst runs: diverged runs first (earliest divergence first), then failed runs (earliest
+//   failure first), then the largest ITAE sum.
 //   Ties are broken by run position, so the result never depends on scheduling.
 // Runs that did not finish (interrupted batch) are left out everywhere.
 
@@ -43,6 +46,23 @@ std::vector<std::string> PerturbationDimensions(const PerturbationSpec& spec);
 /// amplitude [N] and the hold interval [s] for the disturbance.
 std::vector<double> DimensionValues(const PerturbationSpec& spec, const PerturbationSample& s);
 
+/// The deployment metrics (src/sim/deployment_metrics.h) a study records per run (runs.json)
+/// and summarizes: per actuator these fields, and the heading excursion.
+inline constexpr int kRecordedActuatorFields = 3;
+inline constexpr std::array<double ActuatorMetrics::*, kRecordedActuatorFields>
+    kRecordedActuatorField = {&ActuatorMetrics::peak_applied_after_start,
+                              &ActuatorMetrics::saturation_fraction,
+                              &ActuatorMetrics::total_variation};
+inline constexpr std::array<std::string_view, kRecordedActuatorFields> kRecordedActuatorFieldNames =
+    {"peak_applied_after_start", "saturation_fraction", "total_variation"};
+
+/// Statistics of the recorded deployment metrics over the completed runs.
+struct DeploymentRobustness {
+  /// [field of kRecordedActuatorField][actuator τ_l, τ_r, τ1, τ2]: [N·m], [-], [N·m].
+  std::array<std::array<SummaryStatistics, 4>, kRecordedActuatorFields> actuator;
+  SummaryStatistics heading_excursion;  ///< [rad]
+};
+
 struct WorstRun {
   std::size_t position = 0;  ///< position in the batch (= run index)
   RunStatus status = RunStatus::kCompleted;
@@ -56,11 +76,12 @@ struct Sensitivity {
 };
 
 struct ControllerRobustness {
-  long finished = 0, completed = 0, diverged = 0;
+  long finished = 0, completed = 0, diverged = 0, failed = 0;
   /// [channel][metric] over the completed runs.
   std::array<std::array<SummaryStatistics, 4>, kReportChannels> metrics;
   SummaryStatistics control_effort;  ///< ∫|τ|² dt [N²·m²·s]
   SummaryStatistics peak_torque;     ///< [N·m]
+  DeploymentRobustness deployment;
   /// ITAE per channel against the reference controller (the reference against itself too).
   std::array<PairedComparison, kReportChannels> itae_vs_reference;
   std::vector<WorstRun> worst;

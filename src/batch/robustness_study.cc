@@ -189,7 +189,10 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
   analysis_options.bootstrap_resamples = o.bootstrap;
   analysis_options.bootstrap_seed = o.base_seed;
   study->analysis = AnalyzeRobustness(study->results, study->samples, o.spec, analysis_options);
-  for (const ControllerRobustness& a : study->analysis) summary.diverged += a.diverged;
+  for (const ControllerRobustness& a : study->analysis) {
+    summary.diverged += a.diverged;
+    summary.failed += a.failed;
+  }
   BuildEnvelopes(n_env, env, study);
   env.clear();
   ReplayWorstRuns(summary.interrupted, study, &summary);
@@ -199,7 +202,14 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
 bool SameRecord(const RunResult& a, const RunResult& b) {
   if (a.status != b.status || a.steps != b.steps) return false;
   if (a.status == RunStatus::kDiverged && a.divergence != b.divergence) return false;
+  if (a.status == RunStatus::kFailed && a.failure != b.failure) return false;
   const RunMetrics &x = a.metrics, &y = b.metrics;
+  for (double ActuatorMetrics::*field : kRecordedActuatorField) {
+    for (std::size_t i = 0; i < x.deployment.actuator.size(); ++i) {
+      if (!(x.deployment.actuator[i].*field == y.deployment.actuator[i].*field)) return false;
+    }
+  }
+  if (!(x.deployment.heading_excursion == y.deployment.heading_excursion)) return false;
   for (std::size_t ch = 0; ch < x.channel.size(); ++ch) {
     const ChannelMetrics &p = x.channel[ch], &q = y.channel[ch];
     if (!(p.itae == q.itae && p.iae == q.iae && p.ise == q.ise && p.rms == q.rms &&

@@ -118,6 +118,7 @@ struct RobustnessRunSummary {
   long finished = 0;          ///< finished runs of the study (all controllers)
   long total = 0;             ///< runs of the study (all controllers)
   long diverged = 0;          ///< diverged runs of the study
+  long failed = 0;            ///< failed runs of the study (a failure criterion tripped)
   double wall_seconds = 0.0;  ///< simulating the batch
   /// Controllers whose worst run did not reproduce its record when simulated again.
   std::vector<std::size_t> not_reproduced;
@@ -131,7 +132,9 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& options,
                                         const RobustnessStudyHooks& hooks, RobustnessStudy* study);
 
 /// True when two results have the same record: status, steps, divergence reason (of a diverged
-/// run), the metrics per channel and the scalar metrics (compared with ==).
+/// run), failure reason (of a failed run), the metrics per channel, the scalar metrics and the
+/// recorded deployment metrics (kRecordedActuatorField per actuator, heading excursion;
+/// compared with ==).
 bool SameRecord(const RunResult& a, const RunResult& b);
 
 }  // namespace adrc

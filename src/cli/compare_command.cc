@@ -69,7 +69,7 @@ void PrintTable(const ComparisonJob& job, const ControllerComparison& cmp, int s
   std::printf("ITAE [m·s²], mean ± std over seeds (* = lowest mean)\n");
   std::printf("%-11s", "controller");
   for (int ch = 0; ch < 5; ++ch) std::printf(" %21s", ch < 4 ? kChannelNames[ch] : "sum");
-  std::printf("  diverged\n");
+  std::printf("  diverged  failed\n");
   for (std::size_t c = 0; c < job.controllers.size(); ++c) {
     std::printf("%-11s", job.controllers[c].c_str());
     for (std::size_t ch = 0; ch < kComparisonChannels; ++ch) {
@@ -79,7 +79,40 @@ void PrintTable(const ComparisonJob& job, const ControllerComparison& cmp, int s
                     cmp.best[ch] == c ? " *" : "  ");
       std::printf(" %21s", cell);
     }
-    std::printf("  %d/%d\n", cmp.diverged[c], seeds);
+    const std::string diverged = std::to_string(cmp.diverged[c]) + "/" + std::to_string(seeds);
+    std::printf("  %-8s  %d/%d\n", diverged.c_str(), cmp.failed[c], seeds);
+  }
+}
+
+// "mean / worst" of one deployment field.
+std::string MeanWorst(double mean, double worst, double scale = 1.0) {
+  char cell[64];
+  std::snprintf(cell, sizeof(cell), "%.3g / %.3g", scale * mean, scale * worst);
+  return cell;
+}
+
+// Per controller and actuator what the drives had to deliver; the heading.
+void PrintDeploymentTable(const ComparisonJob& job, const ControllerComparison& cmp) {
+  std::printf("deployment, mean / worst over seeds (torques [N·m]; after t_s = %g s)\n",
+              job.base.simulation.evaluation_start);
+  std::printf("%-11s %-6s %15s %19s %19s %19s %19s\n", "controller", "torque", "sat [%]",
+              "peak applied", "peak t >= t_s", "RMS", "TV");
+  for (std::size_t c = 0; c < job.controllers.size(); ++c) {
+    const DeploymentSummary& d = cmp.deployment[c];
+    for (std::size_t i = 0; i < d.mean.actuator.size(); ++i) {
+      const ActuatorMetrics &m = d.mean.actuator[i], &w = d.worst.actuator[i];
+      std::printf("%-11s %-6s %15s %19s %19s %19s %19s\n", job.controllers[c].c_str(),
+                  kActuatorNames[i],
+                  MeanWorst(m.saturation_fraction, w.saturation_fraction, 100.0).c_str(),
+                  MeanWorst(m.peak_applied, w.peak_applied).c_str(),
+                  MeanWorst(m.peak_applied_after_start, w.peak_applied_after_start).c_str(),
+                  MeanWorst(m.rms_applied, w.rms_applied).c_str(),
+                  MeanWorst(m.total_variation, w.total_variation).c_str());
+    }
+    std::printf("%-11s heading excursion %s rad, peak heading rate %s rad/s\n",
+                job.controllers[c].c_str(),
+                MeanWorst(d.mean.heading_excursion, d.worst.heading_excursion).c_str(),
+                MeanWorst(d.mean.peak_heading_rate, d.worst.peak_heading_rate).c_str());
   }
 }
 
@@ -116,6 +149,7 @@ int RunCompare(const CompareOptions& o) {
   WriteFileAtomically(out / "compare.json", DumpJson(ComparisonJson(job, cmp)));
 
   PrintTable(job, cmp, o.seeds);
+  PrintDeploymentTable(job, cmp);
   std::printf("wrote %s\n", (out / "compare.json").c_str());
   if (!o.no_figures) {
     const CompareFigureData figure_data{job.controllers, data_dir.string(), job.base.name,
@@ -124,9 +158,10 @@ int RunCompare(const CompareOptions& o) {
     std::printf("figures: %s, %s, %s (and .svg)\n", f[0].png.c_str(), f[1].png.c_str(),
                 f[2].png.c_str());
   }
-  int total_diverged = 0;
-  for (int d : cmp.diverged) total_diverged += d;
-  return total_diverged == 0 ? 0 : 3;
+  int not_completed = 0;
+  for (std::size_t c = 0; c < cmp.diverged.size(); ++c)
+    not_completed += cmp.diverged[c] + cmp.failed[c];
+  return not_completed == 0 ? 0 : 3;
 }
 
 }  // namespace adrc::cli

@@ -1,7 +1,7 @@
 // adrc: command-line entry point. Each subcommand lives in src/cli/<name>_command.{h,cc}.
 //
 // Exit codes: 0 success; 1 usage error (bad flags); 2 bad input (file, field, value), reported
-// before any work; 3 the job ran but some simulation diverged (recorded in the results);
+// before any work; 3 the job ran but some simulation diverged or failed (recorded in the results);
 // 4 internal error; 130 interrupted (Ctrl-C) with partial results written.
 #include <CLI/CLI.hpp>
 #include <cstdio>

@@ -369,7 +369,7 @@ int RunRobustness(const RobustnessOptions& o) {
   const RobustnessFigures figures = WriteReport(study, !o.no_figures);
   PrintEnd(o, options, study, run, figures);
   if (run.interrupted) return 130;
-  return run.diverged > 0 ? 3 : 0;
+  return run.diverged + run.failed > 0 ? 3 : 0;
 }
 
 }  // namespace adrc::cli

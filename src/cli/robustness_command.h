@@ -11,7 +11,7 @@
 // the same command with --resume continues it: the finished runs are read back from
 // DIR/runs.json (refused if it was written by another job), the rest are simulated, and the
 // report is the same, byte for byte, as an uninterrupted batch's.
-// Exit codes: 0, 2 bad input (before any work), 3 some run diverged, 130 interrupted.
+// Exit codes: 0, 2 bad input (before any work), 3 some run diverged or failed, 130 interrupted.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>

@@ -11,6 +11,7 @@
 #include "src/common/input_error.h"
 #include "src/control/controller.h"
 #include "src/io/robustness_runs_json.h"
+#include "src/io/run_result_json.h"
 #include "src/io/simulation_result_json.h"
 #include "src/io/trace_csv.h"
 #include "src/model/task_space.h"
@@ -78,7 +79,8 @@ SimulationInput LoadSimulation(const SimulateOptions& o) {
 // `wall` gets the run's wall time [s] (the trace's writing included).
 RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& trace_path,
                        double* wall) {
-  auto controller = MakeController(ControllerForPlant(in.scenario.controller, in.scenario.hardware), in.scenario.nominal);
+  auto controller = MakeController(ControllerForPlant(in.scenario.controller, in.scenario.hardware),
+                                   in.scenario.nominal);
   const auto t0 = std::chrono::steady_clock::now();
   RunResult result;
   if (trace_path.empty()) {
@@ -93,7 +95,46 @@ RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& t
   return result;
 }
 
-// The status line and the metrics table.
+// Which failure criterion tripped, when, and its bound.
+void PrintFailure(const SimulationConfig& sim, const RunResult& result) {
+  const FailureCriteria& f = sim.failure;
+  char bound[64] = "";
+  switch (result.failure) {
+    case FailureReason::kTrackingError:
+      std::snprintf(bound, sizeof bound, "|e| > %g m", f.tracking_error);
+      break;
+    case FailureReason::kSaturation:
+      std::snprintf(bound, sizeof bound, "saturated > %g s", f.saturation_time);
+      break;
+    case FailureReason::kHeading:
+      std::snprintf(bound, sizeof bound, "|phi - phi(0)| > %g rad", f.heading_change);
+      break;
+    case FailureReason::kNone:
+      break;
+  }
+  std::printf("  failed: %s (%s) at t = %.4g s\n",
+              std::string(FailureReasonName(result.failure)).c_str(), bound,
+              result.metrics.duration);
+}
+
+// Per actuator what the drives had to deliver; the heading's excursion and peak rate.
+void PrintDeployment(const RunMetrics& m) {
+  const DeploymentMetrics& d = m.deployment;
+  std::printf("  %-6s %8s %12s %12s %12s %12s %12s\n", "torque", "sat [%]", "peak dem.",
+              "peak appl.", "t >= t_s", "RMS", "TV [N·m]");
+  for (std::size_t i = 0; i < d.actuator.size(); ++i) {
+    const ActuatorMetrics& a = d.actuator[i];
+    std::printf("  %-6s %8.3g %12.4g %12.4g %12.4g %12.4g %12.4g\n", kActuatorNames[i],
+                100.0 * a.saturation_fraction, a.peak_demanded, a.peak_applied,
+                a.peak_applied_after_start, a.rms_applied, a.total_variation);
+  }
+  std::printf(
+      "  torques [N·m] (t_s = %g s); longest saturation %.4g s; heading excursion %.4g rad, "
+      "peak heading rate %.4g rad/s\n",
+      m.window_start, d.longest_saturation, d.heading_excursion, d.peak_heading_rate);
+}
+
+// The status line, the metrics table and the deployment block.
 void PrintRunSummary(const std::string& controller_name, const SimulationInput& in,
                      const RunResult& result, double wall) {
   const RunMetrics& m = result.metrics;
@@ -103,6 +144,7 @@ void PrintRunSummary(const std::string& controller_name, const SimulationInput& 
   if (result.status == RunStatus::kDiverged) {
     std::printf("  diverged: %s\n", std::string(DivergenceReasonName(result.divergence)).c_str());
   }
+  if (result.status == RunStatus::kFailed) PrintFailure(in.scenario.simulation, result);
   std::printf("  %-6s %12s %12s %12s %12s\n", "", "ITAE", "IAE", "RMS [m]", "max|e| [m]");
   for (int i = 0; i < 4; ++i) {
     const ChannelMetrics& c = m.channel[static_cast<std::size_t>(i)];
@@ -113,6 +155,7 @@ void PrintRunSummary(const std::string& controller_name, const SimulationInput& 
               m.sum.max_abs);
   std::printf("  control effort %.5g N²m²s, peak torque %.4g N·m, min σ(J) %.3g\n",
               m.control_effort, m.peak_torque, m.jacobian_sigma_min);
+  PrintDeployment(m);
 }
 
 void PrintReplayCheck(const ReplayCheck& check) {

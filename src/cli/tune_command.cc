@@ -216,6 +216,26 @@ void PrintStart(const TuneJob& job, std::size_t replayed) {
   if (replayed > 0) std::fprintf(stderr, "tune: resuming, replaying %zu evaluations\n", replayed);
 }
 
+// One deployment field per actuator, start -> best.
+void PrintActuatorField(const char* label, const DeploymentMetrics& a, const DeploymentMetrics& b,
+                        double ActuatorMetrics::*field, double scale) {
+  std::printf("    %-22s", label);
+  for (std::size_t i = 0; i < a.actuator.size(); ++i) {
+    std::printf("%s %s %.3g -> %.3g", i ? "," : "", kActuatorNames[i],
+                scale * (a.actuator[i].*field), scale * (b.actuator[i].*field));
+  }
+  std::printf("\n");
+}
+
+void PrintValidationDeployment(const DeploymentMetrics& a, const DeploymentMetrics& b) {
+  std::printf("  validation deployment (worst over the held-out runs), start -> best:\n");
+  PrintActuatorField("peak after t_s [N·m]", a, b, &ActuatorMetrics::peak_applied_after_start, 1);
+  PrintActuatorField("saturation [%]", a, b, &ActuatorMetrics::saturation_fraction, 100);
+  PrintActuatorField("TV [N·m]", a, b, &ActuatorMetrics::total_variation, 1);
+  std::printf("    %-22s %.3g -> %.3g\n", "heading excursion [rad]", a.heading_excursion,
+              b.heading_excursion);
+}
+
 void PrintValidation(const TuneValidation& v, int runs) {
   const TuningObjective::Evaluation &a = v.start, &b = v.best;
   std::printf("  validation objective %.6g -> %.6g (%+.1f%%) on %d held-out runs\n", a.objective,
@@ -226,6 +246,9 @@ void PrintValidation(const TuneValidation& v, int runs) {
   }
   std::printf("  validation peak torque %.4g -> %.4g N·m (largest over the held-out runs)\n",
               a.peak_torque, b.peak_torque);
+  std::printf("  validation failed runs %d -> %d, diverged %d -> %d\n", a.failed, b.failed,
+              a.diverged, b.diverged);
+  PrintValidationDeployment(a.worst_deployment, b.worst_deployment);
 }
 
 void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesystem::path& out) {

@@ -23,6 +23,10 @@ json ControllerJson(const ComparisonJob& job, const ControllerComparison& cmp, s
   return {{"controller", job.controllers[c]},
           {"gains_file", gains.empty() ? json("scenario") : json(gains)},
           {"diverged_runs", cmp.diverged[c]},
+          {"failed_runs", cmp.failed[c]},
+          {"deployment",
+           {{"mean", DeploymentMetricsToJson(cmp.deployment[c].mean)},
+            {"worst", DeploymentMetricsToJson(cmp.deployment[c].worst)}}},
           {"itae", summary},
           {"runs", runs}};
 }

@@ -1,8 +1,9 @@
 #pragma once
 // compare.json of `adrc compare` ("adrc.compare/1", docs/output-format.md): the job (scenario
-// file and hash, model file, seeds), per controller its gain-set file, diverged runs, ITAE mean
-// and std per channel and every run's result (RunResultToJson), the controller with the lowest
-// mean ITAE per channel, and the resolved scenario.
+// file and hash, model file, seeds), per controller its gain-set file, diverged and failed runs,
+// ITAE mean and std per channel, the deployment metrics' mean and worst over the seeds
+// (DeploymentMetricsToJson) and every run's result (RunResultToJson), the controller with the
+// lowest mean ITAE per channel, and the resolved scenario.
 
 #include <nlohmann/json.hpp>
 #include <optional>

@@ -47,6 +47,9 @@ ojson ReportSettingsJson(const RobustnessStudy& b) {
       {"std", "sample standard deviation (n - 1)"},
       {"cvar95", "mean of the largest 5 % of the sample (fractional boundary weight)"},
       {"over", "completed runs; diverged runs are counted in 'diverged'"},
+      {"failed",
+       "runs stopped by a failure criterion (simulation.failure) are counted in 'failed' and, "
+       "like diverged runs, lose the paired comparison against a completed run"},
       {"bootstrap",
        {{"method", "percentile bootstrap of the mean paired difference"},
         {"resamples", b.bootstrap_resamples},
@@ -55,7 +58,21 @@ ojson ReportSettingsJson(const RobustnessStudy& b) {
   return j;
 }
 
-// {"metrics": per metric and channel, "control_effort", "peak_torque"} of one controller.
+// {"actuators": {"tau_l": {"peak_applied_after_start": stats, …}, …}, "heading_excursion"}.
+ojson DeploymentJson(const DeploymentRobustness& d) {
+  ojson actuators = ojson::object();
+  for (std::size_t i = 0; i < 4; ++i) {
+    ojson per = ojson::object();
+    for (std::size_t f = 0; f < d.actuator.size(); ++f) {
+      per[std::string(kRecordedActuatorFieldNames[f])] = StatsJson(d.actuator[f][i]);
+    }
+    actuators[kActuatorNames[i]] = per;
+  }
+  return {{"actuators", actuators}, {"heading_excursion", StatsJson(d.heading_excursion)}};
+}
+
+// {"metrics": per metric and channel, "control_effort", "peak_torque", "deployment"} of one
+// controller.
 void AddMetricsJson(const ControllerRobustness& a, ojson* jc) {
   ojson metrics = ojson::object();
   for (int m = 0; m < 4; ++m) {
@@ -69,6 +86,7 @@ void AddMetricsJson(const ControllerRobustness& a, ojson* jc) {
   (*jc)["metrics"] = metrics;
   (*jc)["control_effort"] = StatsJson(a.control_effort);
   (*jc)["peak_torque"] = StatsJson(a.peak_torque);
+  (*jc)["deployment"] = DeploymentJson(a.deployment);
 }
 
 ojson ComparisonJson(const ControllerRobustness& a) {
@@ -105,6 +123,7 @@ ojson WorstRunsJson(const RobustnessStudy& b, std::size_t c) {
     if (r.status == RunStatus::kDiverged) {
       jw["divergence_reason"] = DivergenceReasonName(r.divergence);
     }
+    if (r.status == RunStatus::kFailed) jw["failure_reason"] = FailureReasonName(r.failure);
     worst.push_back(jw);
   }
   return worst;
@@ -119,6 +138,7 @@ ojson ControllerJson(const RobustnessStudy& b, std::size_t c) {
   jc["runs_finished"] = a.finished;
   jc["completed"] = a.completed;
   jc["diverged"] = a.diverged;
+  jc["failed"] = a.failed;
   AddMetricsJson(a, &jc);
   jc["itae_vs_reference"] = ComparisonJson(a);
   jc["worst_runs"] = WorstRunsJson(b, c);

@@ -8,6 +8,7 @@
 #include "src/common/atomic_file.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_runs_json.h"
+#include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 
 namespace adrc {
@@ -83,19 +84,19 @@ void WriteSummary(const RobustnessStudy& b, const std::string& ref, std::ostream
         "comparison is paired (the same runs for every controller): mean difference to `"
      << ref
      << "` with its 95 % bootstrap interval, and the fraction of runs won (lower ITAE; a "
-        "diverged run loses).\n\n";
-  md << "| controller | completed | diverged | mean | std | p5 | p50 | p95 | p99 | max | CVaR95 | "
-        "Δ mean vs "
+        "diverged or failed run loses).\n\n";
+  md << "| controller | completed | diverged | failed | mean | std | p5 | p50 | p95 | p99 | max | "
+        "CVaR95 | Δ mean vs "
      << ref << " [95 % CI] | relative | wins vs " << ref << " |\n";
-  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n";
   for (std::size_t c = 0; c < b.controllers.size(); ++c) {
     const ControllerRobustness& a = b.analysis[c];
     const SummaryStatistics& s = a.metrics[4][0];
     const PairedComparison& p = a.itae_vs_reference[4];
     md << "| `" << b.controllers[c].name << "` | " << a.completed << " | " << a.diverged << " | "
-       << Fmt(s.mean) << " | " << Fmt(s.std) << " | " << Fmt(s.p5) << " | " << Fmt(s.p50) << " | "
-       << Fmt(s.p95) << " | " << Fmt(s.p99) << " | " << Fmt(s.max) << " | " << Fmt(s.cvar95)
-       << " | ";
+       << a.failed << " | " << Fmt(s.mean) << " | " << Fmt(s.std) << " | " << Fmt(s.p5) << " | "
+       << Fmt(s.p50) << " | " << Fmt(s.p95) << " | " << Fmt(s.p99) << " | " << Fmt(s.max) << " | "
+       << Fmt(s.cvar95) << " | ";
     if (c == b.reference) {
       md << "reference | | |\n";
     } else {
@@ -113,6 +114,35 @@ void WriteSummary(const RobustnessStudy& b, const std::string& ref, std::ostream
     md << "| `" << b.controllers[c].name << "` | " << Fmt(a.control_effort.mean) << " | "
        << Fmt(a.control_effort.p95) << " | " << Fmt(a.control_effort.max) << " | "
        << Fmt(a.peak_torque.p50) << " | " << Fmt(a.peak_torque.max) << " |\n";
+  }
+}
+
+// What the drives had to deliver: the recorded deployment metrics per controller and actuator.
+void WriteDeployment(const RobustnessStudy& b, std::ostream& md) {
+  md << "\n## Deployment\n\nOver the completed runs, per actuator: the peak torque applied "
+        "after the start window (t ≥ "
+     << Fmt(b.scenario.simulation.evaluation_start)
+     << " s) [N·m], the fraction of control steps with the command at or beyond the torque limit, "
+        "and the total variation ∫|τ̇| dt of the applied torque [N·m]; per controller the "
+        "heading excursion max |φ − φ(0)| [rad].\n\n"
+        "| controller | actuator | peak after start p50 | p95 | max | saturation mean | max | "
+        "TV p50 | p95 | max |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    const DeploymentRobustness& d = b.analysis[c].deployment;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const SummaryStatistics &peak = d.actuator[0][i], &sat = d.actuator[1][i],
+                              &tv = d.actuator[2][i];
+      md << "| `" << b.controllers[c].name << "` | " << kActuatorNames[i] << " | " << Fmt(peak.p50)
+         << " | " << Fmt(peak.p95) << " | " << Fmt(peak.max) << " | " << Percent(sat.mean) << " | "
+         << Percent(sat.max) << " | " << Fmt(tv.p50) << " | " << Fmt(tv.p95) << " | " << Fmt(tv.max)
+         << " |\n";
+    }
+  }
+  md << "\n| controller | heading excursion p50 [rad] | p95 | max |\n|---|---:|---:|---:|\n";
+  for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+    const SummaryStatistics& h = b.analysis[c].deployment.heading_excursion;
+    md << "| `" << b.controllers[c].name << "` | " << Fmt(h.p50) << " | " << Fmt(h.p95) << " | "
+       << Fmt(h.max) << " |\n";
   }
 }
 
@@ -151,6 +181,10 @@ void WriteWorstRuns(const RobustnessStudy& b, std::ostream& md) {
       std::string status(RunStatusName(r.status));
       if (r.status == RunStatus::kDiverged) {
         status += " (" + std::string(DivergenceReasonName(r.divergence)) +
+                  " at t = " + Fmt(r.metrics.duration, "%.3g") + " s)";
+      }
+      if (r.status == RunStatus::kFailed) {
+        status += " (" + std::string(FailureReasonName(r.failure)) +
                   " at t = " + Fmt(r.metrics.duration, "%.3g") + " s)";
       }
       md << "| " << s.index << " | " << s.seed << " | " << status << " | "
@@ -222,19 +256,19 @@ std::string RobustnessSummaryText(const RobustnessStudy& b) {
   std::ostringstream os;
   const std::string ref = b.controllers.empty() ? "" : b.controllers[b.reference].name;
   char line[512];
-  std::snprintf(line, sizeof line, "%-11s %5s %5s %11s %11s %11s %11s %11s %9s %7s\n", "controller",
-                "done", "div", "ITAE mean", "std", "p95", "CVaR95", "max", ("vs " + ref).c_str(),
-                "wins");
+  std::snprintf(line, sizeof line, "%-11s %5s %5s %5s %11s %11s %11s %11s %11s %9s %7s\n",
+                "controller", "done", "div", "fail", "ITAE mean", "std", "p95", "CVaR95", "max",
+                ("vs " + ref).c_str(), "wins");
   os << line;
   for (std::size_t c = 0; c < b.controllers.size(); ++c) {
     const ControllerRobustness& a = b.analysis[c];
     const SummaryStatistics& s = a.metrics[4][0];
     const PairedComparison& p = a.itae_vs_reference[4];
-    std::snprintf(line, sizeof line, "%-11s %5ld %5ld %11.5g %11.5g %11.5g %11.5g %11.5g %9s %7s\n",
-                  b.controllers[c].name.c_str(), a.finished, a.diverged, s.mean, s.std, s.p95,
-                  s.cvar95, s.max,
-                  c == b.reference ? "ref" : SignedPercent(p.relative_difference).c_str(),
-                  c == b.reference ? "" : Percent(p.win_fraction).c_str());
+    std::snprintf(
+        line, sizeof line, "%-11s %5ld %5ld %5ld %11.5g %11.5g %11.5g %11.5g %11.5g %9s %7s\n",
+        b.controllers[c].name.c_str(), a.finished, a.diverged, a.failed, s.mean, s.std, s.p95,
+        s.cvar95, s.max, c == b.reference ? "ref" : SignedPercent(p.relative_difference).c_str(),
+        c == b.reference ? "" : Percent(p.win_fraction).c_str());
     os << line;
   }
   os << "(ITAE: sum over x_a, y_a, x_c, y_c [m·s²], over completed runs)\n";
@@ -246,6 +280,7 @@ std::string RobustnessReportMarkdown(const RobustnessStudy& b, const std::string
   const std::string ref = b.controllers.empty() ? "" : b.controllers[b.reference].name;
   WriteSettings(b, ref, md);
   WriteSummary(b, ref, md);
+  WriteDeployment(b, md);
   md << "\n" << figures;
   WriteSensitivity(b, md);
   WriteWorstRuns(b, md);

@@ -1,8 +1,10 @@
 #include "src/io/robustness_runs_json.h"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
@@ -20,6 +22,12 @@ using ojson = nlohmann::ordered_json;
 json Array4(const RunMetrics& m, double ChannelMetrics::*field) {
   json a = json::array();
   for (const ChannelMetrics& c : m.channel) a.push_back(c.*field);
+  return a;
+}
+
+json ActuatorArray(const DeploymentMetrics& d, double ActuatorMetrics::*field) {
+  json a = json::array();
+  for (const ActuatorMetrics& m : d.actuator) a.push_back(m.*field);
   return a;
 }
 
@@ -81,6 +89,23 @@ double Number(const json& v) {
   return v.get<double>();
 }
 
+// The channel metrics of a record, one array [x_a, y_a, x_c, y_c] each.
+constexpr std::array<std::pair<const char*, double ChannelMetrics::*>, 5> kChannelFields = {{
+    {"itae", &ChannelMetrics::itae},
+    {"iae", &ChannelMetrics::iae},
+    {"ise", &ChannelMetrics::ise},
+    {"rms", &ChannelMetrics::rms},
+    {"max_abs", &ChannelMetrics::max_abs},
+}};
+
+FailureReason FailureReasonFromRecord(const std::string& reason) {
+  for (FailureReason f :
+       {FailureReason::kTrackingError, FailureReason::kSaturation, FailureReason::kHeading}) {
+    if (reason == FailureReasonName(f)) return f;
+  }
+  throw std::invalid_argument("unknown failure_reason \"" + reason + "\"");
+}
+
 // One record's results for one controller, back to a RunResult (the fields RunRecordJson writes;
 // the channel sums are recomputed as the simulator computes them).
 RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
@@ -98,22 +123,30 @@ RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
     if (out.divergence == DivergenceReason::kNone) {
       throw std::invalid_argument("unknown divergence_reason \"" + reason + "\"");
     }
+  } else if (status == RunStatusName(RunStatus::kFailed)) {
+    out.status = RunStatus::kFailed;
+    out.failure = FailureReasonFromRecord(r.at("failure_reason").get<std::string>());
   } else {
     throw std::invalid_argument("status \"" + status + "\" is not a finished run");
   }
   out.steps = r.at("steps").get<long>();
   RunMetrics& m = out.metrics;
-  const auto read4 = [&r, &m](const char* key, double ChannelMetrics::*field) {
+  const auto read4 = [&r](const char* key, auto&& element) {
     const json& a = r.at(key);
     if (!a.is_array() || a.size() != 4)
       throw std::invalid_argument(std::string(key) + ": not 4 numbers");
-    for (std::size_t i = 0; i < 4; ++i) m.channel[i].*field = Number(a[i]);
+    for (std::size_t i = 0; i < 4; ++i) element(i) = Number(a[i]);
   };
-  read4("itae", &ChannelMetrics::itae);
-  read4("iae", &ChannelMetrics::iae);
-  read4("ise", &ChannelMetrics::ise);
-  read4("rms", &ChannelMetrics::rms);
-  read4("max_abs", &ChannelMetrics::max_abs);
+  for (const auto& [key, field] : kChannelFields) {
+    read4(key, [&m, field](std::size_t i) -> double& { return m.channel[i].*field; });
+  }
+  for (std::size_t f = 0; f < kRecordedActuatorField.size(); ++f) {
+    const std::string key(kRecordedActuatorFieldNames[f]);
+    read4(key.c_str(), [&m, f](std::size_t i) -> double& {
+      return m.deployment.actuator[i].*kRecordedActuatorField[f];
+    });
+  }
+  m.deployment.heading_excursion = Number(r.at("heading_excursion"));
   m.control_effort = Number(r.at("control_effort"));
   m.peak_torque = Number(r.at("peak_torque"));
   m.jacobian_sigma_min = Number(r.at("jacobian_sigma_min"));
@@ -257,16 +290,18 @@ json RunRecordJson(const RunResult& r) {
   const RunMetrics& m = r.metrics;
   json j = {{"status", RunStatusName(r.status)},
             {"steps", r.steps},
-            {"itae", Array4(m, &ChannelMetrics::itae)},
-            {"iae", Array4(m, &ChannelMetrics::iae)},
-            {"ise", Array4(m, &ChannelMetrics::ise)},
-            {"rms", Array4(m, &ChannelMetrics::rms)},
-            {"max_abs", Array4(m, &ChannelMetrics::max_abs)},
             {"control_effort", m.control_effort},
             {"peak_torque", m.peak_torque},
             {"jacobian_sigma_min", m.jacobian_sigma_min},
-            {"duration", m.duration}};
+            {"duration", m.duration},
+            {"heading_excursion", m.deployment.heading_excursion}};
+  for (const auto& [key, field] : kChannelFields) j[key] = Array4(m, field);
+  for (std::size_t f = 0; f < kRecordedActuatorField.size(); ++f) {
+    j[std::string(kRecordedActuatorFieldNames[f])] =
+        ActuatorArray(m.deployment, kRecordedActuatorField[f]);
+  }
   if (r.status == RunStatus::kDiverged) j["divergence_reason"] = DivergenceReasonName(r.divergence);
+  if (r.status == RunStatus::kFailed) j["failure_reason"] = FailureReasonName(r.failure);
   return j;
 }
 
@@ -313,7 +348,9 @@ ojson RobustnessRunsHeaderJson(const RobustnessStudy& b) {
       "per run: index, seed (disturbance), relative (p/p0 - 1 per parameter), value (p per "
       "parameter), disturbance_amplitude [N] and hold_interval [s] if swept, results per "
       "controller: status, steps, itae/iae/ise/rms/max_abs per channel [x_a, y_a, x_c, y_c], "
-      "control_effort, peak_torque, jacobian_sigma_min, duration";
+      "control_effort, peak_torque, jacobian_sigma_min, duration, "
+      "peak_applied_after_start/saturation_fraction/total_variation per actuator [tau_l, tau_r, "
+      "tau_1, tau_2], heading_excursion";
   return h;
 }
 

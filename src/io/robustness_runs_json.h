@@ -23,9 +23,11 @@ namespace adrc {
 
 inline constexpr const char* kRobustnessRunsSchema = "adrc.robustness-runs/1";
 
-/// The compact per-run record of runs.json: {"status", "steps", ["divergence_reason"], "itae",
-/// "iae", "ise", "rms", "max_abs" (each [x_a, y_a, x_c, y_c]), "control_effort",
-/// "peak_torque", "jacobian_sigma_min", "duration"}.
+/// The compact per-run record of runs.json: {"status", "steps", ["divergence_reason"],
+/// ["failure_reason"], "itae", "iae", "ise", "rms", "max_abs" (each [x_a, y_a, x_c, y_c]),
+/// "control_effort", "peak_torque", "jacobian_sigma_min", "duration",
+/// "peak_applied_after_start", "saturation_fraction", "total_variation" (each [τ_l, τ_r, τ1,
+/// τ2]), "heading_excursion"}: what the report needs and SameRecord compares.
 nlohmann::json RunRecordJson(const RunResult& result);
 
 /// `adrc simulate --replay <out_dir>/runs.json#<index> --controller <name>`.

@@ -24,6 +24,10 @@ nlohmann::json ValidationToJson(const TuneJob& job, const TuneValidation& v) {
           {"final_itae", v.best.itae},
           {"initial_peak_torque", v.start.peak_torque},
           {"final_peak_torque", v.best.peak_torque},
+          {"initial_failed", v.start.failed},
+          {"final_failed", v.best.failed},
+          {"initial_deployment", DeploymentMetricsToJson(v.start.worst_deployment)},
+          {"final_deployment", DeploymentMetricsToJson(v.best.worst_deployment)},
           {"improvement", 1.0 - v.best.objective / v.start.objective}};
 }
 

@@ -5,7 +5,8 @@
 //                  (one row per evaluation, the gains as values, 17 significant digits)
 //   summary.json   {"schema": "adrc.tune-summary/1", "termination", "message", "evaluations",
 //                   "replayed_evaluations", "wall_time", "training": {runs, initial and final
-//                   objective}, "validation": {…} (absent when interrupted), "program"}
+//                   objective}, "validation": {…, failed runs, the deployment metrics'
+//                   worst over the held-out runs} (absent when interrupted), "program"}
 //   gains.json     the best gains as an adrc.gains/1 gain set; its provenance holds the job
 //                  (without the scenario, which "scenario_hash" identifies), the summary and
 //                  the nominal model the gains were tuned with ("nominal_model", adrc.model/1)

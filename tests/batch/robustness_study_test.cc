@@ -218,5 +218,72 @@ TEST(SameRecord, ComparesEveryRecordedField) {
   EXPECT_TRUE(SameRecord(a, b));
 }
 
+RunResult Stopped(RunStatus status, long steps) {
+  RunResult r = Finished(0.0);
+  r.status = status;
+  r.steps = steps;
+  if (status == RunStatus::kFailed) r.failure = FailureReason::kTrackingError;
+  r.metrics.deployment.heading_excursion = 100.0;  // never enters a statistic
+  return r;
+}
+
+TEST(RobustnessAnalysis, AFailedRunIsCountedAndLosesThePairedComparisonLikeADivergedOne) {
+  const Scenario base = ShortScenario();
+  const auto samples = SamplePerturbations({}, base.plant, 5, 1, SamplingMethod::kLhs);
+  std::vector<std::vector<RunResult>> results = {
+      {Finished(1), Finished(2), Finished(3), Finished(4), Stopped(RunStatus::kDiverged, 3)},
+      {Stopped(RunStatus::kFailed, 8), Finished(1), Stopped(RunStatus::kDiverged, 9),
+       Stopped(RunStatus::kFailed, 4), Stopped(RunStatus::kFailed, 6)}};
+  results[1][1].metrics.deployment.heading_excursion = 0.25;
+  RobustnessAnalysisOptions o;
+  o.worst_runs = 5;
+  o.bootstrap_resamples = 100;
+  const auto a = AnalyzeRobustness(results, samples, {}, o);
+  EXPECT_EQ(a[1].finished, 5);
+  EXPECT_EQ(a[1].completed, 1);
+  EXPECT_EQ(a[1].diverged, 1);
+  EXPECT_EQ(a[1].failed, 3);
+  EXPECT_EQ(a[0].failed, 0);
+  // Run 1 won (1 < 2), runs 0, 2 and 3 lost against completed runs, run 4 (failed against
+  // diverged) is a tie; the differences cover run 1 only.
+  const PairedComparison& p = a[1].itae_vs_reference[4];
+  EXPECT_EQ(p.wins, 1);
+  EXPECT_EQ(p.losses, 3);
+  EXPECT_EQ(p.ties, 1);
+  EXPECT_EQ(p.n_pairs, 1);
+  EXPECT_DOUBLE_EQ(p.win_fraction, 1.5 / 5.0);
+  // Diverged first, then the failed runs, the earliest failure first, then the completed run.
+  ASSERT_EQ(a[1].worst.size(), 5u);
+  const std::vector<std::size_t> order = {2, 3, 4, 0, 1};
+  for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(a[1].worst[k].position, order[k]);
+  // The deployment statistics cover the completed run only.
+  EXPECT_EQ(a[1].deployment.heading_excursion.n, 1);
+  EXPECT_EQ(a[1].deployment.heading_excursion.max, 0.25);
+  EXPECT_EQ(a[0].deployment.actuator[0][3].n, 4);
+}
+
+TEST(SameRecord, ComparesTheFailureReasonAndTheRecordedDeploymentMetrics) {
+  RunResult a = Finished(1.0);
+  a.status = RunStatus::kFailed;
+  a.failure = FailureReason::kSaturation;
+  a.metrics.deployment.actuator[3] = {0.4, 6.0, 5.0, 5.0, 3.0, 80.0};
+  a.metrics.deployment.heading_excursion = 0.01;
+  EXPECT_TRUE(SameRecord(a, a));
+  RunResult b = a;
+  b.failure = FailureReason::kTrackingError;
+  EXPECT_FALSE(SameRecord(a, b));
+  for (double ActuatorMetrics::*field : kRecordedActuatorField) {
+    b = a;
+    b.metrics.deployment.actuator[3].*field += 1e-12;
+    EXPECT_FALSE(SameRecord(a, b));
+  }
+  b = a;
+  b.metrics.deployment.heading_excursion = 0.02;
+  EXPECT_FALSE(SameRecord(a, b));
+  b = a;
+  b.metrics.deployment.actuator[3].peak_demanded = 7.0;  // not recorded
+  EXPECT_TRUE(SameRecord(a, b));
+}
+
 }  // namespace
 }  // namespace adrc

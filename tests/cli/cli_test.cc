@@ -38,11 +38,7 @@ using namespace cli_test;  // NOLINT(build/namespaces)
 // scenarios/paper-ahead.json with `edit` applied, written to dir/name.
 template <typename Edit>
 fs::path WriteScenario(const TempDir& dir, const std::string& name, Edit edit) {
-  json j = ReadJson(SourceDir() / "scenarios/paper-ahead.json");
-  edit(j);
-  const fs::path path = dir / name;
-  WriteFile(path, j.dump(2));
-  return path;
+  return WriteEditedScenario(dir, "scenarios/paper-ahead.json", name, edit);
 }
 
 // paper-ahead shortened to 5 s: 5,000 control steps.

@@ -67,6 +67,18 @@ inline nlohmann::json ReadJson(const fs::path& path) {
   return nlohmann::json::parse(ReadFile(path));
 }
 
+/// The shipped scenario `source` (relative to the source tree) with `edit` applied to its JSON,
+/// written to dir/name; returns that path.
+template <typename Edit>
+fs::path WriteEditedScenario(const TempDir& dir, const std::string& source, const std::string& name,
+                             Edit edit) {
+  nlohmann::json j = ReadJson(fs::path(ADRC_SOURCE_DIR) / source);
+  edit(j);
+  const fs::path path = dir / name;
+  WriteFile(path, j.dump(2));
+  return path;
+}
+
 /// A shell word: single-quoted, embedded single quotes escaped.
 inline std::string Quote(const std::string& s) {
   std::string q = "'";

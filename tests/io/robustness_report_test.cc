@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
@@ -58,6 +59,76 @@ RobustnessStudy KnownStudy() {
   return s;
 }
 
+// KnownStudy with ctc-pd's runs 0 and 4 failed (saturation after 40 steps, tracking after 20)
+// and deployment metrics on every run: peak torque after the start 1 + k on τ2, saturation
+// 0.1 k on τ_l, total variation 10 k on τ1, heading excursion 0.01 k (k the run).
+RobustnessStudy FailedStudy() {
+  RobustnessStudy s = KnownStudy();
+  for (auto& runs : s.results) {
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      DeploymentMetrics& d = runs[k].metrics.deployment;
+      const double x = static_cast<double>(k);
+      d.actuator[3].peak_applied_after_start = 1 + x;
+      d.actuator[0].saturation_fraction = 0.1 * x;
+      d.actuator[2].total_variation = 10 * x;
+      d.actuator[1].peak_demanded = 99;  // not recorded, not reported
+      d.heading_excursion = 0.01 * x;
+    }
+  }
+  for (const auto& [k, reason, steps] :
+       {std::tuple{0, FailureReason::kSaturation, 40L}, {4, FailureReason::kTrackingError, 20L}}) {
+    RunResult& r = s.results[1][static_cast<std::size_t>(k)];
+    r.status = RunStatus::kFailed;
+    r.failure = reason;
+    r.steps = steps;
+    r.metrics.duration = 0.01 * static_cast<double>(steps);
+  }
+  RobustnessAnalysisOptions options;
+  options.worst_runs = 3;
+  options.bootstrap_resamples = 200;
+  s.analysis = AnalyzeRobustness(s.results, s.samples, s.spec, options);
+  return s;
+}
+
+TEST(RobustnessReportJson, CountsFailedRunsPairsThemAsLossesAndSummarizesTheDeployment) {
+  const nlohmann::ordered_json j = RobustnessReportJson(FailedStudy());
+  const auto& c = j["controllers"][1];
+  EXPECT_EQ(c["completed"], 3);
+  EXPECT_EQ(c["diverged"], 0);
+  EXPECT_EQ(c["failed"], 2);
+  EXPECT_EQ(j["controllers"][0]["failed"], 0);
+  // Completed runs 1, 2, 3 (ITAE 1, 4, 3 against 2, 3, 4): 2 wins; runs 0 and 4 failed: losses.
+  const auto& cmp = c["itae_vs_reference"]["sum"];
+  EXPECT_EQ(cmp["n_pairs"], 3);
+  EXPECT_EQ(cmp["wins"], 2);
+  EXPECT_EQ(cmp["losses"], 3);
+  EXPECT_DOUBLE_EQ(cmp["win_fraction"].get<double>(), 0.4);
+  // The earlier failure first, with its reason.
+  EXPECT_EQ(c["worst_runs"][0]["index"], 4);
+  EXPECT_EQ(c["worst_runs"][0]["status"], "failed");
+  EXPECT_EQ(c["worst_runs"][0]["failure_reason"], "tracking error beyond the failure bound");
+  EXPECT_EQ(c["worst_runs"][1]["failure_reason"], "torque saturated longer than the failure bound");
+  EXPECT_FALSE(c["worst_runs"][2].contains("failure_reason"));
+  // Statistics over the completed runs 1, 2, 3.
+  const auto& dep = c["deployment"];
+  EXPECT_EQ(dep["actuators"]["tau_2"]["peak_applied_after_start"]["n"], 3);
+  EXPECT_DOUBLE_EQ(dep["actuators"]["tau_2"]["peak_applied_after_start"]["max"].get<double>(), 4);
+  EXPECT_DOUBLE_EQ(dep["actuators"]["tau_2"]["peak_applied_after_start"]["mean"].get<double>(), 3);
+  EXPECT_DOUBLE_EQ(dep["actuators"]["tau_l"]["saturation_fraction"]["max"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(dep["actuators"]["tau_1"]["total_variation"]["p50"].get<double>(), 20);
+  EXPECT_DOUBLE_EQ(dep["heading_excursion"]["min"].get<double>(), 0.01);
+  const auto& ref = j["controllers"][0]["deployment"];
+  EXPECT_DOUBLE_EQ(ref["heading_excursion"]["max"].get<double>(), 0.04);
+
+  const std::string md = RobustnessReportMarkdown(FailedStudy(), "");
+  EXPECT_NE(md.find("| `ctc-pd` | 3 | 0 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("failed (tracking error beyond the failure bound at t = 0.2 s)"),
+            std::string::npos);
+  EXPECT_NE(md.find("## Deployment"), std::string::npos);
+  EXPECT_NE(md.find("| `ctc-pd` | tau_2 | 3 | 3.9 | 4 |"), std::string::npos) << md;
+  EXPECT_NE(RobustnessSummaryText(FailedStudy()).find("fail"), std::string::npos);
+}
+
 TEST(RobustnessReportJson, HoldsTheStatisticsOfKnownInputs) {
   const nlohmann::ordered_json j = RobustnessReportJson(KnownStudy());
   EXPECT_EQ(j["schema"], kRobustnessReportSchema);
@@ -96,7 +167,8 @@ TEST(RobustnessReportMarkdown, PutsTheFiguresSectionAfterTheSummary) {
   EXPECT_LT(summary, figures);
   EXPECT_LT(figures, sensitivity);
   EXPECT_NE(md.find("| reference | `adrc` |"), std::string::npos);
-  EXPECT_NE(md.find("| `ctc-pd` | 5 | 0 | 4 |"), std::string::npos);  // completed, diverged, mean
+  // completed, diverged, failed, mean
+  EXPECT_NE(md.find("| `ctc-pd` | 5 | 0 | 0 | 4 |"), std::string::npos);
   const std::string text = RobustnessSummaryText(study);
   EXPECT_NE(text.find("vs adrc"), std::string::npos);
   EXPECT_NE(text.find("+33.3 %"), std::string::npos);
@@ -127,6 +199,46 @@ TEST_F(RobustnessRunsFile, ReadsBackEveryFinishedRunExactly) {
       EXPECT_TRUE(SameRecord(results[c][i], study.results[c][i])) << c << " " << i;
       EXPECT_EQ(results[c][i].metrics.sum.itae, study.results[c][i].metrics.sum.itae);
     }
+  }
+}
+
+TEST_F(RobustnessRunsFile, AFailedRunReadsBackWithItsReasonAndGivesTheSameBytes) {
+  const RobustnessStudy study = FailedStudy();
+  const std::string text = RobustnessRunsJsonText(study);
+  WriteFileAtomically(file_, text);
+  RobustnessStudy resumed = study;
+  resumed.results = LoadFinishedRuns(file_, study);
+  for (std::size_t c = 0; c < 2; ++c) {
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_TRUE(SameRecord(resumed.results[c][i], study.results[c][i])) << c << " " << i;
+    }
+  }
+  const RunResult& failed = resumed.results[1][0];
+  EXPECT_EQ(failed.status, RunStatus::kFailed);
+  EXPECT_EQ(failed.failure, FailureReason::kSaturation);
+  EXPECT_EQ(failed.metrics.deployment.actuator[3].peak_applied_after_start, 1.0);
+  EXPECT_EQ(resumed.results[1][4].failure, FailureReason::kTrackingError);
+  EXPECT_EQ(RobustnessRunsJsonText(resumed), text);
+  // The record holds the reason and only the recorded deployment fields.
+  const nlohmann::json record = RunRecordJson(study.results[1][0]);
+  EXPECT_EQ(record["failure_reason"], "torque saturated longer than the failure bound");
+  EXPECT_EQ(record["peak_applied_after_start"], nlohmann::json::array({0.0, 0.0, 0.0, 1.0}));
+  EXPECT_FALSE(record.contains("peak_demanded"));
+  EXPECT_FALSE(record.contains("divergence_reason"));
+}
+
+TEST_F(RobustnessRunsFile, AnUnknownFailureReasonIsAMalformedRecord) {
+  RobustnessStudy study = FailedStudy();
+  std::string text = RobustnessRunsJsonText(study);
+  const std::string reason = "torque saturated longer than the failure bound";
+  text.replace(text.find(reason), reason.size(), "gremlins");
+  WriteFileAtomically(file_, text);
+  try {
+    LoadFinishedRuns(file_, study);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown failure_reason \"gremlins\""), std::string::npos)
+        << e.what();
   }
 }
 
