@@ -219,7 +219,7 @@ void PrintStart(const TuneJob& job, std::size_t replayed) {
 // One deployment field per actuator, start -> best.
 void PrintActuatorField(const char* label, const DeploymentMetrics& a, const DeploymentMetrics& b,
                         double ActuatorMetrics::*field, double scale) {
-  std::printf("    %-22s", label);
+  std::printf("    %s:", label);
   for (std::size_t i = 0; i < a.actuator.size(); ++i) {
     std::printf("%s %s %.3g -> %.3g", i ? "," : "", kActuatorNames[i],
                 scale * (a.actuator[i].*field), scale * (b.actuator[i].*field));
@@ -232,7 +232,7 @@ void PrintValidationDeployment(const DeploymentMetrics& a, const DeploymentMetri
   PrintActuatorField("peak after t_s [N·m]", a, b, &ActuatorMetrics::peak_applied_after_start, 1);
   PrintActuatorField("saturation [%]", a, b, &ActuatorMetrics::saturation_fraction, 100);
   PrintActuatorField("TV [N·m]", a, b, &ActuatorMetrics::total_variation, 1);
-  std::printf("    %-22s %.3g -> %.3g\n", "heading excursion [rad]", a.heading_excursion,
+  std::printf("    heading excursion [rad]: %.3g -> %.3g\n", a.heading_excursion,
               b.heading_excursion);
 }
 

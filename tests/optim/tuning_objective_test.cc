@@ -179,5 +179,32 @@ TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
   EXPECT_LE(b.objective, a.objective + limited.constraint_penalty * 1.0 + 1e-12);
 }
 
+TEST(TuningObjective, CountsFailedRunsAndKeepsTheWorstDeploymentMetrics) {
+  Scenario s = LoadScenarioFile("scenarios/paper.json");
+  s.simulation.duration = 2.0;
+  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
+  const BatchRunner runner(2);
+  const auto runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
+  const TuningObjective::Evaluation ok =
+      TuningObjective(s, space, runs, {}, runner).EvaluateConfig(s.controller);
+  EXPECT_EQ(ok.failed, 0);
+  // The worst deployment metrics are the largest of the runs' own.
+  const std::vector<RunResult> results = runner.Run(s, s.controller, runs);
+  for (std::size_t i = 0; i < 4; ++i) {
+    double tv = 0.0;
+    for (const RunResult& r : results) {
+      tv = std::max(tv, r.metrics.deployment.actuator[i].total_variation);
+    }
+    EXPECT_EQ(ok.worst_deployment.actuator[i].total_variation, tv);
+  }
+  // A heading bound below what the platform turns makes every run fail, at the penalty.
+  s.simulation.failure.heading_change = 0.1 * ok.worst_deployment.heading_excursion;
+  const TuningObjective::Evaluation stopped =
+      TuningObjective(s, space, runs, {}, runner).EvaluateConfig(s.controller);
+  EXPECT_EQ(stopped.failed, 2);
+  EXPECT_EQ(stopped.diverged, 0);
+  EXPECT_GT(stopped.objective, ObjectiveOptions{}.diverged_penalty);
+}
+
 }  // namespace
 }  // namespace adrc
