@@ -153,12 +153,27 @@ TEST(TuningObjective, AggregatesRobustlyAndPenalizesDivergence) {
   EXPECT_DOUBLE_EQ(RunCost(diverged, 60.0, d), 1000.0 * 1.75);
 }
 
+// A scenario shortened to 2 s, the fuzzy-adrc search space and two nominal runs.
+struct ShortRunSet {
+  explicit ShortRunSet(const char* file)
+      : s(LoadScenarioFile(file)),
+        space(LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc))),
+        runner(2) {
+    s.simulation.duration = 2.0;
+    runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
+  }
+  Scenario s;
+  SearchSpace space;
+  BatchRunner runner;
+  std::vector<PerturbationSample> runs;
+};
+
 TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
-  Scenario s = LoadScenarioFile("scenarios/paper-ahead.json");
-  s.simulation.duration = 2.0;
-  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
-  const BatchRunner runner(2);
-  const auto runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
+  ShortRunSet set("scenarios/paper-ahead.json");
+  const Scenario& s = set.s;
+  const SearchSpace& space = set.space;
+  const BatchRunner& runner = set.runner;
+  const auto& runs = set.runs;
   const ObjectiveOptions free_options;
   const TuningObjective unconstrained(s, space, runs, free_options, runner);
   const TuningObjective::Evaluation a = unconstrained.EvaluateConfig(s.controller);
@@ -180,11 +195,11 @@ TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
 }
 
 TEST(TuningObjective, CountsFailedRunsAndKeepsTheWorstDeploymentMetrics) {
-  Scenario s = LoadScenarioFile("scenarios/paper.json");
-  s.simulation.duration = 2.0;
-  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
-  const BatchRunner runner(2);
-  const auto runs = SamplePerturbations({}, s.plant, 2, 1, SamplingMethod::kLhs);
+  ShortRunSet set("scenarios/paper.json");
+  Scenario& s = set.s;
+  const SearchSpace& space = set.space;
+  const BatchRunner& runner = set.runner;
+  const auto& runs = set.runs;
   const TuningObjective::Evaluation ok =
       TuningObjective(s, space, runs, {}, runner).EvaluateConfig(s.controller);
   EXPECT_EQ(ok.failed, 0);
