@@ -5,6 +5,7 @@ adrc_layer(batch
   SOURCES
     batch_runner.cc
     controller_comparison.cc
+    deployment_summary.cc
     hardware_perturbation.cc
     plant_perturbation.cc
     robustness_analysis.cc
@@ -13,6 +14,7 @@ adrc_layer(batch
   HEADERS
     batch_runner.h
     controller_comparison.h
+    deployment_summary.h
     hardware_perturbation.h
     plant_perturbation.h
     robustness_analysis.h

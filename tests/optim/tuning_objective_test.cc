@@ -153,12 +153,27 @@ TEST(TuningObjective, AggregatesRobustlyAndPenalizesDivergence) {
   EXPECT_DOUBLE_EQ(RunCost(diverged, 60.0, d), 1000.0 * 1.75);
 }
 
+// A scenario shortened to 2 s, the fuzzy-adrc search space and two nominal runs.
+struct ShortRunSet {
+  explicit ShortRunSet(const char* file)
+      : s(LoadScenarioFile(file)),
+        space(LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc))),
+        runner(2) {
+    s.simulation.duration = 2.0;
+    runs = SamplePerturbations({}, s.plant, s.hardware, 2, 1, SamplingMethod::kLhs);
+  }
+  Scenario s;
+  SearchSpace space;
+  BatchRunner runner;
+  std::vector<PerturbationSample> runs;
+};
+
 TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
-  Scenario s = LoadScenarioFile("scenarios/paper-ahead.json");
-  s.simulation.duration = 2.0;
-  const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
-  const BatchRunner runner(2);
-  const auto runs = SamplePerturbations({}, s.plant, s.hardware, 2, 1, SamplingMethod::kLhs);
+  ShortRunSet set("scenarios/paper-ahead.json");
+  const Scenario& s = set.s;
+  const SearchSpace& space = set.space;
+  const BatchRunner& runner = set.runner;
+  const auto& runs = set.runs;
   const ObjectiveOptions free_options;
   const TuningObjective unconstrained(s, space, runs, free_options, runner);
   const TuningObjective::Evaluation a = unconstrained.EvaluateConfig(s.controller);
@@ -177,6 +192,33 @@ TEST(TuningObjective, PeakTorqueLimitPenalizesAndTheItaePartIsReportedApart) {
   EXPECT_EQ(b.itae, a.itae);            // the ITAE part is unchanged
   EXPECT_GT(b.objective, a.objective);  // the penalty ρ·(peak/τ_max − 1) is added
   EXPECT_LE(b.objective, a.objective + limited.constraint_penalty * 1.0 + 1e-12);
+}
+
+TEST(TuningObjective, CountsFailedRunsAndKeepsTheWorstDeploymentMetrics) {
+  ShortRunSet set("scenarios/paper.json");
+  Scenario& s = set.s;
+  const SearchSpace& space = set.space;
+  const BatchRunner& runner = set.runner;
+  const auto& runs = set.runs;
+  const TuningObjective::Evaluation ok =
+      TuningObjective(s, space, runs, {}, runner).EvaluateConfig(s.controller);
+  EXPECT_EQ(ok.failed, 0);
+  // The worst deployment metrics are the largest of the runs' own.
+  const std::vector<RunResult> results = runner.Run(s, s.controller, runs);
+  for (std::size_t i = 0; i < 4; ++i) {
+    double tv = 0.0;
+    for (const RunResult& r : results) {
+      tv = std::max(tv, r.metrics.deployment.actuator[i].total_variation);
+    }
+    EXPECT_EQ(ok.worst_deployment.actuator[i].total_variation, tv);
+  }
+  // A heading bound below what the platform turns makes every run fail, at the penalty.
+  s.simulation.failure.heading_change = 0.1 * ok.worst_deployment.heading_excursion;
+  const TuningObjective::Evaluation stopped =
+      TuningObjective(s, space, runs, {}, runner).EvaluateConfig(s.controller);
+  EXPECT_EQ(stopped.failed, 2);
+  EXPECT_EQ(stopped.diverged, 0);
+  EXPECT_GT(stopped.objective, ObjectiveOptions{}.diverged_penalty);
 }
 
 }  // namespace
