@@ -136,9 +136,8 @@ void ClosedLoopRuns(benchmark::State& state, ControllerKind kind, bool hardware)
   for (auto _ : state) {
     RunResult r = RunClosedLoop(s, *controller, seed++);
     if (r.status != RunStatus::kCompleted) {
-      state.SkipWithError(("the paper scenario did not complete: " +
-                           std::string(RunStatusName(r.status)))
-                              .c_str());
+      state.SkipWithError(
+          ("the paper scenario did not complete: " + std::string(RunStatusName(r.status))).c_str());
       break;
     }
     steps += r.steps;

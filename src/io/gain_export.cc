@@ -40,10 +40,9 @@ FieldSpec SectionSpec(gain_export::GainSection section) {
 
 std::vector<FieldSpec> RequiredControllerFields(ControllerKind kind) {
   using gain_export::GainSection;
-  std::vector<FieldSpec> fields = {
-      {"name", {}},
-      {"sample_time", {}},
-      Leaves("linearization", {"dls_threshold", "dls_max_damping"})};
+  std::vector<FieldSpec> fields = {{"name", {}},
+                                   {"sample_time", {}},
+                                   Leaves("linearization", {"dls_threshold", "dls_max_damping"})};
   const FieldSpec eso = SectionSpec(GainSection::kEso);
   const FieldSpec feedback = SectionSpec(GainSection::kFeedback);
   switch (kind) {

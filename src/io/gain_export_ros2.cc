@@ -114,8 +114,8 @@ void AddRuleTables(Parameters* p, const FuzzyRules& rules) {
 void AddNominalModel(Parameters* p, const GainExportOptions& options) {
   const ModelParams& m = options.nominal;
   AddString(p, "model.source", "where the nominal model below comes from", options.nominal_source);
-  AddString(p, "linearization.torque_limit_source", "where the torque limits come from (the robot's)",
-            options.torque_limit_source);
+  AddString(p, "linearization.torque_limit_source",
+            "where the torque limits come from (the robot's)", options.torque_limit_source);
   for (const auto& field : kModelParameters) {
     const ModelParameterInfo& info = field.info;
     if (!info.FirstOfKey()) continue;

@@ -220,8 +220,8 @@ void ReadControllerKind(JsonObjectReader& obj, ControllerKind* kind) {
 
 bool AllNull(const json& value) {
   if (value.is_null()) return true;
-  return value.is_array() && std::all_of(value.begin(), value.end(),
-                                         [](const json& v) { return v.is_null(); });
+  return value.is_array() &&
+         std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_null(); });
 }
 
 void ReadLinearization(JsonObjectReader lin, FeedbackLinearizationOptions* l) {

@@ -66,8 +66,9 @@ inline double CounterZigguratNormal(std::uint64_t key, std::uint64_t n) {
     const std::uint64_t b = CounterBits(key, 16 * n + j);
     const auto h = static_cast<std::int32_t>(static_cast<std::uint32_t>(b));
     const std::uint32_t i = static_cast<std::uint32_t>(h) & 127u;
-    const std::uint32_t magnitude =
-        h < 0 ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(h)) : static_cast<std::uint32_t>(h);
+    const std::uint32_t magnitude = h < 0
+                                        ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(h))
+                                        : static_cast<std::uint32_t>(h);
     const double x = static_cast<double>(h) * t.w[i];
     if (magnitude < t.k[i]) return x;
     if (i == 0) {  // the tail beyond r, from this attempt's and the next attempt's uniforms

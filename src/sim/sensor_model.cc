@@ -121,7 +121,8 @@ void SensorModel::TakeSample(long m, const Eigen::Matrix<double, 5, 1>& q, const
   for (int j = 0; j < 4; ++j) {
     const auto jj = static_cast<std::size_t>(j);
     sample_.v[j] += config_.v_bias[jj];
-    if (noisy_) sample_.v[j] += config_.v_noise[jj] * CounterZigguratNormal(noise_key_, base + 5 + jj);
+    if (noisy_)
+      sample_.v[j] += config_.v_noise[jj] * CounterZigguratNormal(noise_key_, base + 5 + jj);
   }
 }
 

@@ -229,7 +229,8 @@ RunResult Stopped(RunStatus status, long steps) {
 
 TEST(RobustnessAnalysis, AFailedRunIsCountedAndLosesThePairedComparisonLikeADivergedOne) {
   const Scenario base = ShortScenario();
-  const auto samples = SamplePerturbations({}, base.plant, base.hardware, 5, 1, SamplingMethod::kLhs);
+  const auto samples =
+      SamplePerturbations({}, base.plant, base.hardware, 5, 1, SamplingMethod::kLhs);
   std::vector<std::vector<RunResult>> results = {
       {Finished(1), Finished(2), Finished(3), Finished(4), Stopped(RunStatus::kDiverged, 3)},
       {Stopped(RunStatus::kFailed, 8), Finished(1), Stopped(RunStatus::kDiverged, 9),

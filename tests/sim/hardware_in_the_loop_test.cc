@@ -14,8 +14,7 @@ namespace adrc {
 namespace {
 
 RunResult RunOnce(const Scenario& s, std::uint64_t seed = 1) {
-  auto controller =
-      MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
+  auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
   return RunClosedLoop(s, *controller, seed);
 }
 
@@ -72,14 +71,14 @@ TEST(HardwareInTheLoop, ThePeakAfterTheStartSeesTheSteadyTorqueNotTheStartUpStep
   const RunResult r = RunOnce(Paper(10.0));
   const DeploymentMetrics& d = r.metrics.deployment;
   ASSERT_EQ(r.status, RunStatus::kCompleted);
-  EXPECT_GT(d.actuator[0].peak_applied, 20.0);               // the start-up step
-  EXPECT_LT(d.actuator[0].peak_applied_after_start, 5.0);    // wheels cruising
-  EXPECT_GT(d.actuator[3].peak_applied_after_start, 5.0);    // joint 2 holds the arm
+  EXPECT_GT(d.actuator[0].peak_applied, 20.0);             // the start-up step
+  EXPECT_LT(d.actuator[0].peak_applied_after_start, 5.0);  // wheels cruising
+  EXPECT_GT(d.actuator[3].peak_applied_after_start, 5.0);  // joint 2 holds the arm
   EXPECT_LT(d.actuator[3].peak_applied_after_start, 10.0);
   EXPECT_LT(r.metrics.window.itae, r.metrics.sum.itae);
   EXPECT_GT(r.metrics.window.itae, 0.0);
   for (const ActuatorMetrics& a : d.actuator) {
-    EXPECT_EQ(a.saturation_fraction, 0.0);  // no limits
+    EXPECT_EQ(a.saturation_fraction, 0.0);       // no limits
     EXPECT_EQ(a.peak_applied, a.peak_demanded);  // ideal drives
     EXPECT_GT(a.total_variation, 0.0);
   }
@@ -92,7 +91,8 @@ TEST(HardwareInTheLoop, SensorNoiseRaisesTheTorqueTotalVariation) {
   s.hardware.sensors.q_noise = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
   s.hardware.sensors.v_noise = {1e-3, 1e-3, 1e-3, 1e-3};
   const RunResult noisy = RunOnce(s), again = RunOnce(s);
-  ASSERT_EQ(noisy.status, RunStatus::kCompleted) << FailureReasonName(noisy.failure) << " " << noisy.steps;
+  ASSERT_EQ(noisy.status, RunStatus::kCompleted)
+      << FailureReasonName(noisy.failure) << " " << noisy.steps;
   EXPECT_EQ(noisy.metrics.sum.itae, again.metrics.sum.itae);  // a pure function of the seed
   for (std::size_t i = 0; i < 4; ++i)
     EXPECT_GT(noisy.metrics.deployment.actuator[i].total_variation,

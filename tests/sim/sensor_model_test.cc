@@ -74,8 +74,7 @@ TEST(SensorModel, EncoderVelocitiesAreBackwardDifferencesOfTheCounts) {
     } else {
       EXPECT_EQ(r.v[0], (d * std::round(wheel[0] / d) - d * std::round(wheel_prev[0] / d)) / kH);
       EXPECT_EQ(r.v[1], (d * std::round(wheel[1] / d) - d * std::round(wheel_prev[1] / d)) / kH);
-      EXPECT_EQ(r.v[2],
-                (dj * std::round(Q(k)[3] / dj) - dj * std::round(q_prev[3] / dj)) / kH);
+      EXPECT_EQ(r.v[2], (dj * std::round(Q(k)[3] / dj) - dj * std::round(q_prev[3] / dj)) / kH);
     }
     wheel_prev = wheel;
     q_prev = Q(k);
@@ -133,7 +132,7 @@ TEST(CounterZigguratNormal, HasTheMomentsAndTailsOfAStandardNormal) {
   }
   EXPECT_NEAR(sum / kN, 0.0, 0.005);
   EXPECT_NEAR(sum2 / kN, 1.0, 0.01);
-  EXPECT_NEAR(sum4 / kN, 3.0, 0.06);                   // kurtosis
+  EXPECT_NEAR(sum4 / kN, 3.0, 0.06);                  // kurtosis
   EXPECT_NEAR(beyond2 / double(kN), 0.0455, 0.0015);  // P(|z| > 2)
   EXPECT_NEAR(beyond3 / double(kN), 0.0027, 0.0004);  // P(|z| > 3): the tail layer works
   EXPECT_EQ(CounterZigguratNormal(5, 77), CounterZigguratNormal(5, 77));  // pure function

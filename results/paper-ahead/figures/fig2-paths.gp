@@ -23,14 +23,16 @@ set mxtics
 set mytics
 set bmargin 6.9
 set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 2 box opaque samplen 3
+set size ratio -1
+set ytics 1
 
-set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
+set terminal pngcairo size 1000,320 noenhanced font 'sans,11' background rgb 'white'
 set output png_out
 plot '../figure-data/fuzzy-adrc.csv' using (column('X_xa')):(column('X_ya')) with lines lt 1 lw 2 title 'end effector, actual (X_xa, X_ya)', \
      '../figure-data/fuzzy-adrc.csv' using (column('Xd_xa')):(column('Xd_ya')) with lines lt 7 lw 1.5 dt (6,4) title 'end effector, desired (Xd_xa, Xd_ya)', \
      '../figure-data/fuzzy-adrc.csv' using (column('X_xc')):(column('X_yc')) with lines lt 2 lw 2 title 'platform, actual (X_xc, X_yc)', \
      '../figure-data/fuzzy-adrc.csv' using (column('Xd_xc')):(column('Xd_yc')) with lines lt 3 lw 1.5 dt (6,4) title 'platform, desired (Xd_xc, Xd_yc)'
-set terminal svg size 1000,600 dynamic noenhanced font 'sans,11' background rgb 'white'
+set terminal svg size 1000,320 dynamic noenhanced font 'sans,11' background rgb 'white'
 set output svg_out
 replot
 unset output
