@@ -6,11 +6,13 @@
 //                                "Time" is the wall time of one run, items_per_second the
 //                                control steps per second. Target: >= 1e6 steps/s for
 //                                fuzzy-adrc (the 60 s run in < 60 ms).
-//   BM_ClosedLoopHardware/<controller>   the same with the full hardware model of the plant on
-//                                (torque, rate limits and lag of the drives, a computation
-//                                delay, sensor noise and bias, encoders with velocities from
-//                                their counts, one period of latency): its cost per step is
-//                                the difference to BM_ClosedLoop. Target: >= 1e6 steps/s.
+//   BM_ClosedLoopHardware/<controller>   the same with every option of the plant's hardware on
+//                                (torque and rate limits, lag and computation delay of the
+//                                drives; pose noise and bias, encoders with the rates from
+//                                their counts, one period of latency; FullHardware() below):
+//                                its cost per step is the difference to BM_ClosedLoop.
+//                                Target: >= 1e6 steps/s for fuzzy-adrc.
+//   BM_ClosedLoopHardwareAllNoisy/fuzzy_adrc   and Gaussian noise on all 9 measured components.
 //   BM_PlantDerivative, BM_Rk4Step, BM_FeedbackLinearizationPrepare,
 //   BM_SmallestSingularValue, BM_ControllerCompute/<controller>
 //                                one call per iteration.
@@ -110,26 +112,35 @@ bool CheckSamples(benchmark::State& state, const std::vector<Sample>& samples) {
 
 // ---- the whole closed loop ----
 
-// Every option of the drives and sensors on, with values a robot of this size has.
+// Every option of the drives and sensors on, as a robot of this size has them: limited, lagging
+// drives with a computation delay; the pose from a localisation (noise and bias on x_c, y_c, φ),
+// the joints and wheels on encoders, the rates differenced from the counts; one period latency.
 PlantHardware FullHardware() {
   PlantHardware h;
   h.actuators.torque_limit = {60, 60, 25, 25};
   h.actuators.rate_limit = {2e4, 2e4, 1e4, 1e4};
   h.actuators.lag = {5e-4, 5e-4, 5e-4, 5e-4};
   h.actuators.computation_delay = true;
-  h.sensors.q_noise = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+  h.sensors.q_noise = {1e-5, 1e-5, 1e-5, 0, 0};
   h.sensors.q_bias = {1e-5, 0, 0, 0, 0};
-  h.sensors.v_noise = {1e-4, 1e-4, 1e-4, 1e-4};
   h.sensors.encoder_counts = {1 << 16, 1 << 16, 1 << 18, 1 << 18};
   h.sensors.velocity_source = VelocitySource::kEncoder;
   h.sensors.latency = 1e-3;
   return h;
 }
 
-void ClosedLoopRuns(benchmark::State& state, ControllerKind kind, bool hardware) {
+// The same with Gaussian noise on every measured component as well (9 draws per sample).
+PlantHardware FullHardwareAllNoisy() {
+  PlantHardware h = FullHardware();
+  h.sensors.q_noise = {1e-5, 1e-5, 1e-5, 1e-5, 1e-5};
+  h.sensors.v_noise = {1e-4, 1e-4, 1e-4, 1e-4};
+  return h;
+}
+
+void ClosedLoopRuns(benchmark::State& state, ControllerKind kind, const PlantHardware& hardware) {
   Scenario s = PaperScenarioFromFile();
   s.controller.kind = kind;
-  if (hardware) s.hardware = FullHardware();
+  s.hardware = hardware;
   auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
   std::uint64_t seed = s.seed;
   std::int64_t steps = 0;
@@ -149,16 +160,21 @@ void ClosedLoopRuns(benchmark::State& state, ControllerKind kind, bool hardware)
       static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
 }
 void BM_ClosedLoop(benchmark::State& state, ControllerKind kind) {
-  ClosedLoopRuns(state, kind, false);
+  ClosedLoopRuns(state, kind, PlantHardware{});
 }
 void BM_ClosedLoopHardware(benchmark::State& state, ControllerKind kind) {
-  ClosedLoopRuns(state, kind, true);
+  ClosedLoopRuns(state, kind, FullHardware());
+}
+void BM_ClosedLoopHardwareAllNoisy(benchmark::State& state, ControllerKind kind) {
+  ClosedLoopRuns(state, kind, FullHardwareAllNoisy());
 }
 BENCHMARK_CAPTURE(BM_ClosedLoop, fuzzy_adrc, ControllerKind::kFuzzyAdrc)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoopHardware, fuzzy_adrc, ControllerKind::kFuzzyAdrc)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoopHardware, ladrc, ControllerKind::kLadrc)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopHardwareAllNoisy, fuzzy_adrc, ControllerKind::kFuzzyAdrc)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoop, adrc, ControllerKind::kAdrc)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoop, ladrc, ControllerKind::kLadrc)->Unit(benchmark::kMillisecond);

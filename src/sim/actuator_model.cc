@@ -43,7 +43,7 @@ ActuatorModel::ActuatorModel(const ActuatorConfig& config, double plant_step)
   }
 }
 
-std::array<bool, 4> ActuatorModel::Command(const Eigen::Vector4d& torque) {
+std::array<bool, 4> ActuatorModel::CommandReal(const Eigen::Vector4d& torque) {
   std::array<bool, 4> saturated{};
   const Eigen::Vector4d& effective = config_.computation_delay ? pending_ : torque;
   for (int i = 0; i < 4; ++i) {
@@ -55,11 +55,7 @@ std::array<bool, 4> ActuatorModel::Command(const Eigen::Vector4d& torque) {
   return saturated;
 }
 
-const Eigen::Vector4d& ActuatorModel::Step() {
-  if (ideal_) {
-    applied_ = command_;
-    return applied_;
-  }
+const Eigen::Vector4d& ActuatorModel::StepReal() {
   for (int i = 0; i < 4; ++i) {
     const auto j = static_cast<std::size_t>(i);
     const double a = applied_[i];

@@ -44,13 +44,28 @@ class ActuatorModel {
   /// A new command from the controller at a control step. Returns the per-actuator saturation
   /// flags of the command that reaches the drives now (the previous one with a computation
   /// delay): |τ_cmd,i| ≥ τ_max,i, at or beyond the limit.
-  std::array<bool, 4> Command(const Eigen::Vector4d& torque);
+  std::array<bool, 4> Command(const Eigen::Vector4d& torque) {
+    if (ideal_) {  // no limit to reach, no delay
+      command_ = torque;
+      return {};
+    }
+    return CommandReal(torque);
+  }
   /// Advances the drives by one plant step and returns τ_a for that step.
-  const Eigen::Vector4d& Step();
+  const Eigen::Vector4d& Step() {
+    if (ideal_) {
+      applied_ = command_;
+      return applied_;
+    }
+    return StepReal();
+  }
   const Eigen::Vector4d& applied() const { return applied_; }
   bool ideal() const { return ideal_; }
 
  private:
+  std::array<bool, 4> CommandReal(const Eigen::Vector4d& torque);
+  const Eigen::Vector4d& StepReal();
+
   ActuatorConfig config_;
   std::array<double, 4> alpha_{};  ///< 1 − e^(−h/T), 1 without lag
   std::array<double, 4> max_change_{};

@@ -174,7 +174,7 @@ RunResult RunClosedLoop(const Scenario& scenario, Controller& controller, std::u
   const double hc = scenario.controller.sample_time;
   const long substeps = std::max(1L, RoundToLong(hc / hp));
   const long control_steps = RoundToLong(sim.duration / hc);
-  const DisturbanceForce force(scenario.disturbance, hp, seed);
+  DisturbanceForce force(scenario.disturbance, hp, seed);
   RobotPlant plant(scenario, seed);
   MetricsAccumulator metrics(hc, sim.evaluation_start);
   DeploymentMetricsAccumulator deployment(hc, hp, sim.evaluation_start);
@@ -219,7 +219,7 @@ RunResult RunClosedLoop(const Scenario& scenario, Controller& controller, std::u
     for (long j = 0; j < substeps; ++j) {
       const Eigen::Vector4d& tau = j == 0 ? applied : plant.drives.Step();
       deployment.AddApplied(tau);
-      plant.Advance(scenario.plant, hp, tau, force.At(k * substeps + j));
+      plant.Advance(scenario.plant, hp, tau, force.Next());
     }
   }
   if (result.status == RunStatus::kCompleted &&

@@ -47,30 +47,24 @@ struct Tables {
   }
 };
 
-inline const Tables& GetTables() {
-  static const Tables tables;
-  return tables;
-}
+/// Built once at start-up (before main), so the draw needs no guard.
+inline const Tables kTables;
 
 inline double Unit(std::uint64_t bits) {  // (0, 1]
   return (static_cast<double>(bits >> 32) + 1.0) * 0x1.0p-32;
 }
 
-}  // namespace ziggurat_detail
-
-inline double CounterZigguratNormal(std::uint64_t key, std::uint64_t n) {
-  using namespace ziggurat_detail;  // NOLINT(build/namespaces)
-  const Tables& t = GetTables();
+/// Attempts j ≥ 1 and the rejections of attempt 0 (about 1.2 % of the draws).
+[[gnu::noinline]] inline double Rejected(std::uint64_t key, std::uint64_t n, std::uint64_t j0) {
   constexpr double r = 3.442619855899;
-  for (std::uint64_t j = 0; j < 16; ++j) {
+  const Tables& t = kTables;
+  for (std::uint64_t j = j0; j < 16; ++j) {
     const std::uint64_t b = CounterBits(key, 16 * n + j);
     const auto h = static_cast<std::int32_t>(static_cast<std::uint32_t>(b));
     const std::uint32_t i = static_cast<std::uint32_t>(h) & 127u;
-    const std::uint32_t magnitude = h < 0
-                                        ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(h))
-                                        : static_cast<std::uint32_t>(h);
     const double x = static_cast<double>(h) * t.w[i];
-    if (magnitude < t.k[i]) return x;
+    if (j > j0 && static_cast<std::uint32_t>(std::abs(static_cast<std::int64_t>(h))) < t.k[i])
+      return x;
     if (i == 0) {  // the tail beyond r, from this attempt's and the next attempt's uniforms
       const double xt = -std::log(Unit(b)) / r;
       const double yt = -std::log(Unit(CounterBits(key, 16 * n + j + 1)));
@@ -80,6 +74,18 @@ inline double CounterZigguratNormal(std::uint64_t key, std::uint64_t n) {
     if (t.f[i] + Unit(b) * (t.f[i - 1] - t.f[i]) < std::exp(-0.5 * x * x)) return x;
   }
   return CounterNormal(key, n);
+}
+
+}  // namespace ziggurat_detail
+
+inline double CounterZigguratNormal(std::uint64_t key, std::uint64_t n) {
+  const std::uint64_t b = CounterBits(key, 16 * n);
+  const auto h = static_cast<std::int32_t>(static_cast<std::uint32_t>(b));
+  const std::uint32_t i = static_cast<std::uint32_t>(h) & 127u;
+  if (static_cast<std::uint32_t>(std::abs(static_cast<std::int64_t>(h))) <
+      ziggurat_detail::kTables.k[i])
+    return static_cast<double>(h) * ziggurat_detail::kTables.w[i];
+  return ziggurat_detail::Rejected(key, n, 0);
 }
 
 }  // namespace adrc

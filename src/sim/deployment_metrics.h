@@ -44,38 +44,29 @@ class DeploymentMetricsAccumulator {
   /// One control step: the command, its saturation flags and the heading.
   void AddControl(double t, const Eigen::Vector4d& command, const std::array<bool, 4>& saturated,
                   double phi, double phi_rate) {
-    bool any = false;
-    for (std::size_t i = 0; i < 4; ++i) {
-      ActuatorMetrics& a = m_.actuator[i];
-      a.peak_demanded = std::max(a.peak_demanded, std::abs(command[static_cast<int>(i)]));
-      if (saturated[i]) {
-        a.saturation_fraction += 1.0;
-        any = true;
-      }
+    peak_demanded_ = peak_demanded_.cwiseMax(command.cwiseAbs());
+    const bool any = saturated[0] || saturated[1] || saturated[2] || saturated[3];
+    if (any) {
+      for (int i = 0; i < 4; ++i) saturated_count_[i] += saturated[static_cast<std::size_t>(i)];
     }
     saturated_steps_ = any ? saturated_steps_ + 1 : 0;
-    m_.longest_saturation =
-        std::max(m_.longest_saturation, static_cast<double>(saturated_steps_) * hc_);
+    longest_saturated_steps_ = std::max(longest_saturated_steps_, saturated_steps_);
     if (steps_ == 0) phi0_ = phi;
     heading_change_ = std::abs(phi - phi0_);
-    m_.heading_excursion = std::max(m_.heading_excursion, heading_change_);
-    m_.peak_heading_rate = std::max(m_.peak_heading_rate, std::abs(phi_rate));
+    heading_excursion_ = std::max(heading_excursion_, heading_change_);
+    peak_heading_rate_ = std::max(peak_heading_rate_, std::abs(phi_rate));
     ++steps_;
-    now_ = t;
+    after_start_ = t >= window_start_;
   }
 
   /// One plant step of the current control period with the applied torque.
   void AddApplied(const Eigen::Vector4d& applied) {
-    const bool after_start = now_ >= window_start_;
-    for (std::size_t i = 0; i < 4; ++i) {
-      ActuatorMetrics& a = m_.actuator[i];
-      const double tau = applied[static_cast<int>(i)];
-      a.peak_applied = std::max(a.peak_applied, std::abs(tau));
-      if (after_start)
-        a.peak_applied_after_start = std::max(a.peak_applied_after_start, std::abs(tau));
-      sum_squares_[i] += tau * tau * hp_;
-      if (plant_steps_ > 0) a.total_variation += std::abs(tau - last_[static_cast<int>(i)]);
-    }
+    const Eigen::Vector4d magnitude = applied.cwiseAbs();
+    peak_applied_ = peak_applied_.cwiseMax(magnitude);
+    if (after_start_) peak_after_start_ = peak_after_start_.cwiseMax(magnitude);
+    sum_squares_.array() += applied.array().square() * hp_;
+    if (plant_steps_ == 0) last_ = applied;  // the switch-on from 0 does not count
+    total_variation_ += (applied - last_).cwiseAbs();
     last_ = applied;
     ++plant_steps_;
   }
@@ -86,26 +77,41 @@ class DeploymentMetricsAccumulator {
   double heading_change() const { return heading_change_; }
 
   DeploymentMetrics Finish() const {
-    DeploymentMetrics out = m_;
+    DeploymentMetrics out;
     const double duration = static_cast<double>(plant_steps_) * hp_;
-    for (std::size_t i = 0; i < 4; ++i) {
-      ActuatorMetrics& a = out.actuator[i];
-      a.saturation_fraction = steps_ > 0 ? a.saturation_fraction / static_cast<double>(steps_) : 0;
+    for (int i = 0; i < 4; ++i) {
+      ActuatorMetrics& a = out.actuator[static_cast<std::size_t>(i)];
+      a.saturation_fraction =
+          steps_ > 0 ? static_cast<double>(saturated_count_[i]) / static_cast<double>(steps_) : 0;
+      a.peak_demanded = peak_demanded_[i];
+      a.peak_applied = peak_applied_[i];
+      a.peak_applied_after_start = peak_after_start_[i];
       a.rms_applied = duration > 0 ? std::sqrt(sum_squares_[i] / duration) : 0.0;
+      a.total_variation = total_variation_[i];
     }
+    out.longest_saturation = static_cast<double>(longest_saturated_steps_) * hc_;
+    out.heading_excursion = heading_excursion_;
+    out.peak_heading_rate = peak_heading_rate_;
     return out;
   }
 
  private:
   double hc_, hp_, window_start_;
-  DeploymentMetrics m_;
   long steps_ = 0;
   long plant_steps_ = 0;
-  double now_ = 0.0;
+  bool after_start_ = false;
   double phi0_ = 0.0;
   double heading_change_ = 0.0;
+  double heading_excursion_ = 0.0;
+  double peak_heading_rate_ = 0.0;
   long saturated_steps_ = 0;
-  std::array<double, 4> sum_squares_{};
+  long longest_saturated_steps_ = 0;
+  Eigen::Matrix<long, 4, 1> saturated_count_ = Eigen::Matrix<long, 4, 1>::Zero();
+  Eigen::Vector4d peak_demanded_ = Eigen::Vector4d::Zero();
+  Eigen::Vector4d peak_applied_ = Eigen::Vector4d::Zero();
+  Eigen::Vector4d peak_after_start_ = Eigen::Vector4d::Zero();
+  Eigen::Vector4d sum_squares_ = Eigen::Vector4d::Zero();
+  Eigen::Vector4d total_variation_ = Eigen::Vector4d::Zero();
   Eigen::Vector4d last_ = Eigen::Vector4d::Zero();
 };
 

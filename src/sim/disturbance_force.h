@@ -27,10 +27,24 @@ class DisturbanceForce {
                            config_.amplitude[1] * (2.0 * CounterUniform(key_, 2 * k + 1) - 1.0));
   }
 
+  /// At(i) for i = 0, 1, 2, … in this order: the same values with one draw per hold interval.
+  const Eigen::Vector2d& Next() {
+    if (left_ == 0) {
+      held_ = At(next_);
+      left_ = hold_steps_;
+    }
+    --left_;
+    ++next_;
+    return held_;
+  }
+
  private:
   DisturbanceConfig config_;
   long hold_steps_;
   std::uint64_t key_;
+  long next_ = 0;
+  long left_ = 0;
+  Eigen::Vector2d held_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace adrc

@@ -82,21 +82,38 @@ std::string SensorConfig::ValidateTiming(double h) const {
 }
 
 SensorModel::SensorModel(const SensorConfig& config, double control_period, std::uint64_t noise_key)
-    : config_(config), ideal_(config.ideal()), noisy_(config.noisy()), noise_key_(noise_key) {
+    : config_(config), ideal_(config.ideal()), noise_key_(noise_key) {
   if (config.sample_time > 0)
     sample_steps_ = std::max(1L, std::lround(config.sample_time / control_period));
   latency_steps_ = std::lround(config.latency / control_period);
   sample_time_ = static_cast<double>(sample_steps_) * control_period;
+  per_sample_time_ = 1.0 / sample_time_;
+  for (int j = 0; j < 9; ++j) {
+    const double sigma = j < 5 ? config.q_noise[static_cast<std::size_t>(j)]
+                               : config.v_noise[static_cast<std::size_t>(j - 5)];
+    sigma_[static_cast<std::size_t>(j)] = sigma;
+    if (sigma != 0.0) noisy_[static_cast<std::size_t>(noisy_count_++)] = j;
+  }
+  for (int j = 0; j < 5; ++j) q_bias_[j] = config.q_bias[static_cast<std::size_t>(j)];
+  for (int j = 0; j < 4; ++j) v_bias_[j] = config.v_bias[static_cast<std::size_t>(j)];
   for (std::size_t i = 0; i < 4; ++i) {
     const long long c = config.encoder_counts[i];
     quantum_[i] = c > 0 ? 2.0 * std::numbers::pi / static_cast<double>(c) : 0.0;
+    per_quantum_[i] = c > 0 ? static_cast<double>(c) / (2.0 * std::numbers::pi) : 0.0;
   }
 }
 
 namespace {
 
-double Quantize(double a, double quantum) {
-  return quantum > 0 ? quantum * std::round(a / quantum) : a;
+// Round to nearest, ties to even, without a libm call: exact for |x| < 2⁵¹ (1.5 · 2⁵² pushes the
+// fraction out of the mantissa); beyond, nearbyint.
+double RoundToInteger(double x) {
+  constexpr double kShift = 6755399441055744.0;
+  return std::abs(x) < 0x1p51 ? (x + kShift) - kShift : std::nearbyint(x);
+}
+
+double Quantize(double a, double quantum, double per_quantum) {
+  return quantum > 0 ? quantum * RoundToInteger(a * per_quantum) : a;
 }
 
 }  // namespace
@@ -104,44 +121,52 @@ double Quantize(double a, double quantum) {
 void SensorModel::TakeSample(long m, const Eigen::Matrix<double, 5, 1>& q, const Eigen::Vector4d& v,
                              const Eigen::Vector2d& wheel_angle) {
   const auto base = static_cast<std::uint64_t>(m) * 9;
-  for (int j = 0; j < 5; ++j) {
-    const auto jj = static_cast<std::size_t>(j);
-    double value = q[j] + config_.q_bias[jj];
-    if (noisy_) value += config_.q_noise[jj] * CounterZigguratNormal(noise_key_, base + jj);
-    sample_.q[j] = j >= 3 ? Quantize(value, quantum_[jj - 1]) : value;
+  Eigen::Matrix<double, 5, 1> value = q + q_bias_;
+  for (int n = 0; n < noisy_count_; ++n) {  // components j < 5 of q, j ≥ 5 of v
+    const int j = noisy_[static_cast<std::size_t>(n)];
+    if (j >= 5) break;
+    value[j] += sigma_[static_cast<std::size_t>(j)] *
+                CounterZigguratNormal(noise_key_, base + static_cast<std::uint64_t>(j));
   }
+  if (quantum_[2] > 0) value[3] = Quantize(value[3], quantum_[2], per_quantum_[2]);
+  if (quantum_[3] > 0) value[4] = Quantize(value[4], quantum_[3], per_quantum_[3]);
+  sample_.q = value;
   if (config_.velocity_source == VelocitySource::kEncoder) {
-    const Eigen::Vector4d angle(Quantize(wheel_angle[0], quantum_[0]),
-                                Quantize(wheel_angle[1], quantum_[1]), sample_.q[3], sample_.q[4]);
-    sample_.v = m == 0 ? Eigen::Vector4d::Zero() : ((angle - last_angle_) / sample_time_).eval();
+    const Eigen::Vector4d angle(Quantize(wheel_angle[0], quantum_[0], per_quantum_[0]),
+                                Quantize(wheel_angle[1], quantum_[1], per_quantum_[1]), value[3],
+                                value[4]);
+    sample_.v = m == 0 ? v_bias_ : ((angle - last_angle_) * per_sample_time_ + v_bias_).eval();
     last_angle_ = angle;
   } else {
-    sample_.v = v;
+    sample_.v = v + v_bias_;
   }
-  for (int j = 0; j < 4; ++j) {
-    const auto jj = static_cast<std::size_t>(j);
-    sample_.v[j] += config_.v_bias[jj];
-    if (noisy_)
-      sample_.v[j] += config_.v_noise[jj] * CounterZigguratNormal(noise_key_, base + 5 + jj);
+  for (int n = 0; n < noisy_count_; ++n) {
+    const int j = noisy_[static_cast<std::size_t>(n)];
+    if (j < 5) continue;
+    sample_.v[j - 5] += sigma_[static_cast<std::size_t>(j)] *
+                        CounterZigguratNormal(noise_key_, base + static_cast<std::uint64_t>(j));
   }
 }
 
-const SensorReading& SensorModel::Measure(long k, const Eigen::Matrix<double, 5, 1>& q,
-                                          const Eigen::Vector4d& v,
-                                          const Eigen::Vector2d& wheel_angle) {
-  if (ideal_) {
-    output_.q = q;
-    output_.v = v;
-    return output_;
+const SensorReading& SensorModel::MeasureReal(long k, const Eigen::Matrix<double, 5, 1>& q,
+                                              const Eigen::Vector4d& v,
+                                              const Eigen::Vector2d& wheel_angle) {
+  // Counters instead of k % sample_steps and k % slots (the steps come in order).
+  if (k == 0) {
+    phase_ = 0;
+    next_sample_ = 0;
+    write_ = 0;
   }
-  if (k % sample_steps_ == 0) TakeSample(k / sample_steps_, q, v, wheel_angle);
+  if (phase_ == 0) TakeSample(next_sample_++, q, v, wheel_angle);
+  if (++phase_ == sample_steps_) phase_ = 0;
+  if (latency_steps_ == 0) return sample_;
   const long slots = latency_steps_ + 1;
   if (k == 0) {
     for (long i = 0; i < slots; ++i) delay_line_[static_cast<std::size_t>(i)] = sample_;
   }
-  delay_line_[static_cast<std::size_t>(k % slots)] = sample_;
-  output_ = delay_line_[static_cast<std::size_t>((k + 1) % slots)];
-  return output_;
+  delay_line_[static_cast<std::size_t>(write_)] = sample_;
+  write_ = write_ + 1 == slots ? 0 : write_ + 1;  // the oldest slot: written at step k − L
+  return delay_line_[static_cast<std::size_t>(write_)];
 }
 
 }  // namespace adrc

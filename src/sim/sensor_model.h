@@ -10,7 +10,8 @@
 //   rates, "encoder":  ṽ_j = (a_j(m) − a_j(m−1)) / h_s + b_j + σ_j n_j,  a = Q(angle) for the
 //                      wheels (their angles integrated by the simulator) and the joints (q̃),
 //                      ṽ = 0 at the first sample (the robot starts at rest)
-// with Q(a) = Δ round(a / Δ), Δ = 2π / counts (counts = 0: no quantization), and
+// with Q(a) = Δ rint(a · counts / 2π), Δ = 2π / counts (rint: to nearest, ties to even;
+// counts = 0: no quantization), and
 // n_j = CounterZigguratNormal(noise_key, 9 m + j) for j = 0…4 (q), 5…8 (v) (counter_ziggurat.h), so
 // the draws of sample m are a pure function of the run's seed. Between samples the last one is
 // held. The controller at control step k sees the output of step k − L (L = latency / h_c
@@ -66,22 +67,40 @@ class SensorModel {
   /// The reading the controller gets at control step k (k = 0, 1, … in order) for the true
   /// state (q, v) and the wheel angles [rad].
   const SensorReading& Measure(long k, const Eigen::Matrix<double, 5, 1>& q,
-                               const Eigen::Vector4d& v, const Eigen::Vector2d& wheel_angle);
+                               const Eigen::Vector4d& v, const Eigen::Vector2d& wheel_angle) {
+    if (ideal_) {
+      output_.q = q;
+      output_.v = v;
+      return output_;
+    }
+    return MeasureReal(k, q, v, wheel_angle);
+  }
 
  private:
+  const SensorReading& MeasureReal(long k, const Eigen::Matrix<double, 5, 1>& q,
+                                   const Eigen::Vector4d& v, const Eigen::Vector2d& wheel_angle);
   void TakeSample(long m, const Eigen::Matrix<double, 5, 1>& q, const Eigen::Vector4d& v,
                   const Eigen::Vector2d& wheel_angle);
 
   SensorConfig config_;
   bool ideal_ = true;
-  bool noisy_ = false;
   long sample_steps_ = 1;
   long latency_steps_ = 0;
   double sample_time_ = 0.0;
   std::uint64_t noise_key_ = 0;
-  std::array<double, 4> quantum_{};  ///< Δ per encoder, 0 = none
+  std::array<double, 9> sigma_{};  ///< σ of [q, v]
+  std::array<int, 9> noisy_{};     ///< the components with σ ≠ 0, ascending
+  int noisy_count_ = 0;
+  Eigen::Matrix<double, 5, 1> q_bias_ = Eigen::Matrix<double, 5, 1>::Zero();
+  Eigen::Vector4d v_bias_ = Eigen::Vector4d::Zero();
+  std::array<double, 4> quantum_{};      ///< Δ per encoder, 0 = none
+  std::array<double, 4> per_quantum_{};  ///< 1 / Δ
+  double per_sample_time_ = 0.0;
   Eigen::Vector4d last_angle_ = Eigen::Vector4d::Zero();
   SensorReading sample_;
+  long phase_ = 0;        ///< control steps since the last sample
+  long next_sample_ = 0;  ///< index m of the next sample
+  long write_ = 0;        ///< the delay line's slot of this step
   std::array<SensorReading, kMaxSensorLatencyPeriods + 1> delay_line_{};
   SensorReading output_;
 };

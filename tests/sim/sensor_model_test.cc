@@ -51,8 +51,8 @@ TEST(SensorModel, BiasQuantizationSamplingAndLatencyGiveTheExactValues) {
     const Vec5 q = Q(m);
     EXPECT_EQ(r.q[0], q[0] + 0.01) << k;
     EXPECT_EQ(r.q[1], q[1]) << k;
-    EXPECT_EQ(r.q[3], dq3 * std::round(q[3] / dq3)) << k;
-    EXPECT_EQ(r.q[4], dq4 * std::round((q[4] - 0.002) / dq4)) << k;
+    EXPECT_EQ(r.q[3], dq3 * std::nearbyint(q[3] * (1000 / (2 * std::numbers::pi)))) << k;
+    EXPECT_EQ(r.q[4], dq4 * std::nearbyint((q[4] - 0.002) * (4096 / (2 * std::numbers::pi)))) << k;
     EXPECT_EQ(r.v[2], V(m)[2] + 0.5) << k;
     EXPECT_EQ(r.v[0], V(m)[0]) << k;
   }
@@ -72,9 +72,11 @@ TEST(SensorModel, EncoderVelocitiesAreBackwardDifferencesOfTheCounts) {
     if (k == 0) {
       EXPECT_EQ(r.v, Eigen::Vector4d::Zero());
     } else {
-      EXPECT_EQ(r.v[0], (d * std::round(wheel[0] / d) - d * std::round(wheel_prev[0] / d)) / kH);
-      EXPECT_EQ(r.v[1], (d * std::round(wheel[1] / d) - d * std::round(wheel_prev[1] / d)) / kH);
-      EXPECT_EQ(r.v[2], (dj * std::round(Q(k)[3] / dj) - dj * std::round(q_prev[3] / dj)) / kH);
+      const double cw = 2048 / (2 * std::numbers::pi), cj = 1000 / (2 * std::numbers::pi);
+      auto count = [](double a, double c) { return std::nearbyint(a * c); };
+      EXPECT_EQ(r.v[0], (d * count(wheel[0], cw) - d * count(wheel_prev[0], cw)) * (1 / kH));
+      EXPECT_EQ(r.v[1], (d * count(wheel[1], cw) - d * count(wheel_prev[1], cw)) * (1 / kH));
+      EXPECT_EQ(r.v[2], (dj * count(Q(k)[3], cj) - dj * count(q_prev[3], cj)) * (1 / kH));
     }
     wheel_prev = wheel;
     q_prev = Q(k);
