@@ -153,6 +153,8 @@ void PrintRunSummary(const std::string& controller_name, const SimulationInput& 
   }
   std::printf("  %-6s %12.5g %12.5g %12.5g %12.5g\n", "sum", m.sum.itae, m.sum.iae, m.sum.rms,
               m.sum.max_abs);
+  std::printf("  %-6s %12.5g %12.5g %12.5g %12.5g   (t >= t_s = %g s)\n", "window", m.window.itae,
+              m.window.iae, m.window.rms, m.window.max_abs, m.window_start);
   std::printf("  control effort %.5g N²m²s, peak torque %.4g N·m, min σ(J) %.3g\n",
               m.control_effort, m.peak_torque, m.jacobian_sigma_min);
   PrintDeployment(m);
