@@ -26,7 +26,8 @@ nlohmann::json HardwareProvenanceJson(const PlantHardware& hardware) {
   }
   return {{"hash", HardwareHash(hardware)},
           {"summary", HardwareSummary(hardware)},
-          {"torque_limit", limits}};
+          {"torque_limit", limits},
+          {"known_to_controller", hardware.actuators.known_to_controller}};
 }
 
 std::string TunedOnOtherHardwareWarning(const GainSet& gains, const PlantHardware& hardware) {
@@ -52,6 +53,13 @@ std::string ProvenanceHardwareSummary(const GainSet& gains) {
 std::optional<std::array<double, 4>> ProvenanceTorqueLimits(const GainSet& gains) {
   const nlohmann::json* record = HardwareRecord(gains);
   if (record == nullptr || !record->contains("torque_limit")) return std::nullopt;
+  // Tuned with a controller that did not know the limits: it is deployed the same way.
+  if (const auto known = record->find("known_to_controller");
+      known != record->end() && known->is_boolean() && !known->get<bool>()) {
+    std::array<double, 4> none;
+    none.fill(std::numeric_limits<double>::infinity());
+    return none;
+  }
   const JsonNode node(record->at("torque_limit"), "$.provenance.hardware.torque_limit",
                       gains.source);
   return node.Numbers<4>(NumberRange::Positive(), ArrayForm::kArrayOnly,

@@ -2,7 +2,8 @@
 // The hardware a gain set was tuned on, recorded in its provenance by `adrc tune`
 // (docs/output-format.md#gain-sets):
 //   "provenance": {"hardware": {"hash": HardwareHash, "summary": HardwareSummary,
-//                               "torque_limit": [τ_l, τ_r, τ1, τ2] N·m (null = no limit)}}
+//                               "torque_limit": [τ_l, τ_r, τ1, τ2] N·m (null = no limit),
+//                               "known_to_controller": whether the controller clipped to them}}
 // A gain set holds controller parameters only; the record lets `simulate`, `compare` and
 // `robustness` warn when it runs on other hardware, and `adrc export` take the torque limits
 // of the robot it was tuned for when no --scenario names the robot.
@@ -27,7 +28,8 @@ std::string TunedOnOtherHardwareWarning(const GainSet& gains, const PlantHardwar
 /// provenance.hardware.summary (else "hash <hash>", else "unknown hardware").
 std::string ProvenanceHardwareSummary(const GainSet& gains);
 
-/// provenance.hardware.torque_limit, if the gain set has one. Throws InputError naming the
+/// provenance.hardware.torque_limit, if the gain set has one (none when the record says the
+/// controller did not know them: it is deployed as it was tuned). Throws InputError naming the
 /// path when it is not 4 positive numbers or nulls.
 std::optional<std::array<double, 4>> ProvenanceTorqueLimits(const GainSet& gains);
 

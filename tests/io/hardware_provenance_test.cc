@@ -39,6 +39,13 @@ TEST(HardwareProvenance, TuneRecordsThePlantItTunedOn) {
   ASSERT_TRUE(limits);
   EXPECT_EQ((*limits)[2], 15.0);
   EXPECT_TRUE(std::isinf((*limits)[3]));
+  EXPECT_EQ(hw.at("known_to_controller"), true);
+  // Tuned with a controller that did not clip: deployed without limits, as it was tuned.
+  GainSet unaware = gains;
+  unaware.provenance["hardware"]["known_to_controller"] = false;
+  const auto none = ProvenanceTorqueLimits(unaware);
+  ASSERT_TRUE(none);
+  for (double x : *none) EXPECT_TRUE(std::isinf(x));
 }
 
 TEST(HardwareProvenance, TheWarningAppearsExactlyWhenTheHardwareDiffers) {
