@@ -40,6 +40,7 @@ adrc_layer(io
     identification_json.h
     identification_log.h
     json_reader.h
+    json_writing.h
     model_parameters_json.h
     perturbation_json.h
     plant_hardware_json.h

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "src/io/json_reader.h"
+#include "src/io/json_writing.h"
 #include "src/io/plant_hardware_json.h"
 
 namespace adrc {
@@ -22,7 +23,7 @@ const nlohmann::json* HardwareRecord(const GainSet& gains) {
 nlohmann::json HardwareProvenanceJson(const PlantHardware& hardware) {
   nlohmann::json limits = nlohmann::json::array();
   for (const double x : hardware.actuators.torque_limit) {
-    limits.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+    limits.push_back(NumberOrNull(x));
   }
   return {{"hash", HardwareHash(hardware)},
           {"summary", HardwareSummary(hardware)},

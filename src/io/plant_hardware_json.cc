@@ -1,12 +1,12 @@
 #include "src/io/plant_hardware_json.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 #include "src/common/fnv1a.h"
 #include "src/common/message_prefix.h"
 #include "src/common/number_format.h"
+#include "src/io/json_writing.h"
 
 namespace adrc {
 
@@ -77,33 +77,6 @@ void Check(const std::string& error, const JsonObjectReader& obj) {
     throw InputError(MessagePrefix(obj.node().source()) + obj.path() + "." + error);
 }
 
-bool SameBits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
-json NumberOrNull(double x) { return std::isinf(x) && x > 0 ? json(nullptr) : json(x); }
-
-template <typename T, std::size_t N>
-json Compact(const std::array<T, N>& a) {
-  auto one = [](T x) {
-    if constexpr (std::is_floating_point_v<T>)
-      return NumberOrNull(x);
-    else
-      return json(x);
-  };
-  bool same = true;
-  for (const T& x : a) {
-    if constexpr (std::is_floating_point_v<T>)
-      same = same && SameBits(x, a[0]);
-    else
-      same = same && x == a[0];
-  }
-  if (same) return one(a[0]);
-  json out = json::array();
-  for (const T& x : a) out.push_back(one(x));
-  return out;
-}
-
 }  // namespace
 
 PlantHardware ReadPlantHardware(JsonObjectReader& plant) {
@@ -134,20 +107,20 @@ FailureCriteria ReadFailureCriteria(JsonObjectReader obj) {
 }
 
 json ActuatorsToJson(const ActuatorConfig& a) {
-  return {{"torque_limit", Compact(a.torque_limit)},
-          {"rate_limit", Compact(a.rate_limit)},
-          {"lag", Compact(a.lag)},
+  return {{"torque_limit", ScalarOrArray(a.torque_limit, InfAs::kNull)},
+          {"rate_limit", ScalarOrArray(a.rate_limit, InfAs::kNull)},
+          {"lag", ScalarOrArray(a.lag)},
           {"known_to_controller", a.known_to_controller},
           {"computation_delay", a.computation_delay}};
 }
 
 json SensorsToJson(const SensorConfig& s) {
-  return {{"q", {{"noise", Compact(s.q_noise)}, {"bias", Compact(s.q_bias)}}},
+  return {{"q", {{"noise", ScalarOrArray(s.q_noise)}, {"bias", ScalarOrArray(s.q_bias)}}},
           {"v",
-           {{"noise", Compact(s.v_noise)},
-            {"bias", Compact(s.v_bias)},
+           {{"noise", ScalarOrArray(s.v_noise)},
+            {"bias", ScalarOrArray(s.v_bias)},
             {"source", VelocitySourceName(s.velocity_source)}}},
-          {"encoder_counts", Compact(s.encoder_counts)},
+          {"encoder_counts", ScalarOrArray(s.encoder_counts)},
           {"sample_time", s.sample_time},
           {"latency", s.latency}};
 }

@@ -15,6 +15,7 @@
 #include "src/common/fnv1a.h"
 #include "src/common/message_prefix.h"
 #include "src/io/json_reader.h"
+#include "src/io/json_writing.h"
 #include "src/io/model_parameters_json.h"
 #include "src/io/plant_hardware_json.h"
 
@@ -325,25 +326,6 @@ namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Writing
-
-bool SameBits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
-json NumberOrNull(double x) { return std::isinf(x) && x > 0 ? json(nullptr) : json(x); }
-
-// A scalar when all elements are the same, else the array. +inf is written as null when
-// `inf_as_null` (torque limits).
-template <std::size_t N>
-json ScalarOrArray(const std::array<double, N>& a, bool inf_as_null = false) {
-  auto one = [&](double x) { return inf_as_null ? NumberOrNull(x) : json(x); };
-  if (std::all_of(a.begin(), a.end(), [&](double x) { return SameBits(x, a[0]); })) {
-    return one(a[0]);
-  }
-  json out = json::array();
-  for (double x : a) out.push_back(one(x));
-  return out;
-}
 
 template <std::size_t N>
 json Array(const std::array<double, N>& a) {

@@ -5,6 +5,7 @@
 
 #include "src/common/number_format.h"
 #include "src/sim/counter_ziggurat.h"
+#include "src/sim/scenario.h"  // IsWholeMultiple
 
 namespace adrc {
 
@@ -65,17 +66,16 @@ std::string SensorConfig::Validate() const {
 }
 
 std::string SensorConfig::ValidateTiming(double h) const {
-  const double n = latency / h;
-  if (latency != 0.0 && !(std::abs(n - std::round(n)) < 1e-6 && n >= 1.0 - 1e-9))
+  // The scenario's one whole-multiple rule (IsWholeMultiple), with 0 allowed here.
+  if (latency != 0.0 && !IsWholeMultiple(latency, h))
     return "latency = " + FormatNumber(latency) +
            ": must be a whole number of control periods (0, " + FormatNumber(h) + ", " +
            FormatNumber(2 * h) + ", … s)";
-  if (std::round(n) > kMaxSensorLatencyPeriods)
+  if (std::round(latency / h) > kMaxSensorLatencyPeriods)
     return "latency = " + FormatNumber(latency) + ": must be at most " +
            std::to_string(kMaxSensorLatencyPeriods) + " control periods (" +
            FormatNumber(kMaxSensorLatencyPeriods * h) + " s)";
-  const double m = sample_time / h;
-  if (sample_time != 0.0 && !(std::abs(m - std::round(m)) < 1e-6 && m >= 1.0 - 1e-9))
+  if (sample_time != 0.0 && !IsWholeMultiple(sample_time, h))
     return "sample_time = " + FormatNumber(sample_time) +
            ": must be a whole multiple (>= 1) of the control period " + FormatNumber(h) + " s";
   return {};
