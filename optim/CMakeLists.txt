@@ -5,6 +5,7 @@ adrc_layer(optim
   SOURCES
     tuner/gain_tuner.cc
     tuner/search_space.cc
+    tuner/tune_diagnostics.cc
     tuner/tune_job.cc
     tuner/tuning_objective.cc
     identification/ceres_support.cc
@@ -25,6 +26,7 @@ adrc_layer(optim
   HEADERS
     tuner/gain_tuner.h
     tuner/search_space.h
+    tuner/tune_diagnostics.h
     tuner/tune_job.h
     tuner/tuning_objective.h
     identification/ceres_support.h

@@ -5,6 +5,7 @@ add_executable(adrc_tests
   batch/controller_comparison_test.cc
   batch/deployment_summary_test.cc
   batch/hardware_perturbation_test.cc
+  batch/paired_deployment_test.cc
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
@@ -45,6 +46,7 @@ add_executable(adrc_tests
   optim/identification_parameters_test.cc
   optim/identification_test.cc
   optim/search_space_test.cc
+  optim/tune_diagnostics_test.cc
   optim/tune_job_test.cc
   optim/tuning_objective_test.cc
   plot/gnuplot_figures_test.cc

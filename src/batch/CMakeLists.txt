@@ -8,6 +8,7 @@ adrc_layer(batch
     deployment_summary.cc
     hardware_perturbation.cc
     plant_perturbation.cc
+    paired_deployment.cc
     robustness_analysis.cc
     robustness_study.cc
     run_statistics.cc
@@ -17,6 +18,7 @@ adrc_layer(batch
     deployment_summary.h
     hardware_perturbation.h
     plant_perturbation.h
+    paired_deployment.h
     robustness_analysis.h
     robustness_study.h
     run_statistics.h

@@ -11,6 +11,7 @@ namespace adrc {
 
 namespace {
 constexpr std::uint64_t kBootstrapStream = 0x626f6f7473747270ULL;  // "bootstrp"
+constexpr std::uint64_t kDeploymentBootstrapStream = 0x6465706c6f79626fULL;  // "deploybo"
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
@@ -133,6 +134,21 @@ std::vector<WorstRun> WorstRuns(const std::vector<RunResult>& runs, std::size_t 
   return all;
 }
 
+// The ITAE of every channel of every controller against the reference's, paired.
+void CompareItaeWithReference(const std::vector<PairedItae>& paired, std::size_t ref,
+                              const RobustnessAnalysisOptions& options,
+                              std::vector<ControllerRobustness>* out) {
+  for (std::size_t c = 0; c < paired.size(); ++c) {
+    for (int ch = 0; ch < kReportChannels; ++ch) {
+      const std::uint64_t key =
+          Mix64(options.bootstrap_seed ^ kBootstrapStream ^
+                Mix64(static_cast<std::uint64_t>(c) * 16 + static_cast<std::uint64_t>(ch) + 1));
+      (*out)[c].itae_vs_reference[static_cast<std::size_t>(ch)] =
+          ComparePaired(paired[c][ch], paired[ref][ch], key, options.bootstrap_resamples);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<ControllerRobustness> AnalyzeRobustness(
@@ -163,16 +179,15 @@ std::vector<ControllerRobustness> AnalyzeRobustness(
     }
   }
 
-  // Paired comparison with the reference.
+  // Paired comparisons with the reference.
   const std::size_t ref = std::min(options.reference, n_ctrl == 0 ? 0 : n_ctrl - 1);
+  CompareItaeWithReference(paired, ref, options, &out);
+  const auto deployment = CompareDeploymentPaired(
+      results, n, ref, Mix64(options.bootstrap_seed ^ kDeploymentBootstrapStream),
+      options.bootstrap_resamples);
   for (std::size_t c = 0; c < n_ctrl; ++c) {
-    for (int ch = 0; ch < kReportChannels; ++ch) {
-      const std::uint64_t key =
-          Mix64(options.bootstrap_seed ^ kBootstrapStream ^
-                Mix64(static_cast<std::uint64_t>(c) * 16 + static_cast<std::uint64_t>(ch) + 1));
-      out[c].itae_vs_reference[static_cast<std::size_t>(ch)] =
-          ComparePaired(paired[c][ch], paired[ref][ch], key, options.bootstrap_resamples);
-    }
+    out[c].deployment_vs_reference = deployment[c];
+    out[c].deployment_scalars = SummarizeDeploymentScalars(results[c], n);
   }
   return out;
 }

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "src/batch/paired_deployment.h"
 #include "src/batch/plant_perturbation.h"
 #include "src/batch/run_statistics.h"
 #include "src/sim/closed_loop_simulator.h"
@@ -86,6 +87,10 @@ struct ControllerRobustness {
   DeploymentRobustness deployment;
   /// ITAE per channel against the reference controller (the reference against itself too).
   std::array<PairedComparison, kReportChannels> itae_vs_reference;
+  /// The deployment scalars against the reference (src/batch/paired_deployment.h).
+  std::array<PairedComparison, kPairedDeploymentMetrics> deployment_vs_reference;
+  /// The same scalars summarized over the completed runs.
+  std::array<SummaryStatistics, kPairedDeploymentMetrics> deployment_scalars;
   std::vector<WorstRun> worst;
   std::vector<Sensitivity> sensitivity;
 };

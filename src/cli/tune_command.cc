@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "optim/tuner/tune_diagnostics.h"
 #include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
@@ -214,6 +215,25 @@ void PrintStart(const TuneJob& job, std::size_t replayed) {
       job.tuner.budget, job.tuner.global_algorithm.c_str(), local ? " then " : "",
       local ? job.tuner.local_algorithm.c_str() : "");
   if (replayed > 0) std::fprintf(stderr, "tune: resuming, replaying %zu evaluations\n", replayed);
+  if (auto w = IdealHardwareWarning(job.scenario.hardware)) {
+    std::fprintf(stderr, "warning: %s\n", w->c_str());
+  }
+}
+
+// The dimensions the best point left within 1 % of a bound (docs/tuning.md#diagnostics).
+void PrintBoundContacts(const TuneJob& job, const TuningSummary& s) {
+  const std::vector<BoundContact> at = DimensionsAtBounds(job.space, s.best_x);
+  if (at.empty()) {
+    std::printf("  no dimension ends within 1 %% of a bound\n");
+    return;
+  }
+  std::printf("  %zu of %d dimensions end within 1 %% of a bound (the optimum may lie beyond; "
+              "docs/tuning.md#diagnostics):\n",
+              at.size(), job.space.size());
+  for (const BoundContact& b : at) {
+    std::printf("    %s = %.6g at its %s bound %.6g\n", b.label.c_str(), b.value,
+                b.upper ? "upper" : "lower", b.bound);
+  }
 }
 
 // One deployment field per actuator, start -> best.
@@ -260,6 +280,7 @@ void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesyst
   std::printf("  %s\n", s.message.c_str());
   std::printf("  training objective   %.6g -> %.6g (%+.1f%%)\n", s.initial_objective,
               s.final_objective, 100.0 * (s.final_objective / s.initial_objective - 1.0));
+  PrintBoundContacts(job, s);
   if (r.validation) {
     PrintValidation(*r.validation, job.validate_seeds);
   } else {

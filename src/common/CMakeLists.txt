@@ -13,4 +13,5 @@ adrc_layer(common
     input_error.h
     message_prefix.h
     number_format.h
+    text_width.h
   LIBS Threads::Threads)

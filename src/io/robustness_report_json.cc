@@ -93,21 +93,36 @@ void AddMetricsJson(const ControllerRobustness& a, ojson* jc) {
   (*jc)["deployment"] = DeploymentJson(a.deployment);
 }
 
+ojson PairedJson(const PairedComparison& p) {
+  return {{"n_pairs", p.n_pairs},
+          {"mean_difference", p.mean_difference},
+          {"ci95", {p.ci.low, p.ci.high}},
+          {"relative_difference", p.relative_difference},
+          {"n_decided", p.n_decided},
+          {"wins", p.wins},
+          {"losses", p.losses},
+          {"ties", p.ties},
+          {"win_fraction", p.win_fraction}};
+}
+
 ojson ComparisonJson(const ControllerRobustness& a) {
   ojson cmp = ojson::object();
   for (int ch = 0; ch < kReportChannels; ++ch) {
-    const PairedComparison& p = a.itae_vs_reference[static_cast<std::size_t>(ch)];
-    cmp[std::string(ReportChannelName(ch))] = {{"n_pairs", p.n_pairs},
-                                               {"mean_difference", p.mean_difference},
-                                               {"ci95", {p.ci.low, p.ci.high}},
-                                               {"relative_difference", p.relative_difference},
-                                               {"n_decided", p.n_decided},
-                                               {"wins", p.wins},
-                                               {"losses", p.losses},
-                                               {"ties", p.ties},
-                                               {"win_fraction", p.win_fraction}};
+    cmp[std::string(ReportChannelName(ch))] =
+        PairedJson(a.itae_vs_reference[static_cast<std::size_t>(ch)]);
   }
   return cmp;
+}
+
+// The deployment scalars (src/batch/paired_deployment.h): statistics and paired comparison.
+ojson PairedDeploymentJson(const ControllerRobustness& a) {
+  ojson out = ojson::object();
+  for (std::size_t m = 0; m < kPairedDeploymentMetrics; ++m) {
+    out[std::string(kPairedDeploymentMetricNames[m])] = {
+        {"stats", StatsJson(a.deployment_scalars[m])},
+        {"vs_reference", PairedJson(a.deployment_vs_reference[m])}};
+  }
+  return out;
 }
 
 ojson WorstRunsJson(const RobustnessStudy& b, std::size_t c) {
@@ -145,6 +160,7 @@ ojson ControllerJson(const RobustnessStudy& b, std::size_t c) {
   jc["failed"] = a.failed;
   AddMetricsJson(a, &jc);
   jc["itae_vs_reference"] = ComparisonJson(a);
+  jc["deployment_vs_reference"] = PairedDeploymentJson(a);
   jc["worst_runs"] = WorstRunsJson(b, c);
   ojson sens = ojson::array();
   for (const Sensitivity& s : a.sensitivity) {

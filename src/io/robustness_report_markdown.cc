@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "src/common/atomic_file.h"
+#include "src/common/text_width.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_runs_json.h"
 #include "src/io/run_result_json.h"
@@ -84,6 +85,35 @@ void WriteSettings(const RobustnessStudy& b, const std::string& ref, std::ostrea
   md << " |\n| reference | `" << ref << "` |\n\n";
 }
 
+// The engineer's table: per metric (ITAE sum and the deployment scalars of
+// src/batch/paired_deployment.h) each controller's mean over its completed runs and its paired
+// comparison with the reference. `scale` multiplies the values shown (100: a fraction in %).
+struct PairedMetricRow {
+  std::string label;
+  double scale = 1.0;
+};
+
+std::vector<PairedMetricRow> PairedMetricRows(const RobustnessStudy& b) {
+  const std::string ts = Fmt(b.scenario.simulation.evaluation_start);
+  return {{"ITAE sum [m·s²]", 1.0},
+          {"peak torque after " + ts + " s, max drive [N·m]", 1.0},
+          {"torque TV, sum of drives [N·m]", 1.0},
+          {"saturation, max drive [%]", 100.0}};
+}
+
+// Mean and paired comparison of metric row k (0: ITAE sum, then the deployment scalars).
+std::pair<double, const PairedComparison*> PairedMetric(const ControllerRobustness& a, int k) {
+  if (k == 0) return {a.metrics[4][0].mean, &a.itae_vs_reference[4]};
+  const auto m = static_cast<std::size_t>(k - 1);
+  return {a.deployment_scalars[m].mean, &a.deployment_vs_reference[m]};
+}
+
+// "+0.0333 [+0.0321, +0.0346]" (scaled).
+std::string DifferenceWithInterval(const PairedComparison& p, double scale) {
+  return Fmt(scale * p.mean_difference, "%+.4g") + " [" + Fmt(scale * p.ci.low, "%+.4g") + ", " +
+         Fmt(scale * p.ci.high, "%+.4g") + "]";
+}
+
 // ITAE sums and paired comparison per controller; control effort and peak torque.
 void WriteSummary(const RobustnessStudy& b, const std::string& ref, std::ostream& md) {
   md << "## Summary\n\nITAE summed over the four channels [m·s²], over the completed runs; the "
@@ -120,6 +150,33 @@ void WriteSummary(const RobustnessStudy& b, const std::string& ref, std::ostream
     md << "| `" << b.controllers[c].name << "` | " << Fmt(a.control_effort.mean) << " | "
        << Fmt(a.control_effort.p95) << " | " << Fmt(a.control_effort.max) << " | "
        << Fmt(a.peak_torque.p50) << " | " << Fmt(a.peak_torque.max) << " |\n";
+  }
+}
+
+// The paired table of what an engineer checks before deploying (PairedMetricRows).
+void WritePairedDeployment(const RobustnessStudy& b, const std::string& ref, std::ostream& md) {
+  if (b.controllers.size() < 2) return;
+  md << "\n## Paired deployment comparison\n\nOn the same runs: each controller's mean over "
+        "its completed runs, the paired mean difference to `"
+     << ref
+     << "` (controller − reference, over the runs both completed) with its 95 % bootstrap "
+        "interval, and the fraction of runs won (lower value; a diverged or failed run "
+        "loses).\n\n| metric | controller | mean | Δ mean vs "
+     << ref << " [95 % CI] | relative | wins vs " << ref << " |\n|---|---|---:|---|---:|---:|\n";
+  const std::vector<PairedMetricRow> rows = PairedMetricRows(b);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+      const auto [mean, p] = PairedMetric(b.analysis[c], static_cast<int>(k));
+      md << "| " << (c == 0 ? rows[k].label : "") << " | `" << b.controllers[c].name << "` | "
+         << Fmt(rows[k].scale * mean) << " | ";
+      if (c == b.reference) {
+        md << "reference | | |\n";
+      } else {
+        md << DifferenceWithInterval(*p, rows[k].scale) << " | "
+           << SignedPercent(p->relative_difference) << " | " << Percent(p->win_fraction)
+           << " |\n";
+      }
+    }
   }
 }
 
@@ -256,6 +313,31 @@ void WriteDefinitions(const RobustnessStudy& b, std::ostream& md) {
         "See docs/robustness.md.\n";
 }
 
+// The paired table (PairedMetricRows) as text, for the command's output.
+std::string PairedDeploymentText(const RobustnessStudy& b, const std::string& ref) {
+  std::ostringstream os;
+  os << "paired on the same runs (Δ = controller − " << ref
+     << ", 95 % bootstrap CI; wins: lower value, a diverged or failed run loses)\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-11s %11s  %s %9s %7s\n", "controller", "mean",
+                PadRight("Δ mean [95 % CI]", 30).c_str(), "relative", "wins");
+  os << PadRight("metric", 40) << " " << line;
+  const std::vector<PairedMetricRow> rows = PairedMetricRows(b);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (std::size_t c = 0; c < b.controllers.size(); ++c) {
+      const auto [mean, p] = PairedMetric(b.analysis[c], static_cast<int>(k));
+      const bool is_ref = c == b.reference;
+      std::snprintf(line, sizeof line, "%-11s %11.5g  %-30s %9s %7s\n",
+                    b.controllers[c].name.c_str(), rows[k].scale * mean,
+                    is_ref ? "ref" : DifferenceWithInterval(*p, rows[k].scale).c_str(),
+                    is_ref ? "" : SignedPercent(p->relative_difference).c_str(),
+                    is_ref ? "" : Percent(p->win_fraction).c_str());
+      os << PadRight(c == 0 ? rows[k].label : "", 40) << " " << line;
+    }
+  }
+  return os.str();
+}
+
 }  // namespace
 
 std::string RobustnessSummaryText(const RobustnessStudy& b) {
@@ -278,6 +360,7 @@ std::string RobustnessSummaryText(const RobustnessStudy& b) {
     os << line;
   }
   os << "(ITAE: sum over x_a, y_a, x_c, y_c [m·s²], over completed runs)\n";
+  if (b.controllers.size() >= 2) os << PairedDeploymentText(b, ref);
   return os.str();
 }
 
@@ -287,6 +370,7 @@ std::string RobustnessReportMarkdown(const RobustnessStudy& b, const std::string
   WriteSettings(b, ref, md);
   WriteSummary(b, ref, md);
   WriteDeployment(b, md);
+  WritePairedDeployment(b, ref, md);
   md << "\n" << figures;
   WriteSensitivity(b, md);
   WriteWorstRuns(b, md);

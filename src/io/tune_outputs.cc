@@ -3,6 +3,7 @@
 #include <limits>
 #include <sstream>
 
+#include "optim/tuner/tune_diagnostics.h"
 #include "src/common/atomic_file.h"
 #include "src/io/hardware_provenance.h"
 #include "src/io/identification_json.h"
@@ -30,6 +31,25 @@ nlohmann::json ValidationToJson(const TuneJob& job, const TuneValidation& v) {
           {"initial_deployment", DeploymentMetricsToJson(v.start.worst_deployment)},
           {"final_deployment", DeploymentMetricsToJson(v.best.worst_deployment)},
           {"improvement", 1.0 - v.best.objective / v.start.objective}};
+}
+
+// The dimensions of the best point within 1 % of a bound (tune_diagnostics.h).
+nlohmann::json AtBoundsJson(const TuneJob& job, const TuningSummary& s) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const BoundContact& b : DimensionsAtBounds(job.space, s.best_x)) {
+    out.push_back({{"dimension", b.label},
+                   {"bound", b.upper ? "upper" : "lower"},
+                   {"value", b.value},
+                   {"limit", b.bound},
+                   {"unit", b.unit}});
+  }
+  return out;
+}
+
+nlohmann::json WarningsJson(const TuneJob& job) {
+  nlohmann::json out = nlohmann::json::array();
+  if (auto w = IdealHardwareWarning(job.scenario.hardware)) out.push_back(*w);
+  return out;
 }
 
 }  // namespace
@@ -65,6 +85,8 @@ nlohmann::json TuneSummaryToJson(const TuneJob& job, const TuneJobResult& result
                        {{"runs", job.train_seeds},
                         {"initial_objective", s.initial_objective},
                         {"final_objective", s.final_objective}}},
+                      {"at_bounds", AtBoundsJson(job, s)},
+                      {"warnings", WarningsJson(job)},
                       {"program", ProgramInfoJson()}};
   if (result.validation) j["validation"] = ValidationToJson(job, *result.validation);
   return j;

@@ -519,5 +519,29 @@ TEST(CliTuneTest, AJobIsNotReplacedWithoutForceNorChangedOnResume) {
   EXPECT_EQ(RunAdrc(dir, job + " --force").exit_code, 0);
 }
 
+TEST(CliTuneTest, WarnsOnIdealHardwareOnlyAndListsTheDimensionsAtABound) {
+  const TempDir dir;
+  const std::string settings = "--budget 3 --train-seeds 1 --validate-seeds 1";
+  const CommandResult ideal = RunAdrc(dir, ShortTuneJob(dir, dir / "ideal", settings));
+  ASSERT_EQ(ideal.exit_code, 0) << ideal.err;
+  EXPECT_TRUE(Contains(ideal.err, {"warning: the scenario's robot has ideal hardware"}));
+  EXPECT_EQ(ReadJson(dir / "ideal" / "summary.json")["warnings"].size(), 1u);
+
+  json scenario = ReadJson(ShortScenario(dir));
+  scenario["plant"]["actuators"] = {{"torque_limit", {10, 10, 5, 15}}};
+  WriteFile(dir / "limited.json", scenario.dump());
+  const CommandResult limited = RunAdrc(
+      dir, "tune " + Quote(dir / "limited.json") + " --controller ladrc " + settings +
+               " --out " + Quote(dir / "limited"));
+  ASSERT_EQ(limited.exit_code, 0) << limited.err;
+  EXPECT_FALSE(Contains(limited.err, {"ideal hardware"}));
+  const json summary = ReadJson(dir / "limited" / "summary.json");
+  EXPECT_TRUE(summary["warnings"].empty());
+  // Whatever the search found, the printed list and summary.json agree.
+  const std::size_t at = summary["at_bounds"].size();
+  EXPECT_TRUE(Contains(limited.out, {at == 0 ? "no dimension ends within 1 % of a bound"
+                                             : "end within 1 % of a bound"}));
+}
+
 }  // namespace
 }  // namespace adrc
