@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# The workbench's main job: does fuzzy ADRC beat ADRC on a realistic robot, both tuned fairly?
+#   1. tunes fuzzy-adrc and adrc on scenarios/robot.json with the same job (budget, training
+#      runs, seeds, perturbation), each resumed if an earlier run was interrupted;
+#   2. a paired robustness study of the two tuned sets on held-out perturbed runs (seeds from
+#      2 000 001: neither the training runs, 1…N, nor the tunes' validation runs, 1 000 001…);
+#   3. exports both tuned sets for the robot (C++ header, ROS 2 YAML; the robot's torque limits);
+#   4. prints the paired table: ITAE, peak torque after the start, torque total variation,
+#      saturation, each with the paired difference, its 95 % interval and the win fraction.
+# Ctrl-C stops cleanly; running the script again continues where it stopped.
+#
+# Usage: scripts/main-job.sh [--out DIR] [--budget N] [--train-seeds N] [--runs N] [--adrc BIN]
+#   --out DIR          output directory (default out/robot)
+#   --budget N         evaluations per tune (default 600)
+#   --train-seeds N    training runs per evaluation (default 8)
+#   --runs N           held-out runs of the paired study (default 200)
+#   --adrc BIN         the adrc binary (default build/adrc)
+set -euo pipefail
+
+out=out/robot budget=600 train=8 runs=200 adrc=build/adrc
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --budget) budget="$2"; shift 2 ;;
+    --train-seeds) train="$2"; shift 2 ;;
+    --runs) runs="$2"; shift 2 ;;
+    --adrc) adrc="$2"; shift 2 ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "main-job: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$repo_root"
+scenario=scenarios/robot.json
+perturb="masses=20%,inertias=20%"
+mkdir -p "$out"
+
+# A step's wall time, for the README's table.
+timed() {
+  local label="$1"; shift
+  local t0=$SECONDS
+  "$@"
+  echo "main-job: $label took $((SECONDS - t0)) s"
+}
+
+# tune CONTROLLER: a new job, or the interrupted one continued.
+tune() {
+  local dir="$out/tune-$1"
+  if [[ -f "$dir/job.json" ]] &&
+     { [[ ! -f "$dir/summary.json" ]] || grep -q '"termination": "interrupted"' "$dir/summary.json"; }; then
+    "$adrc" tune --resume "$dir"
+  elif [[ -f "$dir/summary.json" ]]; then
+    echo "main-job: $dir holds a finished tune (delete it to tune again)"
+  else
+    "$adrc" tune "$scenario" --controller "$1" --budget "$budget" --train-seeds "$train" \
+      --validate-seeds 16 --perturb "$perturb" --seed 1 --out "$dir" --force
+  fi
+}
+
+paired_study() {
+  local dir="$out/robustness" resume=()
+  if [[ -f "$dir/runs.json" ]] && grep -q '"partial": true' "$dir/runs.json"; then
+    resume=(--resume)
+  fi
+  "$adrc" robustness "$scenario" --controllers fuzzy-adrc,adrc \
+    --gains "$out/tune-fuzzy-adrc/gains.json" --gains "$out/tune-adrc/gains.json" \
+    --runs "$runs" --perturb "$perturb" --sampling lhs --seed 2000001 --out "$dir" "${resume[@]}"
+}
+
+export_sets() {
+  mkdir -p "$out/export"
+  for c in fuzzy-adrc adrc; do
+    "$adrc" export "$out/tune-$c/gains.json" --format cpp-header --scenario "$scenario" \
+      --out "$out/export/$c.h" --force
+    "$adrc" export "$out/tune-$c/gains.json" --format ros2-yaml --scenario "$scenario" \
+      --out "$out/export/$c.yaml" --force
+  done
+}
+
+echo "== [1/4] tune fuzzy-adrc on $scenario (budget $budget, $train training runs)"
+timed "tune fuzzy-adrc" tune fuzzy-adrc
+echo "== [2/4] tune adrc, the same job"
+timed "tune adrc" tune adrc
+echo "== [3/4] paired study of the two tuned sets on $runs held-out runs"
+timed "paired study" paired_study
+echo "== [4/4] export for the robot"
+timed "export" export_sets
+echo
+echo "Tuned sets: $out/tune-fuzzy-adrc/gains.json, $out/tune-adrc/gains.json"
+echo "Report:     $out/robustness/report.md (figures in $out/robustness/figures/)"
+echo "Exports:    $out/export/ (C++ headers and ROS 2 parameter files with the robot's limits)"
