@@ -1,13 +1,15 @@
-// Throughput of the tuning objective (issue 4): evaluations per second of the default `adrc tune`
-// objective on the paper scenario (scenarios/paper.json, fuzzy-adrc, the shipped search space
-// optim/spaces/fuzzy-adrc.json, 8 training runs of 60 s with masses and inertias ±20 % by LHS,
-// mean ITAE), on 1 and 2 worker threads.
+// Throughput of the tuning objective: evaluations per second of the default `adrc tune`
+// objective (fuzzy-adrc, the shipped search space optim/spaces/fuzzy-adrc.json, 8 training runs
+// of 60 s with masses and inertias ±20 % by LHS, mean ITAE), on 1 and 2 worker threads, on the
+// paper scenario (ideal hardware) and on the robot scenario (scenarios/robot.json: limited,
+// lagging drives, pose noise, encoders, latency; the main job's objective).
 //
 //   BM_TuningObjectivePaper/threads:T   one TuningObjective::Evaluate per iteration (wall time;
 //                                       items_per_second = evaluations/s); the points cycle
 //                                       through the start point and 15 fixed points of a
 //                                       scrambled grid of the unit cube, as a search visits
 //                                       both good and poor gains.
+//   BM_TuningObjectiveRobot/threads:T   the same on scenarios/robot.json.
 //
 // Run: ./build/adrc_bench --benchmark_filter=TuningObjective --benchmark_min_time=10
 // (on an otherwise idle machine; a default tune of 1000 evaluations then takes about
@@ -48,9 +50,9 @@ std::vector<std::vector<double>> BenchmarkPoints(const std::vector<double>& star
   return points;
 }
 
-void BM_TuningObjectivePaper(benchmark::State& state) {
+void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file) {
   const int threads = static_cast<int>(state.range(0));
-  const Scenario base = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper.json");
+  const Scenario base = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/" + scenario_file);
   const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
   PerturbationSpec spec;
   for (const char* n : {"m0", "m1", "m2", "J0", "J1", "J2"}) {
@@ -75,7 +77,20 @@ void BM_TuningObjectivePaper(benchmark::State& state) {
   state.counters["diverged_runs"] = static_cast<double>(diverged);
   state.counters["threads"] = threads;
 }
+
+void BM_TuningObjectivePaper(benchmark::State& state) {
+  TuningObjectiveBenchmark(state, "scenarios/paper.json");
+}
+void BM_TuningObjectiveRobot(benchmark::State& state) {
+  TuningObjectiveBenchmark(state, "scenarios/robot.json");
+}
 BENCHMARK(BM_TuningObjectivePaper)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TuningObjectiveRobot)
     ->Arg(1)
     ->Arg(2)
     ->ArgName("threads")

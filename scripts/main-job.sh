@@ -9,30 +9,46 @@
 #      saturation, each with the paired difference, its 95 % interval and the win fraction.
 # Ctrl-C stops cleanly; running the script again continues where it stopped.
 #
-# Usage: scripts/main-job.sh [--out DIR] [--budget N] [--train-seeds N] [--runs N] [--adrc BIN]
-#   --out DIR          output directory (default out/robot)
+# Usage: scripts/main-job.sh [--scenario FILE] [--out DIR] [--budget N] [--train-seeds N]
+#                            [--validate-seeds N] [--runs N] [--adrc BIN]
+#   --scenario FILE    the robot (default scenarios/robot.json; give your own robot's)
+#   --out DIR          output directory (default out/robot, relative to the working directory)
 #   --budget N         evaluations per tune (default 600)
 #   --train-seeds N    training runs per evaluation (default 8)
+#   --validate-seeds N the tunes' held-out validation runs (default 16)
 #   --runs N           held-out runs of the paired study (default 200)
-#   --adrc BIN         the adrc binary (default build/adrc)
+#   --adrc BIN         the adrc binary (default build/adrc of this checkout)
 set -euo pipefail
 
-out=out/robot budget=600 train=8 runs=200 adrc=build/adrc
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# Paths as the outputs record them: relative when run from the checkout (setup.sh does).
+root="$repo_root"
+[[ "$(pwd -P)" == "$(cd "$repo_root" && pwd -P)" ]] && root=.
+scenario="$root/scenarios/robot.json" out=out/robot budget=600 train=8 validate=16 runs=200
+adrc="$root/build/adrc"
+[[ "$root" == . ]] && scenario=scenarios/robot.json
 while [[ $# -gt 0 ]]; do
   case "$1" in
+    --scenario) scenario="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --budget) budget="$2"; shift 2 ;;
     --train-seeds) train="$2"; shift 2 ;;
+    --validate-seeds) validate="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
     --adrc) adrc="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "main-job: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 
-repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$repo_root"
-scenario=scenarios/robot.json
+if [[ ! -x "$adrc" ]]; then
+  echo "main-job: $adrc is not an executable (build first: scripts/setup.sh --no-run)" >&2
+  exit 2
+fi
+if [[ ! -f "$scenario" ]]; then
+  echo "main-job: --scenario $scenario: no such file" >&2
+  exit 2
+fi
 perturb="masses=20%,inertias=20%"
 mkdir -p "$out"
 
@@ -54,7 +70,7 @@ tune() {
     echo "main-job: $dir holds a finished tune (delete it to tune again)"
   else
     "$adrc" tune "$scenario" --controller "$1" --budget "$budget" --train-seeds "$train" \
-      --validate-seeds 16 --perturb "$perturb" --seed 1 --out "$dir" --force
+      --validate-seeds "$validate" --perturb "$perturb" --seed 1 --out "$dir" --force
   fi
 }
 

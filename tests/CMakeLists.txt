@@ -13,6 +13,7 @@ add_executable(adrc_tests
   cli/export_cli_test.cc
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
+  cli/main_job_test.cc
   cli/robustness_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
