@@ -8,8 +8,8 @@
 #
 # Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--adrc BIN] OUT_DIR
 #   --quick     only the fast folders (paper, paper-ahead, robustness-paper: about a minute);
-#               the default also reruns the six tunes and the tuned robustness reports
-#               (about 25 minutes on the 2-core machine)
+#               the default also reruns the main job (results/robot), the six tunes and the
+#               tuned robustness reports (about 30 minutes on the 2-core machine)
 #   --adrc BIN  the program to run (default: build/adrc)
 #   --only F1,F2  only these folders of results/ (e.g. --only paper,tune-paper-adrc)
 #   --compare-only  do not run anything: compare OUT_DIR (from an earlier run) with results/
@@ -70,6 +70,14 @@ run paper-ahead compare scenarios/paper-ahead.json --seeds 8
 run robustness-paper robustness scenarios/paper.json --controllers fuzzy-adrc,adrc,ladrc,ctc-pd \
   --runs 500 --perturb masses=20%,inertias=20% --sampling lhs --seed 1
 if [[ "$quick" -eq 0 ]]; then
+  # The main job (README, results/robot): its own script, as setup.sh runs it.
+  folders+=(robot)
+  if selected robot && [[ "$compare_only" -eq 0 ]]; then
+    echo "== robot: scripts/main-job.sh"
+    rm -rf "${out:?}/robot"
+    bash scripts/main-job.sh --out "$out/robot" --adrc "$adrc" > "$out/robot.stdout" \
+      2> "$out/robot.log" || { echo "FAILED   robot (see $out/robot.log)"; exit 1; }
+  fi
   for scenario in paper paper-ahead; do
     for c in fuzzy-adrc adrc; do
       folders+=("tune-$scenario-$c")

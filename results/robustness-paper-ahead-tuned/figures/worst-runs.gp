@@ -14,6 +14,8 @@ set linetype 5 lc rgb '#e69f00' lw 1.5 dt solid
 set linetype 6 lc rgb '#56b4e9' lw 1.5 dt solid
 set linetype 7 lc rgb '#000000' lw 1.5 dt solid
 set linetype 8 lc rgb '#f0e442' lw 1.5 dt solid
+set linetype 1 lc rgb '#0072b2' lw 3.5 dt solid
+set linetype 2 lc rgb '#d55e00' lw 2 dt (8,5)
 set linetype cycle 8
 set title 'Worst run per controller (paper-ahead, 500 runs)'
 set xlabel 't [s]'

@@ -14,6 +14,8 @@ set linetype 5 lc rgb '#e69f00' lw 1.5 dt solid
 set linetype 6 lc rgb '#56b4e9' lw 1.5 dt solid
 set linetype 7 lc rgb '#000000' lw 1.5 dt solid
 set linetype 8 lc rgb '#f0e442' lw 1.5 dt solid
+set linetype 1 lc rgb '#0072b2' lw 3.5 dt solid
+set linetype 2 lc rgb '#d55e00' lw 2 dt (8,5)
 set linetype cycle 8
 set title 'ITAE distribution: empirical CDF (paper, 500 runs)'
 set xlabel 'ITAE sum [m·s²] (log scale)'
@@ -27,8 +29,8 @@ set yrange [0:1]
 
 set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
 set output png_out
-plot 'itae-ecdf-fuzzy-adrc.csv' using (column('itae')):(column('fraction')) with steps lt 1 lw 2 title 'fuzzy-adrc (n = 500)', \
-     'itae-ecdf-adrc.csv' using (column('itae')):(column('fraction')) with steps lt 2 lw 2 title 'adrc (n = 500)'
+plot 'itae-ecdf-fuzzy-adrc.csv' using (column('itae')):(column('fraction')) with steps lt 1 title 'fuzzy-adrc (n = 500)', \
+     'itae-ecdf-adrc.csv' using (column('itae')):(column('fraction')) with steps lt 2 title 'adrc (n = 500)'
 set terminal svg size 1000,600 dynamic noenhanced font 'sans,11' background rgb 'white'
 set output svg_out
 replot
