@@ -16,7 +16,7 @@ double PairedDeploymentValue(const DeploymentMetrics& deployment, PairedDeployme
         value = std::max(value, a.peak_applied_after_start);
         break;
       case PairedDeploymentMetric::kTotalVariation:
-        value += a.total_variation;
+        value = std::max(value, a.total_variation);
         break;
       case PairedDeploymentMetric::kSaturation:
         value = std::max(value, a.saturation_fraction);

@@ -1,9 +1,10 @@
 #pragma once
 // Paired comparison of the deployment metrics of several controllers on the same runs: the
 // three scalars an engineer checks before deploying, each a reduction over the four drives
-// [τ_l, τ_r, τ1, τ2] of the run's deployment metrics (src/sim/deployment_metrics.h):
+// [τ_l, τ_r, τ1, τ2] of the run's deployment metrics (src/sim/deployment_metrics.h), the
+// largest over the drives as for the tuner's constraints (a figure of one drive's spec sheet):
 //   peak_after_start  max over drives of the peak |τ_applied| for t ≥ t_s        [N·m]
-//   total_variation   Σ over drives of ∫|τ̇_applied| dt (noise amplification)    [N·m]
+//   total_variation   max over drives of ∫|τ̇_applied| dt (noise amplification)  [N·m]
 //   saturation        max over drives of the fraction of steps at the limit       [-]
 // The pairing follows the ITAE comparison (src/batch/run_statistics.h, ComparePaired): per run
 // the value of a completed run, +inf for a run that diverged or failed (it loses), NaN for a

@@ -97,7 +97,7 @@ std::vector<PairedMetricRow> PairedMetricRows(const RobustnessStudy& b) {
   const std::string ts = Fmt(b.scenario.simulation.evaluation_start);
   return {{"ITAE sum [m·s²]", 1.0},
           {"peak torque after " + ts + " s, max drive [N·m]", 1.0},
-          {"torque TV, sum of drives [N·m]", 1.0},
+          {"torque TV, max drive [N·m]", 1.0},
           {"saturation, max drive [%]", 100.0}};
 }
 

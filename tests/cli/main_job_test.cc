@@ -28,7 +28,7 @@ TEST(MainJob, TunesBothControllersThePairsThemAndExportsWithTheRobotsLimits) {
   const CommandResult r = RunShell(dir, job);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(Contains(r.out, {"paired on the same runs", "peak torque after 2 s",
-                               "torque TV, sum of drives", "saturation, max drive"}));
+                               "torque TV, max drive", "saturation, max drive"}));
 
   // The same job for both: budget, runs, seeds, perturbation.
   const json a = ReadJson(dir / "job/tune-fuzzy-adrc/job.json");
