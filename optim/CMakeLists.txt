@@ -3,6 +3,8 @@
 adrc_layer(optim
   DIRS optim/tuner optim/identification
   SOURCES
+    tuner/constraint_report.cc
+    tuner/deployment_constraint.cc
     tuner/gain_tuner.cc
     tuner/search_space.cc
     tuner/tune_job.cc
@@ -23,6 +25,8 @@ adrc_layer(optim
     identification/motion_excitation.cc
     identification/output_error.cc
   HEADERS
+    tuner/constraint_report.h
+    tuner/deployment_constraint.h
     tuner/gain_tuner.h
     tuner/search_space.h
     tuner/tune_job.h

@@ -13,6 +13,7 @@ add_executable(adrc_tests
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
   cli/robustness_cli_test.cc
+  cli/tune_constraints_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
   control/computed_torque_controller_test.cc
@@ -36,6 +37,8 @@ add_executable(adrc_tests
   model/fast_sincos_test.cc
   model/mobile_manipulator_test.cc
   model/model_parameter_table_test.cc
+  optim/constrained_tune_test.cc
+  optim/deployment_constraint_test.cc
   optim/gain_tuner_test.cc
   optim/identification_bad_input_test.cc
   optim/identification_differentiator_test.cc

@@ -27,6 +27,8 @@ bool NeedsGradient(const std::string& name) {
   return name.size() > 1 && name[1] == 'D';  // GD_*, LD_*
 }
 
+bool HasLimit(const DeploymentConstraint& c) { return std::isfinite(c.limit); }
+
 /// Thrown from the objective to unwind NLopt on a stop request.
 struct StopRequested {};
 
@@ -80,6 +82,41 @@ std::string ValidateTunerOptions(const TunerOptions& o) {
   return {};
 }
 
+bool AcceptsConstraints(const std::string& name) {
+  return name == "LN_COBYLA" || name == "GN_ISRES" || name == "GN_ORIG_DIRECT" ||
+         name == "GN_ORIG_DIRECT_L";
+}
+
+std::string ValidateConstrainedTunerOptions(const TunerOptions& o) {
+  if (o.global_algorithm == "none" || AcceptsConstraints(o.global_algorithm)) return {};
+  return "--algorithm global = \"" + o.global_algorithm +
+         "\": cannot take the --constraint inequality constraints; global algorithms that can: "
+         "GN_ISRES, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, or none (a local algorithm other than "
+         "LN_COBYLA runs inside AUGLAG)";
+}
+
+double GainTuner::Violation(const TuningRecord& r) const {
+  double v = 0.0;
+  for (std::size_t i = 0; i < constraints_.size() && i < r.constraints.size(); ++i) {
+    if (HasLimit(constraints_[i])) v = std::max(v, constraints_[i].Normalized(r.constraints[i]));
+  }
+  return v;
+}
+
+const TuningRecord& GainTuner::EvaluateShared(const std::vector<double>& x,
+                                              const std::string& stage, int callback) {
+  const auto k = static_cast<std::size_t>(callback);
+  if (!history_.empty() && !served_[k] && history_.back().x == x &&
+      history_.back().stage == stage) {
+    served_[k] = true;
+    return history_.back();
+  }
+  Evaluate(x, stage);
+  served_ = {false, false};
+  served_[k] = true;
+  return history_.back();
+}
+
 double GainTuner::Evaluate(const std::vector<double>& x, const std::string& stage) {
   const std::size_t n = history_.size();
   if (n < replay_.size()) {
@@ -100,6 +137,12 @@ double GainTuner::Evaluate(const std::vector<double>& x, const std::string& stag
     stop_requested_ = true;
     throw StopRequested{};
   }
+  // AUGLAG may ask for one evaluation beyond its maxeval: with constraints the budget is a hard
+  // cap (without, NLopt keeps to it and nothing changes).
+  if (Constrained() && static_cast<int>(n) >= options_.budget) {
+    budget_reached_ = true;
+    throw StopRequested{};
+  }
   if (options_.time_limit > 0 && Now() - start_time_ > options_.time_limit) {
     time_exceeded_ = true;
     throw StopRequested{};
@@ -115,6 +158,7 @@ double GainTuner::Evaluate(const std::vector<double>& x, const std::string& stag
   r.x = x;
   r.objective = e.objective;
   r.diverged = e.diverged;
+  r.constraints = e.constraint_values;
   r.wall_time = Now() - start_time_;
   history_.push_back(r);
   if (observer_) observer_(history_.back(), history_);
@@ -124,19 +168,27 @@ double GainTuner::Evaluate(const std::vector<double>& x, const std::string& stag
 namespace {
 
 // The stage's optimizer on the unit cube, NLopt's RNG seeded first; G_MLSL* get the local
-// algorithm (default LN_BOBYQA) as their local optimizer.
+// algorithm (default LN_BOBYQA) as their local optimizer; `constrained`: see AUGLAG above.
 nlopt::opt MakeStageOptimizer(nlopt::algorithm algorithm, const std::string& stage,
                               const std::string& algorithm_name, int budget, int dimension,
-                              const TunerOptions& options) {
+                              const TunerOptions& options, bool constrained) {
   const auto n = static_cast<unsigned>(dimension);
   nlopt::srand(options.seed);
-  nlopt::opt opt(algorithm, n);
+  // A constrained local stage whose algorithm cannot take constraints runs inside AUGLAG.
+  const bool wrap = constrained && stage == "local" && !AcceptsConstraints(algorithm_name);
+  nlopt::opt opt(wrap ? nlopt::AUGLAG : algorithm, n);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_maxeval(budget);
   if (stage == "local") {
     opt.set_initial_step(0.1);
     opt.set_xtol_rel(1e-4);
+  }
+  if (wrap) {
+    nlopt::opt sub(algorithm, n);
+    sub.set_initial_step(0.1);
+    sub.set_xtol_rel(1e-4);
+    opt.set_local_optimizer(sub);
   }
   if (algorithm_name.rfind("G_MLSL", 0) == 0) {
     nlopt::algorithm local_algorithm = nlopt::LN_BOBYQA;
@@ -153,9 +205,35 @@ nlopt::opt MakeStageOptimizer(nlopt::algorithm algorithm, const std::string& sta
 }  // namespace
 
 const TuningRecord& GainTuner::Best() const {
-  return *std::min_element(
-      history_.begin(), history_.end(),
-      [](const TuningRecord& a, const TuningRecord& b) { return a.objective < b.objective; });
+  return *std::min_element(history_.begin(), history_.end(),
+                           [this](const TuningRecord& a, const TuningRecord& b) {
+                             const double va = Violation(a), vb = Violation(b);
+                             return va != vb ? va < vb : a.objective < b.objective;
+                           });
+}
+
+bool GainTuner::Constrained() const {
+  return std::any_of(constraints_.begin(), constraints_.end(), HasLimit);
+}
+
+void GainTuner::AddConstraints(nlopt::opt* opt, StageContext* context) {
+  if (!Constrained()) return;
+  std::vector<double> tolerances;
+  for (const DeploymentConstraint& c : constraints_)
+    if (HasLimit(c)) tolerances.push_back(0.0);
+  opt->add_inequality_mconstraint(
+      [](unsigned m, double* result, unsigned dim, const double* x, double* grad, void* data) {
+        (void)grad;
+        auto* c = static_cast<StageContext*>(data);
+        const TuningRecord& r =
+            c->self->EvaluateShared(std::vector<double>(x, x + dim), c->stage, 1);
+        unsigned k = 0;
+        for (std::size_t i = 0; i < c->self->constraints_.size() && k < m; ++i) {
+          const DeploymentConstraint& dc = c->self->constraints_[i];
+          if (HasLimit(dc)) result[k++] = dc.Normalized(r.constraints.at(i));
+        }
+      },
+      context, tolerances);
 }
 
 void GainTuner::RunStage(const std::string& stage, const std::string& algorithm_name, int budget,
@@ -164,36 +242,40 @@ void GainTuner::RunStage(const std::string& stage, const std::string& algorithm_
   if (algorithm_name == "none" || budget <= 0) return;
   nlopt::algorithm algorithm = nlopt::LN_BOBYQA;  // validated in ValidateTunerOptions
   if (!ParseAlgorithm(algorithm_name, &algorithm)) return;
-  nlopt::opt opt =
-      MakeStageOptimizer(algorithm, stage, algorithm_name, budget, dimension, options_);
-  struct Ctx {
-    GainTuner* self;
-    std::string stage;
-  } ctx{this, stage};
+  nlopt::opt opt = MakeStageOptimizer(algorithm, stage, algorithm_name, budget, dimension, options_,
+                                      Constrained());
+  StageContext ctx{this, stage};
+  served_ = {true, true};
   opt.set_min_objective(
       [](unsigned dim, const double* x, double* grad, void* data) -> double {
         (void)grad;
-        auto* c = static_cast<Ctx*>(data);
-        return c->self->Evaluate(std::vector<double>(x, x + dim), c->stage);
+        auto* c = static_cast<StageContext*>(data);
+        const std::vector<double> point(x, x + dim);
+        if (!c->self->Constrained()) return c->self->Evaluate(point, c->stage);
+        return c->self->EvaluateShared(point, c->stage, 0).objective;
       },
       &ctx);
+  AddConstraints(&opt, &ctx);
   std::vector<double> x = Best().x;
   double f = 0.0;
   nlopt::result result = nlopt::FAILURE;
   try {
     result = opt.optimize(x, f);
   } catch (const nlopt::forced_stop&) {
-    throw StopRequested{};
+    if (!budget_reached_) throw StopRequested{};
+    result = nlopt::MAXEVAL_REACHED;
   } catch (const nlopt::roundoff_limited&) {
     result = nlopt::ROUNDOFF_LIMITED;
   } catch (const std::exception& e) {
     // NLopt wraps exceptions thrown by the objective; a stop request is one of those.
     if (stop_requested_ || time_exceeded_) throw StopRequested{};
-    *message += stage + " stage (" + algorithm_name + ") failed: " + e.what() + ". ";
-    result = nlopt::FAILURE;
+    result = budget_reached_ ? nlopt::MAXEVAL_REACHED : nlopt::FAILURE;
+    if (!budget_reached_)
+      *message += stage + " stage (" + algorithm_name + ") failed: " + e.what() + ". ";
   }
   *last_result = static_cast<int>(result);
-  *message += stage + " stage (" + algorithm_name +
+  const bool wrapped = Constrained() && stage == "local" && !AcceptsConstraints(algorithm_name);
+  *message += stage + " stage (" + algorithm_name + (wrapped ? " in AUGLAG" : "") +
               "): " + nlopt_result_to_string(static_cast<nlopt_result>(result)) + " after " +
               std::to_string(static_cast<int>(history_.size()) - used) + " evaluations. ";
 }
@@ -221,6 +303,8 @@ void GainTuner::Summarize(std::string message, TuningSummary* s) const {
     s->initial_objective = history_.front().objective;
     s->final_objective = Best().objective;
     s->best_x = Best().x;
+    s->best_constraints = Best().constraints;
+    s->feasible = Violation(Best()) == 0.0;
   }
   s->wall_time = Now() - start_time_;
   if (!message.empty() && message.back() == ' ') message.pop_back();
@@ -231,7 +315,7 @@ TuningSummary GainTuner::Run(const std::vector<double>& x0) {
   TuningSummary s;
   start_time_ = Now();
   history_.clear();
-  stop_requested_ = time_exceeded_ = false;
+  stop_requested_ = time_exceeded_ = budget_reached_ = false;
   s.initial_x = x0;
   std::string message;
   try {

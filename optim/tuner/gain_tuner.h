@@ -16,7 +16,17 @@
 // answering the first evaluations from the history (no simulation), which brings NLopt back to
 // exactly the state it had, then continues: the final result equals an uninterrupted job's.
 // A wall-time limit makes a job depend on the machine's speed and is not reproducible.
+//
+// Deployment constraints (SetConstraints, deployment_constraint.h): every evaluation's
+// constraint statistics are kept in its record; NLopt gets c_i(x) = s_i / limit_i − 1 ≤ 0 as
+// one vector inequality constraint (asked at the point it just evaluated, so answered from that
+// evaluation, and from the history on replay). Only LN_COBYLA, GN_ISRES, GN_ORIG_DIRECT and
+// GN_ORIG_DIRECT_L take constraints themselves; another local algorithm runs inside NLopt's
+// AUGLAG (augmented Lagrangian), another global one is refused. The best point is the feasible
+// evaluation (every c_i ≤ 0) of lowest objective, or, if none is feasible, the least infeasible
+// (smallest max_i c_i).
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -24,7 +34,15 @@
 
 #include "optim/tuner/tuning_objective.h"
 
+namespace nlopt {
+class opt;
+}
+
 namespace adrc {
+
+/// The algorithms `adrc tune` uses with constraints when no --algorithm is given (measured in
+/// docs/tuning.md#constraints).
+inline constexpr const char* kConstrainedDefaultAlgorithms = "GN_ORIG_DIRECT_L,LN_COBYLA";
 
 struct TunerOptions {
   std::string global_algorithm = "GN_CRS2_LM";  ///< any NLopt name, or "none"
@@ -39,6 +57,11 @@ struct TunerOptions {
 /// message lists the accepted prefixes), a global algorithm that is not global (or a local one
 /// that needs gradients), a zero budget, ….
 std::string ValidateTunerOptions(const TunerOptions& options);
+/// With deployment constraints: empty when both stages can take them (see the header comment),
+/// else a message naming the algorithm and listing those that can.
+std::string ValidateConstrainedTunerOptions(const TunerOptions& options);
+/// True if NLopt's `algorithm` takes inequality constraints without gradients.
+bool AcceptsConstraints(const std::string& algorithm);
 
 struct TuningRecord {
   int index = 0;
@@ -46,8 +69,9 @@ struct TuningRecord {
   std::vector<double> x;  ///< unit cube
   double objective = 0.0;
   int diverged = 0;
-  double wall_time = 0.0;  ///< since the job started [s] (0 for replayed records)
-  bool replayed = false;   ///< answered from a checkpoint's history
+  std::vector<double> constraints;  ///< the constraint statistics (deployment_constraint.h)
+  double wall_time = 0.0;           ///< since the job started [s] (0 for replayed records)
+  bool replayed = false;            ///< answered from a checkpoint's history
 };
 
 enum class TuningTermination { kBudgetExhausted, kConverged, kTimeLimit, kInterrupted, kFailure };
@@ -60,6 +84,9 @@ struct TuningSummary {
   double initial_objective = 0.0;
   double final_objective = 0.0;
   std::vector<double> initial_x, best_x;  ///< unit cube
+  std::vector<double> best_constraints;   ///< the best point's constraint statistics
+  bool feasible = true;  ///< the best point meets every constraint (else it is the least
+                         ///< infeasible evaluation)
   int evaluations = 0;
   int replayed_evaluations = 0;
   double wall_time = 0.0;  ///< [s] this session
@@ -86,6 +113,11 @@ class GainTuner {
   void SetObserver(std::function<void(const TuningRecord&, const std::vector<TuningRecord>&)> f) {
     observer_ = std::move(f);
   }
+  /// Deployment constraints on the evaluations' `constraint_values` (those with an infinite
+  /// limit are only recorded, not given to NLopt).
+  void SetConstraints(std::vector<DeploymentConstraint> constraints) {
+    constraints_ = std::move(constraints);
+  }
   /// Polled before and during every evaluation (SIGINT).
   void SetStopFlag(const volatile bool* stop) { stop_ = stop; }
 
@@ -97,6 +129,20 @@ class GainTuner {
 
  private:
   double Evaluate(const std::vector<double>& x, const std::string& stage);
+  /// For NLopt's objective (callback 0) and constraint (callback 1) calls: the last evaluation
+  /// if it is at x and this callback has not had it yet, else a new one.
+  const TuningRecord& EvaluateShared(const std::vector<double>& x, const std::string& stage,
+                                     int callback);
+  /// max_i c_i over the constrained limits, at least 0 (0: feasible).
+  double Violation(const TuningRecord& r) const;
+  bool Constrained() const;  ///< some constraint has a finite limit
+  /// What NLopt's callbacks of a stage get.
+  struct StageContext {
+    GainTuner* self;
+    std::string stage;
+  };
+  /// Adds the vector constraint to a stage's optimizer (when a limit is finite).
+  void AddConstraints(nlopt::opt* opt, StageContext* context);
   /// The global stage, then the local one from the best point so far (the rest of the
   /// budget); how they ended.
   TuningTermination RunStages(int dimension, std::string* message);
@@ -105,7 +151,8 @@ class GainTuner {
   /// `message`. Throws StopRequested (private) on a stop request or the time limit.
   void RunStage(const std::string& stage, const std::string& algorithm, int budget, int dimension,
                 int* last_result, std::string* message);
-  /// The evaluation with the lowest objective (the first of equals); history_ not empty.
+  /// The feasible evaluation with the lowest objective (the first of equals), else the least
+  /// infeasible; history_ not empty.
   const TuningRecord& Best() const;
   /// Fills the summary's counts, objectives, best point, wall time and message.
   void Summarize(std::string message, TuningSummary* s) const;
@@ -113,12 +160,15 @@ class GainTuner {
   TuningFunction objective_;
   TunerOptions options_;
   std::vector<TuningRecord> replay_;
+  std::vector<DeploymentConstraint> constraints_;
+  std::array<bool, 2> served_ = {true, true};  ///< callbacks that had history_.back()
   std::vector<TuningRecord> history_;
   std::function<void(const TuningRecord&, const std::vector<TuningRecord>&)> observer_;
   const volatile bool* stop_ = nullptr;
   double start_time_ = 0.0;
   bool stop_requested_ = false;
   bool time_exceeded_ = false;
+  bool budget_reached_ = false;  ///< a constrained stage asked beyond the budget
 };
 
 }  // namespace adrc

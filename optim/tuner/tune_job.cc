@@ -35,6 +35,9 @@ std::string TuneJob::Validate() const {
     return space_prefix + "$." + e;
   if (std::string e = ValidateTunerOptions(tuner); !e.empty()) return e;
   if (std::string e = ValidateObjectiveOptions(objective); !e.empty()) return e;
+  if (!objective.constraints.empty()) {
+    if (std::string e = ValidateConstrainedTunerOptions(tuner); !e.empty()) return e;
+  }
   if (const std::string e = ValidatePerturbationForScenario(perturbation, scenario); !e.empty())
     return "--perturb: " + e;
   if (std::string e = ValidateRunCount("--train-seeds", train_seeds); !e.empty()) return e;
@@ -60,6 +63,7 @@ TuneJobResult RunTuneJob(const TuneJob& job, const TuneRunOptions& options) {
                                    JobRuns(job, job.validate_seeds, job.validation_seed()),
                                    job.objective, runner);
   GainTuner tuner(train, job.tuner);
+  tuner.SetConstraints(job.objective.constraints);
   tuner.SetStopFlag(options.stop);
   tuner.SetReplayHistory(options.replay);
   tuner.SetObserver(

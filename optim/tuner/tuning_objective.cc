@@ -73,6 +73,11 @@ std::string ValidateObjectiveOptions(const ObjectiveOptions& o) {
   } else if (!(o.constraint_penalty >= 0 && std::isfinite(o.constraint_penalty))) {
     os << "constraint penalty = " << o.constraint_penalty << ": must be >= 0";
   }
+  for (const DeploymentConstraint& c : o.constraints) {
+    if (!os.str().empty()) break;
+    if (const std::string e = ValidateDeploymentConstraint(c); !e.empty())
+      os << "--constraint " << DeploymentConstraintString(c) << ": " << e;
+  }
   return os.str();
 }
 
@@ -134,6 +139,8 @@ TuningObjective::Evaluation TuningObjective::EvaluateConfig(const ControllerConf
     e.diverged = runs();
     e.objective = 2.0 * options_.diverged_penalty;
     e.itae = e.objective;
+    for (const DeploymentConstraint& c : options_.constraints)
+      e.constraint_values.push_back(std::isfinite(c.limit) ? 2.0 * c.limit : 0.0);
     return e;
   }
   BatchOptions bo;
@@ -154,6 +161,8 @@ TuningObjective::Evaluation TuningObjective::EvaluateConfig(const ControllerConf
     e.peak_torque = std::max(e.peak_torque, r.metrics.peak_torque);
   }
   e.worst_deployment = SummarizeDeployment(results).worst;
+  for (const DeploymentConstraint& c : options_.constraints)
+    e.constraint_values.push_back(ConstraintStatistic(results, c));
   e.objective = AggregateCosts(std::move(costs), options_);
   e.itae = AggregateCosts(std::move(itae), unconstrained);
   return e;

@@ -13,12 +13,14 @@
 //   cvar:α       mean of the worst ⌈(1 − α) N⌉ runs (conditional value at risk at level α)
 //   worst:       max_i J_i
 // Never NaN: a non-finite J_i counts as diverged at t = 0.
+// Deployment constraints (deployment_constraint.h) are reported per evaluation, not added to J.
 
 #include <limits>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "optim/tuner/deployment_constraint.h"
 #include "optim/tuner/search_space.h"
 #include "src/batch/batch_runner.h"
 #include "src/batch/deployment_summary.h"
@@ -38,6 +40,9 @@ struct ObjectiveOptions {
   double peak_torque_limit = std::numeric_limits<double>::infinity();  ///< τ_max [N·m]
   double effort_limit = std::numeric_limits<double>::infinity();       ///< E_max [N²m²s]
   double constraint_penalty = 10.0;                                    ///< ρ ≥ 0
+  /// Deployment constraints (deployment_constraint.h): not part of J; each evaluation reports
+  /// their statistics, which the tuner hands to NLopt as inequality constraints.
+  std::vector<DeploymentConstraint> constraints;
 };
 
 /// Parses "mean", "mean_std:K", "cvar:ALPHA", "worst" into *out (other fields unchanged).
@@ -72,6 +77,9 @@ class TuningObjective {
     /// The deployment metrics, field by field the largest over the runs (deployment_summary.h;
     /// zero for rejected gains).
     DeploymentMetrics worst_deployment;
+    /// Per ObjectiveOptions::constraints, its statistic over the runs (in the metric's unit;
+    /// 2 · limit for rejected gains).
+    std::vector<double> constraint_values;
     bool rejected = false;  ///< the gains failed ValidateControllerConfig
     bool interrupted = false;
   };

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "optim/tuner/constraint_report.h"
 #include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
@@ -49,6 +51,9 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
       ->capture_default_str();
   cmd->add_option("--peak-torque", o->peak_torque,
                   "Soft limit on the peak torque [N·m] (penalty beyond it)");
+  cmd->add_option("--constraint", o->constraints,
+                  "Deployment constraint METRIC<=LIMIT[@STAT] (repeatable; METRIC "
+                  "peak_after_start, saturation, total_variation, rms_torque; STAT max or qQ)");
   cmd->add_option("--seed", o->seed, "Seed of the training runs and of NLopt")
       ->capture_default_str()
       ->check(SeedValidator());
@@ -97,24 +102,37 @@ void ThrowIfError(const std::string& error) {
   if (!error.empty()) throw InputError(error);
 }
 
-// --algorithm GLOBAL[,LOCAL], --budget, --time-limit, --seed.
+bool Given(const TuneOptions& o, const std::string& name) {
+  return std::find(o.given.begin(), o.given.end(), name) != o.given.end();
+}
+
+// --algorithm GLOBAL[,LOCAL] (with --constraint and no --algorithm: the constrained default),
+// --budget, --time-limit, --seed.
 TunerOptions TunerFromOptions(const TuneOptions& o) {
   TunerOptions t;
-  const auto comma = o.algorithm.find(',');
-  t.global_algorithm = o.algorithm.substr(0, comma);
-  t.local_algorithm = comma == std::string::npos ? "none" : o.algorithm.substr(comma + 1);
+  const std::string algorithm = !o.constraints.empty() && !Given(o, "--algorithm")
+                                    ? std::string(kConstrainedDefaultAlgorithms)
+                                    : o.algorithm;
+  const auto comma = algorithm.find(',');
+  t.global_algorithm = algorithm.substr(0, comma);
+  t.local_algorithm = comma == std::string::npos ? "none" : algorithm.substr(comma + 1);
   t.budget = o.budget;
   t.time_limit = o.time_limit;
   t.seed = o.seed;
   return t;
 }
 
-// --objective, --weights, --peak-torque.
+// --objective, --weights, --peak-torque, --constraint.
 ObjectiveOptions ObjectiveFromOptions(const TuneOptions& o) {
   ObjectiveOptions objective;
   ThrowIfError(ParseObjectiveKind(o.objective, &objective));
   std::tie(objective.weight_end_effector, objective.weight_platform) = ParseWeights(o.weights);
   if (o.peak_torque) objective.peak_torque_limit = *o.peak_torque;
+  for (const std::string& text : o.constraints) {
+    DeploymentConstraint c;
+    ThrowIfError(ParseDeploymentConstraint(text, &c));
+    objective.constraints.push_back(c);
+  }
   return objective;
 }
 
@@ -251,6 +269,28 @@ void PrintValidation(const TuneValidation& v, int runs) {
   PrintValidationDeployment(a.worst_deployment, b.worst_deployment);
 }
 
+// Per constraint: its value at the best point on training (active?) and on the held-out runs.
+void PrintConstraints(const TuneJob& job, const TuneJobResult& r) {
+  const std::vector<ConstraintReport> reports = ReportConstraints(job, r);
+  if (reports.empty()) return;
+  std::printf("  constraints at the best point (%s):\n",
+              r.summary.feasible ? "feasible on training"
+                                 : "NO evaluation met them all on training; this is the least "
+                                   "infeasible one");
+  for (const ConstraintReport& c : reports) {
+    std::printf("    %-36s training %.4g (%+.1f%%%s)",
+                DeploymentConstraintString(c.constraint).c_str(), c.training,
+                100.0 * c.training_margin(),
+                c.active() ? ", active" : (c.met_on_training() ? "" : ", VIOLATED"));
+    if (c.validation) {
+      std::printf("  validation %.4g (%+.1f%%, %s)", *c.validation,
+                  100.0 * c.constraint.Normalized(*c.validation),
+                  c.met_on_validation() ? "met" : "NOT met");
+    }
+    std::printf("\n");
+  }
+}
+
 void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesystem::path& out) {
   const TuningSummary& s = r.summary;
   std::printf("%s: %s after %d evaluations (%s)\n",
@@ -260,6 +300,7 @@ void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesyst
   std::printf("  %s\n", s.message.c_str());
   std::printf("  training objective   %.6g -> %.6g (%+.1f%%)\n", s.initial_objective,
               s.final_objective, 100.0 * (s.final_objective / s.initial_objective - 1.0));
+  PrintConstraints(job, r);
   if (r.validation) {
     PrintValidation(*r.validation, job.validate_seeds);
   } else {

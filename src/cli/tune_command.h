@@ -1,7 +1,8 @@
 #pragma once
 // `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
 //            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
-//            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--seed S] [--threads T]
+//            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--peak-torque T]
+//            [--constraint METRIC<=LIMIT[@STAT]]… [--seed S] [--threads T]
 //            [--gains FILE] [--model FILE] [--out DIR] [--force]`
 // `adrc tune --resume DIR [--threads T] [--checkpoint-every K]`
 // Searches the controller's gains with NLopt to minimize a robust ITAE objective over training
@@ -31,6 +32,7 @@ struct TuneOptions {
   std::string weights = "1,1";
   std::string perturb = "masses=20%,inertias=20%";
   std::optional<double> peak_torque;
+  std::vector<std::string> constraints;  ///< --constraint METRIC<=LIMIT[@STAT], repeatable
   std::uint64_t seed = 1;
   int threads = 0;
   std::optional<std::string> gains;

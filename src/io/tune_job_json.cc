@@ -13,11 +13,13 @@ namespace adrc {
 namespace {
 
 nlohmann::json RecordToJson(const TuningRecord& r) {
-  return {{"stage", r.stage},
-          {"x", r.x},
-          {"objective", r.objective},
-          {"diverged", r.diverged},
-          {"wall_time", r.wall_time}};
+  nlohmann::json j = {{"stage", r.stage},
+                      {"x", r.x},
+                      {"objective", r.objective},
+                      {"diverged", r.diverged},
+                      {"wall_time", r.wall_time}};
+  if (!r.constraints.empty()) j["constraints"] = r.constraints;
+  return j;
 }
 
 TuningRecord RecordFromJson(const nlohmann::json& r) {
@@ -26,6 +28,7 @@ TuningRecord RecordFromJson(const nlohmann::json& r) {
   rec.x = r.at("x").get<std::vector<double>>();
   rec.objective = r.at("objective");
   rec.diverged = r.at("diverged");
+  if (r.contains("constraints")) rec.constraints = r.at("constraints").get<std::vector<double>>();
   return rec;
 }
 
@@ -50,6 +53,12 @@ void ReadJobSettings(const nlohmann::json& j, const std::string& source, TuneJob
   job->objective.diverged_penalty = j.at("diverged_penalty");
   if (!j.at("peak_torque_limit").is_null())
     job->objective.peak_torque_limit = j.at("peak_torque_limit");
+  for (const std::string text : j.value("constraints", nlohmann::json::array())) {
+    DeploymentConstraint c;
+    if (const std::string e = ParseDeploymentConstraint(text, &c); !e.empty())
+      throw InputError(source + ": $.constraints: " + e);
+    job->objective.constraints.push_back(c);
+  }
   const std::string p = j.at("perturbation");
   if (p != "none") job->perturbation = ParsePerturbationText(p, source + ": perturbation");
   job->train_seeds = j.at("train_seeds");
@@ -57,9 +66,8 @@ void ReadJobSettings(const nlohmann::json& j, const std::string& source, TuneJob
   job->seed = j.at("seed");
 }
 
-}  // namespace
-
-nlohmann::json TuneJobToJson(const TuneJob& j) {
+// Everything of job.json but the constraints.
+nlohmann::json JobSettingsJson(const TuneJob& j) {
   return {{"schema", kTuneJobSchema},
           {"scenario_file", j.scenario_file},
           {"scenario", ScenarioToJson(j.scenario)},
@@ -85,6 +93,20 @@ nlohmann::json TuneJobToJson(const TuneJob& j) {
           {"validate_seeds", j.validate_seeds},
           {"seed", j.seed},
           {"validation_seed", j.validation_seed()}};
+}
+
+}  // namespace
+
+nlohmann::json TuneJobToJson(const TuneJob& j) {
+  nlohmann::json json = JobSettingsJson(j);
+  // Only with constraints, so that the files of unconstrained jobs stay as they were.
+  if (!j.objective.constraints.empty()) {
+    nlohmann::json c = nlohmann::json::array();
+    for (const DeploymentConstraint& k : j.objective.constraints)
+      c.push_back(DeploymentConstraintString(k));
+    json["constraints"] = c;
+  }
+  return json;
 }
 
 TuneJob TuneJobFromJson(const nlohmann::json& j, const std::string& source) {

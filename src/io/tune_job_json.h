@@ -7,10 +7,12 @@
 //                    "time_limit", "nlopt_seed", "objective", "weights": [A, C],
 //                    "diverged_penalty", "peak_torque_limit" (null: none), "perturbation"
 //                    (text form, or "none"), "sampling": "lhs", "train_seeds",
-//                    "validate_seeds", "seed", "validation_seed"}
+//                    "validate_seeds", "seed", "validation_seed", "constraints" (only when
+//                    given: their text forms, "peak_after_start<=8@max", …)}
 //   checkpoint.json  {"schema": "adrc.tune-checkpoint/1", "job": <job.json's object>,
 //                     "history": [{"stage", "x" (unit cube), "objective", "diverged",
-//                                  "wall_time"}, …]}
+//                                  "wall_time", "constraints" (with constraints: their
+//                                  statistics, which a resume replays)}, …]}
 // A checkpoint is only replayed for the job it names. Errors throw InputError naming the file.
 
 #include <nlohmann/json.hpp>

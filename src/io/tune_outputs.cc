@@ -3,6 +3,7 @@
 #include <limits>
 #include <sstream>
 
+#include "optim/tuner/constraint_report.h"
 #include "src/common/atomic_file.h"
 #include "src/io/hardware_provenance.h"
 #include "src/io/identification_json.h"
@@ -32,11 +33,35 @@ nlohmann::json ValidationToJson(const TuneJob& job, const TuneValidation& v) {
           {"improvement", 1.0 - v.best.objective / v.start.objective}};
 }
 
+nlohmann::json ConstraintsToJson(const std::vector<ConstraintReport>& reports) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const ConstraintReport& r : reports) {
+    nlohmann::json j = {{"constraint", DeploymentConstraintString(r.constraint)},
+                        {"metric", ConstraintMetricName(r.constraint.metric)},
+                        {"statistic", ConstraintStatisticName(r.constraint)},
+                        {"limit", r.constraint.limit},
+                        {"training", r.training},
+                        {"training_margin", r.training_margin()},
+                        {"met_on_training", r.met_on_training()},
+                        {"active", r.active()}};
+    if (r.validation) {
+      j["validation"] = *r.validation;
+      j["validation_margin"] = r.constraint.Normalized(*r.validation);
+      j["met_on_validation"] = r.met_on_validation();
+    }
+    a.push_back(j);
+  }
+  return a;
+}
+
 }  // namespace
 
-std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRecord>& history) {
+std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRecord>& history,
+                           const std::vector<DeploymentConstraint>& constraints) {
   std::ostringstream csv;
   csv << "evaluation,stage,objective,best_so_far,diverged_runs,wall_time";
+  for (const DeploymentConstraint& c : constraints)
+    csv << "," << ConstraintMetricName(c.metric) << "@" << ConstraintStatisticName(c);
   for (const SearchDimension& d : space.dimensions) csv << "," << d.Label();
   csv << "\n";
   double best = std::numeric_limits<double>::infinity();
@@ -46,6 +71,8 @@ std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRec
     best = std::min(best, r.objective);
     csv << i << "," << r.stage << "," << r.objective << "," << best << "," << r.diverged << ","
         << r.wall_time;
+    for (std::size_t k = 0; k < constraints.size(); ++k)
+      csv << "," << (k < r.constraints.size() ? r.constraints[k] : 0.0);
     for (int d = 0; d < space.size(); ++d)
       csv << "," << space.ToValue(d, r.x[static_cast<std::size_t>(d)]);
     csv << "\n";
@@ -67,6 +94,10 @@ nlohmann::json TuneSummaryToJson(const TuneJob& job, const TuneJobResult& result
                         {"final_objective", s.final_objective}}},
                       {"program", ProgramInfoJson()}};
   if (result.validation) j["validation"] = ValidationToJson(job, *result.validation);
+  if (!job.objective.constraints.empty()) {
+    j["training"]["feasible"] = s.feasible;
+    j["constraints"] = ConstraintsToJson(ReportConstraints(job, result));
+  }
   return j;
 }
 
@@ -95,7 +126,8 @@ GainSet TunedGainSet(const TuneJob& job, const TuneJobResult& result,
 
 void WriteTuneOutputs(const std::filesystem::path& dir, const TuneJob& job,
                       const TuneJobResult& result) {
-  WriteFileAtomically(dir / "history.csv", TuneHistoryCsv(job.space, result.history));
+  WriteFileAtomically(dir / "history.csv",
+                      TuneHistoryCsv(job.space, result.history, job.objective.constraints));
   const nlohmann::json summary = TuneSummaryToJson(job, result);
   WriteFileAtomically(dir / "summary.json", DumpJson(summary));
   WriteFileAtomically(dir / "gains.json",

@@ -1,12 +1,17 @@
 #pragma once
 // The outputs of a tune job (docs/tuning.md, docs/output-format.md), in its directory:
 //
-//   history.csv    evaluation,stage,objective,best_so_far,diverged_runs,wall_time,<gain>…
-//                  (one row per evaluation, the gains as values, 17 significant digits)
+//   history.csv    evaluation,stage,objective,best_so_far,diverged_runs,wall_time,
+//                  [<metric>@<stat>…,]<gain>… (one row per evaluation, the constraint
+//                  statistics when constrained, the gains as values, 17 significant digits)
 //   summary.json   {"schema": "adrc.tune-summary/1", "termination", "message", "evaluations",
 //                   "replayed_evaluations", "wall_time", "training": {runs, initial and final
 //                   objective}, "validation": {…, failed runs, the deployment metrics'
-//                   worst over the held-out runs} (absent when interrupted), "program"}
+//                   worst over the held-out runs} (absent when interrupted), "program",
+//                   with constraints "training.feasible" and "constraints": [{"constraint",
+//                   "metric", "statistic", "limit", "training", "training_margin",
+//                   "met_on_training", "active", "validation", "validation_margin",
+//                   "met_on_validation"}, …] (constraint_report.h)}
 //   gains.json     the best gains as an adrc.gains/1 gain set; its provenance holds the job
 //                  (without the scenario, which "scenario_hash" identifies), the summary and
 //                  the nominal model the gains were tuned with ("nominal_model", adrc.model/1)
@@ -24,7 +29,8 @@
 
 namespace adrc {
 
-std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRecord>& history);
+std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRecord>& history,
+                           const std::vector<DeploymentConstraint>& constraints = {});
 nlohmann::json TuneSummaryToJson(const TuneJob& job, const TuneJobResult& result);
 /// The best gains with their provenance; `summary_json` = TuneSummaryToJson(job, result).
 GainSet TunedGainSet(const TuneJob& job, const TuneJobResult& result,

@@ -1,0 +1,127 @@
+// `adrc tune --constraint`: bad constraints are refused before any work with what is allowed; a
+// constrained job records its constraints in job.json, their values in history.csv and the
+// checkpoint, reports them in summary.json (training, active, held-out), and a resume from a
+// cut checkpoint gives the same bytes; unconstrained jobs keep their files as they were.
+#include <gtest/gtest.h>
+
+#include "tests/cli/cli_test_util.h"
+
+namespace adrc {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace cli_test;  // NOLINT(build/namespaces)
+
+// The paper's robot on hardware with limits and noise, 4 s.
+fs::path RobotScenario(const TempDir& dir) {
+  return WriteEditedScenario(dir, "scenarios/paper.json", "robot.json", [](json& j) {
+    j["plant"]["actuators"] = {{"torque_limit", {20, 20, 15, 10}}, {"lag", 0.002}};
+    j["plant"]["sensors"] = {{"q", {{"noise", 0.001}}}, {"v", {{"noise", 0.01}}}};
+    j["simulation"]["duration"] = 4;
+  });
+}
+
+std::string Job(const TempDir& dir, const std::string& settings) {
+  return "tune " + Quote(RobotScenario(dir)) +
+         " --controller ladrc --budget 30 --train-seeds 2 --validate-seeds 3 --threads 2 " +
+         settings;
+}
+
+TEST(CliTuneConstraintTest, BadConstraintsAreRefusedBeforeAnyWorkWithWhatIsAllowed) {
+  const TempDir dir;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"'torque<=5'", {"unknown metric \"torque\"", "allowed: peak_after_start, saturation"}},
+      {"'saturation<=0'", {"the limit 0 must be > 0"}},
+      {"'saturation<=-1'", {"the limit -1 must be > 0"}},
+      {"'saturation<=0.1@median'", {"unknown statistic \"median\"", "allowed: max, or qQ"}},
+      {"'saturation<=0.1@q1.5'", {"the quantile 1.5 must be in (0, 1)"}},
+      {"'saturation=0.1'", {"no \"<=\"", "METRIC<=LIMIT[@STAT]"}},
+  };
+  for (const auto& [arg, parts] : cases) {
+    const fs::path out = dir / "out";
+    const CommandResult r = RunAdrc(dir, Job(dir, "--constraint " + arg + " --out " + Quote(out)));
+    EXPECT_EQ(r.exit_code, 2) << arg << r.err;
+    for (const std::string& p : parts) EXPECT_TRUE(Contains(r.err, {p})) << arg;
+    EXPECT_FALSE(fs::exists(out)) << arg;
+  }
+  const CommandResult r = RunAdrc(
+      dir, Job(dir, "--constraint 'saturation<=0.1' --algorithm GN_CRS2_LM,LN_BOBYQA --out " +
+                        Quote(dir / "out")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, {"GN_CRS2_LM", "cannot take the --constraint", "GN_ISRES"}));
+}
+
+// history.csv without its wall_time column (the only field that depends on the machine).
+std::string WithoutWallTime(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream ls(line);
+    std::string x;
+    while (std::getline(ls, x, ',')) f.push_back(x);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (i != 5) out += f[i] + (i + 1 < f.size() ? "," : "\n");
+  }
+  return out;
+}
+
+TEST(CliTuneConstraintTest, AConstrainedJobReportsItsConstraintsAndResumesToTheSameBytes) {
+  const TempDir dir;
+  const fs::path out = dir / "tune";
+  const std::string job =
+      Job(dir, "--constraint 'total_variation<=6000' --constraint 'saturation<=0.2@q0.5' --out " +
+                   Quote(out));
+  const CommandResult r = RunAdrc(dir, job);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, {"GN_ORIG_DIRECT_L then LN_COBYLA"}));  // the constrained default
+  EXPECT_TRUE(Contains(r.out, {"constraints at the best point", "total_variation<=6000@max",
+                               "saturation<=0.2@q0.5", "validation"}));
+  const json job_json = ReadJson(out / "job.json");
+  EXPECT_EQ(job_json["constraints"], json({"total_variation<=6000@max", "saturation<=0.2@q0.5"}));
+  const json summary = ReadJson(out / "summary.json");
+  ASSERT_EQ(summary["constraints"].size(), 2u);
+  const json& tv = summary["constraints"][0];
+  EXPECT_EQ(tv["metric"], "total_variation");
+  EXPECT_EQ(tv["limit"], 6000.0);
+  EXPECT_EQ(tv["met_on_training"], tv["training"].get<double>() <= 6000.0);
+  EXPECT_EQ(tv["active"], std::abs(tv["training"].get<double>() / 6000.0 - 1) <= 0.01);
+  EXPECT_EQ(tv["met_on_validation"], tv["validation"].get<double>() <= 6000.0);
+  EXPECT_TRUE(summary["training"].contains("feasible"));
+  const std::string history = ReadFile(out / "history.csv");
+  EXPECT_EQ(history.rfind("evaluation,stage,objective,best_so_far,diverged_runs,wall_time,"
+                          "total_variation@max,saturation@q0.5,ladrc.omega_o",
+                          0),
+            0u);
+
+  // Cut the checkpoint to its first 20 evaluations, as an interruption would leave it, resume.
+  const std::string full_history = WithoutWallTime(history);
+  const json gains = ReadJson(out / "gains.json")["controller"];
+  json ck = ReadJson(out / "checkpoint.json");
+  ASSERT_EQ(ck["history"].size(), 30u);
+  ASSERT_TRUE(ck["history"][25].contains("constraints"));
+  ck["history"].erase(ck["history"].begin() + 20, ck["history"].end());
+  WriteFile(out / "checkpoint.json", ck.dump(2));
+  const CommandResult resumed = RunAdrc(dir, "tune --resume " + Quote(out));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.err, {"replaying 20 evaluations"}));
+  EXPECT_EQ(WithoutWallTime(ReadFile(out / "history.csv")), full_history);
+  EXPECT_EQ(ReadJson(out / "gains.json")["controller"].dump(), gains.dump());
+  EXPECT_EQ(ReadJson(out / "summary.json")["constraints"].dump(), summary["constraints"].dump());
+}
+
+TEST(CliTuneConstraintTest, AnUnconstrainedJobKeepsItsFilesAsBefore) {
+  const TempDir dir;
+  const fs::path out = dir / "tune";
+  ASSERT_EQ(RunAdrc(dir, Job(dir, "--out " + Quote(out))).exit_code, 0);
+  EXPECT_FALSE(ReadJson(out / "job.json").contains("constraints"));
+  EXPECT_FALSE(ReadJson(out / "summary.json").contains("constraints"));
+  EXPECT_FALSE(ReadJson(out / "checkpoint.json")["history"][0].contains("constraints"));
+  EXPECT_EQ(ReadFile(out / "history.csv")
+                .rfind("evaluation,stage,objective,best_so_far,diverged_runs,wall_time,ladrc.", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace adrc
