@@ -6,6 +6,8 @@ adrc_layer(optim
     tuner/constraint_report.cc
     tuner/deployment_constraint.cc
     tuner/gain_tuner.cc
+    tuner/pareto_front.cc
+    tuner/pareto_sweep.cc
     tuner/search_space.cc
     tuner/tune_job.cc
     tuner/tuning_objective.cc
@@ -28,6 +30,8 @@ adrc_layer(optim
     tuner/constraint_report.h
     tuner/deployment_constraint.h
     tuner/gain_tuner.h
+    tuner/pareto_front.h
+    tuner/pareto_sweep.h
     tuner/search_space.h
     tuner/tune_job.h
     tuner/tuning_objective.h

@@ -47,6 +47,7 @@ add_executable(adrc_tests
   optim/identification_stages_test.cc
   optim/identification_parameters_test.cc
   optim/identification_test.cc
+  optim/pareto_front_test.cc
   optim/search_space_test.cc
   optim/tune_job_test.cc
   optim/tuning_objective_test.cc

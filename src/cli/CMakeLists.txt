@@ -13,6 +13,7 @@ adrc_layer(cli
     robustness_command.cc
     simulate_command.cc
     tune_command.cc
+    tune_pareto.cc
   HEADERS
     cli_common.h
     compare_command.h
@@ -24,6 +25,7 @@ adrc_layer(cli
     robustness_command.h
     simulate_command.h
     tune_command.h
+    tune_pareto.h
   OTHER main.cc  # the adrc executable (top-level CMakeLists.txt)
   LAYERS io plot version_header
   LIBS CLI11::CLI11 TBB::tbb)

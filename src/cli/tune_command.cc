@@ -14,6 +14,7 @@
 #include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
+#include "src/cli/tune_pareto.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
@@ -54,6 +55,10 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
   cmd->add_option("--constraint", o->constraints,
                   "Deployment constraint METRIC<=LIMIT[@STAT] (repeatable; METRIC "
                   "peak_after_start, saturation, total_variation, rms_torque; STAT max or qQ)");
+  cmd->add_option("--pareto", o->pareto,
+                  "Pareto front of the objective against total_variation, rms_torque or "
+                  "peak_after_start (docs/tuning.md)");
+  cmd->add_option("--points", o->points, "Points of the --pareto front (default 5)");
   cmd->add_option("--seed", o->seed, "Seed of the training runs and of NLopt")
       ->capture_default_str()
       ->check(SeedValidator());
@@ -106,11 +111,13 @@ bool Given(const TuneOptions& o, const std::string& name) {
   return std::find(o.given.begin(), o.given.end(), name) != o.given.end();
 }
 
-// --algorithm GLOBAL[,LOCAL] (with --constraint and no --algorithm: the constrained default),
+// --algorithm GLOBAL[,LOCAL] (with --constraint or --pareto and no --algorithm: the constrained
+// default),
 // --budget, --time-limit, --seed.
 TunerOptions TunerFromOptions(const TuneOptions& o) {
   TunerOptions t;
-  const std::string algorithm = !o.constraints.empty() && !Given(o, "--algorithm")
+  const bool constrained = !o.constraints.empty() || o.pareto.has_value();
+  const std::string algorithm = constrained && !Given(o, "--algorithm")
                                     ? std::string(kConstrainedDefaultAlgorithms)
                                     : o.algorithm;
   const auto comma = algorithm.find(',');
@@ -335,6 +342,8 @@ int RunTune(const TuneOptions& o) {
   const std::filesystem::path out(o.resume ? *o.resume : o.out);
   TuneRunOptions run;
   const TuneJob job = o.resume ? ResumedJob(o, out, &run.replay) : NewJob(o, out);
+  if (const auto pareto = ParetoOptionsFor(o, out, job.tuner.budget))
+    return RunParetoTune(o, job, *pareto, out);
   run.threads = o.threads;
   run.checkpoint_every = o.checkpoint_every;
   ThrowIfError(run.Validate());

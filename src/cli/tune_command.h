@@ -2,7 +2,8 @@
 // `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
 //            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
 //            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--peak-torque T]
-//            [--constraint METRIC<=LIMIT[@STAT]]… [--seed S] [--threads T]
+//            [--constraint METRIC<=LIMIT[@STAT]]… [--pareto METRIC [--points N]] [--seed S]
+//            [--threads T]
 //            [--gains FILE] [--model FILE] [--out DIR] [--force]`
 // `adrc tune --resume DIR [--threads T] [--checkpoint-every K]`
 // Searches the controller's gains with NLopt to minimize a robust ITAE objective over training
@@ -33,6 +34,8 @@ struct TuneOptions {
   std::string perturb = "masses=20%,inertias=20%";
   std::optional<double> peak_torque;
   std::vector<std::string> constraints;  ///< --constraint METRIC<=LIMIT[@STAT], repeatable
+  std::optional<std::string> pareto;     ///< --pareto METRIC: a front instead of one optimum
+  std::optional<int> points;             ///< --points N of the front
   std::uint64_t seed = 1;
   int threads = 0;
   std::optional<std::string> gains;

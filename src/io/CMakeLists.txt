@@ -16,6 +16,7 @@ adrc_layer(io
     identification_log.cc
     json_reader.cc
     model_parameters_json.cc
+    pareto_outputs.cc
     perturbation_json.cc
     plant_hardware_json.cc
     compare_json.cc
@@ -42,6 +43,7 @@ adrc_layer(io
     json_reader.h
     json_writing.h
     model_parameters_json.h
+    pareto_outputs.h
     perturbation_json.h
     plant_hardware_json.h
     compare_json.h

@@ -2,6 +2,10 @@
 // constrained job records its constraints in job.json, their values in history.csv and the
 // checkpoint, reports them in summary.json (training, active, held-out), and a resume from a
 // cut checkpoint gives the same bytes; unconstrained jobs keep their files as they were.
+// `adrc tune --pareto METRIC --points N`: bad values are refused with what is allowed; a sweep
+// writes pareto.csv, pareto.json (a gain set per point, the dominated points and the knee
+// marked), the points' tune outputs and the figure; a point's gains.json is usable with
+// --gains; --resume takes the finished points as they are and computes only the rest.
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_test_util.h"
@@ -13,12 +17,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace cli_test;  // NOLINT(build/namespaces)
 
-// The paper's robot on hardware with limits and noise, 4 s.
-fs::path RobotScenario(const TempDir& dir) {
-  return WriteEditedScenario(dir, "scenarios/paper.json", "robot.json", [](json& j) {
+// The paper's robot on hardware with limits and noise, `duration` seconds.
+fs::path RobotScenario(const TempDir& dir, double duration = 4) {
+  return WriteEditedScenario(dir, "scenarios/paper.json", "robot.json", [duration](json& j) {
     j["plant"]["actuators"] = {{"torque_limit", {20, 20, 15, 10}}, {"lag", 0.002}};
     j["plant"]["sensors"] = {{"q", {{"noise", 0.001}}}, {"v", {{"noise", 0.01}}}};
-    j["simulation"]["duration"] = 4;
+    j["simulation"]["duration"] = duration;
   });
 }
 
@@ -121,6 +125,77 @@ TEST(CliTuneConstraintTest, AnUnconstrainedJobKeepsItsFilesAsBefore) {
   EXPECT_EQ(ReadFile(out / "history.csv")
                 .rfind("evaluation,stage,objective,best_so_far,diverged_runs,wall_time,ladrc.", 0),
             0u);
+}
+
+// ---- --pareto ----
+
+std::string Sweep(const TempDir& dir, const std::string& settings) {
+  return "tune " + Quote(RobotScenario(dir, 3)) +
+         " --controller ladrc --budget 48 --train-seeds 2 --validate-seeds 2 --threads 2 " +
+         settings;
+}
+
+TEST(CliTuneParetoTest, BadParetoAndPointsAreRefusedWithWhatIsAllowed) {
+  const TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--pareto itae", "allowed: total_variation, rms_torque, peak_after_start"},
+      {"--pareto saturation", "not a metric of a front"},
+      {"--pareto total_variation --points 1", "--points = 1: must be in [2, 50]"},
+      {"--pareto total_variation --points 30", "at most --budget / 2 = 24"},
+      {"--points 4", "--points needs --pareto METRIC"},
+  };
+  for (const auto& [args, message] : cases) {
+    const fs::path out = dir / "out";
+    const CommandResult r = RunAdrc(dir, Sweep(dir, args + " --out " + Quote(out)));
+    EXPECT_EQ(r.exit_code, 2) << args << r.err;
+    EXPECT_TRUE(Contains(r.err, {message})) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(CliTuneParetoTest, ASweepWritesTheFrontWithUsableGainsAndResumesWithoutRecomputing) {
+  const TempDir dir;
+  const fs::path out = dir / "front";
+  const CommandResult r =
+      RunAdrc(dir, Sweep(dir, "--pareto total_variation --points 4 --out " + Quote(out)));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {"Pareto front", "total_variation [N·m]", "held-out"}));
+  const json front = ReadJson(out / "pareto.json");
+  EXPECT_EQ(front["schema"], "adrc.pareto/1");
+  ASSERT_EQ(front["points"].size(), 4u);
+  EXPECT_TRUE(front["points"][0]["epsilon"].is_null());
+  for (const json& p : front["points"]) {
+    EXPECT_EQ(p["gains"]["schema"], "adrc.gains/1");
+    EXPECT_EQ(p["gains"], ReadJson(out / p["gains_file"].get<std::string>()));
+  }
+  EXPECT_TRUE(fs::exists(out / "pareto.csv"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "pareto.png") ||
+              Contains(r.err, {"Pareto figure not drawn"}));
+  // A point's gain set is a gain set like any other.
+  const CommandResult sim =
+      RunAdrc(dir, "simulate " + Quote(RobotScenario(dir, 3)) + " --gains " +
+                       Quote(out / "points" / "2" / "gains.json") + " --out " + Quote(dir / "sim"));
+  EXPECT_EQ(sim.exit_code, 0) << sim.err;
+
+  // Keep points 0 and 1 in the checkpoint, as an interruption during point 2 would; resume.
+  const std::string first_history = ReadFile(out / "points" / "0" / "history.csv");
+  json ck = ReadJson(out / "pareto-checkpoint.json");
+  ck["finished"].erase(ck["finished"].begin() + 2, ck["finished"].end());
+  WriteFile(out / "pareto-checkpoint.json", ck.dump(2));
+  fs::remove(out / "points" / "2" / "checkpoint.json");
+  const CommandResult resumed = RunAdrc(dir, "tune --resume " + Quote(out));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.err, {"resuming after 2 points", "point 3/4", "point 4/4"}));
+  EXPECT_FALSE(Contains(resumed.err, {"point 1/4"}));
+  // Point 0 was not recomputed (its files, wall times included, are as they were).
+  EXPECT_EQ(ReadFile(out / "points" / "0" / "history.csv"), first_history);
+  const json again = ReadJson(out / "pareto.json");
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(again["points"][i]["best_x"], front["points"][i]["best_x"]) << i;
+    EXPECT_EQ(again["points"][i]["training"], front["points"][i]["training"]) << i;
+    EXPECT_EQ(again["points"][i]["knee"], front["points"][i]["knee"]) << i;
+  }
+  EXPECT_EQ(again["knee"], front["knee"]);
 }
 
 }  // namespace

@@ -5,43 +5,15 @@
 // uninterrupted one (history with its constraint values, best gains, validation).
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-
 #include "optim/tuner/constraint_report.h"
-#include "optim/tuner/tune_job.h"
-#include "src/io/scenario_json.h"
-#include "src/io/search_space_json.h"
+#include "tests/optim/tune_test_util.h"
 
 namespace adrc {
 namespace {
 
-Scenario RobotLikeScenario() {
-  std::ifstream in("scenarios/paper.json");
-  nlohmann::json j = nlohmann::json::parse(in);
-  j["plant"]["actuators"] = {
-      {"torque_limit", {20, 20, 15, 10}}, {"lag", 0.002}, {"computation_delay", true}};
-  j["plant"]["sensors"] = {{"q", {{"noise", {0.001, 0.001, 0.001, 0.0005, 0.0005}}}},
-                           {"v", {{"noise", 0.01}}},
-                           {"encoder_counts", {4096, 4096, 16384, 16384}},
-                           {"latency", 0.001}};
-  j["nominal_model"] = {{"m0", 24}, {"m1", 7.5}};
-  j["simulation"]["duration"] = 4;
-  return ScenarioFromJson(j, "");
-}
-
 TuneJob ConstrainedJob(double tv_limit) {
-  TuneJob job;
-  job.scenario = RobotLikeScenario();
-  job.scenario.controller.kind = ControllerKind::kLadrc;
-  job.space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kLadrc));
+  TuneJob job = tune_test::RobotLikeLadrcJob(4.0, 40, 3, 6);
   job.tuner.global_algorithm = "GN_ISRES";
-  job.tuner.local_algorithm = "LN_COBYLA";
-  job.tuner.budget = 40;
-  job.perturbation.parameters.push_back({"m0", PerturbationKind::kUniform, 20.0});
-  job.perturbation.parameters.push_back({"m2", PerturbationKind::kUniform, 20.0});
-  job.train_seeds = 3;
-  job.validate_seeds = 6;
   DeploymentConstraint tv;
   tv.metric = ConstraintMetric::kTotalVariation;
   tv.limit = tv_limit;

@@ -1,0 +1,138 @@
+#include "src/cli/tune_pareto.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "src/cli/interrupt.h"
+#include "src/common/atomic_file.h"
+#include "src/common/input_error.h"
+#include "src/io/json_reader.h"
+#include "src/io/pareto_outputs.h"
+#include "src/io/run_result_json.h"
+#include "src/io/tune_job_json.h"
+#include "src/io/tune_outputs.h"
+#include "src/plot/tune_figures.h"
+
+namespace adrc::cli {
+
+std::optional<ParetoOptions> ParetoOptionsFor(const TuneOptions& o,
+                                              const std::filesystem::path& out, int budget) {
+  if (o.resume) {
+    const std::string path = (out / "job.json").string();
+    const nlohmann::json j = ParseJsonStrict(ReadTextFile(path, "tune job file"), path);
+    if (!j.contains("pareto")) return std::nullopt;
+    return ParetoOptionsFromJson(j.at("pareto"), path);
+  }
+  if (!o.pareto) {
+    if (o.points) throw InputError("--points needs --pareto METRIC (the front's second axis)");
+    return std::nullopt;
+  }
+  ParetoOptions p;
+  if (std::string e = ParseParetoMetric(*o.pareto, &p.metric); !e.empty()) throw InputError(e);
+  if (o.points) p.points = *o.points;
+  if (std::string e = ValidateParetoOptions(p, budget); !e.empty()) throw InputError(e);
+  return p;
+}
+
+namespace {
+
+std::string Metric(const ParetoOptions& p) {
+  return std::string(ConstraintMetricName(p.metric)) + " [" +
+         std::string(ConstraintMetricUnit(p.metric)) + "]";
+}
+
+std::string Epsilon(double e) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", e);
+  return std::isfinite(e) ? buf : "none";
+}
+
+void PrintPoint(const ParetoPoint& p, const ParetoOptions& o) {
+  std::fprintf(stderr,
+               "pareto: point %d/%d, bound %s: objective %.6g, %s %.6g (held out: %.6g, %.6g)%s\n",
+               p.index + 1, o.points, Epsilon(p.epsilon).c_str(), p.objective,
+               std::string(ConstraintMetricName(o.metric)).c_str(), p.metric,
+               p.validation_objective, p.validation_metric, p.feasible ? "" : " INFEASIBLE");
+}
+
+void PrintFront(const ParetoResult& r, const ParetoOptions& o, const std::filesystem::path& out) {
+  std::printf("Pareto front: training objective against %s, %zu points%s\n", Metric(o).c_str(),
+              r.points.size(), r.interrupted ? " (interrupted)" : "");
+  std::printf(
+      "  point   epsilon        objective      metric         held-out obj.  "
+      "held-out metric\n");
+  for (const ParetoPoint& p : r.points) {
+    std::printf("  %-6d  %-13s  %-13.6g  %-13.6g  %-13.6g  %-13.6g %s%s%s\n", p.index,
+                Epsilon(p.epsilon).c_str(), p.objective, p.metric, p.validation_objective,
+                p.validation_metric, p.dominated ? "dominated" : "", p.knee ? "knee" : "",
+                p.feasible ? "" : " infeasible");
+  }
+  if (r.interrupted)
+    std::printf("  interrupted: continue with: adrc tune --resume %s\n", out.c_str());
+  std::printf("wrote %s, %s, %s/K/gains.json\n", (out / "pareto.csv").c_str(),
+              (out / "pareto.json").c_str(), (out / "points").c_str());
+}
+
+void DrawFront(const std::filesystem::path& out, const TuneJob& job, const ParetoOptions& o) {
+  try {
+    DrawParetoFront((out / "pareto.csv").string(), (out / "figures" / "pareto").string(),
+                    "Pareto front: " + std::string(ControllerName(job.space.controller)) + " on " +
+                        job.scenario.name,
+                    Metric(o) + ", max over the training runs", TuneObjectiveLabel(job));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: Pareto figure not drawn: %s\n", e.what());
+  }
+}
+
+}  // namespace
+
+int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions& pareto,
+                  const std::filesystem::path& out) {
+  nlohmann::json job_json = TuneJobToJson(job);
+  job_json["pareto"] = ParetoOptionsToJson(pareto);
+  const std::string ck_path = (out / "pareto-checkpoint.json").string();
+  ParetoRunOptions run;
+  run.threads = o.threads;
+  run.checkpoint_every = o.checkpoint_every;
+  if (o.resume && std::filesystem::exists(ck_path)) {
+    run.finished = LoadParetoCheckpointFile(ck_path, job_json);
+    const int k = static_cast<int>(run.finished.size());
+    const std::filesystem::path point_ck = out / ParetoPointDir(k) / "checkpoint.json";
+    if (k < pareto.points && std::filesystem::exists(point_ck)) {
+      double epsilon = 0.0;
+      const TuneJob next = NextParetoPointJob(job, pareto, run.finished, &epsilon);
+      run.replay = LoadTuneCheckpointFile(point_ck.string(), TuneJobToJson(next), ck_path);
+    }
+  }
+  if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
+  WriteFileAtomically(ck_path, DumpJson(ParetoCheckpointToJson(job_json, run.finished)));
+  std::fprintf(
+      stderr, "pareto: %d points of %s against the objective, budget %d%s\n", pareto.points,
+      Metric(pareto).c_str(), job.tuner.budget,
+      run.finished.empty()
+          ? ""
+          : (", resuming after " + std::to_string(run.finished.size()) + " points").c_str());
+  run.stop = InstallInterruptHandler();
+  // Point jobs are rebuilt by index for their checkpoint's fingerprint.
+  run.checkpoint = [&](const std::vector<ParetoPoint>& finished, int k,
+                       const std::vector<TuningRecord>& h) {
+    double epsilon = 0.0;
+    const TuneJob point = NextParetoPointJob(job, pareto, finished, &epsilon);
+    WriteFileAtomically(out / ParetoPointDir(k) / "checkpoint.json",
+                        DumpJson(TuneCheckpointToJson(TuneJobToJson(point), h)));
+  };
+  std::vector<ParetoPoint> done = run.finished;
+  run.point_done = [&](const ParetoPoint& p, const TuneJob& point_job, const TuneJobResult& r) {
+    WriteTuneOutputs(out / ParetoPointDir(p.index), point_job, r);
+    done.push_back(p);
+    WriteFileAtomically(ck_path, DumpJson(ParetoCheckpointToJson(job_json, done)));
+    PrintPoint(p, pareto);
+  };
+  const ParetoResult result = RunParetoSweep(job, pareto, run);
+  WriteParetoOutputs(out, pareto, job, result);
+  DrawFront(out, job, pareto);
+  PrintFront(result, pareto, out);
+  return result.interrupted ? 130 : 0;
+}
+
+}  // namespace adrc::cli
