@@ -106,12 +106,12 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
   }
   if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
   WriteFileAtomically(ck_path, DumpJson(ParetoCheckpointToJson(job_json, run.finished)));
-  std::fprintf(
-      stderr, "pareto: %d points of %s against the objective, budget %d%s\n", pareto.points,
-      Metric(pareto).c_str(), job.tuner.budget,
-      run.finished.empty()
-          ? ""
-          : (", resuming after " + std::to_string(run.finished.size()) + " points").c_str());
+  std::fprintf(stderr, "pareto: %d points of %s against the objective, budget %d\n", pareto.points,
+               Metric(pareto).c_str(), job.tuner.budget);
+  if (o.resume) {
+    std::fprintf(stderr, "pareto: resuming after %zu finished points, replaying %zu evaluations\n",
+                 run.finished.size(), run.replay.size());
+  }
   run.stop = InstallInterruptHandler();
   // Point jobs are rebuilt by index for their checkpoint's fingerprint.
   run.checkpoint = [&](const std::vector<ParetoPoint>& finished, int k,

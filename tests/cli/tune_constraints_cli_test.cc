@@ -185,7 +185,8 @@ TEST(CliTuneParetoTest, ASweepWritesTheFrontWithUsableGainsAndResumesWithoutReco
   fs::remove(out / "points" / "2" / "checkpoint.json");
   const CommandResult resumed = RunAdrc(dir, "tune --resume " + Quote(out));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_TRUE(Contains(resumed.err, {"resuming after 2 points", "point 3/4", "point 4/4"}));
+  EXPECT_TRUE(Contains(resumed.err, {"resuming after 2 finished points, replaying 0 evaluations",
+                                     "point 3/4", "point 4/4"}));
   EXPECT_FALSE(Contains(resumed.err, {"point 1/4"}));
   // Point 0 was not recomputed (its files, wall times included, are as they were).
   EXPECT_EQ(ReadFile(out / "points" / "0" / "history.csv"), first_history);
