@@ -120,6 +120,16 @@ std::string ValidateDeploymentConstraint(const DeploymentConstraint& c) {
   return {};
 }
 
+bool MeetsConstraints(std::span<const DeploymentConstraint> constraints,
+                      std::span<const double> values) {
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    if (std::isfinite(constraints[i].limit) &&
+        !(i < values.size() && constraints[i].Normalized(values[i]) <= 0.0))
+      return false;
+  }
+  return true;
+}
+
 double RunConstraintMetric(const RunResult& run, ConstraintMetric metric) {
   const auto field = Entry(metric).field;
   double m = 0.0;

@@ -51,6 +51,11 @@ std::string ConstraintStatisticName(const DeploymentConstraint& c);
 /// (0, 1].
 std::string ValidateDeploymentConstraint(const DeploymentConstraint& c);
 
+/// True when every constraint with a finite limit has its statistic (`values[i]`) within it
+/// (true without constraints).
+bool MeetsConstraints(std::span<const DeploymentConstraint> constraints,
+                      std::span<const double> values);
+
 /// m_r of one run (largest over the drives).
 double RunConstraintMetric(const RunResult& run, ConstraintMetric metric);
 /// The constraint's statistic s over the runs (0 for no runs).

@@ -112,8 +112,7 @@ bool Given(const TuneOptions& o, const std::string& name) {
 }
 
 // --algorithm GLOBAL[,LOCAL] (with --constraint or --pareto and no --algorithm: the constrained
-// default),
-// --budget, --time-limit, --seed.
+// default), --budget, --time-limit, --seed.
 TunerOptions TunerFromOptions(const TuneOptions& o) {
   TunerOptions t;
   const bool constrained = !o.constraints.empty() || o.pareto.has_value();
@@ -194,15 +193,21 @@ TuneJob ResumedJob(const TuneOptions& o, const std::filesystem::path& out,
 }
 
 // The progress line on stderr: rewritten in place on a terminal (5 a second), else a line
-// every 10 s; always after the last evaluation of the budget.
+// every 10 s; always after the last evaluation of the budget. With constraints, "best" is the
+// best feasible evaluation so far.
 class ProgressLine {
  public:
-  explicit ProgressLine(int budget)
-      : budget_(budget), tty_(isatty(2) != 0), t0_(std::chrono::steady_clock::now()) {}
+  ProgressLine(int budget, std::vector<DeploymentConstraint> constraints)
+      : budget_(budget),
+        tty_(isatty(2) != 0),
+        t0_(std::chrono::steady_clock::now()),
+        constraints_(std::move(constraints)) {}
 
   void Update(const std::vector<TuningRecord>& history) {
     first_ = history.front().objective;  // also after a resume, whose replay is not observed
-    for (const TuningRecord& h : history) best_ = std::min(best_, h.objective);
+    for (const TuningRecord& h : history) {
+      if (MeetsConstraints(constraints_, h.constraints)) best_ = std::min(best_, h.objective);
+    }
     ++new_evals_;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     const int n = static_cast<int>(history.size());
@@ -225,6 +230,7 @@ class ProgressLine {
   bool tty_;
   std::chrono::steady_clock::time_point t0_;
   double last_print_ = -1e9;
+  std::vector<DeploymentConstraint> constraints_;
   double best_ = std::numeric_limits<double>::infinity(), first_ = 0.0;
   int new_evals_ = 0;
 };
@@ -354,7 +360,7 @@ int RunTune(const TuneOptions& o) {
   run.checkpoint = [&](const std::vector<TuningRecord>& history) {
     WriteFileAtomically(out / "checkpoint.json", DumpJson(TuneCheckpointToJson(job_json, history)));
   };
-  ProgressLine progress(job.tuner.budget);
+  ProgressLine progress(job.tuner.budget, job.objective.constraints);
   run.progress = [&](const TuningRecord&, const std::vector<TuningRecord>& history) {
     progress.Update(history);
   };

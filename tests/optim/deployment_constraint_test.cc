@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "optim/tuner/gain_tuner.h"
 
 namespace adrc {
@@ -78,6 +80,17 @@ TEST(DeploymentConstraint, TheStatisticIsTheMaxOrTheCeilQNthSmallestRun) {
   c.quantile = 0.01;
   EXPECT_EQ(ConstraintStatistic(runs, c), 1.0);
   EXPECT_DOUBLE_EQ(c.Normalized(ConstraintStatistic(runs, c)), 1.0 / 4.5 - 1.0);
+}
+
+TEST(DeploymentConstraint, MeetsConstraintsChecksOnlyFiniteLimits) {
+  DeploymentConstraint a, monitored;
+  a.limit = 2.0;
+  monitored.limit = std::numeric_limits<double>::infinity();
+  const std::vector<DeploymentConstraint> cs = {a, monitored};
+  EXPECT_TRUE(MeetsConstraints(cs, std::vector<double>{2.0, 1e9}));
+  EXPECT_FALSE(MeetsConstraints(cs, std::vector<double>{2.0000001, 0.0}));
+  EXPECT_FALSE(MeetsConstraints(cs, std::vector<double>{}));  // no values: not known to be met
+  EXPECT_TRUE(MeetsConstraints({}, std::vector<double>{}));
 }
 
 // min Σ (1 + i)(x_i − c_i)² subject to s(x) = 1 + x_0 ≤ 1.2, c_0 = 0.3: the solution has
