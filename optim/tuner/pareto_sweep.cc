@@ -129,6 +129,9 @@ ParetoResult RunParetoSweep(const TuneJob& job, const ParetoOptions& options,
     o.checkpoint = [&](const std::vector<TuningRecord>& h) {
       if (run.checkpoint) run.checkpoint(result.points, k, h);
     };
+    o.progress = [&](const TuningRecord&, const std::vector<TuningRecord>& h) {
+      if (run.progress) run.progress(k, h);
+    };
     const TuneJobResult r = RunTuneJob(point_job, o);
     if (r.interrupted()) {
       result.interrupted = true;

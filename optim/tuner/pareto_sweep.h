@@ -80,6 +80,8 @@ struct ParetoRunOptions {
   std::function<void(const std::vector<ParetoPoint>& finished, int point,
                      const std::vector<TuningRecord>& history)>
       checkpoint;
+  /// After every new evaluation of the point under way (progress lines).
+  std::function<void(int point, const std::vector<TuningRecord>& history)> progress;
   /// A point finished: its job and result (to write its tune outputs).
   std::function<void(const ParetoPoint&, const TuneJob&, const TuneJobResult&)> point_done;
 };

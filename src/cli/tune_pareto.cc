@@ -1,5 +1,6 @@
 #include "src/cli/tune_pareto.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -120,6 +121,16 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
     const TuneJob point = NextParetoPointJob(job, pareto, finished, &epsilon);
     WriteFileAtomically(out / ParetoPointDir(k) / "checkpoint.json",
                         DumpJson(TuneCheckpointToJson(TuneJobToJson(point), h)));
+  };
+  // A line every 10 s within a point.
+  const auto t0 = std::chrono::steady_clock::now();
+  double last = 0.0;
+  run.progress = [&](int k, const std::vector<TuningRecord>& h) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (t - last < 10.0) return;
+    last = t;
+    std::fprintf(stderr, "pareto: point %d/%d, evaluation %zu (%.0f s)\n", k + 1, pareto.points,
+                 h.size(), t);
   };
   std::vector<ParetoPoint> done = run.finished;
   run.point_done = [&](const ParetoPoint& p, const TuneJob& point_job, const TuneJobResult& r) {
