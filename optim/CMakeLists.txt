@@ -3,7 +3,11 @@
 adrc_layer(optim
   DIRS optim/tuner optim/identification
   SOURCES
+    tuner/constraint_report.cc
+    tuner/deployment_constraint.cc
     tuner/gain_tuner.cc
+    tuner/pareto_front.cc
+    tuner/pareto_sweep.cc
     tuner/search_space.cc
     tuner/tune_diagnostics.cc
     tuner/tune_job.cc
@@ -24,7 +28,11 @@ adrc_layer(optim
     identification/motion_excitation.cc
     identification/output_error.cc
   HEADERS
+    tuner/constraint_report.h
+    tuner/deployment_constraint.h
     tuner/gain_tuner.h
+    tuner/pareto_front.h
+    tuner/pareto_sweep.h
     tuner/search_space.h
     tuner/tune_diagnostics.h
     tuner/tune_job.h

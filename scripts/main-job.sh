@@ -50,6 +50,11 @@ if [[ ! -f "$scenario" ]]; then
   exit 2
 fi
 perturb="masses=20%,inertias=20%"
+# The deployment constraints of both tunes (docs/tuning.md#constraints): at most 1 % of the
+# control steps at a torque limit, and no drive's torque total variation above 30 000 N·m over
+# the run (the shipped gains' 25 000-28 000: no more noise amplification than the hand tune), in
+# every training run.
+constraints=(--constraint 'saturation<=0.01' --constraint 'total_variation<=30000')
 mkdir -p "$out"
 
 # A step's wall time, for the README's table.
@@ -70,7 +75,8 @@ tune() {
     echo "main-job: $dir holds a finished tune (delete it to tune again)"
   else
     "$adrc" tune "$scenario" --controller "$1" --budget "$budget" --train-seeds "$train" \
-      --validate-seeds "$validate" --perturb "$perturb" --seed 1 --out "$dir" --force
+      --validate-seeds "$validate" --perturb "$perturb" "${constraints[@]}" --seed 1 \
+      --out "$dir" --force
   fi
 }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,10 +10,12 @@
 #include <limits>
 #include <sstream>
 
+#include "optim/tuner/constraint_report.h"
 #include "optim/tuner/tune_diagnostics.h"
 #include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
+#include "src/cli/tune_pareto.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
@@ -50,6 +53,13 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
       ->capture_default_str();
   cmd->add_option("--peak-torque", o->peak_torque,
                   "Soft limit on the peak torque [N·m] (penalty beyond it)");
+  cmd->add_option("--constraint", o->constraints,
+                  "Deployment constraint METRIC<=LIMIT[@STAT] (repeatable; METRIC "
+                  "peak_after_start, saturation, total_variation, rms_torque; STAT max or qQ)");
+  cmd->add_option("--pareto", o->pareto,
+                  "Pareto front of the objective against total_variation, rms_torque or "
+                  "peak_after_start (docs/tuning.md)");
+  cmd->add_option("--points", o->points, "Points of the --pareto front (default 5)");
   cmd->add_option("--seed", o->seed, "Seed of the training runs and of NLopt")
       ->capture_default_str()
       ->check(SeedValidator());
@@ -98,24 +108,38 @@ void ThrowIfError(const std::string& error) {
   if (!error.empty()) throw InputError(error);
 }
 
-// --algorithm GLOBAL[,LOCAL], --budget, --time-limit, --seed.
+bool Given(const TuneOptions& o, const std::string& name) {
+  return std::find(o.given.begin(), o.given.end(), name) != o.given.end();
+}
+
+// --algorithm GLOBAL[,LOCAL] (with --constraint or --pareto and no --algorithm: the constrained
+// default), --budget, --time-limit, --seed.
 TunerOptions TunerFromOptions(const TuneOptions& o) {
   TunerOptions t;
-  const auto comma = o.algorithm.find(',');
-  t.global_algorithm = o.algorithm.substr(0, comma);
-  t.local_algorithm = comma == std::string::npos ? "none" : o.algorithm.substr(comma + 1);
+  const bool constrained = !o.constraints.empty() || o.pareto.has_value();
+  const std::string algorithm = constrained && !Given(o, "--algorithm")
+                                    ? std::string(kConstrainedDefaultAlgorithms)
+                                    : o.algorithm;
+  const auto comma = algorithm.find(',');
+  t.global_algorithm = algorithm.substr(0, comma);
+  t.local_algorithm = comma == std::string::npos ? "none" : algorithm.substr(comma + 1);
   t.budget = o.budget;
   t.time_limit = o.time_limit;
   t.seed = o.seed;
   return t;
 }
 
-// --objective, --weights, --peak-torque.
+// --objective, --weights, --peak-torque, --constraint.
 ObjectiveOptions ObjectiveFromOptions(const TuneOptions& o) {
   ObjectiveOptions objective;
   ThrowIfError(ParseObjectiveKind(o.objective, &objective));
   std::tie(objective.weight_end_effector, objective.weight_platform) = ParseWeights(o.weights);
   if (o.peak_torque) objective.peak_torque_limit = *o.peak_torque;
+  for (const std::string& text : o.constraints) {
+    DeploymentConstraint c;
+    ThrowIfError(ParseDeploymentConstraint(text, &c));
+    objective.constraints.push_back(c);
+  }
   return objective;
 }
 
@@ -170,15 +194,21 @@ TuneJob ResumedJob(const TuneOptions& o, const std::filesystem::path& out,
 }
 
 // The progress line on stderr: rewritten in place on a terminal (5 a second), else a line
-// every 10 s; always after the last evaluation of the budget.
+// every 10 s; always after the last evaluation of the budget. With constraints, "best" is the
+// best feasible evaluation so far.
 class ProgressLine {
  public:
-  explicit ProgressLine(int budget)
-      : budget_(budget), tty_(isatty(2) != 0), t0_(std::chrono::steady_clock::now()) {}
+  ProgressLine(int budget, std::vector<DeploymentConstraint> constraints)
+      : budget_(budget),
+        tty_(isatty(2) != 0),
+        t0_(std::chrono::steady_clock::now()),
+        constraints_(std::move(constraints)) {}
 
   void Update(const std::vector<TuningRecord>& history) {
     first_ = history.front().objective;  // also after a resume, whose replay is not observed
-    for (const TuningRecord& h : history) best_ = std::min(best_, h.objective);
+    for (const TuningRecord& h : history) {
+      if (MeetsConstraints(constraints_, h.constraints)) best_ = std::min(best_, h.objective);
+    }
     ++new_evals_;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     const int n = static_cast<int>(history.size());
@@ -201,6 +231,7 @@ class ProgressLine {
   bool tty_;
   std::chrono::steady_clock::time_point t0_;
   double last_print_ = -1e9;
+  std::vector<DeploymentConstraint> constraints_;
   double best_ = std::numeric_limits<double>::infinity(), first_ = 0.0;
   int new_evals_ = 0;
 };
@@ -271,6 +302,28 @@ void PrintValidation(const TuneValidation& v, int runs) {
   PrintValidationDeployment(a.worst_deployment, b.worst_deployment);
 }
 
+// Per constraint: its value at the best point on training (active?) and on the held-out runs.
+void PrintConstraints(const TuneJob& job, const TuneJobResult& r) {
+  const std::vector<ConstraintReport> reports = ReportConstraints(job, r);
+  if (reports.empty()) return;
+  std::printf("  constraints at the best point (%s):\n",
+              r.summary.feasible ? "feasible on training"
+                                 : "NO evaluation met them all on training; this is the least "
+                                   "infeasible one");
+  for (const ConstraintReport& c : reports) {
+    std::printf("    %-36s training %.4g (%+.1f%%%s)",
+                DeploymentConstraintString(c.constraint).c_str(), c.training,
+                100.0 * c.training_margin(),
+                c.active() ? ", active" : (c.met_on_training() ? "" : ", VIOLATED"));
+    if (c.validation) {
+      std::printf("  validation %.4g (%+.1f%%, %s)", *c.validation,
+                  100.0 * c.constraint.Normalized(*c.validation),
+                  c.met_on_validation() ? "met" : "NOT met");
+    }
+    std::printf("\n");
+  }
+}
+
 void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesystem::path& out) {
   const TuningSummary& s = r.summary;
   std::printf("%s: %s after %d evaluations (%s)\n",
@@ -280,6 +333,7 @@ void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesyst
   std::printf("  %s\n", s.message.c_str());
   std::printf("  training objective   %.6g -> %.6g (%+.1f%%)\n", s.initial_objective,
               s.final_objective, 100.0 * (s.final_objective / s.initial_objective - 1.0));
+  PrintConstraints(job, r);
   PrintBoundContacts(job, s);
   if (r.validation) {
     PrintValidation(*r.validation, job.validate_seeds);
@@ -315,6 +369,8 @@ int RunTune(const TuneOptions& o) {
   const std::filesystem::path out(o.resume ? *o.resume : o.out);
   TuneRunOptions run;
   const TuneJob job = o.resume ? ResumedJob(o, out, &run.replay) : NewJob(o, out);
+  if (const auto pareto = ParetoOptionsFor(o, out, job.tuner.budget))
+    return RunParetoTune(o, job, *pareto, out);
   run.threads = o.threads;
   run.checkpoint_every = o.checkpoint_every;
   ThrowIfError(run.Validate());
@@ -325,7 +381,7 @@ int RunTune(const TuneOptions& o) {
   run.checkpoint = [&](const std::vector<TuningRecord>& history) {
     WriteFileAtomically(out / "checkpoint.json", DumpJson(TuneCheckpointToJson(job_json, history)));
   };
-  ProgressLine progress(job.tuner.budget);
+  ProgressLine progress(job.tuner.budget, job.objective.constraints);
   run.progress = [&](const TuningRecord&, const std::vector<TuningRecord>& history) {
     progress.Update(history);
   };
