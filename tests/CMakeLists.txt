@@ -5,6 +5,7 @@ add_executable(adrc_tests
   batch/controller_comparison_test.cc
   batch/deployment_summary_test.cc
   batch/hardware_perturbation_test.cc
+  batch/identified_distribution_test.cc
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
@@ -12,6 +13,7 @@ add_executable(adrc_tests
   cli/export_cli_test.cc
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
+  cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
@@ -28,6 +30,7 @@ add_executable(adrc_tests
   io/hardware_provenance_test.cc
   io/identification_outputs_test.cc
   io/json_schema_test.cc
+  io/identified_distribution_json_test.cc
   io/perturbation_json_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc

@@ -7,6 +7,7 @@ adrc_layer(batch
     controller_comparison.cc
     deployment_summary.cc
     hardware_perturbation.cc
+    identified_distribution.cc
     plant_perturbation.cc
     robustness_analysis.cc
     robustness_study.cc
@@ -16,6 +17,7 @@ adrc_layer(batch
     controller_comparison.h
     deployment_summary.h
     hardware_perturbation.h
+    identified_distribution.h
     plant_perturbation.h
     robustness_analysis.h
     robustness_study.h

@@ -94,6 +94,15 @@ std::vector<std::string> ExpandParameterGroup(std::string_view name) {
   return {std::string(name)};
 }
 
+std::vector<std::string> PerturbedParameterNames(const PerturbationSpec& spec) {
+  std::vector<std::string> names;
+  for (const ParameterPerturbation& p : spec.parameters) names.push_back(p.name);
+  if (spec.identified) {
+    for (std::string& name : spec.identified->Names()) names.push_back(std::move(name));
+  }
+  return names;
+}
+
 std::vector<std::string> PerturbableParameterNames() {
   std::vector<std::string> names;
   for (const auto& field : kModelParameters) {
@@ -222,6 +231,16 @@ std::string ValidateHardwareForScenario(const HardwareSweep& h, const Scenario& 
 }  // namespace
 
 std::string ValidatePerturbationSpec(const PerturbationSpec& spec) {
+  if (spec.identified) {
+    if (!spec.parameters.empty()) {
+      return "parameters[0].name = \"" + spec.parameters[0].name +
+             "\": the plant parameters come from the identification (" + spec.identified->source +
+             "); only hardware and disturbance items may be added to it";
+    }
+    if (std::string err = ValidateIdentifiedDistribution(*spec.identified); !err.empty()) {
+      return spec.identified->source + ": $." + err;
+    }
+  }
   if (std::string err = ValidateParameters(spec.parameters); !err.empty()) return err;
   if (std::string err = ValidateDisturbanceSweep(spec.disturbance); !err.empty()) return err;
   return ValidateHardwareSweep(spec.hardware);
@@ -323,6 +342,63 @@ void SampleParameters(const PerturbationSpec& spec, std::uint64_t base_seed, int
   }
 }
 
+// The uniforms of run i's attempt a (≥ 1) at a draw of `keys`' dimensions (random streams).
+std::vector<double> RetryUniforms(const std::vector<std::uint64_t>& keys, std::uint64_t a, int i) {
+  std::vector<double> u(keys.size());
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    u[j] = CounterUniform(Mix64(keys[j] ^ a), static_cast<std::uint64_t>(i));
+  }
+  return u;
+}
+
+// One run's accepted draw from the identified distribution (Names() order): its first attempt
+// from `first` (the uniforms of the z components, then of the fallback parameters).
+std::vector<double> IdentifiedRunDraw(const IdentifiedPlantDistribution& d,
+                                      const Eigen::MatrixXd& l,
+                                      const std::vector<std::uint64_t>& keys, std::vector<double> u,
+                                      int i) {
+  const std::size_t k = d.identified.size();
+  for (int a = 0; a < kMaxDrawAttempts; ++a) {
+    if (a > 0) u = RetryUniforms(keys, static_cast<std::uint64_t>(a), i);
+    std::vector<double> z(u.begin(), u.begin() + static_cast<std::ptrdiff_t>(k));
+    // Φ⁻¹ of a uniform; u = 0 (probability 2⁻⁵³) would give −∞: a large finite z instead.
+    for (double& x : z) x = std::clamp(NormalQuantile(x), -8.0, 8.0);
+    const std::vector<double> fallback_u(u.begin() + static_cast<std::ptrdiff_t>(k), u.end());
+    std::vector<double> v = IdentifiedDraw(d, l, z, fallback_u);
+    if (AcceptIdentifiedDraw(d, &v)) return v;
+  }
+  return IdentifiedEstimates(d);
+}
+
+void SampleIdentified(const IdentifiedPlantDistribution& d, std::size_t offset,
+                      std::uint64_t base_seed, int n, SamplingMethod sampling,
+                      std::vector<PerturbationSample>* out) {
+  const Eigen::MatrixXd l = CovarianceFactor(d.covariance);
+  std::vector<std::uint64_t> keys;
+  for (std::size_t c = 0; c < d.identified.size(); ++c) {
+    keys.push_back(DimensionKey(base_seed, "identified.z" + std::to_string(c)));
+  }
+  for (const IdentifiedPlantDistribution::Parameter& p : d.fallback) {
+    keys.push_back(DimensionKey(base_seed, "identified." + p.name));
+  }
+  std::vector<std::vector<double>> u;
+  for (std::uint64_t key : keys) u.push_back(DimensionUniforms(key, n, sampling));
+  const std::vector<std::string> names = d.Names();
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> first(keys.size());
+    for (std::size_t j = 0; j < keys.size(); ++j) first[j] = u[j][static_cast<std::size_t>(i)];
+    const std::vector<double> v = IdentifiedRunDraw(d, l, keys, first, i);
+    PerturbationSample& s = (*out)[static_cast<std::size_t>(i)];
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      double& value = ParameterByIndex(s.plant, ParameterIndex(names[j]));
+      const double p0 = value;
+      value = v[j];
+      s.relative[offset + j] = p0 != 0.0 ? v[j] / p0 - 1.0 : std::nan("");
+      s.value[offset + j] = v[j];
+    }
+  }
+}
+
 void SampleDisturbance(const DisturbanceSweep& d, std::uint64_t base_seed, int n,
                        SamplingMethod sampling, std::vector<PerturbationSample>* out) {
   if (const auto& a = d.amplitude) {
@@ -368,18 +444,22 @@ std::vector<PerturbationSample> SamplePerturbations(const PerturbationSpec& spec
                                                     int n_runs, std::uint64_t base_seed,
                                                     SamplingMethod sampling) {
   const int n = std::max(0, n_runs);
+  const std::vector<std::string> names = PerturbedParameterNames(spec);
   std::vector<PerturbationSample> out(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     PerturbationSample& s = out[static_cast<std::size_t>(i)];
     s.index = i;
     s.seed = base_seed + static_cast<std::uint64_t>(i);
     s.plant = nominal_plant;
-    s.relative.resize(spec.parameters.size());
-    s.value.resize(spec.parameters.size());
+    s.relative.resize(names.size());
+    s.value.resize(names.size());
     s.hardware_relative.resize(spec.hardware.scaled.size());
   }
   if (n == 0) return out;
   SampleParameters(spec, base_seed, n, sampling, &out);
+  if (spec.identified) {
+    SampleIdentified(*spec.identified, spec.parameters.size(), base_seed, n, sampling, &out);
+  }
   SampleDisturbance(spec.disturbance, base_seed, n, sampling, &out);
   if (!spec.hardware.empty()) {
     SampleHardware(spec.hardware, nominal_hardware, base_seed, n, sampling, &out);

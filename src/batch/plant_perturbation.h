@@ -26,15 +26,25 @@
 // dimension's draws do not depend on which other dimensions are listed. A random-sampled run is
 // a pure function of (spec, base_seed, i); an LHS run of (spec, base_seed, N, i). The
 // disturbance seed of run i is base_seed + i (as for `adrc compare`).
+//
+// From an identification (`--perturb-from`, identified_distribution.h): spec.identified holds
+// the distribution; the plant parameters it names are drawn from it instead (spec.parameters
+// is then empty). Component c of z (its standard normal) comes from the uniform of dimension
+// "identified.z<c>" by Φ⁻¹, a fallback parameter's uniform from dimension "identified.<name>"
+// (LHS strata as above); a rejected draw (truncation) is drawn again with attempt a = 1, 2, … from
+// the random streams Mix64(k_j ^ a), draw i. A run stays a pure function of (distribution, spec,
+// base_seed, i) (random) or of (…, N, i) (LHS).
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "src/batch/hardware_perturbation.h"
+#include "src/batch/identified_distribution.h"
 #include "src/model/model_parameters.h"
 #include "src/sim/scenario.h"
 
@@ -85,12 +95,19 @@ struct PerturbationSpec {
   std::vector<ParameterPerturbation> parameters;  ///< each name at most once
   DisturbanceSweep disturbance;
   HardwareSweep hardware;
+  /// The plant parameters' distribution from an identification (null: none); excludes
+  /// `parameters` (ValidatePerturbationSpec).
+  std::shared_ptr<const IdentifiedPlantDistribution> identified;
 
   bool empty() const {
     return parameters.empty() && !disturbance.amplitude && disturbance.hold_intervals.empty() &&
-           hardware.empty();
+           hardware.empty() && !identified;
   }
 };
+
+/// The plant parameters a spec perturbs, in the order of a sample's `relative` and `value`:
+/// spec.parameters' names, then the identified distribution's Names().
+std::vector<std::string> PerturbedParameterNames(const PerturbationSpec& spec);
 
 /// Empty when the spec is valid on its own, otherwise a message naming the first bad field as
 /// a path relative to the spec, e.g. "parameters[1].percent = 95: must be in (0, 90] for a
@@ -110,7 +127,8 @@ std::string ValidatePerturbationForScenario(const PerturbationSpec& spec, const 
 struct PerturbationSample {
   int index = 0;           ///< run index i
   std::uint64_t seed = 0;  ///< disturbance seed, base_seed + i
-  /// Per spec.parameters entry, in spec order: the relative change δ = p/p0 − 1 and the value p.
+  /// Per PerturbedParameterNames entry: the relative change δ = p/p0 − 1 (NaN when p0 = 0, for a
+  /// parameter drawn from an identification) and the value p.
   std::vector<double> relative;
   std::vector<double> value;
   ModelParams plant;                                           ///< the perturbed plant

@@ -35,8 +35,7 @@ double MetricValue(const RunMetrics& m, TrackingMetric metric, int channel) {
 }
 
 std::vector<std::string> PerturbationDimensions(const PerturbationSpec& spec) {
-  std::vector<std::string> d;
-  for (const ParameterPerturbation& p : spec.parameters) d.push_back(p.name);
+  std::vector<std::string> d = PerturbedParameterNames(spec);
   if (spec.disturbance.amplitude) d.emplace_back("disturbance.amplitude");
   if (!spec.disturbance.hold_intervals.empty()) d.emplace_back("disturbance.hold_interval");
   for (const ParameterPerturbation& p : spec.hardware.scaled) d.push_back(p.name);
@@ -45,7 +44,12 @@ std::vector<std::string> PerturbationDimensions(const PerturbationSpec& spec) {
 }
 
 std::vector<double> DimensionValues(const PerturbationSpec& spec, const PerturbationSample& s) {
-  std::vector<double> v(s.relative.begin(), s.relative.end());
+  // An identified draw's value (its relative change is NaN where the nominal value is 0; the
+  // ranks are the same otherwise).
+  const std::size_t adhoc = spec.parameters.size();
+  std::vector<double> v(s.relative.begin(),
+                        s.relative.begin() + static_cast<std::ptrdiff_t>(adhoc));
+  v.insert(v.end(), s.value.begin() + static_cast<std::ptrdiff_t>(adhoc), s.value.end());
   if (spec.disturbance.amplitude) {
     v.push_back(s.disturbance_amplitude ? (*s.disturbance_amplitude)[0] : kNaN);
   }

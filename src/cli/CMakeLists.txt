@@ -10,6 +10,7 @@ adrc_layer(cli
     gain_files.cc
     identify_command.cc
     interrupt.cc
+    perturb_from.cc
     robustness_command.cc
     simulate_command.cc
     tune_command.cc
@@ -21,6 +22,7 @@ adrc_layer(cli
     gain_files.h
     identify_command.h
     interrupt.h
+    perturb_from.h
     robustness_command.h
     simulate_command.h
     tune_command.h

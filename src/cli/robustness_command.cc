@@ -12,6 +12,7 @@
 #include "src/cli/cli_common.h"
 #include "src/cli/gain_files.h"
 #include "src/cli/interrupt.h"
+#include "src/cli/perturb_from.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_report_json.h"
@@ -91,6 +92,7 @@ void AddRobustnessCommand(CLI::App& app, RobustnessOptions* o) {
                   "Plant perturbation relative to nominal, e.g. 'masses=20%,inertias=20%', "
                   "'J0=normal:10%', 'amplitude=2..8', 'hold=0.005/0.01', or 'none' "
                   "(default: the scenario's, or none)");
+  AddPerturbFromOption(cmd, &o->perturb_from);
   cmd->add_option("--sampling", o->sampling,
                   "lhs (Latin hypercube) or random (default: the scenario's, or lhs)");
   cmd->add_option("--threads", o->threads, "Worker threads, >= 1 (default: all cores)");
@@ -204,6 +206,9 @@ RobustnessStudyOptions ResolveOptions(const RobustnessOptions& o, const GivenOpt
                                       const std::vector<RobustnessController>& controllers) {
   RobustnessStudyOptions study = given.study;
   study.spec = given.spec ? *given.spec : settings.perturbation.value_or(PerturbationSpec{});
+  if (o.perturb_from) {
+    ApplyPerturbFrom(*o.perturb_from, given.spec.has_value(), o.perturb.value_or(""), &study.spec);
+  }
   Scenario with = base;  // each controller's sample time (a latency is whole periods of it)
   for (const RobustnessController& c : controllers) {
     with.controller = c.config;
@@ -265,8 +270,7 @@ void PrintStart(const RobustnessOptions& o, const RobustnessStudyOptions& option
   std::printf("robustness: %s, %zu controllers x %d runs (%s, perturbation: %s), %d threads\n",
               o.scenario.c_str(), study.controllers.size(), options.runs,
               std::string(SamplingMethodName(options.sampling)).c_str(),
-              options.spec.empty() ? "none" : PerturbationSpecToText(options.spec).c_str(),
-              options.threads);
+              PerturbationSummary(options.spec).c_str(), options.threads);
   std::fflush(stdout);
   if (!o.resume) return;
   const RunSelection selection =

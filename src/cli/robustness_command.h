@@ -1,7 +1,7 @@
 #pragma once
 // `adrc robustness SCENARIO [--controllers LIST] [--runs N] [--perturb SPEC]
 //                           [--sampling lhs|random] [--threads T] [--seed S] [--gains FILE]...
-//                           [--model FILE]
+//                           [--model FILE] [--perturb-from FILE]
 //                           [--reference NAME] [--worst K] [--envelope-runs M] [--no-figures]
 //                           [--out DIR]`
 // Monte Carlo robustness study (docs/robustness.md): every controller runs the same N runs,
@@ -39,6 +39,8 @@ struct RobustnessOptions {
   bool quiet = false;   ///< no progress line
   bool resume = false;  ///< continue the batch whose runs.json is in `out`
   std::string out = "out/robustness";
+  /// identified.json: the plants' parameters from its distribution (--perturb-from).
+  std::optional<std::string> perturb_from;
 };
 
 void AddRobustnessCommand(CLI::App& app, RobustnessOptions* options);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
+#include "src/cli/perturb_from.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
@@ -47,6 +49,7 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
   cmd->add_option("--perturb", o->perturb,
                   "Plant perturbation of the runs (docs/robustness.md), or 'none'")
       ->capture_default_str();
+  AddPerturbFromOption(cmd, &o->perturb_from);
   cmd->add_option("--peak-torque", o->peak_torque,
                   "Soft limit on the peak torque [N·m] (penalty beyond it)");
   cmd->add_option("--seed", o->seed, "Seed of the training runs and of NLopt")
@@ -141,6 +144,10 @@ TuneJob NewJob(const TuneOptions& o, const std::filesystem::path& out) {
   job.tuner = TunerFromOptions(o);
   job.objective = ObjectiveFromOptions(o);
   if (o.perturb != "none") job.perturbation = ParsePerturbationText(o.perturb);
+  if (o.perturb_from) {
+    const bool given = std::find(o.given.begin(), o.given.end(), "--perturb") != o.given.end();
+    ApplyPerturbFrom(*o.perturb_from, given, o.perturb, &job.perturbation);
+  }
   job.train_seeds = o.train_seeds;
   job.validate_seeds = o.validate_seeds;
   job.seed = o.seed;
@@ -210,7 +217,7 @@ void PrintStart(const TuneJob& job, std::size_t replayed) {
       stderr, "tune: %s on %s, %d dimensions, %d training runs (%s), budget %d, %s%s%s\n",
       std::string(ControllerName(job.space.controller)).c_str(), job.scenario.name.c_str(),
       job.space.size(), job.train_seeds,
-      job.perturbation.empty() ? "nominal plant" : PerturbationSpecToText(job.perturbation).c_str(),
+      job.perturbation.empty() ? "nominal plant" : PerturbationSummary(job.perturbation).c_str(),
       job.tuner.budget, job.tuner.global_algorithm.c_str(), local ? " then " : "",
       local ? job.tuner.local_algorithm.c_str() : "");
   if (replayed > 0) std::fprintf(stderr, "tune: resuming, replaying %zu evaluations\n", replayed);

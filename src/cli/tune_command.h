@@ -1,7 +1,8 @@
 #pragma once
 // `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
 //            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
-//            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--seed S] [--threads T]
+//            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--perturb-from FILE]
+//            [--seed S] [--threads T]
 //            [--gains FILE] [--model FILE] [--out DIR] [--force]`
 // `adrc tune --resume DIR [--threads T] [--checkpoint-every K]`
 // Searches the controller's gains with NLopt to minimize a robust ITAE objective over training
@@ -30,6 +31,7 @@ struct TuneOptions {
   std::string objective = "mean";
   std::string weights = "1,1";
   std::string perturb = "masses=20%,inertias=20%";
+  std::optional<std::string> perturb_from;  ///< identified.json: plants from its distribution
   std::optional<double> peak_torque;
   std::uint64_t seed = 1;
   int threads = 0;

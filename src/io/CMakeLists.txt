@@ -14,6 +14,7 @@ adrc_layer(io
     identification_figure.cc
     identification_json.cc
     identification_log.cc
+    identified_distribution_json.cc
     json_reader.cc
     model_parameters_json.cc
     perturbation_json.cc
@@ -39,6 +40,7 @@ adrc_layer(io
     identification_figure.h
     identification_json.h
     identification_log.h
+    identified_distribution_json.h
     json_reader.h
     json_writing.h
     model_parameters_json.h

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "src/control/controller_gains.h"
+#include "src/io/identified_distribution_json.h"
 
 namespace adrc {
 
@@ -184,6 +185,10 @@ PerturbationSpec PerturbationSpecFromJson(const JsonNode& node) {
   PerturbationSpec spec;
   JsonObjectReader obj = node.Object();
   if (const std::optional<JsonNode> params = obj.Get("parameters")) ReadParameters(*params, &spec);
+  if (const std::optional<JsonNode> identified = obj.Get("identified")) {
+    spec.identified = std::make_shared<const IdentifiedPlantDistribution>(
+        IdentifiedDistributionFromJson(*identified));
+  }
   JsonObjectReader hw = obj.Object("hardware");
   ReadHardware(hw, &spec.hardware);
   JsonObjectReader dist = obj.Object("disturbance");
@@ -239,6 +244,7 @@ json PerturbationSpecToJson(const PerturbationSpec& spec) {
   if (!spec.disturbance.hold_intervals.empty())
     dist["hold_interval"] = spec.disturbance.hold_intervals;
   out["disturbance"] = dist;
+  if (spec.identified) out["identified"] = IdentifiedDistributionToJson(*spec.identified);
   return out;
 }
 
@@ -463,6 +469,14 @@ RobustnessSettings RobustnessSettingsFromJson(const json& scenario_json,
   }
   obj.Finish();
   return settings;
+}
+
+std::string PerturbationSummary(const PerturbationSpec& spec) {
+  if (spec.empty()) return "none";
+  const std::string text = PerturbationSpecToText(spec);
+  if (!spec.identified) return text;
+  const std::string from = "plants from " + spec.identified->source + " (identified)";
+  return text.empty() ? from : from + " + " + text;
 }
 
 RobustnessSettings LoadRobustnessSettings(const std::string& scenario_path) {

@@ -21,6 +21,10 @@
 //     hold=H1/H2/…                  (disturbance hold intervals [s])
 //     latency=L1/L2/…               (sensor latencies [s], whole control periods)
 //   "masses", "inertias" and "viscous" stand for their parameters (ExpandParameterGroup).
+// The JSON form may hold "identified": the distribution of an identification
+// (identified_distribution_json.h; `--perturb-from`), written into tune and robustness files so
+// that they need no other file; the text form has no such item (PerturbationSpecToText leaves
+// it out).
 //
 // Every error is an InputError naming the JSON path or the --perturb item, with a did-you-mean
 // for misspelt names.
@@ -56,6 +60,10 @@ PerturbationSpec ParsePerturbationText(const std::string& text,
                                        const std::string& what = "--perturb");
 /// The text form of a spec (ParsePerturbationText(PerturbationSpecToText(s)) == s).
 std::string PerturbationSpecToText(const PerturbationSpec& spec);
+
+/// For messages and reports: "none", the text form, "plants from FILE (identified)" or that
+/// followed by " + " and the text form of the hardware and disturbance items.
+std::string PerturbationSummary(const PerturbationSpec& spec);
 
 /// Reads the "robustness" section of a scenario file, if any (the rest of the file is not
 /// checked here; LoadScenarioFile does that). Throws InputError.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "src/common/atomic_file.h"
+#include "src/io/identified_distribution_json.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_runs_json.h"
 #include "src/io/run_result_json.h"
@@ -22,9 +23,8 @@ ojson StatsJson(const SummaryStatistics& s) {
 
 ojson SampleJson(const RobustnessStudy& b, const PerturbationSample& s) {
   ojson rel = ojson::object();
-  for (std::size_t k = 0; k < b.spec.parameters.size(); ++k) {
-    rel[b.spec.parameters[k].name] = s.relative[k];
-  }
+  const std::vector<std::string> names = PerturbedParameterNames(b.spec);
+  for (std::size_t k = 0; k < names.size(); ++k) rel[names[k]] = s.relative[k];
   for (std::size_t k = 0; k < b.spec.hardware.scaled.size(); ++k) {
     rel[b.spec.hardware.scaled[k].name] = s.hardware_relative[k];
   }
@@ -45,6 +45,9 @@ ojson ReportSettingsJson(const RobustnessStudy& b) {
   j["sampling"] = SamplingMethodName(b.sampling);
   j["perturbation"] = PerturbationSpecToJson(b.spec);
   j["perturbation_text"] = PerturbationSpecToText(b.spec);
+  if (b.spec.identified) {  // (absent otherwise: older reports keep their form)
+    j["plants_from"] = "the identification " + IdentifiedDistributionText(*b.spec.identified);
+  }
   j["reference"] = b.controllers.empty() ? ojson(nullptr) : ojson(b.controllers[b.reference].name);
   j["statistics"] = {
       {"percentiles", "linear interpolation between order statistics (Hyndman-Fan type 7)"},

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "src/common/atomic_file.h"
+#include "src/io/identified_distribution_json.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_runs_json.h"
 #include "src/io/run_result_json.h"
@@ -36,9 +37,9 @@ std::string SignedPercent(double fraction) {
 // "m0 +12.3 %, J0 −4.1 %, amplitude 6.2 N, torque_limit −8.0 %, latency 2 ms".
 std::string PerturbationText(const RobustnessStudy& b, const PerturbationSample& s) {
   std::string out;
-  for (std::size_t k = 0; k < b.spec.parameters.size(); ++k) {
-    out += (out.empty() ? "" : ", ") + b.spec.parameters[k].name + " " +
-           Fmt(100.0 * s.relative[k], "%+.1f") + " %";
+  const std::vector<std::string> names = PerturbedParameterNames(b.spec);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    out += (out.empty() ? "" : ", ") + names[k] + " " + SignedPercent(s.relative[k]);
   }
   if (s.disturbance_amplitude) {
     out += (out.empty() ? "" : ", ") + std::string("F ") +
@@ -72,8 +73,12 @@ void WriteSettings(const RobustnessStudy& b, const std::string& ref, std::ostrea
   md << "| runs | " << b.samples.size() << " per controller, " << SamplingMethodName(b.sampling)
      << " sampling, base seed " << b.base_seed << " (run k: disturbance seed " << b.base_seed
      << " + k) |\n";
-  md << "| perturbation | `" << (b.spec.empty() ? "none" : PerturbationSpecToText(b.spec))
+  md << "| perturbation | `" << PerturbationSummary(b.spec)
      << "` (relative to the nominal plant; the controllers keep the nominal model) |\n";
+  if (b.spec.identified) {
+    md << "| plants from | the identification " << IdentifiedDistributionText(*b.spec.identified)
+       << " (--perturb-from; docs/robustness.md) |\n";
+  }
   md << "| simulated time | " << Fmt(b.scenario.simulation.duration) << " s per run |\n";
   md << "| controllers |";
   for (std::size_t c = 0; c < b.controllers.size(); ++c) {

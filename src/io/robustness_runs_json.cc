@@ -346,10 +346,10 @@ ojson RobustnessRunsHeaderJson(const RobustnessStudy& b) {
   h["runs_requested"] = b.samples.size();
   h["perturbation"] = PerturbationSpecToJson(b.spec);
   ojson names = ojson::array(), nominal = ojson::array();
-  for (const ParameterPerturbation& p : b.spec.parameters) {
-    names.push_back(p.name);
+  for (const std::string& name : PerturbedParameterNames(b.spec)) {
+    names.push_back(name);
     ModelParams plant = b.scenario.plant;
-    nominal.push_back(ParameterByIndex(plant, ParameterIndex(p.name)));
+    nominal.push_back(ParameterByIndex(plant, ParameterIndex(name)));
   }
   h["parameters"] = names;
   h["nominal_values"] = nominal;

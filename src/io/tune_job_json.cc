@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "src/common/input_error.h"
+#include "src/io/identified_distribution_json.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/scenario_json.h"
@@ -52,14 +53,16 @@ void ReadJobSettings(const nlohmann::json& j, const std::string& source, TuneJob
     job->objective.peak_torque_limit = j.at("peak_torque_limit");
   const std::string p = j.at("perturbation");
   if (p != "none") job->perturbation = ParsePerturbationText(p, source + ": perturbation");
+  if (j.contains("perturb_from")) {  // (absent from older jobs and without --perturb-from)
+    job->perturbation.identified = std::make_shared<const IdentifiedPlantDistribution>(
+        IdentifiedDistributionFromJson(JsonNode(j.at("perturb_from"), "$.perturb_from", source)));
+  }
   job->train_seeds = j.at("train_seeds");
   job->validate_seeds = j.at("validate_seeds");
   job->seed = j.at("seed");
 }
 
-}  // namespace
-
-nlohmann::json TuneJobToJson(const TuneJob& j) {
+nlohmann::json JobFieldsJson(const TuneJob& j) {
   return {{"schema", kTuneJobSchema},
           {"scenario_file", j.scenario_file},
           {"scenario", ScenarioToJson(j.scenario)},
@@ -85,6 +88,19 @@ nlohmann::json TuneJobToJson(const TuneJob& j) {
           {"validate_seeds", j.validate_seeds},
           {"seed", j.seed},
           {"validation_seed", j.validation_seed()}};
+}
+
+}  // namespace
+
+nlohmann::json TuneJobToJson(const TuneJob& j) {
+  nlohmann::json out = JobFieldsJson(j);
+  // The identification's distribution itself (not only its file name), so that --resume needs
+  // nothing else; "perturbation" then holds the hardware and disturbance items only.
+  if (const auto& d = j.perturbation.identified) {
+    if (PerturbationSpecToText(j.perturbation).empty()) out["perturbation"] = "none";
+    out["perturb_from"] = IdentifiedDistributionToJson(*d);
+  }
+  return out;
 }
 
 TuneJob TuneJobFromJson(const nlohmann::json& j, const std::string& source) {

@@ -65,6 +65,47 @@ TEST(TuneJobJson, JobFileReadsBackIntoTheSameJob) {
   EXPECT_THROW(TuneJobFromJson(bad, "job.json"), InputError);
 }
 
+TEST(TuneJobJson, AJobFromAnIdentificationHoldsItsDistributionAndReadsBack) {
+  TuneJob job = Job();
+  job.perturbation.parameters.clear();
+  job.perturbation.hardware.latencies = {0.0, 0.001};
+  auto d = std::make_shared<IdentifiedPlantDistribution>();
+  d->identified = {{"m0", 24.1}, {"J0", 0.93}};
+  d->covariance.resize(2, 2);
+  d->covariance << 0.09, -0.001, -0.001, 0.0004;
+  d->fallback = {{"m1", 8.0}};
+  d->coupling = Eigen::MatrixXd::Constant(2, 1, 0.0);
+  d->coupling(0, 0) = 1.0;
+  d->source = "identify/identified.json";
+  d->source_fnv1a64 = "0123456789abcdef";
+  job.perturbation.identified = d;
+  const nlohmann::json j = TuneJobToJson(job);
+  EXPECT_EQ(j.at("perturbation"), "latency=0/0.001");
+  EXPECT_EQ(j.at("perturb_from").at("source"), "identify/identified.json");
+  EXPECT_EQ(j.at("perturb_from").at("source_fnv1a64"), "0123456789abcdef");
+  const TuneJob back = TuneJobFromJson(nlohmann::json::parse(DumpJson(j)), "job.json");
+  EXPECT_EQ(TuneJobToJson(back), j);
+  ASSERT_TRUE(back.perturbation.identified);
+  EXPECT_EQ(back.perturbation.identified->covariance, d->covariance);
+  EXPECT_EQ(back.Validate(), "");
+  // A job written before --perturb-from (no "perturb_from") still loads, without it.
+  nlohmann::json old = TuneJobToJson(Job());
+  ASSERT_FALSE(old.contains("perturb_from"));
+  EXPECT_FALSE(TuneJobFromJson(old, "job.json").perturbation.identified);
+  // A damaged distribution is refused with its path in job.json.
+  nlohmann::json bad = j;
+  bad["perturb_from"]["covariance"]["matrix"][0][0] = -1.0;
+  try {
+    TuneJobFromJson(bad, "job.json");
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "job.json: $.perturb_from.covariance.matrix[0][0] = -1: must be >= 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(TuneJobJson, CheckpointGivesBackItsHistoryForItsJobOnly) {
   const fs::path dir = fs::temp_directory_path() / ("adrc-tune-json-" + std::to_string(::getpid()));
   fs::create_directories(dir);
