@@ -1,6 +1,6 @@
 // End-to-end tests of `adrc excite` and `adrc identify` through the built binary (ADRC_BINARY),
-// and of the README walk-through scripts/workflow.sh (--quick): log of an off-nominal robot →
-// identify → tune → robustness → export → the identified nominal model lowers the ITAE.
+// and of the README walk-through scripts/workflow.sh (--quick): log through the plant's sensors →
+// identify → tune against the identified uncertainty → robustness → export → the true robot.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -133,7 +133,11 @@ TEST(IdentifyCli, BadInputExitsWithTwoBeforeWritingAnything) {
   EXPECT_FALSE(fs::exists(dir / "x.csv"));
 }
 
-TEST(Workflow, IdentifiedNominalModelLowersTheItaeOnAnOffNominalRobot) {
+// The walk-through on its default scenario (scenarios/robot.json, or paper.json with sensor
+// noise): the gains tuned against the identified uncertainty do better than the start gains on
+// the true robot (the scenario's plant, which only the log saw), and the robustness study on
+// plants drawn from the identification predicts the true robot's ITAE within 5 %.
+TEST(Workflow, GainsTunedAgainstTheIdentifiedUncertaintyDoBetterOnTheTrueRobot) {
   TempDir dir;
   const std::string script = (fs::path(ADRC_SOURCE_DIR) / "scripts/workflow.sh").string();
   const CommandResult r =
@@ -141,24 +145,33 @@ TEST(Workflow, IdentifiedNominalModelLowersTheItaeOnAnOffNominalRobot) {
                         Quote(script) + " --quick");
   ASSERT_EQ(r.exit_code, 0) << r.out << "\n" << r.err;
   for (const char* step : {"== 1. log", "== 2. identify", "== 3. tune", "== 4. robustness",
-                           "== 5. export", "== 6. compare"}) {
+                           "== 5. export", "== 6. true robot"}) {
     EXPECT_NE(r.out.find(step), std::string::npos) << step;
   }
   EXPECT_TRUE(fs::exists(dir / "wf/identify/identified.json"));
-  int results = 0;
+  EXPECT_TRUE(ReadJson(dir / "wf/tune/job.json").contains("perturb_from"));
+  EXPECT_TRUE(Contains(ReadFile(dir / "wf/robustness/report.md"), {"| plants from |"}));
+  EXPECT_TRUE(fs::exists(dir / "wf/export/adrc_gains.h"));
+  std::map<std::string, double> v;
   std::istringstream lines(r.out);
+  int results = 0;
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("RESULT ", 0) != 0) continue;
     ++results;
-    const auto value = [&](const std::string& key) {
-      const std::size_t p = line.find(key + "=");
-      return std::stod(line.substr(p + key.size() + 1));
-    };
-    const double paper = value("itae_paper_nominal");
-    const double identified = value("itae_identified_nominal");
-    EXPECT_LT(identified, paper) << line;
+    std::istringstream items(line.substr(7));
+    for (std::string item; items >> item;) {
+      const std::size_t eq = item.find('=');
+      if (eq != std::string::npos && item.substr(0, eq) != "controller") {
+        v[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+      }
+    }
   }
-  EXPECT_EQ(results, 2) << r.out;
+  ASSERT_EQ(results, 2) << r.out;
+  EXPECT_LT(v.at("itae_tuned"), v.at("itae_start")) << r.out;
+  EXPECT_NEAR(v.at("true_robot_itae"), v.at("robustness_itae_mean"),
+              0.05 * v.at("robustness_itae_mean"))
+      << r.out;
+  EXPECT_LE(v.at("robustness_itae_mean"), v.at("robustness_itae_p95"));
 }
 
 }  // namespace
