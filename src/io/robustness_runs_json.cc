@@ -68,6 +68,12 @@ void RequireSameJob(const json& have_file, const ojson& expected, const std::str
         }
       }
     }
+    if (key == "perturbation") {  // the identification's file name is provenance, like paths
+      for (json* spec : {&want, &have}) {
+        if (spec->is_object() && spec->contains("identified"))
+          (*spec)["identified"].erase("source");
+      }
+    }
     if (want != have) {
       const std::string shown = have.dump();
       throw InputError("--resume: " + source + " was written by another job: $." + key +
@@ -274,8 +280,11 @@ void ReadReplayRecord(JsonObjectReader& rec, const std::vector<int>& param_index
   const JsonNode values = rec.Required("value");
   values.ArraySize(param_index.size(), param_index.size());
   for (std::size_t k = 0; k < param_index.size(); ++k) {
+    const bool positive =
+        kModelParameters[static_cast<std::size_t>(param_index[k])].info.range ==
+        ParameterRange::kPositive;  // (friction drawn from an identification: ≥ 0)
     ParameterByIndex(run->scenario.plant, param_index[k]) =
-        values.Element(k).Number(NumberRange::Positive());
+        values.Element(k).Number(positive ? NumberRange::Positive() : NumberRange::NonNegative());
   }
   if (const std::optional<JsonNode> a = rec.Get("disturbance_amplitude")) {
     run->scenario.disturbance.amplitude.fill(a->Number(NumberRange::NonNegative()));

@@ -27,8 +27,9 @@ std::string ShortScenario(const TempDir& dir) {
   }));
 }
 
-// An identified.json in the form adrc identify writes (the keys --perturb-from reads): m0 and J0
-// identified (m0 stands for m0 + m1), m1 not identifiable.
+// An identified.json in the form adrc identify writes (the keys --perturb-from reads): m0, J0 and
+// viscous_1 identified (m0 stands for m0 + m1; viscous_1 at 0 ± 0.01, so about half the draws are
+// clipped at 0), m1 not identifiable.
 json Identified() {
   return json::parse(R"({
     "schema": "adrc.identification/1",
@@ -36,8 +37,10 @@ json Identified() {
       "m0": {"estimate": 22.5, "std": 0.2, "identifiable": true, "status": "identified",
              "stands_for": "m0 + m1"},
       "m1": {"estimate": 8, "std": null, "identifiable": false, "status": "not_identifiable"},
-      "J0": {"estimate": 1.2, "std": 0.03, "identifiable": true, "status": "identified"}},
-    "covariance": {"parameters": ["m0", "J0"], "matrix": [[0.04, -0.003], [-0.003, 0.0009]]},
+      "J0": {"estimate": 1.2, "std": 0.03, "identifiable": true, "status": "identified"},
+      "viscous_1": {"estimate": 0, "std": 0.01, "identifiable": true, "status": "identified"}},
+    "covariance": {"parameters": ["m0", "J0", "viscous_1"],
+                   "matrix": [[0.04, -0.003, 0], [-0.003, 0.0009, 0], [0, 0, 0.0001]]},
     "identifiability": {"combinations": [
       {"expression": "m0 + m1", "terms": {"m0": 1, "m1": 1}, "value": 30.5, "std": 0.2}]},
     "model": {}})");
@@ -66,26 +69,45 @@ TEST(PerturbFromCli, RobustnessDrawsThePlantsFromTheFileTheSameAtAnyThreadCount)
   EXPECT_EQ(runs1, ReadFile(dir / "out/runs.json"));
 
   EXPECT_TRUE(Contains(ReadFile(dir / "out/report.md"),
-                       {"| plants from | the identification", "2 identified parameters",
+                       {"| plants from | the identification", "3 identified parameters",
                         "uniform ±20 % around the file's value: m1"}));
   const json report = json::parse(report1);
   EXPECT_TRUE(Contains(report.at("plants_from"), {"identified.json (FNV-1a "}));
   const json runs = json::parse(runs1);
-  EXPECT_EQ(runs.at("parameters"), json::array({"m0", "J0", "m1"}));
+  EXPECT_EQ(runs.at("parameters"), json::array({"m0", "J0", "viscous_1", "m1"}));
   ASSERT_EQ(runs.at("runs").size(), 6u);
+  int frictionless = -1;  // a run whose viscous_1 was clipped at 0
   for (const json& r : runs.at("runs")) {
-    const double m0 = r.at("value")[0], j0 = r.at("value")[1], m1 = r.at("value")[2];
+    const double m0 = r.at("value")[0], j0 = r.at("value")[1], m1 = r.at("value")[3];
+    EXPECT_GE(r.at("value")[2], 0.0);
+    if (r.at("value")[2] == 0.0) frictionless = r.at("index");
     EXPECT_GE(m1, 0.8 * 8.0);
     EXPECT_LE(m1, 1.2 * 8.0);
     EXPECT_NEAR(m0 + m1, 30.5, 5 * 0.2);  // the combination the data determined
     EXPECT_NEAR(j0, 1.2, 5 * 0.03);
   }
-  // A replay rebuilds the drawn plant.
-  const CommandResult replay =
-      RunAdrc(dir, "simulate --replay " + Quote((dir / "out/runs.json").string() + "#3") +
-                       " --controller adrc --no-trace --out " + Quote(dir / "replay"));
+  // A replay rebuilds the drawn plant (a frictionless one too).
+  ASSERT_GE(frictionless, 0) << runs1;
+  const CommandResult replay = RunAdrc(
+      dir, "simulate --replay " +
+               Quote((dir / "out/runs.json").string() + "#" + std::to_string(frictionless)) +
+               " --controller adrc --no-trace --out " + Quote(dir / "replay"));
   EXPECT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_TRUE(Contains(replay.out, {"reproduces its record exactly"}));
+  // --resume takes the same distribution from another path (the name is provenance), refuses
+  // another distribution.
+  fs::copy_file(dir / "identified.json", dir / "moved.json");
+  std::string resume = args;
+  resume.replace(resume.find("identified.json"), 15, "moved.json");
+  const CommandResult resumed = RunAdrc(dir, resume + " --resume");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.out, {"resuming: 6 of 6 runs finished before"}));
+  json other = Identified();
+  other["parameters"]["J0"]["estimate"] = 1.25;
+  WriteIdentified(dir, other, "moved.json");
+  const CommandResult refused = RunAdrc(dir, resume + " --resume");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_TRUE(Contains(refused.err, {"was written by another job: $.perturbation"}));
 }
 
 TEST(PerturbFromCli, TuneRecordsTheDistributionSoThatResumeNeedsNoOtherFile) {
@@ -118,16 +140,17 @@ TEST(PerturbFromCli, BadFilesAndPlantItemsWithItAreRefusedBeforeAnyWork) {
   TempDir dir;
   const std::string scenario = ShortScenario(dir);
   json asymmetric = Identified();
-  asymmetric["covariance"]["matrix"][1][0] = 0.003;
+  asymmetric["covariance"]["matrix"][1][0] = 0.003;  // [0][1] is -0.003
   json none = Identified();
   none["parameters"]["m0"]["identifiable"] = false;
   none["parameters"]["J0"]["identifiable"] = false;
+  none["parameters"]["viscous_1"]["identifiable"] = false;
   none["covariance"] = {{"parameters", json::array()}, {"matrix", json::array()}};
   none["identifiability"]["combinations"] = json::array();
   json coulomb = Identified();
   coulomb["parameters"]["coulomb_1"] = {{"estimate", 0.3}, {"identifiable", false}};
   json not_psd = Identified();
-  not_psd["covariance"]["matrix"] = {{0.04, 0.5}, {0.5, 0.0009}};
+  not_psd["covariance"]["matrix"] = {{0.04, 0.5, 0}, {0.5, 0.0009, 0}, {0, 0, 0.0001}};
   const std::string good = WriteIdentified(dir, Identified(), "good.json");
   const std::pair<std::string, std::string> cases[] = {
       {Quote(dir / "missing.json"), "missing.json: cannot read identified.json"},
