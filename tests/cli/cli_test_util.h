@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace adrc::cli_test {
 
@@ -117,6 +119,23 @@ inline CommandResult RunShell(const TempDir& dir, const std::string& command_lin
 inline CommandResult RunAdrc(const TempDir& dir, const std::string& args,
                              const std::string& prefix = "") {
   return RunShell(dir, prefix + AdrcBinary() + " " + args);
+}
+
+/// Runs `adrc <args> --threads 1`, then `--threads 2`; expects both to exit 0 and to write the
+/// same bytes into each of `files` (paths relative to `dir`). Returns both results; the files
+/// are those of the second run.
+inline std::pair<CommandResult, CommandResult> RunAtOneAndTwoThreads(
+    const TempDir& dir, const std::string& args, std::initializer_list<std::string> files) {
+  std::pair<CommandResult, CommandResult> r;
+  r.first = RunAdrc(dir, args + " --threads 1");
+  EXPECT_EQ(r.first.exit_code, 0) << r.first.err << r.first.out;
+  std::vector<std::string> first;
+  for (const std::string& f : files) first.push_back(ReadFile(dir / f));
+  r.second = RunAdrc(dir, args + " --threads 2");
+  EXPECT_EQ(r.second.exit_code, 0) << r.second.err;
+  std::size_t k = 0;
+  for (const std::string& f : files) EXPECT_EQ(first[k++], ReadFile(dir / f)) << f;
+  return r;
 }
 
 /// Every one of `parts` occurs in `text`.

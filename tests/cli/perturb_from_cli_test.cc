@@ -58,15 +58,11 @@ TEST(PerturbFromCli, RobustnessDrawsThePlantsFromTheFileTheSameAtAnyThreadCount)
                            WriteIdentified(dir, Identified(), "identified.json") +
                            " --perturb amplitude=2..8 --no-figures --quiet --out " +
                            Quote(dir / "out");
-  const CommandResult one = RunAdrc(dir, args + " --threads 1");
-  ASSERT_EQ(one.exit_code, 0) << one.err << one.out;
+  const auto [one, two] = RunAtOneAndTwoThreads(dir, args, {"out/report.json", "out/runs.json"});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_TRUE(Contains(one.out, {"plants from", "identified.json (identified) + amplitude=2..8"}));
   const std::string report1 = ReadFile(dir / "out/report.json");
   const std::string runs1 = ReadFile(dir / "out/runs.json");
-  const CommandResult two = RunAdrc(dir, args + " --threads 2");
-  ASSERT_EQ(two.exit_code, 0) << two.err;
-  EXPECT_EQ(report1, ReadFile(dir / "out/report.json"));
-  EXPECT_EQ(runs1, ReadFile(dir / "out/runs.json"));
 
   EXPECT_TRUE(Contains(ReadFile(dir / "out/report.md"),
                        {"| plants from | the identification", "3 identified parameters",

@@ -51,14 +51,10 @@ TEST(RobustnessCli, ReportAndRunsAreByteIdenticalForOneAndTwoThreads) {
                            "masses=20%,inertias=normal:5%,amplitude=2..8,hold=0.005/0.01 "
                            "--no-figures --out " +
                            out;
-  const CommandResult one = RunAdrc(dir, args + " --threads 1");
-  ASSERT_EQ(one.exit_code, 0) << one.err << one.out;
+  const auto [one, two] = RunAtOneAndTwoThreads(dir, args, {"out/report.json", "out/runs.json"});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
   const std::string report1 = ReadFile(dir / "out/report.json");
   const std::string runs1 = ReadFile(dir / "out/runs.json");
-  const CommandResult two = RunAdrc(dir, args + " --threads 2");
-  ASSERT_EQ(two.exit_code, 0) << two.err;
-  EXPECT_EQ(report1, ReadFile(dir / "out/report.json"));
-  EXPECT_EQ(runs1, ReadFile(dir / "out/runs.json"));
   EXPECT_TRUE(Contains(one.out, {"fuzzy-adrc", "ladrc", "runs/s", "1 threads"}));
   EXPECT_TRUE(Contains(two.out, {"2 threads"}));
 
