@@ -84,7 +84,7 @@ std::string CheckPositiveSemiDefinite(const Eigen::MatrixXd& c) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c, Eigen::EigenvaluesOnly);
   const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
   const double lo = lambda[0], hi = lambda[lambda.size() - 1];
-  if (lo < -kPsdTolerance * std::max(hi, 0.0) || (hi <= 0.0 && lo < 0.0)) {
+  if (lo < -kPsdTolerance * std::max(hi, 0.0)) {
     return "covariance.matrix: smallest eigenvalue " + FormatNumber(lo) +
            ": must be positive semi-definite (eigenvalues >= -" + FormatNumber(kPsdTolerance) +
            " x the largest, " + FormatNumber(hi) + ")";

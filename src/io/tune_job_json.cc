@@ -56,6 +56,8 @@ void ReadJobSettings(const nlohmann::json& j, const std::string& source, TuneJob
   if (j.contains("perturb_from")) {  // (absent from older jobs and without --perturb-from)
     job->perturbation.identified = std::make_shared<const IdentifiedPlantDistribution>(
         IdentifiedDistributionFromJson(JsonNode(j.at("perturb_from"), "$.perturb_from", source)));
+    if (const std::string e = ValidatePerturbationSpec(job->perturbation); !e.empty())
+      throw InputError(source + ": $.perturbation: " + e);
   }
   job->train_seeds = j.at("train_seeds");
   job->validate_seeds = j.at("validate_seeds");

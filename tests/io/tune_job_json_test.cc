@@ -92,6 +92,18 @@ TEST(TuneJobJson, AJobFromAnIdentificationHoldsItsDistributionAndReadsBack) {
   nlohmann::json old = TuneJobToJson(Job());
   ASSERT_FALSE(old.contains("perturb_from"));
   EXPECT_FALSE(TuneJobFromJson(old, "job.json").perturbation.identified);
+  // Plant items next to the distribution are refused.
+  nlohmann::json both = j;
+  both["perturbation"] = "m0=20%";
+  try {
+    TuneJobFromJson(both, "job.json");
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("job.json: $.perturbation: parameters[0].name = \"m0\": "
+                                         "the plant parameters come from the identification"),
+              std::string::npos)
+        << e.what();
+  }
   // A damaged distribution is refused with its path in job.json.
   nlohmann::json bad = j;
   bad["perturb_from"]["covariance"]["matrix"][0][0] = -1.0;
