@@ -5,6 +5,7 @@ add_executable(adrc_tests
   batch/controller_comparison_test.cc
   batch/deployment_summary_test.cc
   batch/hardware_perturbation_test.cc
+  batch/identified_distribution_test.cc
   batch/paired_deployment_test.cc
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc
@@ -14,6 +15,7 @@ add_executable(adrc_tests
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
   cli/main_job_test.cc
+  cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
   cli/tune_constraints_cli_test.cc
   cli/workflow_test.cc
@@ -31,6 +33,7 @@ add_executable(adrc_tests
   io/hardware_provenance_test.cc
   io/identification_outputs_test.cc
   io/json_schema_test.cc
+  io/identified_distribution_json_test.cc
   io/perturbation_json_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc

@@ -7,6 +7,7 @@ adrc_layer(batch
     controller_comparison.cc
     deployment_summary.cc
     hardware_perturbation.cc
+    identified_distribution.cc
     plant_perturbation.cc
     paired_deployment.cc
     robustness_analysis.cc
@@ -17,6 +18,7 @@ adrc_layer(batch
     controller_comparison.h
     deployment_summary.h
     hardware_perturbation.h
+    identified_distribution.h
     plant_perturbation.h
     paired_deployment.h
     robustness_analysis.h

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "src/common/input_error.h"
+#include "src/io/identified_distribution_json.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/scenario_json.h"
@@ -61,12 +62,18 @@ void ReadJobSettings(const nlohmann::json& j, const std::string& source, TuneJob
   }
   const std::string p = j.at("perturbation");
   if (p != "none") job->perturbation = ParsePerturbationText(p, source + ": perturbation");
+  if (j.contains("perturb_from")) {  // (absent from older jobs and without --perturb-from)
+    job->perturbation.identified = std::make_shared<const IdentifiedPlantDistribution>(
+        IdentifiedDistributionFromJson(JsonNode(j.at("perturb_from"), "$.perturb_from", source)));
+    if (const std::string e = ValidatePerturbationSpec(job->perturbation); !e.empty())
+      throw InputError(source + ": $.perturbation: " + e);
+  }
   job->train_seeds = j.at("train_seeds");
   job->validate_seeds = j.at("validate_seeds");
   job->seed = j.at("seed");
 }
 
-// Everything of job.json but the constraints.
+// Everything of job.json but the constraints and the identified distribution.
 nlohmann::json JobSettingsJson(const TuneJob& j) {
   return {{"schema", kTuneJobSchema},
           {"scenario_file", j.scenario_file},
@@ -105,6 +112,12 @@ nlohmann::json TuneJobToJson(const TuneJob& j) {
     for (const DeploymentConstraint& k : j.objective.constraints)
       c.push_back(DeploymentConstraintString(k));
     json["constraints"] = c;
+  }
+  // The identification's distribution itself (not only its file name), so that --resume needs
+  // nothing else; "perturbation" then holds the hardware and disturbance items only.
+  if (const auto& d = j.perturbation.identified) {
+    if (PerturbationSpecToText(j.perturbation).empty()) json["perturbation"] = "none";
+    json["perturb_from"] = IdentifiedDistributionToJson(*d);
   }
   return json;
 }
