@@ -222,16 +222,17 @@ TEST(RobustnessCli, AnUnstableGainSetReportsDivergedRunsAndCompletes) {
 
 TEST(RobustnessCli, SigintWritesAPartialReport) {
   TempDir dir;
-  // Start the batch in the background, wait for its first line on stdout (printed once the
-  // input is checked and the Ctrl-C handler is installed), let it run a little, then SIGINT.
-  const std::string out = (dir / "bg.out").string(), rc = (dir / "bg.rc").string();
+  // Start the batch in the background, wait until its progress line on stderr counts a finished
+  // run (so the handler is installed and some work is done, however loaded the machine), then
+  // SIGINT.
+  const std::string out = (dir / "bg.out").string(), err = (dir / "bg.err").string(),
+                    rc = (dir / "bg.rc").string();
   const std::string script =
       AdrcBinary() + " robustness " + Scenario(dir, 10.0) +
       " --controllers adrc --runs 100000 --threads 2 --no-figures --out " +
-      Quote((dir / "out").string()) + " >" + Quote(out) + " 2>/dev/null & pid=$!; " +
-      "for i in $(seq 1 600); do grep -q threads " + Quote(out) +
-      " 2>/dev/null && break; sleep 0.05; done; sleep 0.5; kill -INT $pid; wait $pid; echo $? >" +
-      Quote(rc);
+      Quote((dir / "out").string()) + " >" + Quote(out) + " 2>" + Quote(err) + " & pid=$!; " +
+      "for i in $(seq 1 1200); do grep -q 'robustness: [1-9][0-9]*/' " + Quote(err) +
+      " 2>/dev/null && break; sleep 0.05; done; kill -INT $pid; wait $pid; echo $? >" + Quote(rc);
   ASSERT_EQ(std::system(("sh -c " + Quote(script)).c_str()), 0);
   EXPECT_EQ(ReadFile(rc), "130\n") << ReadFile(out);
   EXPECT_TRUE(Contains(ReadFile(out), {"interrupted: partial report"}));
