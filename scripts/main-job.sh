@@ -14,7 +14,7 @@
 #   --scenario FILE    the robot (default scenarios/robot.json; give your own robot's)
 #   --out DIR          output directory (default out/robot, relative to the working directory)
 #   --budget N         evaluations per tune (default 600)
-#   --train-seeds N    training runs per evaluation (default 8)
+#   --train-seeds N    training runs per evaluation (default 12)
 #   --validate-seeds N the tunes' held-out validation runs (default 16)
 #   --runs N           held-out runs of the paired study (default 200)
 #   --adrc BIN         the adrc binary (default build/adrc of this checkout)
@@ -24,7 +24,7 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # Paths as the outputs record them: relative when run from the checkout (setup.sh does).
 root="$repo_root"
 [[ "$(pwd -P)" == "$(cd "$repo_root" && pwd -P)" ]] && root=.
-scenario="$root/scenarios/robot.json" out=out/robot budget=600 train=8 validate=16 runs=200
+scenario="$root/scenarios/robot.json" out=out/robot budget=600 train=12 validate=16 runs=200
 adrc="$root/build/adrc"
 [[ "$root" == . ]] && scenario=scenarios/robot.json
 while [[ $# -gt 0 ]]; do
