@@ -8,7 +8,8 @@ namespace adrc {
 std::optional<std::string> IdealHardwareWarning(const PlantHardware& hardware) {
   const SensorConfig& s = hardware.sensors;
   const bool exact_sensors =
-      !s.noisy() && std::all_of(s.q_bias.begin(), s.q_bias.end(), [](double b) { return b == 0; }) &&
+      !s.noisy() &&
+      std::all_of(s.q_bias.begin(), s.q_bias.end(), [](double b) { return b == 0; }) &&
       std::all_of(s.v_bias.begin(), s.v_bias.end(), [](double b) { return b == 0; }) &&
       std::all_of(s.encoder_counts.begin(), s.encoder_counts.end(),
                   [](long long n) { return n == 0; });
@@ -23,8 +24,7 @@ std::optional<std::string> IdealHardwareWarning(const PlantHardware& hardware) {
 }
 
 std::vector<BoundContact> DimensionsAtBounds(const SearchSpace& space,
-                                             const std::vector<double>& best_x,
-                                             double tolerance) {
+                                             const std::vector<double>& best_x, double tolerance) {
   std::vector<BoundContact> out;
   const int n = std::min(space.size(), static_cast<int>(best_x.size()));
   for (int d = 0; d < n; ++d) {

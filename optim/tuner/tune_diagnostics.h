@@ -23,11 +23,11 @@ namespace adrc {
 std::optional<std::string> IdealHardwareWarning(const PlantHardware& hardware);
 
 struct BoundContact {
-  std::string label;    ///< SearchDimension::Label(), e.g. "adrc.feedback.b1[y_a]"
-  bool upper = false;   ///< at the upper bound (else the lower)
-  double value = 0.0;   ///< the best gain
-  double bound = 0.0;   ///< the bound it is close to
-  double unit = 0.0;    ///< its unit-cube coordinate x ∈ [0, 1]
+  std::string label;   ///< SearchDimension::Label(), e.g. "adrc.feedback.b1[y_a]"
+  bool upper = false;  ///< at the upper bound (else the lower)
+  double value = 0.0;  ///< the best gain
+  double bound = 0.0;  ///< the bound it is close to
+  double unit = 0.0;   ///< its unit-cube coordinate x ∈ [0, 1]
 };
 
 /// The dimensions of `best_x` (unit cube) within `tolerance` of a bound, in dimension order.

@@ -47,7 +47,8 @@ std::array<SummaryStatistics, kPairedDeploymentMetrics> SummarizeDeploymentScala
     const std::vector<RunResult>& runs, std::size_t n) {
   std::array<SummaryStatistics, kPairedDeploymentMetrics> out;
   for (int m = 0; m < kPairedDeploymentMetrics; ++m) {
-    std::vector<double> values = PairedDeploymentValues(runs, n, static_cast<PairedDeploymentMetric>(m));
+    std::vector<double> values =
+        PairedDeploymentValues(runs, n, static_cast<PairedDeploymentMetric>(m));
     std::erase_if(values, [](double v) { return !std::isfinite(v); });
     out[static_cast<std::size_t>(m)] = Summarize(values);
   }
@@ -64,10 +65,10 @@ std::vector<std::array<PairedComparison, kPairedDeploymentMetrics>> CompareDeplo
     const auto metric = static_cast<PairedDeploymentMetric>(m);
     const std::vector<double> ref_values = PairedDeploymentValues(results[ref], n, metric);
     for (std::size_t c = 0; c < results.size(); ++c) {
-      const std::uint64_t stream =
-          Mix64(key ^ Mix64(static_cast<std::uint64_t>(c) * 16 + static_cast<std::uint64_t>(m) + 1));
-      out[c][static_cast<std::size_t>(m)] =
-          ComparePaired(PairedDeploymentValues(results[c], n, metric), ref_values, stream, resamples);
+      const std::uint64_t stream = Mix64(
+          key ^ Mix64(static_cast<std::uint64_t>(c) * 16 + static_cast<std::uint64_t>(m) + 1));
+      out[c][static_cast<std::size_t>(m)] = ComparePaired(
+          PairedDeploymentValues(results[c], n, metric), ref_values, stream, resamples);
     }
   }
   return out;

@@ -10,7 +10,7 @@
 namespace adrc {
 
 namespace {
-constexpr std::uint64_t kBootstrapStream = 0x626f6f7473747270ULL;  // "bootstrp"
+constexpr std::uint64_t kBootstrapStream = 0x626f6f7473747270ULL;            // "bootstrp"
 constexpr std::uint64_t kDeploymentBootstrapStream = 0x6465706c6f79626fULL;  // "deploybo"
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -264,9 +264,10 @@ void PrintBoundContacts(const TuneJob& job, const TuningSummary& s) {
     std::printf("  no dimension ends within 1 %% of a bound\n");
     return;
   }
-  std::printf("  %zu of %d dimensions end within 1 %% of a bound (the optimum may lie beyond; "
-              "docs/tuning.md#diagnostics):\n",
-              at.size(), job.space.size());
+  std::printf(
+      "  %zu of %d dimensions end within 1 %% of a bound (the optimum may lie beyond; "
+      "docs/tuning.md#diagnostics):\n",
+      at.size(), job.space.size());
   for (const BoundContact& b : at) {
     std::printf("    %s = %.6g at its %s bound %.6g\n", b.label.c_str(), b.value,
                 b.upper ? "upper" : "lower", b.bound);

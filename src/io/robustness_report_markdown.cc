@@ -178,8 +178,7 @@ void WritePairedDeployment(const RobustnessStudy& b, const std::string& ref, std
         md << "reference | | |\n";
       } else {
         md << DifferenceWithInterval(*p, rows[k].scale) << " | "
-           << SignedPercent(p->relative_difference) << " | " << Percent(p->win_fraction)
-           << " |\n";
+           << SignedPercent(p->relative_difference) << " | " << Percent(p->win_fraction) << " |\n";
       }
     }
   }

@@ -19,7 +19,7 @@ RunResult Completed(double peak, double tv, double saturation) {
   for (int i = 0; i < 4; ++i) {
     ActuatorMetrics& a = r.metrics.deployment.actuator[static_cast<std::size_t>(i)];
     a.peak_applied_after_start = peak * (i + 1) / 4.0;  // the largest is drive 4: peak
-    a.total_variation = i == 2 ? tv : tv / 4.0;          // the largest is drive 3: tv
+    a.total_variation = i == 2 ? tv : tv / 4.0;         // the largest is drive 3: tv
     a.saturation_fraction = i == 1 ? saturation : 0.0;  // only drive 2 saturates
   }
   return r;

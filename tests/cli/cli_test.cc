@@ -530,9 +530,9 @@ TEST(CliTuneTest, WarnsOnIdealHardwareOnlyAndListsTheDimensionsAtABound) {
   json scenario = ReadJson(ShortScenario(dir));
   scenario["plant"]["actuators"] = {{"torque_limit", {10, 10, 5, 15}}};
   WriteFile(dir / "limited.json", scenario.dump());
-  const CommandResult limited = RunAdrc(
-      dir, "tune " + Quote(dir / "limited.json") + " --controller ladrc " + settings +
-               " --out " + Quote(dir / "limited"));
+  const CommandResult limited =
+      RunAdrc(dir, "tune " + Quote(dir / "limited.json") + " --controller ladrc " + settings +
+                       " --out " + Quote(dir / "limited"));
   ASSERT_EQ(limited.exit_code, 0) << limited.err;
   EXPECT_FALSE(Contains(limited.err, {"ideal hardware"}));
   const json summary = ReadJson(dir / "limited" / "summary.json");

@@ -22,9 +22,8 @@ TEST(MainJob, TunesBothControllersThePairsThemAndExportsWithTheRobotsLimits) {
   robot["simulation"]["duration"] = 4;
   WriteFile(dir / "robot.json", robot.dump());
   const std::string job = "bash " + Quote(SourceDir() / "scripts/main-job.sh") + " --scenario " +
-                          Quote(dir / "robot.json") + " --out " + Quote(dir / "job") +
-                          " --adrc " + AdrcBinary() +
-                          " --budget 3 --train-seeds 2 --validate-seeds 2 --runs 6";
+                          Quote(dir / "robot.json") + " --out " + Quote(dir / "job") + " --adrc " +
+                          AdrcBinary() + " --budget 3 --train-seeds 2 --validate-seeds 2 --runs 6";
   const CommandResult r = RunShell(dir, job);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(Contains(r.out, {"paired on the same runs", "peak torque after 2 s",

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace adrc {
 namespace {
 
@@ -34,9 +36,17 @@ TEST(TuneDiagnostics, TheIdealHardwareWarningAppearsExactlyWhenNothingLimitsTheG
 TEST(TuneDiagnostics, DimensionsWithinOnePercentOfABoundAreListedWithTheirValues) {
   SearchSpace space;
   space.controller = ControllerKind::kLadrc;
-  space.dimensions = {{"ladrc.omega_o", -1, 10, 1000, true},
-                      {"ladrc.omega_c", -1, 1, 100, false},
-                      {"ladrc.b0", -1, 0.1, 10, false}};
+  const auto dimension = [](const char* name, double lower, double upper, bool log) {
+    SearchDimension d;
+    d.parameter = name;
+    d.lower = lower;
+    d.upper = upper;
+    d.log_scale = log;
+    return d;
+  };
+  space.dimensions = {dimension("ladrc.omega_o", 10, 1000, true),
+                      dimension("ladrc.omega_c", 1, 100, false),
+                      dimension("ladrc.b0", 0.1, 10, false)};
   const std::vector<BoundContact> at = DimensionsAtBounds(space, {0.995, 0.5, 0.004});
   ASSERT_EQ(at.size(), 2u);
   EXPECT_EQ(at[0].label, "ladrc.omega_o");
