@@ -183,7 +183,7 @@ ojson RobustnessReportJson(const RobustnessStudy& b) {
     controllers.push_back(ControllerJson(b, c));
   j["controllers"] = controllers;
   j["files"] = {
-      {"runs", "runs.ojson"},
+      {"runs", "runs.json"},
       {"markdown", "report.md"},
       {"figures",
        {"figures/itae-distribution.png", "figures/itae-distribution.svg",

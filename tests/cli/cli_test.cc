@@ -508,7 +508,7 @@ TEST(CliTuneTest, AJobIsNotReplacedWithoutForceNorChangedOnResume) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_TRUE(Contains(again.err, {"already holds a tune job", "--resume", "--force"}));
   EXPECT_EQ(ReadFile(out / "gains.json"), gains);
-  for (const std::string& extra : {" --budget 5", " --controller adrc", " --seed 2"}) {
+  for (const std::string extra : {" --budget 5", " --controller adrc", " --seed 2"}) {
     const CommandResult r = RunAdrc(dir, "tune --resume " + Quote(out) + extra);
     EXPECT_EQ(r.exit_code, 2) << extra;
     EXPECT_TRUE(Contains(

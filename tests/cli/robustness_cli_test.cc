@@ -79,6 +79,11 @@ TEST(RobustnessCli, ReportAndRunsAreByteIdenticalForOneAndTwoThreads) {
   ASSERT_EQ(runs["runs"].size(), 6u);
   EXPECT_EQ(runs["runs"][4]["seed"], 5);  // base seed 1 + index
   EXPECT_TRUE(fs::exists(dir / "out/report.md"));
+  // Every file the report lists exists under the output directory.
+  for (const char* key : {"runs", "markdown"}) {
+    ASSERT_TRUE(report["files"].contains(key)) << key;
+    EXPECT_TRUE(fs::exists(dir / "out" / report["files"][key].get<std::string>())) << key;
+  }
 }
 
 TEST(RobustnessCli, AReplayedRunReproducesItsRecordExactly) {
