@@ -7,8 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
+
+#include "src/common/number_format.h"
 
 namespace adrc {
 namespace {
@@ -150,6 +154,23 @@ TEST(ControllerGainsTest, EveryFamilyIsCheckedWhateverTheKind) {
   c.kind = ControllerKind::kCtcPd;
   c.adrc.fuzzy[0].ke = 0.0;
   EXPECT_EQ(ValidateControllerConfig(c), "adrc.fuzzy[0].ke = 0: must be > 0");
+}
+
+// docs/fuzzy-rules.md § Scales states the fuzzy and feedback defaults: they must be the code's.
+TEST(ControllerGainsDocs, TheFuzzyRulesPageStatesTheCodeDefaults) {
+  std::ifstream in(std::string(ADRC_SOURCE_DIR) + "/docs/fuzzy-rules.md");
+  ASSERT_TRUE(in) << "docs/fuzzy-rules.md not found";
+  std::stringstream text;
+  text << in.rdbuf();
+  const FuzzyChannelParams fuzzy;
+  const NonlinearFeedbackGains feedback;
+  const std::pair<const char*, double> stated[] = {
+      {"`ke = ", fuzzy.ke},   {"`kec = ", fuzzy.kec},   {"`kb1 = ", fuzzy.kb1},
+      {"`kb2 = ", fuzzy.kb2}, {"`b'1 = ", feedback.b1}, {"`b'2 = ", feedback.b2}};
+  for (const auto& [prefix, value] : stated) {
+    const std::string expected = prefix + FormatNumber(value);
+    EXPECT_NE(text.str().find(expected), std::string::npos) << expected << " not in the page";
+  }
 }
 
 }  // namespace
