@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 namespace {
@@ -41,17 +43,6 @@ bool ParseNumber(const std::string& text, double* value) {
   char* end = nullptr;
   *value = std::strtod(text.c_str(), &end);
   return !text.empty() && end != nullptr && *end == '\0';
-}
-
-// The shortest of 15 or 17 significant digits that reads back to v.
-std::string Number(double v) {
-  for (int digits : {15, 17}) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << v;
-    if (digits == 17 || std::strtod(os.str().c_str(), nullptr) == v) return os.str();
-  }
-  return {};
 }
 
 }  // namespace
@@ -93,7 +84,7 @@ std::string ParseDeploymentConstraint(const std::string& text, DeploymentConstra
              "\"; allowed: max, or qQ with 0 < Q < 1 "
              "(a quantile over the training runs, e.g. q0.9)";
     } else if (!(c.quantile > 0.0 && c.quantile < 1.0)) {
-      return option + ": the quantile " + Number(c.quantile) +
+      return option + ": the quantile " + FormatNumber(c.quantile) +
              " must be in (0, 1) (use max "
              "for the largest run)";
     }
@@ -105,18 +96,18 @@ std::string ParseDeploymentConstraint(const std::string& text, DeploymentConstra
 }
 
 std::string ConstraintStatisticName(const DeploymentConstraint& c) {
-  return c.quantile >= 1.0 ? "max" : "q" + Number(c.quantile);
+  return c.quantile >= 1.0 ? "max" : "q" + FormatNumber(c.quantile);
 }
 
 std::string DeploymentConstraintString(const DeploymentConstraint& c) {
-  return std::string(ConstraintMetricName(c.metric)) + "<=" + Number(c.limit) + "@" +
+  return std::string(ConstraintMetricName(c.metric)) + "<=" + FormatNumber(c.limit) + "@" +
          ConstraintStatisticName(c);
 }
 
 std::string ValidateDeploymentConstraint(const DeploymentConstraint& c) {
-  if (!(c.limit > 0.0)) return "the limit " + Number(c.limit) + " must be > 0";
+  if (!(c.limit > 0.0)) return "the limit " + FormatNumber(c.limit) + " must be > 0";
   if (!(c.quantile > 0.0 && c.quantile <= 1.0))
-    return "the quantile " + Number(c.quantile) + " must be in (0, 1)";
+    return "the quantile " + FormatNumber(c.quantile) + " must be in (0, 1)";
   return {};
 }
 

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 std::string ParseObjectiveKind(const std::string& spec, ObjectiveOptions* out) {
@@ -36,17 +38,16 @@ std::string ParseObjectiveKind(const std::string& spec, ObjectiveOptions* out) {
 
 std::string ObjectiveKindString(const ObjectiveOptions& o) {
   std::ostringstream os;
-  os.precision(17);
   switch (o.kind) {
     case ObjectiveKind::kMean:
       return "mean";
     case ObjectiveKind::kWorst:
       return "worst";
     case ObjectiveKind::kMeanStd:
-      os << "mean_std:" << o.k;
+      os << "mean_std:" << FormatNumber(o.k);
       return os.str();
     case ObjectiveKind::kCvar:
-      os << "cvar:" << o.alpha;
+      os << "cvar:" << FormatNumber(o.alpha);
       return os.str();
   }
   return "mean";
@@ -54,24 +55,23 @@ std::string ObjectiveKindString(const ObjectiveOptions& o) {
 
 std::string ValidateObjectiveOptions(const ObjectiveOptions& o) {
   std::ostringstream os;
-  os.precision(17);
   if (o.kind == ObjectiveKind::kMeanStd && !(std::isfinite(o.k) && o.k >= 0)) {
-    os << "objective mean_std:K with K = " << o.k << ": K must be >= 0";
+    os << "objective mean_std:K with K = " << FormatNumber(o.k) << ": K must be >= 0";
   } else if (o.kind == ObjectiveKind::kCvar && !(o.alpha > 0 && o.alpha < 1)) {
-    os << "objective cvar:ALPHA with ALPHA = " << o.alpha << ": must be in (0, 1)";
+    os << "objective cvar:ALPHA with ALPHA = " << FormatNumber(o.alpha) << ": must be in (0, 1)";
   } else if (!(o.weight_end_effector >= 0 && o.weight_platform >= 0 &&
                std::isfinite(o.weight_end_effector) && std::isfinite(o.weight_platform)) ||
              o.weight_end_effector + o.weight_platform <= 0) {
-    os << "weights = " << o.weight_end_effector << "," << o.weight_platform
-       << ": both must be >= 0 and not both 0";
+    os << "weights = " << FormatNumber(o.weight_end_effector) << ","
+       << FormatNumber(o.weight_platform) << ": both must be >= 0 and not both 0";
   } else if (!(o.diverged_penalty > 0 && std::isfinite(o.diverged_penalty))) {
-    os << "diverged penalty = " << o.diverged_penalty << ": must be > 0";
+    os << "diverged penalty = " << FormatNumber(o.diverged_penalty) << ": must be > 0";
   } else if (!(o.peak_torque_limit > 0)) {
-    os << "peak torque limit = " << o.peak_torque_limit << ": must be > 0";
+    os << "peak torque limit = " << FormatNumber(o.peak_torque_limit) << ": must be > 0";
   } else if (!(o.effort_limit > 0)) {
-    os << "effort limit = " << o.effort_limit << ": must be > 0";
+    os << "effort limit = " << FormatNumber(o.effort_limit) << ": must be > 0";
   } else if (!(o.constraint_penalty >= 0 && std::isfinite(o.constraint_penalty))) {
-    os << "constraint penalty = " << o.constraint_penalty << ": must be >= 0";
+    os << "constraint penalty = " << FormatNumber(o.constraint_penalty) << ": must be >= 0";
   }
   for (const DeploymentConstraint& c : o.constraints) {
     if (!os.str().empty()) break;

@@ -223,3 +223,23 @@ TEST(TuningObjective, CountsFailedRunsAndKeepsTheWorstDeploymentMetrics) {
 
 }  // namespace
 }  // namespace adrc
+
+namespace adrc {
+namespace {
+
+// Numbers a person reads are the shortest text that reads back (0.35, not 0.34999999999999998).
+TEST(TuningObjectiveMessages, PrintNumbersInTheirShortestForm) {
+  ObjectiveOptions o;
+  o.kind = ObjectiveKind::kMeanStd;
+  o.k = -0.35;
+  EXPECT_NE(ValidateObjectiveOptions(o).find("K = -0.35:"), std::string::npos)
+      << ValidateObjectiveOptions(o);
+  o.k = 0.35;
+  EXPECT_EQ(ObjectiveKindString(o), "mean_std:0.35");
+  o.kind = ObjectiveKind::kCvar;
+  o.alpha = 1.1;
+  EXPECT_NE(ValidateObjectiveOptions(o).find("ALPHA = 1.1:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace adrc
