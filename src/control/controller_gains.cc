@@ -63,11 +63,11 @@ std::string ValidateEsoStability(const EsoGains& e, int ch, double sample_time) 
   const double rho = eso.ErrorSpectralRadius();
   if (rho < 1.0) return {};
   std::ostringstream os;
-  os.precision(6);
-  os << "adrc.eso[" << ch << "] = {gamma1: " << e.gamma1 << ", gamma2: " << e.gamma2
-     << ", gamma3: " << e.gamma3 << ", eta1: " << e.eta1 << ", eta2: " << e.eta2
-     << "}: the discrete observer is unstable at sample_time = " << sample_time
-     << " s (spectral radius " << rho << " >= 1); lower the gains or the sample time";
+  os << "adrc.eso[" << ch << "] = {gamma1: " << FormatNumber(e.gamma1)
+     << ", gamma2: " << FormatNumber(e.gamma2) << ", gamma3: " << FormatNumber(e.gamma3)
+     << ", eta1: " << FormatNumber(e.eta1) << ", eta2: " << FormatNumber(e.eta2)
+     << "}: the discrete observer is unstable at sample_time = " << FormatNumber(sample_time)
+     << " s (spectral radius " << FormatNumber(rho) << " >= 1); lower the gains or the sample time";
   return os.str();
 }
 

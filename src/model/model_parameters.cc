@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 namespace {
@@ -19,7 +21,7 @@ std::string FirstOutOfRange(const ModelParams& p, ParameterRange range) {
     const double value = field.Of(p);
     if (InRange(range, value)) continue;
     std::ostringstream os;
-    os << field.info.name << " = " << value << ": must be a finite number "
+    os << field.info.name << " = " << FormatNumber(value) << ": must be a finite number "
        << ParameterRangeText(range);
     return os.str();
   }

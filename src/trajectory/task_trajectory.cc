@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 std::string SampledTrajectory::Prepare() {
@@ -16,8 +18,9 @@ std::string SampledTrajectory::Prepare() {
     }
     if (k > 0 && !(time[k] > time[k - 1])) {
       std::ostringstream os;
-      os << "row " << k + 1 << ": time " << time[k] << " is not greater than the previous "
-         << time[k - 1] << " (time must be strictly increasing)";
+      os << "row " << k + 1 << ": time " << FormatNumber(time[k])
+         << " is not greater than the previous " << FormatNumber(time[k - 1])
+         << " (time must be strictly increasing)";
       return os.str();
     }
   }

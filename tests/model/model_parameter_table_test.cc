@@ -151,5 +151,16 @@ TEST(ModelParameterTable, UnitsAreSiInAscii) {
                                              "N m s/rad", "N m s/rad", "N m s/rad"}));
 }
 
+TEST(ModelParameterTable, MessagesPrintTheValueInItsShortestForm) {
+  ModelParams p;
+  p.m2 = -0.35;       // 6 significant digits would do here, 17 would not
+  p.J0 = 1.23456789;  // but not here
+  EXPECT_EQ(ValidateModelParameters(p).rfind("m2 = -0.35:", 0), 0u) << ValidateModelParameters(p);
+  p.m2 = 4;
+  p.J0 = -1.23456789;
+  EXPECT_EQ(ValidateModelParameters(p).rfind("J0 = -1.23456789:", 0), 0u)
+      << ValidateModelParameters(p);
+}
+
 }  // namespace
 }  // namespace adrc
