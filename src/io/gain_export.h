@@ -76,7 +76,9 @@ struct GainExportOptions {
 };
 
 /// Empty if `name` is a valid ROS 2 node name (optionally with namespace, e.g. "/robot/adrc"),
-/// or "/**" (all nodes); otherwise what is wrong.
+/// or a fully qualified name with the wildcards of ROS 2 parameter files: a token `*` (any one
+/// token) or `**` (any number of tokens), e.g. "/**", "/**/adrc", "/robot/*"; otherwise what
+/// is wrong.
 std::string ValidateRos2NodeName(const std::string& name);
 /// Empty if `name` is a valid C++ namespace name (identifiers joined by "::").
 std::string ValidateCppNamespace(const std::string& name);

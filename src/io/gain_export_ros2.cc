@@ -186,8 +186,12 @@ std::string YamlValue(const Ros2Parameter& p) {
 }  // namespace
 
 std::string ValidateRos2NodeName(const std::string& name) {
-  if (name == "/**") return {};
   if (name.empty()) return "must not be empty";
+  const bool wildcard = name.find('*') != std::string::npos;
+  if (wildcard && name[0] != '/') {
+    return "a name with wildcards must be fully qualified (start with '/'), as ROS 2 parameter "
+           "files match them against the node's full name, e.g. /**/adrc";
+  }
   std::size_t start = name[0] == '/' ? 1 : 0;
   if (start == name.size()) return "must name a node, not only the root namespace";
   while (start <= name.size()) {
@@ -195,13 +199,19 @@ std::string ValidateRos2NodeName(const std::string& name) {
     const std::string token =
         name.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
     if (token.empty()) return "has an empty namespace token (\"//\" or a trailing \"/\")";
+    const bool last = slash == std::string::npos;
+    if (token == "**" || token == "*") {  // any tokens / one token (ROS 2 parameter files)
+      if (last) break;
+      start = slash + 1;
+      continue;
+    }
     if (!(std::isalpha(static_cast<unsigned char>(token[0])) || token[0] == '_'))
-      return "token \"" + token + "\" must start with a letter or '_'";
+      return "token \"" + token + "\" must start with a letter or '_' (or be * or **)";
     for (const char c : token) {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
-        return "token \"" + token + "\" may contain only letters, digits and '_'";
+        return "token \"" + token + "\" may contain only letters, digits and '_' (or be * or **)";
     }
-    if (slash == std::string::npos) break;
+    if (last) break;
     start = slash + 1;
   }
   return {};

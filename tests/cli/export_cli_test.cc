@@ -506,7 +506,15 @@ TEST(ExportCliTest, Ros2YamlDefaultNodeNameAndBadNodeName) {
       RunAdrc(dir, "export " + Quote(gains) + " --format ros2-yaml --node-name '/**'");
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_TRUE(YAML::Load(all.out)["/**"]["ros__parameters"].IsMap());
-  for (const char* bad : {"1node", "a//b", "node-name", "ns/"}) {
+  // The wildcards of ROS 2 parameter files, keys a YAML reader takes as they are.
+  for (const char* wild : {"/**/adrc", "/robot/*", "/*/adrc_controller", "/**/arm/*"}) {
+    const CommandResult w =
+        RunAdrc(dir, "export " + Quote(gains) + " --format ros2-yaml --node-name " +
+                         Quote(std::string(wild)));
+    ASSERT_EQ(w.exit_code, 0) << wild << ": " << w.err;
+    EXPECT_TRUE(YAML::Load(w.out)[wild]["ros__parameters"].IsMap()) << wild;
+  }
+  for (const char* bad : {"1node", "a//b", "node-name", "ns/", "**/adrc", "/ro*bot/adrc"}) {
     const CommandResult b =
         RunAdrc(dir, "export " + Quote(gains) + " --format ros2-yaml --node-name " +
                          Quote(std::string(bad)));
