@@ -14,7 +14,7 @@ ADRC_PACKAGES=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox fuzzylite clang-format
+  gnuplot-nox fuzzylite clang-format python3-jsonschema
 )
 
 # Prints the packages of ADRC_PACKAGES that are not installed, one per line.

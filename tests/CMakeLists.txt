@@ -103,3 +103,10 @@ add_test(NAME LayerCheck.AcceptsAnIncludeOfALinkedLayer
           -DLISTED=src/high/thing.h -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-high.ok
           -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
   WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+
+# The JSON Schemas through an independent validator (Debian's python3-jsonschema), as
+# docs/deployment.md tells a user to run it; skipped (77) when it is not installed.
+add_test(NAME JsonSchema.AnIndependentValidatorAcceptsTheShippedFilesAndRefusesBrokenOnes
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/io/validate_with_jsonschema.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(JsonSchema.AnIndependentValidatorAcceptsTheShippedFilesAndRefusesBrokenOnes
+  PROPERTIES SKIP_RETURN_CODE 77)
