@@ -272,6 +272,13 @@ EquationSampleSet BuildEquationSamples(const IdentificationLog& log,
                                        const DifferentiatorOptions& options,
                                        double coulomb_velocity) {
   CheckDifferentiatorOptions(options);
+  const double span = log.samples.empty() ? 0.0 : log.samples.back().t - log.samples.front().t;
+  if (options.window > span) {
+    throw InputError("--window = " + FormatNumber(options.window) + " s: longer than the log " +
+                     log.source + " (its " + std::to_string(log.samples.size()) + " samples span " +
+                     FormatNumber(span) + " s); allowed: (0, " + FormatNumber(span) +
+                     "] s, typically a few hundredths of a second");
+  }
   EquationSampleSet out;
   const int min_half = (options.order + 2) / 2;  // 2L + 1 ≥ order + 2
   const int L =

@@ -239,6 +239,11 @@ std::string ExcitationDesignOptions::Validate() const {
            " s (the motion fades in over the first " + FormatNumber(ramp) +
            " s and out over the last " + FormatNumber(ramp) + " s)";
   }
+  if (!(duration <= kMaxExcitationDuration)) {
+    return "--duration = " + FormatNumber(duration) +
+           " s: must be <= " + FormatNumber(kMaxExcitationDuration) +
+           " s (one hour of log; split longer experiments)";
+  }
   if (budget < 1) return "--budget must be >= 1";
   if (starts < 1) return "--starts = " + std::to_string(starts) + ": must be >= 1";
   if (points < 10) return "the design needs at least 10 points per period";

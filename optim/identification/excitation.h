@@ -87,6 +87,9 @@ struct ExcitationLimits {
   std::array<double, 4> max_torque = {6.0, 6.0, 6.0, 14.0};  ///< nominal |τ_i| [N·m]
 };
 
+/// The longest log `adrc excite` designs and simulates [s] (3.6 M samples at 1 kHz).
+inline constexpr double kMaxExcitationDuration = 3600.0;
+
 struct ExcitationDesignOptions {
   double period = 10.0;
   int harmonics = 5;

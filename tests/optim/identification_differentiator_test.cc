@@ -8,6 +8,8 @@
 #include <random>
 
 #include "optim/identification/differentiator.h"
+#include "optim/identification/excitation.h"
+#include "src/common/input_error.h"
 #include "tests/optim/identification_test_util.h"
 
 namespace adrc {
@@ -120,6 +122,32 @@ TEST(Differentiator, UnwrapsJumpsOfTwoPiInTheAngles) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     EXPECT_NEAR(q[k][2], 3.0 + 0.01 * static_cast<double>(k), 1e-12);
   }
+}
+
+TEST(Differentiator, AWindowLongerThanTheLogIsRefusedBeforeAnyWork) {
+  const auto f = [](double t) { return std::sin(t); };
+  const auto F = [](double t) { return -std::cos(t); };
+  const IdentificationLog log = MakeLog(Rows(1500, 1e-3, 0.3, f, F));  // about 1.5 s
+  DifferentiatorOptions o;
+  o.window = 1e9;  // once ended in std::bad_alloc
+  try {
+    BuildEquationSamples(log, o);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--window = 1e+09 s: longer than the log"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("allowed: (0, 1.49"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExcitationDesignOptionsInput, ADurationAboveAnHourIsRefused) {
+  ExcitationDesignOptions o;
+  o.duration = 1e9;  // once ended in std::bad_alloc
+  EXPECT_NE(o.Validate().find("--duration = 1e+09 s: must be <= 3600 s"), std::string::npos)
+      << o.Validate();
+  o.duration = kMaxExcitationDuration;
+  EXPECT_EQ(o.Validate(), "");
 }
 
 }  // namespace
