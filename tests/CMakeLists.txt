@@ -103,3 +103,15 @@ add_test(NAME LayerCheck.AcceptsAnIncludeOfALinkedLayer
           -DLISTED=src/high/thing.h -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-high.ok
           -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
   WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+
+# The runtime controller as a robot project uses it (tests/runtime/consumer_test.cmake):
+# installed and found with find_package(adrc_runtime), and by add_subdirectory.
+foreach(mode install subdirectory)
+  add_test(NAME RuntimeConsumer.BuildsAndRunsWith_${mode}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/runtime-consumer-${mode} -DMODE=${mode}
+            -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -P ${CMAKE_SOURCE_DIR}/tests/runtime/consumer_test.cmake)
+  set_tests_properties(RuntimeConsumer.BuildsAndRunsWith_${mode} PROPERTIES
+    TIMEOUT 120)
+endforeach()
