@@ -110,3 +110,15 @@ add_test(NAME JsonSchema.AnIndependentValidatorAcceptsTheShippedFilesAndRefusesB
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/io/validate_with_jsonschema.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(JsonSchema.AnIndependentValidatorAcceptsTheShippedFilesAndRefusesBrokenOnes
   PROPERTIES SKIP_RETURN_CODE 77)
+
+# The runtime controller as a robot project uses it (tests/runtime/consumer_test.cmake):
+# installed and found with find_package(adrc_runtime), and by add_subdirectory.
+foreach(mode install subdirectory)
+  add_test(NAME RuntimeConsumer.BuildsAndRunsWith_${mode}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/runtime-consumer-${mode} -DMODE=${mode}
+            -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -P ${CMAKE_SOURCE_DIR}/tests/runtime/consumer_test.cmake)
+  set_tests_properties(RuntimeConsumer.BuildsAndRunsWith_${mode} PROPERTIES
+    TIMEOUT 120)
+endforeach()
