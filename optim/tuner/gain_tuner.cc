@@ -259,25 +259,33 @@ void GainTuner::RunStage(const std::string& stage, const std::string& algorithm_
   std::vector<double> x = Best().x;
   double f = 0.0;
   nlopt::result result = nlopt::FAILURE;
+  bool stopped = false;
   try {
     result = opt.optimize(x, f);
   } catch (const nlopt::forced_stop&) {
-    if (!budget_reached_) throw StopRequested{};
+    stopped = !budget_reached_;
     result = nlopt::MAXEVAL_REACHED;
   } catch (const nlopt::roundoff_limited&) {
     result = nlopt::ROUNDOFF_LIMITED;
   } catch (const std::exception& e) {
     // NLopt wraps exceptions thrown by the objective; a stop request is one of those.
-    if (stop_requested_ || time_exceeded_) throw StopRequested{};
+    stopped = stop_requested_ || time_exceeded_;
     result = budget_reached_ ? nlopt::MAXEVAL_REACHED : nlopt::FAILURE;
-    if (!budget_reached_)
+    if (!budget_reached_ && !stopped)
       *message += stage + " stage (" + algorithm_name + ") failed: " + e.what() + ". ";
   }
+  // Some algorithms end "normally" (e.g. MAXEVAL_REACHED) after a stop request: the stage was
+  // stopped all the same, and the summary says so, not NLopt's result code.
+  stopped = stopped || stop_requested_ || time_exceeded_;
   *last_result = static_cast<int>(result);
   const bool wrapped = Constrained() && stage == "local" && !AcceptsConstraints(algorithm_name);
+  const std::string outcome = !stopped ? nlopt_result_to_string(static_cast<nlopt_result>(result))
+                              : time_exceeded_ ? "stopped at the time limit"
+                                               : "interrupted by the user";
   *message += stage + " stage (" + algorithm_name + (wrapped ? " in AUGLAG" : "") +
-              "): " + nlopt_result_to_string(static_cast<nlopt_result>(result)) + " after " +
+              "): " + outcome + " after " +
               std::to_string(static_cast<int>(history_.size()) - used) + " evaluations. ";
+  if (stopped) throw StopRequested{};
 }
 
 TuningTermination GainTuner::RunStages(int dimension, std::string* message) {
@@ -324,8 +332,11 @@ TuningSummary GainTuner::Run(const std::vector<double>& x0) {
   } catch (const StopRequested&) {
     s.termination =
         time_exceeded_ ? TuningTermination::kTimeLimit : TuningTermination::kInterrupted;
-    message += time_exceeded_ ? "Stopped: the time limit was reached. "
-                              : "Stopped: interrupted by the user. ";
+    // A stop inside a stage is reported by that stage; this is one at the start point.
+    if (message.empty()) {
+      message = time_exceeded_ ? "Stopped: the time limit was reached. "
+                               : "Stopped: interrupted by the user. ";
+    }
   }
   Summarize(std::move(message), &s);
   return s;

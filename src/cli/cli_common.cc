@@ -1,5 +1,11 @@
 #include "src/cli/cli_common.h"
 
+#include <unistd.h>
+
+#include <cctype>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "src/cli/gain_files.h"
@@ -49,16 +55,64 @@ void ApplyModelFile(const std::string& path, Scenario* scenario) {
   scenario->nominal = LoadModelFile(path);
 }
 
+namespace {
+
+// True when `text` (blanks around it allowed) is a decimal or 0x/0o/0b integer that does not fit
+// in std::uint64_t; the option's conversion would clamp it to 2^64 - 1.
+bool OverflowsUint64(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return false;
+  const auto last = text.find_last_not_of(" \t");
+  std::string digits = text.substr(first, last - first + 1);
+  if (!digits.empty() && digits.front() == '+') digits.erase(0, 1);
+  int base = 10;
+  if (digits.size() > 2 && digits[0] == '0') {
+    const char prefix = static_cast<char>(std::tolower(static_cast<unsigned char>(digits[1])));
+    base = prefix == 'x' ? 16 : prefix == 'o' ? 8 : prefix == 'b' ? 2 : 10;
+    if (base != 10) digits.erase(0, 2);
+  }
+  std::uint64_t value = 0;
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, value, base);
+  return ec == std::errc::result_out_of_range;
+}
+
+}  // namespace
+
 CLI::Validator SeedValidator() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         const auto first = text.find_first_not_of(" \t");
-        if (first != std::string::npos && text[first] == '-') {
+        if ((first != std::string::npos && text[first] == '-') || OverflowsUint64(text)) {
           return "seed = " + text + ": must be an integer in [0, 18446744073709551615]";
         }
         return std::string();
       },
       "SEED", "seed");
+}
+
+void RequireNonEmptyPath(const std::string& path, const std::string& option) {
+  if (path.empty()) {
+    throw InputError(option + " is empty: give a path (\".\" for the current directory)");
+  }
+}
+
+void PrepareOutputDirectory(const std::string& out, const std::string& option) {
+  RequireNonEmptyPath(out, option);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out)) {
+    throw InputError(option + " " + out + ": cannot create the output directory" +
+                     (ec ? ": " + ec.message() : std::string()));
+  }
+  // Permissions alone do not tell (root, read-only mounts): try to write a file.
+  const std::filesystem::path probe =
+      std::filesystem::path(out) / (".write-check." + std::to_string(::getpid()));
+  const bool writable = static_cast<bool>(std::ofstream(probe));
+  std::filesystem::remove(probe, ec);
+  if (!writable) {
+    throw InputError(option + " " + out + ": cannot write in the output directory");
+  }
 }
 
 void AddModelOption(CLI::App* cmd, std::optional<std::string>* model) {

@@ -26,8 +26,16 @@ Scenario LoadScenarioForRun(const std::string& path, const std::optional<std::st
 void ApplyModelFile(const std::string& path, Scenario* scenario);
 
 /// Validator for seed options (std::uint64_t): refuses a minus sign, which the conversion would
-/// otherwise wrap around to a huge seed.
+/// otherwise wrap around to a huge seed, and integers above 2^64 - 1, which it would clamp.
 CLI::Validator SeedValidator();
+
+/// Refuses (InputError) an empty path given to `option`: "" would silently mean the current
+/// directory.
+void RequireNonEmptyPath(const std::string& path, const std::string& option);
+
+/// Before any work: creates the output directory `out` (given as `option`) and checks that a file
+/// can be written in it; throws InputError naming the directory otherwise (and for "").
+void PrepareOutputDirectory(const std::string& out, const std::string& option = "--out");
 
 /// Adds `--model FILE` (the controller's nominal model from a model file) to a subcommand.
 void AddModelOption(CLI::App* cmd, std::optional<std::string>* model);

@@ -119,6 +119,7 @@ void PrintDeploymentTable(const ComparisonJob& job, const ControllerComparison& 
 }  // namespace
 
 int RunCompare(const CompareOptions& o) {
+  RequireNonEmptyPath(o.out, "--out");
   ComparisonOptions options;
   options.seeds = o.seeds;
   options.threads = o.threads;
@@ -131,6 +132,7 @@ int RunCompare(const CompareOptions& o) {
   const std::vector<ControllerKind> kinds = ParseControllerList(o.controllers);
   const std::vector<ControllerConfig> configs = ResolveConfigs(o, kinds, &job);
   options.first_seed = o.seed.value_or(job.base.seed);
+  PrepareOutputDirectory(o.out);
   const std::filesystem::path out(o.out);
   const std::filesystem::path data_dir = out / "figure-data";
 

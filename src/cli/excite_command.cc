@@ -146,6 +146,8 @@ void PrintSummary(const Scenario& scenario, const ExciteOptions& o, const Excita
 }  // namespace
 
 int RunExcite(const ExciteOptions& o) {
+  RequireNonEmptyPath(o.out, "--out");
+  if (o.design) RequireNonEmptyPath(*o.design, "--design");
   const Scenario scenario = LoadScenarioFile(o.scenario);
   const ExcitationJob job = JobOf(o, scenario);
   if (const std::string err = job.Validate(); !err.empty()) throw InputError(err);

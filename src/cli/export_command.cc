@@ -159,18 +159,26 @@ std::vector<std::pair<fs::path, std::string>> RenderExport(const ExportOptions& 
   return files;
 }
 
-// Refuses (InputError) targets that exist without --force, and directories.
+// Refuses (InputError) targets that exist and are not regular files (directories, symlinks,
+// devices, FIFOs, sockets: --force replaces only regular files), and, without --force, any
+// target that exists.
 void CheckExportTargets(const std::vector<std::pair<fs::path, std::string>>& files, bool force) {
   for (const auto& [path, content] : files) {
     std::error_code ec;
-    if (!force && fs::exists(fs::symlink_status(path, ec))) {
-      throw InputError(path.string() + ": exists; not overwritten (pass --force to replace it)");
+    const fs::file_status st = fs::symlink_status(path, ec);
+    if (fs::is_directory(st)) {
+      throw InputError(path.string() + ": is a directory; --out needs a file path");
+    }
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      throw InputError(path.string() + ": exists and is not a regular file (" +
+                       (fs::is_symlink(st) ? "a symbolic link" : "a device, FIFO or socket") +
+                       "); not replaced, even with --force: --out needs a regular file path");
     }
   }
   for (const auto& [path, content] : files) {
     std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-      throw InputError(path.string() + ": is a directory; --out needs a file path");
+    if (!force && fs::exists(fs::symlink_status(path, ec))) {
+      throw InputError(path.string() + ": exists; not overwritten (pass --force to replace it)");
     }
   }
 }
@@ -183,6 +191,7 @@ int RunExport(const ExportOptions& o) {
     std::fprintf(stderr, "error: %s\n", usage.c_str());
     return 1;
   }
+  if (o.out) RequireNonEmptyPath(*o.out, "--out");
   const GainSet gains = LoadGainSetFileComplete(o.gains);
   const auto files = RenderExport(o, target, gains);
   if (!o.out) {

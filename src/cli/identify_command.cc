@@ -7,6 +7,7 @@
 
 #include "optim/identification/identification_job.h"
 #include "optim/identification/identifier.h"
+#include "src/cli/cli_common.h"
 #include "src/common/input_error.h"
 #include "src/io/identification_figure.h"
 #include "src/io/identification_json.h"
@@ -173,6 +174,7 @@ std::string DrawTorqueFigure(const std::string& dir, const IdentificationResult&
 
 int RunIdentify(const IdentifyOptions& o) {
   // Everything is checked before any work.
+  RequireNonEmptyPath(o.out, "--out");
   const IdentificationJob job = JobOf(o);
   if (const std::string err = job.Validate(); !err.empty()) throw InputError(err);
   const IdentificationOptions opt = ResolveIdentificationOptions(job);
@@ -186,6 +188,7 @@ int RunIdentify(const IdentifyOptions& o) {
   lo.skip_bad_rows = job.skip_bad_rows;
   lo.max_gap_factor = job.max_gap;
   const IdentificationLog log = LoadIdentificationLog(o.log, lo);
+  PrepareOutputDirectory(o.out);
 
   const IdentificationResult r = Identify(log, prior, opt);
 

@@ -256,15 +256,6 @@ std::vector<std::vector<RunResult>> LoadResumeState(const RobustnessOptions& o,
   return LoadFinishedRuns(runs_file, study);
 }
 
-void CreateOutputDirectory(const std::string& out) {
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out)) {
-    throw InputError("--out " + out + ": cannot create the output directory" +
-                     (ec ? ": " + ec.message() : std::string()));
-  }
-}
-
 void PrintStart(const RobustnessOptions& o, const RobustnessStudyOptions& options,
                 const RobustnessStudy& study, const std::vector<std::vector<RunResult>>& previous) {
   std::printf("robustness: %s, %zu controllers x %d runs (%s, perturbation: %s), %d threads\n",
@@ -354,10 +345,11 @@ void PrintEnd(const RobustnessOptions& o, const RobustnessStudyOptions& options,
 
 int RunRobustness(const RobustnessOptions& o) {
   // Everything is checked before any work.
+  RequireNonEmptyPath(o.out, "--out");
   RobustnessStudyOptions options;
   RobustnessStudy study = PlanStudy(o, &options);
   const std::vector<std::vector<RunResult>> previous = LoadResumeState(o, study);
-  CreateOutputDirectory(o.out);
+  PrepareOutputDirectory(o.out);
 
   // Ctrl-C from here on: running simulations stop at their next control step, the rest are
   // not started, and the report covers the finished runs.

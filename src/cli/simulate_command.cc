@@ -187,7 +187,9 @@ int RunSimulate(const SimulateOptions& o) {
                  "simulate --help\n");
     return 1;
   }
+  RequireNonEmptyPath(o.out, "--out");
   const SimulationInput in = LoadSimulation(o);
+  PrepareOutputDirectory(o.out);
   const std::filesystem::path out(o.out);
   const std::filesystem::path trace_path = out / "trace.csv";
   const std::string controller_name(ControllerName(in.scenario.controller.kind));

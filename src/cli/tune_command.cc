@@ -373,11 +373,13 @@ void DrawConvergenceFigure(const std::filesystem::path& out, const TuneJob& job)
 }  // namespace
 
 int RunTune(const TuneOptions& o) {
+  RequireNonEmptyPath(o.resume ? *o.resume : o.out, o.resume ? "--resume" : "--out");
   const std::filesystem::path out(o.resume ? *o.resume : o.out);
   TuneRunOptions run;
   const TuneJob job = o.resume ? ResumedJob(o, out, &run.replay) : NewJob(o, out);
-  if (const auto pareto = ParetoOptionsFor(o, out, job.tuner.budget))
-    return RunParetoTune(o, job, *pareto, out);
+  const auto pareto = ParetoOptionsFor(o, out, job.tuner.budget);
+  PrepareOutputDirectory(out.string(), o.resume ? "--resume" : "--out");
+  if (pareto) return RunParetoTune(o, job, *pareto, out);
   run.threads = o.threads;
   run.checkpoint_every = o.checkpoint_every;
   ThrowIfError(run.Validate());

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -460,7 +461,11 @@ TEST(CliTuneTest, SigintWritesTheBestSoFarAndResumeContinuesFromTheCheckpoint) {
                    "--checkpoint-every 5");
   ASSERT_EQ(InterruptWhenExists(dir, job, out / "checkpoint.json", 0.3), 130)
       << ReadFile(dir / "bg.err");
-  EXPECT_TRUE(Contains(ReadFile(dir / "bg.out"), {"interrupted", "adrc tune --resume"}));
+  const std::string stdout_text = ReadFile(dir / "bg.out");
+  EXPECT_TRUE(Contains(stdout_text, {"interrupted", "adrc tune --resume"}));
+  // The summary says that the stage was interrupted, and no NLopt result code it did not reach.
+  EXPECT_TRUE(Contains(stdout_text, {"stage (", "interrupted by the user after"})) << stdout_text;
+  EXPECT_EQ(stdout_text.find("MAXEVAL_REACHED"), std::string::npos) << stdout_text;
   const json summary = ReadJson(out / "summary.json");
   EXPECT_EQ(summary["termination"], "interrupted");
   EXPECT_FALSE(summary.contains("validation"));  // no validation of an unfinished search
@@ -496,6 +501,86 @@ TEST(CliBadInputTest, SeedCountsAndSeedsAreBounded) {
         << cmd;
   }
   EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+// A seed above 2^64 - 1 is refused like a negative one, not clamped to 2^64 - 1.
+TEST(CliBadInputTest, SeedsAboveTwoToTheSixtyFourAreRefusedNotClamped) {
+  const TempDir dir;
+  const std::string s = Quote(ShortScenario(dir));
+  const fs::path out = dir / "out";
+  for (const std::string& cmd :
+       {"simulate " + s, "compare " + s, "robustness " + s, "tune " + s + " --controller adrc"}) {
+    for (const std::string seed :
+         {"18446744073709551616", "99999999999999999999999", "0x10000000000000000"}) {
+      const CommandResult r = RunAdrc(dir, cmd + " --seed " + seed + " --out " + Quote(out));
+      EXPECT_EQ(r.exit_code, 1) << cmd << " " << seed << r.err;
+      EXPECT_TRUE(
+          Contains(r.err, {"--seed", seed, "must be an integer in [0, 18446744073709551615]"}))
+          << cmd << ": " << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // 2^64 - 1 itself is a seed.
+  const CommandResult max =
+      RunAdrc(dir, "simulate " + s + " --no-trace --seed 18446744073709551615 --out " + Quote(out));
+  EXPECT_EQ(max.exit_code, 0) << max.err;
+  EXPECT_TRUE(Contains(max.out, {"seed 18446744073709551615"})) << max.out;
+}
+
+// The names of the entries of `dir`, sorted.
+std::vector<std::string> Listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// `--out ""` would mean the current directory: refused (exit 2) by every command before any
+// work, and nothing is written in the directory the command runs in.
+TEST(CliBadInputTest, EmptyOutIsRefusedByEveryCommand) {
+  const TempDir dir;
+  const std::string s = Quote(ShortScenario(dir));
+  const std::string cd = "cd " + Quote(dir.path()) + " && ";
+  const std::vector<std::string> before = Listing(dir.path());
+  for (const std::string& cmd :
+       {"simulate " + s, "compare " + s, "robustness " + s, "tune " + s + " --controller adrc",
+        std::string("identify --log log.csv"), "excite " + s,
+        std::string("export gains.json --format json")}) {
+    const CommandResult r = RunAdrc(dir, cmd + " --out ''", cd);
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.err;
+    EXPECT_TRUE(Contains(r.err, {"--out is empty", "give a path"})) << cmd << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << cmd << ": " << r.out;
+    EXPECT_EQ(Listing(dir.path()), before) << cmd;
+  }
+  const CommandResult design = RunAdrc(dir, "excite " + s + " --out x.csv --design ''", cd);
+  EXPECT_EQ(design.exit_code, 2) << design.err;
+  EXPECT_TRUE(Contains(design.err, {"--design is empty"})) << design.err;
+  const CommandResult resume = RunAdrc(dir, "tune --resume ''", cd);
+  EXPECT_EQ(resume.exit_code, 2) << resume.err;
+  EXPECT_TRUE(Contains(resume.err, {"--resume is empty"})) << resume.err;
+  EXPECT_EQ(Listing(dir.path()), before);
+}
+
+// An --out that cannot be created or written: one rule for every command, exit 2 and a message
+// naming the directory, before any work (nothing printed on stdout, nothing created).
+TEST(CliBadInputTest, UnwritableOutIsAnInputErrorBeforeAnyWork) {
+  const TempDir dir;
+  const std::string s = Quote(ShortScenario(dir));
+  WriteFile(dir / "file", "not a directory\n");
+  const fs::path out = dir / "file" / "out";
+  for (const std::string& cmd : {"simulate " + s, "compare " + s, "robustness " + s + " --runs 2",
+                                 "tune " + s + " --controller ladrc --budget 3"}) {
+    const CommandResult r = RunAdrc(dir, cmd + " --out " + Quote(out));
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.err;
+    EXPECT_TRUE(Contains(r.err, {"--out " + out.string(), "cannot create the output directory"}))
+        << cmd << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << cmd << ": " << r.out;
+  }
+  EXPECT_EQ(ReadFile(dir / "file"), "not a directory\n");
+  EXPECT_EQ(Listing(dir.path()), (std::vector<std::string>{"file", "short.json"}));
 }
 
 TEST(CliTuneTest, AJobIsNotReplacedWithoutForceNorChangedOnResume) {

@@ -13,6 +13,7 @@
 //     an existing file without --force.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -799,6 +800,38 @@ TEST(ExportCliTest, NeverOverwritesWithoutForce) {
       dir, "export " + Quote(gains) + " --format json --force --out " + Quote(dir / "adir"));
   EXPECT_EQ(d.exit_code, 2);
   EXPECT_TRUE(Contains(d.err, {"directory"}));
+}
+
+// A symlink or a special file (here a FIFO, as a device node would be) is never replaced by a
+// regular file, with or without --force.
+TEST(ExportCliTest, RefusesTargetsThatAreNotRegularFiles) {
+  const TempDir dir;
+  const fs::path gains = WriteGainSet(dir, "g.json", TunedConfig());
+  WriteFile(dir / "target.h", "precious\n");
+  const fs::path link = dir / "link.h";
+  fs::create_symlink(dir / "target.h", link);
+  const fs::path fifo = dir / "fifo.h";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::pair<fs::path, std::string> cases[] = {{link, "a symbolic link"},
+                                                    {fifo, "a device, FIFO or socket"}};
+  for (const auto& [target, kind] : cases) {
+    for (const std::string force : {"", " --force"}) {
+      const CommandResult r = RunAdrc(dir, "export " + Quote(gains) + " --format cpp-header" +
+                                               force + " --out " + Quote(target));
+      EXPECT_EQ(r.exit_code, 2) << target << force << r.err;
+      EXPECT_TRUE(
+          Contains(r.err, {target.string(), "not a regular file", kind, "even with --force"}))
+          << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+  }
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(fs::read_symlink(link), dir / "target.h");
+  EXPECT_EQ(ReadFile(dir / "target.h"), "precious\n");
+  EXPECT_EQ(fs::symlink_status(fifo).type(), fs::file_type::fifo);
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+  }
 }
 
 }  // namespace
