@@ -167,7 +167,7 @@ TEST(IdentificationLogInput, TooFewSamples) {
   // Enough rows to read, too few for the differentiator window / the parameters.
   const IdentificationLog shortlog = ParseIdentificationLog(LogText(80), "log.csv", {});
   EXPECT_HAS(ErrorOf([&] { Identify(shortlog, {}, {}); }),
-             "log.csv: too few samples: the differentiator window needs 101 consecutive samples");
+             "--window = 0.1 s: longer than the log log.csv (its 80 samples span 0.079 s)");
   const IdentificationLog medium = ParseIdentificationLog(LogText(1100), "log.csv", {});
   EXPECT_HAS(ErrorOf([&] { Identify(medium, {}, {}); }),
              "too few samples: 1100 rows give 10 equations");
