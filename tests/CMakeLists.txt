@@ -34,6 +34,7 @@ add_executable(adrc_tests
   io/identification_outputs_test.cc
   io/json_schema_test.cc
   io/identified_distribution_json_test.cc
+  io/json_reader_test.cc
   io/perturbation_json_test.cc
   io/robustness_report_test.cc
   io/scenario_json_test.cc

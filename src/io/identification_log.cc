@@ -60,7 +60,7 @@ const std::vector<std::string>& RequiredLogColumns() {
 }
 
 IdentificationLog LoadIdentificationLog(const std::string& path, const LogReadOptions& options) {
-  const std::string text = ReadTextFile(path, "log");
+  const std::string text = ReadTextFile(path, "log", kMaxCsvFileBytes);
   return ParseIdentificationLog(text, path, options);
 }
 

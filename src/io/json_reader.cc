@@ -46,6 +46,15 @@ bool IsIdentifier(std::string_view key) {
   });
 }
 
+std::string FileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "of another kind";
+}
+
 // Removes nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
 std::string ParseErrorDetail(const std::string& what) {
   std::string s = what;
@@ -56,6 +65,75 @@ std::string ParseErrorDetail(const std::string& what) {
     if (const auto p = s.find(": "); p != std::string::npos) s = s.substr(p + 2);
   }
   return s;
+}
+
+// Compact JSON of `v` appended to *out, stopping once *out holds `limit` characters: each level
+// of nesting writes at least one character, so the recursion is at most `limit` deep.
+void AppendBoundedDump(const nlohmann::json& v, std::size_t limit, std::string* out) {
+  if (out->size() >= limit) return;
+  const auto dump = [](const nlohmann::json& x) {
+    return x.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  };
+  if (v.is_string()) {
+    const std::string& str = v.get_ref<const std::string&>();
+    *out += dump(nlohmann::json(str.substr(0, limit)));
+  } else if (v.is_array()) {
+    *out += '[';
+    bool first = true;
+    for (const auto& e : v) {
+      if (out->size() >= limit) return;
+      if (!first) *out += ',';
+      first = false;
+      AppendBoundedDump(e, limit, out);
+    }
+    *out += ']';
+  } else if (v.is_object()) {
+    *out += '{';
+    bool first = true;
+    for (const auto& [key, e] : v.items()) {
+      if (out->size() >= limit) return;
+      if (!first) *out += ',';
+      first = false;
+      *out += dump(nlohmann::json(key.substr(0, limit))) + ':';
+      AppendBoundedDump(e, limit, out);
+    }
+    *out += '}';
+  } else {
+    *out += dump(v);
+  }
+}
+
+// Refuses nesting deeper than kMaxJsonDepth before parsing (the parser's value tree and
+// everything that walks it recursively never see it). Syntax errors are left to the parser.
+void CheckNestingDepth(std::string_view text, const std::string& source) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        const auto [line, column] = LineColumnOfByte(text, i + 1);
+        throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": JSON nesting deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels at byte " + std::to_string(i + 1) +
+                         " (the limit for every JSON input)");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
 }
 
 }  // namespace
@@ -86,8 +164,9 @@ std::string FormatJsonForMessage(const nlohmann::json& value) {
   if (value.is_number_float() && !std::isfinite(value.get<double>())) {
     return FormatNumber(value.get<double>());
   }
-  std::string s = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   constexpr std::size_t kMax = 60;
+  std::string s;
+  AppendBoundedDump(value, kMax + 1, &s);
   if (s.size() > kMax) {
     std::size_t cut = kMax - 3;
     while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
@@ -166,6 +245,7 @@ nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source)
         }
         return true;
       };
+  CheckNestingDepth(text, source);
   try {
     return nlohmann::json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true,
                                  /*ignore_comments=*/false);
@@ -194,18 +274,22 @@ nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source)
   }
 }
 
-std::string ReadTextFile(const std::filesystem::path& path, std::string_view what) {
-  auto fail = [&](int err) {
-    throw InputError(path.string() + ": cannot read " + std::string(what) + ": " +
-                     std::strerror(err));
-  };
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(errno);
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-    const int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
+std::string ReadTextFile(const std::filesystem::path& path, std::string_view what,
+                         std::uint64_t max_bytes) {
+  const std::string prefix = path.string() + ": cannot read " + std::string(what) + ": ";
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw InputError(prefix + std::strerror(errno));
+  auto fail = [&](const std::string& why) {
     ::close(fd);
-    fail(err);
+    throw InputError(prefix + why);
+  };
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) fail(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) fail("not a regular file (" + FileKind(st.st_mode) + ")");
+  if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
+    fail(std::to_string(st.st_size) + " bytes, more than the limit of " +
+         std::to_string(max_bytes) + " bytes");
   }
   std::string out;
   char buffer[1 << 16];
@@ -213,12 +297,13 @@ std::string ReadTextFile(const std::filesystem::path& path, std::string_view wha
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
     if (n < 0) {
       if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      fail(err);
+      fail(std::strerror(errno));
     }
     if (n == 0) break;
     out.append(buffer, static_cast<std::size_t>(n));
+    if (out.size() > max_bytes) {  // a file that grows while it is read
+      fail("more than the limit of " + std::to_string(max_bytes) + " bytes");
+    }
   }
   ::close(fd);
   return out;

@@ -61,7 +61,17 @@ enum class ArrayForm {
   kScalarOrArray,  ///< one number (the same for all N) or exactly N numbers
 };
 
-/// `value` as compact JSON for an error message, shortened to about 60 characters.
+/// The deepest nesting of arrays and objects any JSON input may have (deeper files are refused
+/// before parsing, so that no recursive code ever meets them).
+inline constexpr int kMaxJsonDepth = 64;
+/// The largest JSON input file read (64 MiB); larger files and non-regular files are refused
+/// before reading.
+inline constexpr std::uint64_t kMaxJsonFileBytes = std::uint64_t{64} << 20;
+/// The largest CSV input file read (logs, trajectories: 1 GiB).
+inline constexpr std::uint64_t kMaxCsvFileBytes = std::uint64_t{1} << 30;
+
+/// `value` as compact JSON for an error message, shortened to about 60 characters. Only the
+/// first characters are ever written, so the cost is bounded whatever the size or depth.
 std::string FormatJsonForMessage(const nlohmann::json& value);
 /// "$.a.b" for an identifier key, "$.a[\"odd key\"]" otherwise.
 std::string JsonKeyPath(const std::string& parent, std::string_view key);
@@ -72,11 +82,16 @@ std::pair<std::size_t, std::size_t> LineColumnOfByte(std::string_view text, std:
 
 /// Parses `text` strictly: a syntax error throws InputError "<source>:<line>:<col>: JSON syntax
 /// error: …"; a key given twice in one object throws InputError "<source>: <path>: duplicate
-/// key …". No comments, no trailing commas (plain RFC 8259).
+/// key …"; nesting deeper than kMaxJsonDepth throws InputError "<source>:<line>:<col>: JSON
+/// nesting deeper than 64 levels at byte N" before parsing. No comments, no trailing commas
+/// (plain RFC 8259).
 nlohmann::json ParseJsonStrict(std::string_view text, const std::string& source);
 
 /// The whole content of a file; throws InputError "<path>: cannot read <what>: <strerror>".
-std::string ReadTextFile(const std::filesystem::path& path, std::string_view what = "file");
+/// Refuses, before reading, what is not a regular file (a device, a FIFO, a directory; a
+/// symlink to a regular file is fine) and a file of more than `max_bytes` bytes.
+std::string ReadTextFile(const std::filesystem::path& path, std::string_view what = "file",
+                         std::uint64_t max_bytes = kMaxJsonFileBytes);
 
 class JsonObjectReader;
 

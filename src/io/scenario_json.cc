@@ -468,7 +468,7 @@ std::vector<std::string_view> SplitCommas(std::string_view line) {
 
 void LoadTrajectoryCsv(const std::string& path, SampledTrajectory* out) {
   static constexpr std::array<std::string_view, 5> kColumns = {"t", "x_a", "y_a", "x_c", "y_c"};
-  std::string text = ReadTextFile(path, "trajectory CSV");
+  std::string text = ReadTextFile(path, "trajectory CSV", kMaxCsvFileBytes);
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
   auto fail = [&](std::size_t line, const std::string& what) {
     throw InputError(path + ":" + std::to_string(line) + ": " + what);

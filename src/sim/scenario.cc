@@ -28,18 +28,32 @@ std::string NotWholeMultiple(const std::string& what, double a, const std::strin
          FormatNumber(b);
 }
 
-// The controller's sample time against the plant step.
+// The controller's sample time against the plant step (a whole multiple, and at most
+// kMaxPlantStepsPerPeriod steps).
 std::string CheckSampleTime(const Scenario& s) {
-  if (IsWholeMultiple(s.controller.sample_time, s.simulation.plant_step)) return {};
-  return NotWholeMultiple("$.controller.sample_time", s.controller.sample_time,
-                          "$.simulation.plant_step", s.simulation.plant_step);
+  const double hc = s.controller.sample_time, hp = s.simulation.plant_step;
+  if (hc / hp > kMaxPlantStepsPerPeriod * (1.0 + 1e-9))
+    return "$.simulation.plant_step = " + FormatNumber(hp) + ": gives " +
+           FormatNumber(std::round(hc / hp)) + " plant steps per control period ($.controller." +
+           "sample_time = " + FormatNumber(hc) + "); at most " +
+           FormatNumber(kMaxPlantStepsPerPeriod) + " are allowed";
+  if (!IsWholeMultiple(hc, hp))
+    return NotWholeMultiple("$.controller.sample_time", hc, "$.simulation.plant_step", hp);
+  return {};
 }
 
 // The run's duration against the controller's sample time.
 std::string CheckDurationSteps(const Scenario& s) {
-  if (IsWholeMultiple(s.simulation.duration, s.controller.sample_time)) return {};
-  return NotWholeMultiple("$.simulation.duration", s.simulation.duration,
-                          "$.controller.sample_time", s.controller.sample_time);
+  const double t = s.simulation.duration, hp = s.simulation.plant_step;
+  if (!IsWholeMultiple(t, s.controller.sample_time))
+    return NotWholeMultiple("$.simulation.duration", t, "$.controller.sample_time",
+                            s.controller.sample_time);
+  if (t / hp > kMaxPlantSteps * (1.0 + 1e-9))
+    return "$.simulation.duration = " + FormatNumber(t) + ": gives " +
+           FormatNumber(std::round(t / hp)) +
+           " plant steps of $.simulation.plant_step = " + FormatNumber(hp) + " s; at most " +
+           FormatNumber(kMaxPlantSteps) + " are allowed";
+  return {};
 }
 
 // Plant step, duration, divergence bound and the whole-multiple rules between the time steps.
@@ -50,6 +64,9 @@ std::string CheckSimulationTimes(const Scenario& s) {
     return "$.simulation.plant_step = " + num(hp) + ": must be > 0 [s]";
   if (!(std::isfinite(s.simulation.duration) && s.simulation.duration > 0))
     return "$.simulation.duration = " + num(s.simulation.duration) + ": must be > 0 [s]";
+  if (s.simulation.duration > kMaxDuration)
+    return "$.simulation.duration = " + num(s.simulation.duration) +
+           ": must be <= " + num(kMaxDuration) + " [s] (the longest run allowed)";
   if (!(s.simulation.divergence_bound > 0))
     return "$.simulation.divergence_bound = " + num(s.simulation.divergence_bound) +
            ": must be > 0 [m]";

@@ -71,6 +71,12 @@ struct Scenario {
   std::uint64_t seed = 1;  ///< default disturbance seed
 };
 
+/// Limits that keep every run finite (docs/scenario-format.md#limits), checked before any work:
+/// the duration [s], the plant steps per control period and the plant steps of a whole run.
+inline constexpr double kMaxDuration = 1e5;
+inline constexpr double kMaxPlantStepsPerPeriod = 1e4;
+inline constexpr double kMaxPlantSteps = 1e9;
+
 /// The one "whole multiple" rule of the scenario's time steps: a / b = n for a whole number
 /// n ≥ 1, to within 1e-6 in n (n ≥ 1 − 1e-9). False for non-finite a / b.
 bool IsWholeMultiple(double a, double b);
@@ -81,7 +87,9 @@ bool IsWholeMultiple(double a, double b);
 /// period is a whole multiple of the plant step, the disturbance hold interval too (even when
 /// the disturbance is disabled), and the duration a whole multiple of the control period; the
 /// trajectory's smooth start is >= 0 and shorter than the duration; the reference stays within
-/// the arm's reach of the platform over the whole run.
+/// the arm's reach of the platform over the whole run; the duration, the plant steps per
+/// control period and the run's plant steps are within kMaxDuration, kMaxPlantStepsPerPeriod
+/// and kMaxPlantSteps.
 std::string ValidateScenario(const Scenario& scenario);
 
 /// The checks of ValidateScenario that involve the controller (its configuration, its sample

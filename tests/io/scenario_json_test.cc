@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -782,6 +783,35 @@ TEST(ScenarioJsonReaderTest, FormatNumberRoundTrips) {
   }
   EXPECT_EQ(FormatNumber(22.0), "22");
   EXPECT_EQ(FormatNumber(0.1), "0.1");
+}
+
+}  // namespace
+}  // namespace adrc
+
+namespace adrc {
+namespace {
+
+// A run that could not finish is refused while loading, quickly (before the reach check walks
+// the reference), naming the JSON path, the value and the limit.
+std::string TimedFromJsonError(const std::string& simulation, const std::string& controller) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string msg =
+      FromJsonError(json::parse(R"({"schema": "adrc.scenario/1", "simulation": )" + simulation +
+                                R"(, "controller": )" + controller + "}"));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1)) << msg;
+  return msg;
+}
+
+TEST(ScenarioJsonTest, RunsThatCannotFinishAreRefusedQuickly) {
+  EXPECT_EQ(TimedFromJsonError(R"({"duration": 1e9})", R"({"sample_time": 0.001})"),
+            "$.simulation.duration = 1000000000: must be <= 100000 [s] (the longest run allowed)");
+  EXPECT_EQ(TimedFromJsonError(R"({"plant_step": 1e-12})", R"({"sample_time": 0.001})"),
+            "$.simulation.plant_step = 1e-12: gives 1000000000 plant steps per control period "
+            "($.controller.sample_time = 0.001); at most 10000 are allowed");
+  EXPECT_EQ(
+      TimedFromJsonError(R"({"duration": 1e5, "plant_step": 1e-5})", R"({"sample_time": 0.001})"),
+      "$.simulation.duration = 100000: gives 10000000000 plant steps of "
+      "$.simulation.plant_step = 1e-05 s; at most 1000000000 are allowed");
 }
 
 }  // namespace
