@@ -804,9 +804,9 @@ std::string TimedFromJsonError(const std::string& simulation, const std::string&
 
 TEST(ScenarioJsonTest, RunsThatCannotFinishAreRefusedQuickly) {
   EXPECT_EQ(TimedFromJsonError(R"({"duration": 1e9})", R"({"sample_time": 0.001})"),
-            "$.simulation.duration = 1000000000: must be <= 100000 [s] (the longest run allowed)");
+            "$.simulation.duration = 1e+09: must be <= 1e+05 [s] (the longest run allowed)");
   EXPECT_EQ(TimedFromJsonError(R"({"plant_step": 1e-12})", R"({"sample_time": 0.001})"),
-            "$.simulation.plant_step = 1e-12: gives 1000000000 plant steps per control period "
+            "$.simulation.plant_step = 1e-12: gives 1e+09 plant steps per control period "
             "($.controller.sample_time = 0.001); at most 10000 are allowed");
   EXPECT_EQ(
       TimedFromJsonError(R"({"duration": 1e5, "plant_step": 1e-5})", R"({"sample_time": 0.001})"),
