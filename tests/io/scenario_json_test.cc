@@ -810,8 +810,8 @@ TEST(ScenarioJsonTest, RunsThatCannotFinishAreRefusedQuickly) {
             "($.controller.sample_time = 0.001); at most 10000 are allowed");
   EXPECT_EQ(
       TimedFromJsonError(R"({"duration": 1e5, "plant_step": 1e-5})", R"({"sample_time": 0.001})"),
-      "$.simulation.duration = 100000: gives 10000000000 plant steps of "
-      "$.simulation.plant_step = 1e-05 s; at most 1000000000 are allowed");
+      "$.simulation.duration = 1e+05: gives 1e+10 plant steps of "
+      "$.simulation.plant_step = 1e-05 s; at most 1e+09 are allowed");
 }
 
 }  // namespace
