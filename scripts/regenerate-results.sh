@@ -3,7 +3,7 @@
 # folder is) into a scratch directory with the commands that wrote them, then compares every
 # file byte for byte against results/, apart from the fields that name the program that wrote
 # it or how long it took: "git_commit", "version", "wall_time" (JSON), the wall_time column of
-# history.csv and the "N s wall" of compare.txt. It is the check behind every change that must
+# history.csv, the "N s wall" of compare.txt and the commit in the exports' header comment. It is the check behind every change that must
 # not change behaviour (a refactoring): run it before and after.
 #
 # Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--adrc BIN] OUT_DIR
@@ -115,6 +115,8 @@ normalize_fields() {
       sed -E 's/("(git_commit|version|wall_time)": ?)("[^"]*"|[-+0-9.eE]+)/\1*/g' "$1" ;;
     *compare.txt)
       sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
+    */export/*)  # the exports name the commit that wrote them in a comment
+      sed -E 's/commit [0-9a-f]+(-dirty)?/commit */; s/(kExporterCommit = )"[^"]*"/\1"*"/' "$1" ;;
     *) cat "$1" ;;
   esac
 }
