@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "src/io/search_space_json.h"
+#include "tests/optim/search_space_test_util.h"
 
 namespace adrc {
 namespace {
@@ -73,14 +74,7 @@ TEST(SearchSpace, ShippedDefaultSpacesLoadAndContainTheDefaults) {
   }
 }
 
-SearchDimension Dimension(const char* parameter, double lower, double upper, bool log) {
-  SearchDimension d;
-  d.parameter = parameter;
-  d.lower = lower;
-  d.upper = upper;
-  d.log_scale = log;
-  return d;
-}
+using search_space_test::Dimension;
 
 // ladrc.omega_o on [20, 600] (log), ladrc.b0 on [0.5, 2] (linear).
 SearchSpace LadrcSpace() {

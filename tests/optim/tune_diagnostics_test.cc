@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "tests/optim/search_space_test_util.h"
+
 namespace adrc {
 namespace {
 
@@ -36,17 +38,10 @@ TEST(TuneDiagnostics, TheIdealHardwareWarningAppearsExactlyWhenNothingLimitsTheG
 TEST(TuneDiagnostics, DimensionsWithinOnePercentOfABoundAreListedWithTheirValues) {
   SearchSpace space;
   space.controller = ControllerKind::kLadrc;
-  const auto dimension = [](const char* name, double lower, double upper, bool log) {
-    SearchDimension d;
-    d.parameter = name;
-    d.lower = lower;
-    d.upper = upper;
-    d.log_scale = log;
-    return d;
-  };
-  space.dimensions = {dimension("ladrc.omega_o", 10, 1000, true),
-                      dimension("ladrc.omega_c", 1, 100, false),
-                      dimension("ladrc.b0", 0.1, 10, false)};
+  using search_space_test::Dimension;
+  space.dimensions = {Dimension("ladrc.omega_o", 10, 1000, true),
+                      Dimension("ladrc.omega_c", 1, 100, false),
+                      Dimension("ladrc.b0", 0.1, 10, false)};
   const std::vector<BoundContact> at = DimensionsAtBounds(space, {0.995, 0.5, 0.004});
   ASSERT_EQ(at.size(), 2u);
   EXPECT_EQ(at[0].label, "ladrc.omega_o");
