@@ -70,6 +70,20 @@ add_executable(adrc src/cli/main.cc)
 target_link_libraries(adrc PRIVATE adrc_cli)
 target_compile_options(adrc PRIVATE ${ADRC_WARNINGS})
 
+# The MPI executable adrc-mpi (docs/scaling.md): built when Open MPI is found (Debian:
+# libopenmpi-dev, openmpi-bin; scripts/install-deps.sh installs them). adrc and the tests never
+# link MPI; without it the MPI tests are skipped (tests/mpi/CMakeLists.txt).
+option(ADRC_WITH_MPI "Build adrc-mpi when MPI is found" ON)
+if(ADRC_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  add_subdirectory(src/distributed)
+  add_dependencies(adrc_distributed adrc_version)
+else()
+  message(STATUS "MPI not found: adrc-mpi is not built and the MPI tests are skipped")
+endif()
+
 if(ADRC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

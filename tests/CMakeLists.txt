@@ -123,3 +123,18 @@ foreach(mode install subdirectory)
   set_tests_properties(RuntimeConsumer.BuildsAndRunsWith_${mode} PROPERTIES
     TIMEOUT 120)
 endforeach()
+
+# adrc-mpi under mpirun (tests/mpi/mpi_test.sh): identical outputs for 1, 2 and 3 ranks, a
+# killed rank, an input error, Ctrl-C. Skipped (77) only when MPI was not found at configure time.
+foreach(case robustness tune killed-rank input-error interrupt)
+  if(TARGET adrc-mpi)
+    add_test(NAME Mpi.${case}
+      COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/mpi_test.sh ${case} $<TARGET_FILE:adrc>
+              $<TARGET_FILE:adrc-mpi> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  else()
+    add_test(NAME Mpi.${case}
+      COMMAND ${CMAKE_COMMAND} -E echo "MPI not found at configure time: Mpi.${case} skipped")
+    set_tests_properties(Mpi.${case} PROPERTIES DISABLED TRUE)
+  endif()
+  set_tests_properties(Mpi.${case} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 PROCESSORS 2)
+endforeach()

@@ -125,6 +125,7 @@ ParetoResult RunParetoSweep(const TuneJob& job, const ParetoOptions& options,
     o.threads = run.threads;
     o.checkpoint_every = run.checkpoint_every;
     o.stop = run.stop;
+    o.evaluator = run.evaluator;
     if (k == static_cast<int>(run.finished.size())) o.replay = run.replay;
     o.checkpoint = [&](const std::vector<TuningRecord>& h) {
       if (run.checkpoint) run.checkpoint(result.points, k, h);

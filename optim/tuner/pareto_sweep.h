@@ -74,8 +74,9 @@ struct ParetoRunOptions {
   int threads = 0;
   int checkpoint_every = 10;
   const volatile bool* stop = nullptr;
-  std::vector<ParetoPoint> finished;  ///< points of an interrupted sweep, in order
-  std::vector<TuningRecord> replay;   ///< the history of the point after them
+  const RunEvaluator* evaluator = nullptr;  ///< as TuneRunOptions::evaluator
+  std::vector<ParetoPoint> finished;        ///< points of an interrupted sweep, in order
+  std::vector<TuningRecord> replay;         ///< the history of the point after them
   /// The point under way (its index and history), every checkpoint_every evaluations.
   std::function<void(const std::vector<ParetoPoint>& finished, int point,
                      const std::vector<TuningRecord>& history)>

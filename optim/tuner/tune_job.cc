@@ -1,5 +1,6 @@
 #include "optim/tuner/tune_job.h"
 
+#include <optional>
 #include <stdexcept>
 
 #include "src/batch/batch_runner.h"
@@ -56,12 +57,14 @@ TuneJobResult RunTuneJob(const TuneJob& job, const TuneRunOptions& options) {
   for (const std::string& error : {job.Validate(), options.Validate()}) {
     if (!error.empty()) throw std::invalid_argument("RunTuneJob: " + error);
   }
-  const BatchRunner runner(options.threads);
+  std::optional<BatchRunner> local;
+  if (options.evaluator == nullptr) local.emplace(options.threads);
+  const RunEvaluator& runner = options.evaluator ? *options.evaluator : *local;
   const TuningObjective train(job.scenario, job.space, JobRuns(job, job.train_seeds, job.seed),
-                              job.objective, runner);
+                              job.objective, runner, options.threads);
   const TuningObjective validation(job.scenario, job.space,
                                    JobRuns(job, job.validate_seeds, job.validation_seed()),
-                                   job.objective, runner);
+                                   job.objective, runner, options.threads);
   GainTuner tuner(train, job.tuner);
   tuner.SetConstraints(job.objective.constraints);
   tuner.SetStopFlag(options.stop);

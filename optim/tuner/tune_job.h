@@ -21,6 +21,7 @@
 #include "optim/tuner/search_space.h"
 #include "optim/tuner/tuning_objective.h"
 #include "src/batch/plant_perturbation.h"
+#include "src/batch/run_evaluator.h"
 #include "src/sim/scenario.h"
 
 namespace adrc {
@@ -58,6 +59,8 @@ struct TuneRunOptions {
   int checkpoint_every = 10;  ///< call `checkpoint` every this many evaluations, and at the end
   std::vector<TuningRecord> replay;     ///< the history of an interrupted run of the same job
   const volatile bool* stop = nullptr;  ///< polled during the search (SIGINT); may be null
+  /// Runs the training and validation batches; null: a BatchRunner of `threads` here.
+  const RunEvaluator* evaluator = nullptr;
   /// Receives the whole history (replayed records included) to keep as a checkpoint.
   std::function<void(const std::vector<TuningRecord>& history)> checkpoint;
   /// Called after every new evaluation, after `checkpoint` (progress lines).

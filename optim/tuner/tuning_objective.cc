@@ -145,6 +145,7 @@ TuningObjective::Evaluation TuningObjective::EvaluateConfig(const ControllerConf
   }
   BatchOptions bo;
   bo.stop = stop;
+  bo.threads = threads_;
   const std::vector<RunResult> results = runner_.Run(base_, config, runs_, bo);
   ObjectiveOptions unconstrained = options_;
   unconstrained.peak_torque_limit = std::numeric_limits<double>::infinity();

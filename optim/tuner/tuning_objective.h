@@ -25,6 +25,7 @@
 #include "src/batch/batch_runner.h"
 #include "src/batch/deployment_summary.h"
 #include "src/batch/plant_perturbation.h"
+#include "src/batch/run_evaluator.h"
 
 namespace adrc {
 
@@ -58,13 +59,19 @@ double RunCost(const RunResult& run, double duration, const ObjectiveOptions& op
 /// The aggregate of the per-run costs.
 double AggregateCosts(std::vector<double> costs, const ObjectiveOptions& options);
 
-/// The objective over a fixed run set, evaluated in parallel by a BatchRunner.
+/// The objective over a fixed run set, evaluated in parallel by a RunEvaluator (a BatchRunner,
+/// or the ranks of an MPI job).
 class TuningObjective {
  public:
   TuningObjective(const Scenario& base, const SearchSpace& space,
                   std::vector<PerturbationSample> runs, const ObjectiveOptions& options,
-                  const BatchRunner& runner)
-      : base_(base), space_(space), runs_(std::move(runs)), options_(options), runner_(runner) {}
+                  const RunEvaluator& runner, int threads = 0)
+      : base_(base),
+        space_(space),
+        runs_(std::move(runs)),
+        options_(options),
+        runner_(runner),
+        threads_(threads) {}
 
   struct Evaluation {
     double objective = 0.0;
@@ -98,7 +105,8 @@ class TuningObjective {
   const SearchSpace& space_;
   std::vector<PerturbationSample> runs_;
   ObjectiveOptions options_;
-  const BatchRunner& runner_;
+  const RunEvaluator& runner_;
+  int threads_;  ///< BatchOptions::threads of every batch (0: the evaluator's own)
 };
 
 }  // namespace adrc

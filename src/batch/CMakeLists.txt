@@ -15,6 +15,7 @@ adrc_layer(batch
     run_statistics.cc
   HEADERS
     batch_runner.h
+    run_evaluator.h
     controller_comparison.h
     deployment_summary.h
     hardware_perturbation.h

@@ -47,18 +47,10 @@ BatchRunner::BatchRunner(int threads)
 
 BatchRunner::~BatchRunner() = default;
 
-std::vector<RunResult> BatchRunner::Run(const Scenario& base, const ControllerConfig& config,
-                                        std::span<const PerturbationSample> runs,
-                                        const BatchOptions& options) const {
-  std::vector<std::vector<RunResult>> all =
-      Run(base, std::span<const ControllerConfig>(&config, 1), runs, options);
-  return std::move(all.front());
-}
-
-std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
-                                                     std::span<const ControllerConfig> configs,
-                                                     std::span<const PerturbationSample> runs,
-                                                     const BatchOptions& options) const {
+std::vector<std::vector<RunResult>> BatchRunner::Evaluate(const Scenario& base,
+                                                          std::span<const ControllerConfig> configs,
+                                                          std::span<const PerturbationSample> runs,
+                                                          const BatchOptions& options) const {
   const std::size_t n_configs = configs.size();
   const std::size_t n_runs = runs.size();
   // Preallocated slots: a run not reached (stop) stays kInterrupted with 0 steps.

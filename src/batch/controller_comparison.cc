@@ -1,12 +1,11 @@
 #include "src/batch/controller_comparison.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <thread>
 
+#include "src/batch/batch_runner.h"
 #include "src/batch/deployment_summary.h"
 #include "src/batch/run_statistics.h"
 #include "src/control/controller.h"
@@ -15,28 +14,27 @@ namespace adrc {
 
 namespace {
 
-// The results in one preallocated slot per run, [controller][seed].
+// The results [controller][seed]: the nominal plant with seed ComparisonSeed(first_seed, k), on
+// the options' evaluator (or a BatchRunner of `threads` here).
 std::vector<std::vector<RunResult>> RunAll(const Scenario& base,
                                            const std::vector<ControllerConfig>& configs,
                                            const ComparisonOptions& o, int threads) {
-  std::vector<std::vector<RunResult>> results(configs.size(),
-                                              std::vector<RunResult>(std::size_t(o.seeds)));
-  const int n = static_cast<int>(configs.size()) * o.seeds;
-  tbb::task_arena arena(std::max(1, threads));
-  arena.execute([&] {
-    tbb::parallel_for(0, n, [&](int idx) {
-      const std::size_t c = static_cast<std::size_t>(idx / o.seeds);
-      const int k = idx % o.seeds;
-      Scenario s = base;
-      s.controller = configs[c];
-      auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
-      TraceSink* trace =
-          k == 0 && c < o.first_seed_traces.size() ? o.first_seed_traces[c] : nullptr;
-      results[c][static_cast<std::size_t>(k)] =
-          RunClosedLoop(s, *controller, ComparisonSeed(o.first_seed, k), trace);
-    });
-  });
-  return results;
+  std::vector<PerturbationSample> runs(static_cast<std::size_t>(o.seeds));
+  for (int k = 0; k < o.seeds; ++k) {
+    PerturbationSample& r = runs[static_cast<std::size_t>(k)];
+    r.index = k;
+    r.seed = ComparisonSeed(o.first_seed, k);
+    r.plant = base.plant;
+  }
+  BatchOptions bo;
+  bo.threads = std::max(1, threads);
+  bo.trace = [&o](std::size_t c, std::size_t k) -> TraceSink* {
+    return k == 0 && c < o.first_seed_traces.size() ? o.first_seed_traces[c] : nullptr;
+  };
+  std::optional<BatchRunner> local;
+  if (o.evaluator == nullptr) local.emplace(bo.threads);
+  const RunEvaluator& evaluator = o.evaluator ? *o.evaluator : *local;
+  return evaluator.Run(base, configs, runs, bo);
 }
 
 std::array<MeanStd, kComparisonChannels> ItaeSummary(const std::vector<RunResult>& runs) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "src/batch/deployment_summary.h"
+#include "src/batch/run_evaluator.h"
 #include "src/control/controller_gains.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/scenario.h"
@@ -34,6 +35,8 @@ struct ComparisonOptions {
   int threads = 0;               ///< worker threads, ≥ 0 (0 = all cores)
   /// Per controller, a sink for the trace of its first run (null: none); distinct sinks.
   std::vector<TraceSink*> first_seed_traces;
+  /// Runs the simulations; null: a BatchRunner of `threads` in this process.
+  const RunEvaluator* evaluator = nullptr;
 
   /// Empty when valid, else "<field> = <value>: must be …" naming the first bad field.
   std::string Validate() const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "src/control/controller.h"
 
@@ -49,9 +50,11 @@ void SimulateSelection(const RobustnessStudyOptions& o, const RunSelection& sele
     return i < n_env ? &(*env)[c][i] : nullptr;
   };
   const auto t0 = std::chrono::steady_clock::now();
-  BatchRunner runner(o.threads);
+  std::optional<BatchRunner> local;
+  if (hooks.evaluator == nullptr) local.emplace(o.threads);
+  const RunEvaluator& evaluator = hooks.evaluator ? *hooks.evaluator : *local;
   const std::vector<ControllerConfig> configs = Configs(*study);
-  const auto fresh = runner.Run(study->scenario, configs, run_samples, options);
+  const auto fresh = evaluator.Run(study->scenario, configs, run_samples, options);
   summary->interrupted = hooks.stop != nullptr && *hooks.stop;
   summary->simulated = MergeResumedRuns(fresh, selection.runs, &study->results);
   summary->wall_seconds =

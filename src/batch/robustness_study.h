@@ -21,6 +21,7 @@
 #include "src/batch/batch_runner.h"
 #include "src/batch/plant_perturbation.h"
 #include "src/batch/robustness_analysis.h"
+#include "src/batch/run_evaluator.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/scenario.h"
 
@@ -109,6 +110,8 @@ long MergeResumedRuns(const std::vector<std::vector<RunResult>>& fresh,
 struct RobustnessStudyHooks {
   std::function<void(const BatchProgress&)> progress;  ///< may be empty
   const volatile bool* stop = nullptr;                 ///< may be null
+  /// Runs the simulations; null: a BatchRunner of options.threads in this process.
+  const RunEvaluator* evaluator = nullptr;
 };
 
 /// What RunRobustnessStudy did.

@@ -4,6 +4,7 @@ adrc_layer(cli
   DIRS src/cli
   SOURCES
     cli_common.cc
+    command_line.cc
     compare_command.cc
     excite_command.cc
     export_command.cc
@@ -12,11 +13,13 @@ adrc_layer(cli
     interrupt.cc
     perturb_from.cc
     robustness_command.cc
+    run_engine.cc
     simulate_command.cc
     tune_command.cc
     tune_pareto.cc
   HEADERS
     cli_common.h
+    command_line.h
     compare_command.h
     excite_command.h
     export_command.h
@@ -25,6 +28,7 @@ adrc_layer(cli
     interrupt.h
     perturb_from.h
     robustness_command.h
+    run_engine.h
     simulate_command.h
     tune_command.h
     tune_pareto.h

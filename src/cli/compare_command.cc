@@ -7,6 +7,7 @@
 #include "src/batch/controller_comparison.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/gain_files.h"
+#include "src/cli/run_engine.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/compare_json.h"
@@ -123,6 +124,7 @@ int RunCompare(const CompareOptions& o) {
   ComparisonOptions options;
   options.seeds = o.seeds;
   options.threads = o.threads;
+  options.evaluator = ProcessRunEvaluator();
   if (const std::string err = options.Validate(); !err.empty()) throw InputError("--" + err);
   ComparisonJob job;
   job.scenario_file = o.scenario;

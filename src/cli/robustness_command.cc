@@ -12,6 +12,7 @@
 #include "src/cli/cli_common.h"
 #include "src/cli/gain_files.h"
 #include "src/cli/interrupt.h"
+#include "src/cli/run_engine.h"
 #include "src/cli/perturb_from.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
@@ -358,6 +359,7 @@ int RunRobustness(const RobustnessOptions& o) {
   ProgressLine progress(!o.quiet);
   RobustnessStudyHooks hooks;
   hooks.stop = stop;
+  hooks.evaluator = ProcessRunEvaluator();
   hooks.progress = [&](const BatchProgress& p) { progress.Update(p); };
   const RobustnessRunSummary run = RunRobustnessStudy(options, previous, hooks, &study);
   progress.Finish();

@@ -15,6 +15,7 @@
 #include "optim/tuner/tune_job.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/interrupt.h"
+#include "src/cli/run_engine.h"
 #include "src/cli/perturb_from.h"
 #include "src/cli/tune_pareto.h"
 #include "src/common/atomic_file.h"
@@ -381,6 +382,7 @@ int RunTune(const TuneOptions& o) {
   PrepareOutputDirectory(out.string(), o.resume ? "--resume" : "--out");
   if (pareto) return RunParetoTune(o, job, *pareto, out);
   run.threads = o.threads;
+  run.evaluator = ProcessRunEvaluator();
   run.checkpoint_every = o.checkpoint_every;
   ThrowIfError(run.Validate());
   const nlohmann::json job_json = TuneJobToJson(job);

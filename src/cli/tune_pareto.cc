@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "src/cli/interrupt.h"
+#include "src/cli/run_engine.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/json_reader.h"
@@ -94,6 +95,7 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
   const std::string ck_path = (out / "pareto-checkpoint.json").string();
   ParetoRunOptions run;
   run.threads = o.threads;
+  run.evaluator = ProcessRunEvaluator();
   run.checkpoint_every = o.checkpoint_every;
   if (o.resume && std::filesystem::exists(ck_path)) {
     run.finished = LoadParetoCheckpointFile(ck_path, job_json);
