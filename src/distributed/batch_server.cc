@@ -71,7 +71,7 @@ std::vector<char> RunChunk(WorkerContext& w, const std::vector<PerturbationSampl
       *stop_received = true;
       g_stop = true;
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   compute.join();
   RequestHeader h{w.runner->threads(), static_cast<std::int64_t>(w.configs.size() * samples.size()),
@@ -113,7 +113,7 @@ bool ReceiveBatch(WorkerContext& w) {
   // batches rank 0 may work alone for a while (analysis, outputs) on the same cores.
   for (int flag = 0; !flag;) {
     MPI_Iprobe(0, kTagBatch, w.comm, &flag, MPI_STATUS_IGNORE);
-    if (!flag) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    if (!flag) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   BatchHeader h;
   MPI_Recv(&h, sizeof h, MPI_BYTE, 0, kTagBatch, w.comm, MPI_STATUS_IGNORE);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -141,10 +142,12 @@ std::vector<std::size_t> UntracedRuns(std::size_t n, const std::vector<std::size
 // been told the batch is over; sends kTagStop once when the stop flag rises.
 class WorkerService {
  public:
-  WorkerService(MPI_Comm comm, int ranks, Batch* batch, ChunkQueue* queue)
+  WorkerService(MPI_Comm comm, int ranks, Batch* batch, ChunkQueue* queue,
+                std::vector<RankStats>* stats)
       : comm_(comm),
         batch_(*batch),
         queue_(*queue),
+        stats_(*stats),
         given_(ranks),
         ended_(ranks, 0),
         stop_sent_(ranks, 0),
@@ -158,7 +161,7 @@ class WorkerService {
       MPI_Status status;
       if (open_ > 0) MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, comm_, &flag, &status);
       if (!flag) {
-        std::this_thread::sleep_for(std::chrono::microseconds(50));
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
         continue;
       }
       Answer(status);
@@ -202,6 +205,11 @@ class WorkerService {
     for (std::size_t p : chunk) samples.push_back(batch_.runs[p]);
     AppendSamples(samples, &out);
     MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, w, kTagWork, comm_);
+    RankStats& st = stats_[static_cast<std::size_t>(w)];
+    st.bytes_received += bytes;
+    st.bytes_sent += static_cast<long>(out.size());
+    st.chunks += !chunk.empty();
+    st.runs += static_cast<long>(chunk.size() * batch_.configs.size());
     if (chunk.empty()) {
       ended_[w] = 1;
       --open_;
@@ -231,6 +239,7 @@ class WorkerService {
   MPI_Comm comm_;
   Batch& batch_;
   ChunkQueue& queue_;
+  std::vector<RankStats>& stats_;
   std::vector<std::vector<std::size_t>> given_;
   std::vector<std::int64_t> ended_, stop_sent_, warned_;
   int open_;
@@ -239,13 +248,25 @@ class WorkerService {
 
 }  // namespace
 
-MpiRunEvaluator::MpiRunEvaluator(MPI_Comm comm) : comm_(comm) { MPI_Comm_size(comm, &ranks_); }
+MpiRunEvaluator::MpiRunEvaluator(MPI_Comm comm) : comm_(comm) {
+  MPI_Comm_size(comm, &ranks_);
+  stats_.resize(static_cast<std::size_t>(ranks_));
+}
 
 MpiRunEvaluator::~MpiRunEvaluator() = default;
 
 void MpiRunEvaluator::Shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
+  if (const char* e = std::getenv("ADRC_MPI_STATS"); e != nullptr && std::string(e) == "1") {
+    for (std::size_t r = 0; r < stats_.size(); ++r) {
+      const RankStats& st = stats_[r];
+      std::fprintf(stderr,
+                   "adrc-mpi: rank %zu: %ld runs in %ld chunks, %ld bytes sent to it, %ld "
+                   "received from it\n",
+                   r, st.runs, st.chunks, st.bytes_sent, st.bytes_received);
+    }
+  }
   BatchHeader quit;
   quit.kind = BatchKind::kQuit;
   SendHeader(quit);
@@ -291,11 +312,15 @@ std::vector<std::vector<RunResult>> MpiRunEvaluator::Evaluate(
   std::atomic<bool> local_done{false};
   std::thread compute([&] {
     if (!traced.empty()) RunHere(batch, traced, &sinks, *local_);
-    for (auto chunk = queue.Take(threads); !chunk.empty(); chunk = queue.Take(threads))
+    for (auto chunk = queue.Take(threads); !chunk.empty(); chunk = queue.Take(threads)) {
       RunHere(batch, chunk, nullptr, *local_);
+      ++stats_[0].chunks;
+      stats_[0].runs += static_cast<long>(chunk.size() * configs.size());
+    }
+    stats_[0].runs += static_cast<long>(traced.size() * configs.size());
     local_done = true;
   });
-  WorkerService service(comm_, ranks_, &batch, &queue);
+  WorkerService service(comm_, ranks_, &batch, &queue, &stats_);
   service.Serve(local_done);
   compute.join();
   return std::move(batch.results);

@@ -19,6 +19,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "src/batch/batch_runner.h"
 #include "src/batch/run_evaluator.h"
@@ -26,13 +27,22 @@
 
 namespace adrc::distributed {
 
+/// What one rank did over the job (for ADRC_MPI_STATS=1, docs/scaling.md).
+struct RankStats {
+  long runs = 0;            ///< run × configuration simulations
+  long chunks = 0;          ///< chunks handed to it
+  long bytes_sent = 0;      ///< by rank 0 to it (chunk replies; broadcasts not counted)
+  long bytes_received = 0;  ///< by rank 0 from it (requests with results)
+};
+
 class MpiRunEvaluator : public RunEvaluator {
  public:
   /// `comm`: rank 0 is this process, the others run ServeBatches (batch_server.h).
   explicit MpiRunEvaluator(MPI_Comm comm);
   ~MpiRunEvaluator() override;
 
-  /// Ends the workers' ServeBatches (collective). Once, after the last batch.
+  /// Ends the workers' ServeBatches (collective). Once, after the last batch. With the
+  /// environment variable ADRC_MPI_STATS=1, first prints every rank's RankStats on stderr.
   void Shutdown();
 
   int ranks() const { return ranks_; }
@@ -53,6 +63,7 @@ class MpiRunEvaluator : public RunEvaluator {
   bool shut_down_ = false;
   mutable std::string last_scenario_;           ///< the JSON text the workers hold
   mutable std::unique_ptr<BatchRunner> local_;  ///< rank 0's share, on its cores
+  mutable std::vector<RankStats> stats_;        ///< per rank
 };
 
 }  // namespace adrc::distributed

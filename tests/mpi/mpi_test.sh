@@ -2,9 +2,10 @@
 # End-to-end tests of adrc-mpi under mpirun (registered in tests/CMakeLists.txt):
 #   mpi_test.sh CASE ADRC ADRC_MPI MPIEXEC SOURCE_DIR
 # CASE is one of
-#   robustness   report.json, runs.json and report.md of 1, 2 and 3 ranks byte-identical to adrc's
-#   tune         gains.json (and the history) of 1, 2 and 3 ranks identical to adrc's; a finished
-#                job resumed under MPI with a larger budget equals the larger job run at once
+#   robustness   report.json, runs.json and report.md of 1, 2 and 3 ranks byte-identical to adrc's,
+#                and compare's outputs for 2 and 3 ranks
+#   tune         gains.json (and the history) of 1, 2 and 3 ranks identical to adrc's; a job
+#                interrupted on 2 ranks and resumed on 3 equals the job run at once by adrc
 #   killed-rank  a rank killed with SIGKILL ends the job within seconds, non-zero, naming the rank
 #   input-error  a bad input is reported once (not once per rank), exit 2
 #   interrupt    SIGINT to scripts/adrc-mpirun: exit 130 and a partial report, as adrc
@@ -65,12 +66,24 @@ case_robustness() {
     same_files "$work/ref/out" "$work/np$n/out" report.json runs.json report.md
   done
   echo "robustness outputs identical for 1, 2 and 3 ranks (exit $rc)"
+
+  # compare takes the same path: compare.json and the first seed's traces.
+  local cmp=(compare "$s" --controllers all --seeds 7 --threads 1 --no-figures)
+  (cd "$work/ref" && "$adrc" "${cmp[@]}" --out cmp >/dev/null) || fail "adrc compare failed"
+  for n in 2 3; do
+    (cd "$work/np$n" && mpi "$n" "${cmp[@]}" --out cmp >/dev/null) || fail "compare on $n ranks"
+    (cd "$work/ref/cmp" && find . -type f | sort) >"$work/files"
+    while read -r f; do same_files "$work/ref/cmp" "$work/np$n/cmp" "$f"; done <"$work/files"
+  done
+  echo "compare outputs identical for 2 and 3 ranks"
 }
 
-# The files but for their wall-clock fields ("wall_time" in JSON, history.csv's column).
+# The files but for their wall-clock fields ("wall_time" in JSON, history.csv's column) and
+# the count of evaluations a resume replayed.
 same_but_wall_time() {
   python3 - "$1" "$2" <<'PY' || fail "$2 differs from $1 (wall times aside)"
 import csv, json, sys
+ignored = {"wall_time", "replayed_evaluations"}  # the clock; how many a resume replayed
 def load(p):
     if p.endswith(".csv"):
         rows = list(csv.reader(open(p)))
@@ -78,7 +91,7 @@ def load(p):
         return [r[:k] + r[k + 1:] for r in rows]
     def strip(v):
         if isinstance(v, dict):
-            return {k: strip(x) for k, x in v.items() if k != "wall_time"}
+            return {k: strip(x) for k, x in v.items() if k not in ignored}
         if isinstance(v, list):
             return [strip(x) for x in v]
         return v
@@ -100,6 +113,27 @@ case_tune() {
     done
   done
   echo "tuned gains identical for 1, 2 and 3 ranks"
+
+  # Checkpoint and --resume under MPI: a job interrupted on 2 ranks and resumed on 3 ends as
+  # the same job run at once by adrc.
+  local job=(tune "$s" --controller ladrc --train-seeds 3 --validate-seeds 2 --threads 1
+             --budget 60 --checkpoint-every 5)
+  "$adrc" "${job[@]}" --out "$work/ref-long" >/dev/null 2>&1
+  python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.execvp(sys.argv[1], sys.argv[1:])' "$source_dir/scripts/adrc-mpirun" --oversubscribe -n 2 \
+    "$adrc_mpi" "${job[@]}" --out "$work/long" >"$work/long.out" 2>&1 &
+  local pid=$! rc=0
+  for _ in $(seq 1 600); do
+    [[ -e $work/long/checkpoint.json ]] && break
+    sleep 0.02
+  done
+  kill -INT "$pid"
+  wait "$pid" || rc=$?
+  [[ $rc == 130 ]] || fail "interrupted tune exited $rc, not 130: $(cat "$work/long.out")"
+  mpi 3 tune --resume "$work/long" >/dev/null 2>&1 || fail "tune --resume on 3 ranks failed"
+  same_but_wall_time "$work/ref-long/gains.json" "$work/long/gains.json"
+  same_but_wall_time "$work/ref-long/history.csv" "$work/long/history.csv"
+  echo "tune interrupted on 2 ranks and resumed on 3 equals the uninterrupted job"
 }
 
 # The pid of rank $2 of the mpirun whose pid is $1 (Open MPI puts the rank in its environment).
