@@ -7,11 +7,12 @@
 # and the message round trip (build/adrc_mpi_message_bench). Wall-clock figures: take them on a
 # quiet machine with at least 2 free cores.
 #
-#   bash scripts/mpi-scaling.sh [BUILD_DIR] [RUNS] [DURATION_S]     defaults: build 64 10
+#   bash scripts/mpi-scaling.sh [BUILD_DIR] [RUNS] [DURATION_S]     defaults: build 200 20
 set -euo pipefail
 
-build=${1:-build} runs=${2:-64} duration=${3:-10}
+build=${1:-build} runs=${2:-200} duration=${3:-20}
 root=$(cd "$(dirname "$0")/.." && pwd)
+bin=$(cd "$build" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
@@ -26,20 +27,22 @@ PY
 # study RANKS THREADS: prints the wall time [s] of the study.
 study() {
   local t0 t1
+  mkdir -p "$work/$1x$2"  # the reports name their folder: the same relative --out in each
   t0=$(date +%s.%N)
-  mpirun --oversubscribe --bind-to none -n "$1" "$build/adrc-mpi" robustness "$work/s.json" \
-    --runs "$runs" --threads "$2" --envelope-runs 0 --no-figures --quiet \
-    --perturb masses=20%,inertias=normal:5% --out "$work/out-$1-$2" >/dev/null || [[ $? == 3 ]]
+  (cd "$work/$1x$2" && mpirun --oversubscribe --bind-to none -n "$1" "$bin/adrc-mpi" robustness \
+    "$work/s.json" --controllers fuzzy-adrc --runs "$runs" --threads "$2" --envelope-runs 0 \
+    --no-figures --quiet --perturb masses=20%,inertias=normal:5% --out out >/dev/null) ||
+    [[ $? == 3 ]]
   t1=$(date +%s.%N)
   python3 -c "print(f'{$t1 - $t0:.3f}')"
 }
 
-echo "robustness study: $runs runs of ${duration} s (scenarios/paper.json), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "robustness study: fuzzy-adrc, $runs runs of ${duration} s (scenarios/paper.json), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 t11=$(study 1 1)
 t21=$(study 2 1)
 t12=$(study 1 2)
 for f in report.json runs.json report.md; do
-  cmp -s "$work/out-1-1/$f" "$work/out-2-1/$f" && cmp -s "$work/out-1-1/$f" "$work/out-1-2/$f" ||
+  cmp -s "$work/1x1/out/$f" "$work/2x1/out/$f" && cmp -s "$work/1x1/out/$f" "$work/1x2/out/$f" ||
     echo "warning: $f differs between the runs"
 done
 python3 - "$runs" "$t11" "$t21" "$t12" <<'PY'
@@ -50,6 +53,6 @@ for name, t, p in (("1 x 1", t11, 1), ("2 x 1", t21, 2), ("1 x 2", t12, 2)):
     print(f"{name:>16} {t:9.2f} {runs / t:8.2f} {t11 / t:9.2f} {100 * t11 / (p * t):10.1f}%")
 print(f"cost of a run (1 x 1, incl. start-up and analysis): {1000 * t11 / runs:.1f} ms")
 PY
-if [[ -x $build/adrc_mpi_message_bench ]]; then
-  mpirun --oversubscribe -n 2 "$build/adrc_mpi_message_bench"
+if [[ -x $bin/adrc_mpi_message_bench ]]; then
+  mpirun --oversubscribe -n 2 "$bin/adrc_mpi_message_bench"
 fi

@@ -18,6 +18,9 @@ add_executable(adrc_tests
   cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
   cli/tune_constraints_cli_test.cc
+  distributed/wire_format_test.cc
+  # adrc-mpi's wire records are plain C++ (no MPI): built here too, so the suite needs no MPI.
+  ${CMAKE_SOURCE_DIR}/src/distributed/wire_format.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
   control/computed_torque_controller_test.cc
