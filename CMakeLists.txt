@@ -81,7 +81,7 @@ if(MPI_CXX_FOUND)
   add_subdirectory(src/distributed)
   add_dependencies(adrc_distributed adrc_version)
 else()
-  message(STATUS "MPI not found: adrc-mpi is not built and the MPI tests are skipped")
+  message(STATUS "MPI not found (or ADRC_WITH_MPI=OFF): adrc-mpi is not built, Mpi.* tests disabled")
 endif()
 
 if(ADRC_BUILD_TESTS)

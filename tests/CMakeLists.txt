@@ -136,7 +136,7 @@ foreach(case robustness tune killed-rank input-error interrupt)
               $<TARGET_FILE:adrc-mpi> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
   else()
     add_test(NAME Mpi.${case}
-      COMMAND ${CMAKE_COMMAND} -E echo "MPI not found at configure time: Mpi.${case} skipped")
+      COMMAND ${CMAKE_COMMAND} -E echo "MPI not found at configure time: Mpi.${case} disabled")
     set_tests_properties(Mpi.${case} PROPERTIES DISABLED TRUE)
   endif()
   set_tests_properties(Mpi.${case} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 PROCESSORS 2)
