@@ -40,7 +40,8 @@ set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 #   common ← model ← trajectory ← control ← sim ← batch ← optim ← io ← cli
 #   common ← plot ←─────────────────────────────────────────────────────┘
 # (runtime, the deployment controller, stands apart: standard library only; model and control
-# use its headers). README.md § "What is where" draws the same.
+# use its headers; distributed, adrc-mpi's layer, sits on cli and alone links MPI).
+# README.md § "What is where" draws the same.
 include(cmake/adrc_layer.cmake)
 
 # The deployment controller (C++17, standard library only; docs/deployment.md).
