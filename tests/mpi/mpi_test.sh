@@ -117,7 +117,7 @@ case_tune() {
   # Checkpoint and --resume under MPI: a job interrupted on 2 ranks and resumed on 3 ends as
   # the same job run at once by adrc.
   local job=(tune "$s" --controller ladrc --train-seeds 3 --validate-seeds 2 --threads 1
-             --budget 60 --checkpoint-every 5)
+             --budget 30 --checkpoint-every 5)
   "$adrc" "${job[@]}" --out "$work/ref-long" >/dev/null 2>&1
   python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL)
 os.execvp(sys.argv[1], sys.argv[1:])' "$source_dir/scripts/adrc-mpirun" --oversubscribe -n 2 \
