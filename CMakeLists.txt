@@ -40,7 +40,8 @@ set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 #   common ← model ← trajectory ← control ← sim ← batch ← optim ← io ← cli
 #   common ← plot ←─────────────────────────────────────────────────────┘
 # (runtime, the deployment controller, stands apart: standard library only; model and control
-# use its headers). README.md § "What is where" draws the same.
+# use its headers; distributed, adrc-mpi's layer, sits on cli and alone links MPI).
+# README.md § "What is where" draws the same.
 include(cmake/adrc_layer.cmake)
 
 # The deployment controller (C++17, standard library only; docs/deployment.md).
@@ -69,6 +70,20 @@ add_dependencies(adrc_cli adrc_version)
 add_executable(adrc src/cli/main.cc)
 target_link_libraries(adrc PRIVATE adrc_cli)
 target_compile_options(adrc PRIVATE ${ADRC_WARNINGS})
+
+# The MPI executable adrc-mpi (docs/scaling.md): built when Open MPI is found (Debian:
+# libopenmpi-dev, openmpi-bin; scripts/install-deps.sh installs them). adrc and the tests never
+# link MPI; without it the MPI tests are skipped (tests/mpi/CMakeLists.txt).
+option(ADRC_WITH_MPI "Build adrc-mpi when MPI is found" ON)
+if(ADRC_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  add_subdirectory(src/distributed)
+  add_dependencies(adrc_distributed adrc_version)
+else()
+  message(STATUS "MPI not found (or ADRC_WITH_MPI=OFF): adrc-mpi is not built, Mpi.* tests disabled")
+endif()
 
 if(ADRC_BUILD_TESTS)
   enable_testing()

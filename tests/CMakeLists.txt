@@ -18,6 +18,9 @@ add_executable(adrc_tests
   cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
   cli/tune_constraints_cli_test.cc
+  distributed/wire_format_test.cc
+  # adrc-mpi's wire records are plain C++ (no MPI): built here too, so the suite needs no MPI.
+  ${CMAKE_SOURCE_DIR}/src/distributed/wire_format.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
   control/computed_torque_controller_test.cc
@@ -122,4 +125,19 @@ foreach(mode install subdirectory)
             -P ${CMAKE_SOURCE_DIR}/tests/runtime/consumer_test.cmake)
   set_tests_properties(RuntimeConsumer.BuildsAndRunsWith_${mode} PROPERTIES
     TIMEOUT 120)
+endforeach()
+
+# adrc-mpi under mpirun (tests/mpi/mpi_test.sh): identical outputs for 1, 2 and 3 ranks, a
+# killed rank, an input error, Ctrl-C. Skipped (77) only when MPI was not found at configure time.
+foreach(case robustness tune killed-rank input-error interrupt)
+  if(TARGET adrc-mpi)
+    add_test(NAME Mpi.${case}
+      COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/mpi_test.sh ${case} $<TARGET_FILE:adrc>
+              $<TARGET_FILE:adrc-mpi> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  else()
+    add_test(NAME Mpi.${case}
+      COMMAND ${CMAKE_COMMAND} -E echo "MPI not found at configure time: Mpi.${case} disabled")
+    set_tests_properties(Mpi.${case} PROPERTIES DISABLED TRUE)
+  endif()
+  set_tests_properties(Mpi.${case} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 PROCESSORS 2)
 endforeach()

@@ -13,6 +13,7 @@
 #include "src/cli/gain_files.h"
 #include "src/cli/interrupt.h"
 #include "src/cli/perturb_from.h"
+#include "src/cli/run_engine.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_report_json.h"
@@ -358,6 +359,7 @@ int RunRobustness(const RobustnessOptions& o) {
   ProgressLine progress(!o.quiet);
   RobustnessStudyHooks hooks;
   hooks.stop = stop;
+  hooks.evaluator = ProcessRunEvaluator();
   hooks.progress = [&](const BatchProgress& p) { progress.Update(p); };
   const RobustnessRunSummary run = RunRobustnessStudy(options, previous, hooks, &study);
   progress.Finish();
