@@ -136,6 +136,10 @@ for folder in "${folders[@]}"; do
       echo "DIFFERS  $rel"; status=1
     fi
   done < <(find "results/$folder" -type f -print0 | sort -z)
+  # A finished command leaves no INCOMPLETE marker and no temporary file (docs/output-format.md).
+  while IFS= read -r -d '' file; do
+    echo "LEFTOVER $file"; status=1
+  done < <(find "$out/$folder" \( -name INCOMPLETE -o -name '.*.tmp.*' \) -print0 2>/dev/null)
 done
 if [[ "$status" -eq 0 ]]; then
   echo "regenerate-results: all $checked files compared match results/"

@@ -17,9 +17,11 @@ add_executable(adrc_tests
   cli/main_job_test.cc
   cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
+  cli/signals_cli_test.cc
   cli/tune_constraints_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
+  common/output_marker_test.cc
   control/computed_torque_controller_test.cc
   control/controller_gains_test.cc
   control/controller_test.cc

@@ -9,6 +9,7 @@
 #include "src/cli/gain_files.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/output_marker.h"
 #include "src/io/compare_json.h"
 #include "src/io/run_result_json.h"
 #include "src/io/trace_csv.h"
@@ -134,6 +135,7 @@ int RunCompare(const CompareOptions& o) {
   options.first_seed = o.seed.value_or(job.base.seed);
   PrepareOutputDirectory(o.out);
   const std::filesystem::path out(o.out);
+  MarkOutputIncomplete(out, "adrc compare");
   const std::filesystem::path data_dir = out / "figure-data";
 
   // The first seed's path and errors, every 20th control step, for the figures.
@@ -159,6 +161,7 @@ int RunCompare(const CompareOptions& o) {
     const auto f = DrawCompareFigures(figure_data, (out / "figures").string());
     std::printf("figures: %s (and .svg)\n", PngPaths(f).c_str());
   }
+  MarkOutputComplete(out);
   int not_completed = 0;
   for (std::size_t c = 0; c < cmp.diverged.size(); ++c)
     not_completed += cmp.diverged[c] + cmp.failed[c];

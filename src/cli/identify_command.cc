@@ -9,6 +9,7 @@
 #include "optim/identification/identifier.h"
 #include "src/cli/cli_common.h"
 #include "src/common/input_error.h"
+#include "src/common/output_marker.h"
 #include "src/io/identification_figure.h"
 #include "src/io/identification_json.h"
 #include "src/io/identification_log.h"
@@ -189,6 +190,7 @@ int RunIdentify(const IdentifyOptions& o) {
   lo.max_gap_factor = job.max_gap;
   const IdentificationLog log = LoadIdentificationLog(o.log, lo);
   PrepareOutputDirectory(o.out);
+  MarkOutputIncomplete(o.out, "adrc identify");
 
   const IdentificationResult r = Identify(log, prior, opt);
 
@@ -200,6 +202,7 @@ int RunIdentify(const IdentifyOptions& o) {
   in.options = &opt;
   in.figure = figure;
   WriteIdentificationFiles(o.out, r, in);
+  MarkOutputComplete(o.out);
   PrintSummary(o, log, r, figure);
   return 0;
 }

@@ -2,7 +2,8 @@
 //
 // Exit codes: 0 success; 1 usage error (bad flags); 2 bad input (file, field, value), reported
 // before any work; 3 the job ran but some simulation diverged or failed (recorded in the results);
-// 4 internal error; 130 interrupted (Ctrl-C) with partial results written.
+// 4 internal error; 128 + signal when stopped by SIGINT (130), SIGTERM (143) or SIGHUP (129): tune
+// and robustness write their partial results first (src/cli/interrupt.h).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -12,6 +13,7 @@
 #include "src/cli/excite_command.h"
 #include "src/cli/export_command.h"
 #include "src/cli/identify_command.h"
+#include "src/cli/interrupt.h"
 #include "src/cli/robustness_command.h"
 #include "src/cli/simulate_command.h"
 #include "src/cli/tune_command.h"
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
     // --help / --version give 0; any usage error gives 1 (CLI11's own codes are 100+).
     return app.exit(e) == 0 ? 0 : 1;
   }
+  adrc::cli::InstallTerminationCleanup();
   try {
     if (app.got_subcommand("simulate")) return adrc::cli::RunSimulate(simulate);
     if (app.got_subcommand("compare")) return adrc::cli::RunCompare(compare);

@@ -14,6 +14,7 @@
 #include "src/cli/interrupt.h"
 #include "src/cli/perturb_from.h"
 #include "src/common/input_error.h"
+#include "src/common/output_marker.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_report_json.h"
 #include "src/io/robustness_report_markdown.h"
@@ -350,6 +351,7 @@ int RunRobustness(const RobustnessOptions& o) {
   RobustnessStudy study = PlanStudy(o, &options);
   const std::vector<std::vector<RunResult>> previous = LoadResumeState(o, study);
   PrepareOutputDirectory(o.out);
+  MarkOutputIncomplete(o.out, "adrc robustness");
 
   // Ctrl-C from here on: running simulations stop at their next control step, the rest are
   // not started, and the report covers the finished runs.
@@ -368,8 +370,9 @@ int RunRobustness(const RobustnessOptions& o) {
                  study.analysis[c].worst.front().position, study.controllers[c].name.c_str());
   }
   const RobustnessFigures figures = WriteReport(study, !o.no_figures);
+  MarkOutputComplete(o.out);
   PrintEnd(o, options, study, run, figures);
-  if (run.interrupted) return 130;
+  if (run.interrupted) return InterruptExitCode();
   return run.diverged + run.failed > 0 ? 3 : 0;
 }
 

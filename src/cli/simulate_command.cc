@@ -9,6 +9,7 @@
 #include "src/cli/cli_common.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/output_marker.h"
 #include "src/control/controller.h"
 #include "src/io/robustness_runs_json.h"
 #include "src/io/run_result_json.h"
@@ -191,6 +192,7 @@ int RunSimulate(const SimulateOptions& o) {
   const SimulationInput in = LoadSimulation(o);
   PrepareOutputDirectory(o.out);
   const std::filesystem::path out(o.out);
+  MarkOutputIncomplete(out, "adrc simulate");
   const std::filesystem::path trace_path = out / "trace.csv";
   const std::string controller_name(ControllerName(in.scenario.controller.kind));
 
@@ -211,6 +213,7 @@ int RunSimulate(const SimulateOptions& o) {
     std::printf("wrote %s\n", trace_path.c_str());
     if (!o.no_figures) DrawFigures(trace_path, out, controller_name, in.scenario);
   }
+  MarkOutputComplete(out);
   if (check && !check->matches_record) return 4;
   return result.status == RunStatus::kCompleted ? 0 : 3;
 }

@@ -19,6 +19,7 @@
 #include "src/cli/tune_pareto.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/output_marker.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/run_result_json.h"
 #include "src/io/search_space_json.h"
@@ -384,6 +385,7 @@ int RunTune(const TuneOptions& o) {
   run.checkpoint_every = o.checkpoint_every;
   ThrowIfError(run.Validate());
   const nlohmann::json job_json = TuneJobToJson(job);
+  MarkOutputIncomplete(out, "adrc tune");
   if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
 
   run.stop = InstallInterruptHandler();
@@ -400,8 +402,9 @@ int RunTune(const TuneOptions& o) {
 
   WriteTuneOutputs(out, job, result);
   DrawConvergenceFigure(out, job);
+  MarkOutputComplete(out);
   PrintResult(job, result, out);
-  return result.interrupted() ? 130 : 0;
+  return result.interrupted() ? InterruptExitCode() : 0;
 }
 
 }  // namespace adrc::cli

@@ -7,6 +7,7 @@
 #include "src/cli/interrupt.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/output_marker.h"
 #include "src/io/json_reader.h"
 #include "src/io/pareto_outputs.h"
 #include "src/io/run_result_json.h"
@@ -105,6 +106,7 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
       run.replay = LoadTuneCheckpointFile(point_ck.string(), TuneJobToJson(next), ck_path);
     }
   }
+  MarkOutputIncomplete(out, "adrc tune");
   if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
   WriteFileAtomically(ck_path, DumpJson(ParetoCheckpointToJson(job_json, run.finished)));
   std::fprintf(stderr, "pareto: %d points of %s against the objective, budget %d\n", pareto.points,
@@ -142,8 +144,9 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
   const ParetoResult result = RunParetoSweep(job, pareto, run);
   WriteParetoOutputs(out, pareto, job, result);
   DrawFront(out, job, pareto);
+  MarkOutputComplete(out);
   PrintFront(result, pareto, out);
-  return result.interrupted ? 130 : 0;
+  return result.interrupted ? InterruptExitCode() : 0;
 }
 
 }  // namespace adrc::cli

@@ -6,6 +6,8 @@ adrc_layer(common
     atomic_file.cc
     closest_match.cc
     number_format.cc
+    output_marker.cc
+    temp_file_sweep.cc
   HEADERS
     atomic_file.h
     closest_match.h
@@ -13,5 +15,7 @@ adrc_layer(common
     input_error.h
     message_prefix.h
     number_format.h
+    output_marker.h
+    temp_file_sweep.h
     text_width.h
   LIBS Threads::Threads)

@@ -7,10 +7,13 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <streambuf>
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "src/common/temp_file_sweep.h"
 
 namespace adrc {
 
@@ -23,7 +26,75 @@ namespace {
 // Makes temporary names unique among the threads of one process (the pid covers processes).
 std::atomic<unsigned long> temp_counter{0};
 
+// The open temporary files, for RemoveOpenTemporaryFiles. A slot is free (0), being filled (1),
+// registered (2) or taken by the signal handler (3); the path is copied into the slot, so the
+// handler never reads memory a writer frees. Longer paths, or more open writers than slots, are
+// not registered (the next run's sweep removes what a kill leaves of them).
+constexpr int kSlots = 64;
+constexpr std::size_t kSlotPath = 1024;
+struct TempSlot {
+  std::atomic<int> state{0};
+  char path[kSlotPath];
+};
+TempSlot temp_slots[kSlots];
+
+int RegisterTemp(const std::string& path) {
+  if (path.size() >= kSlotPath) return -1;
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (!temp_slots[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(temp_slots[i].path, path.c_str(), path.size() + 1);
+    temp_slots[i].state.store(2);
+    return i;
+  }
+  return -1;
+}
+
+void UnregisterTemp(int* slot) {
+  if (*slot < 0) return;
+  int expected = 2;  // 3: the handler has it (the process is ending); leave it
+  temp_slots[*slot].state.compare_exchange_strong(expected, 0);
+  *slot = -1;
+}
+
+bool AllDigits(std::string_view s) {
+  if (s.empty() || s.size() > 18) return false;
+  for (const char c : s) {
+    if (c < '0' || c > '9') return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::string TemporaryFileName(std::string_view target_name, long pid, unsigned long n) {
+  std::string name = ".";
+  name.append(target_name).append(".tmp.").append(std::to_string(pid));
+  return name.append(".").append(std::to_string(n));
+}
+
+bool ParseTemporaryFileName(std::string_view name, long* pid) {
+  // "." name ".tmp." pid "." n, with a name of at least one character.
+  const std::size_t last_dot = name.rfind('.');
+  if (last_dot == std::string_view::npos || last_dot == 0) return false;
+  const std::size_t pid_dot = name.rfind('.', last_dot - 1);
+  if (pid_dot == std::string_view::npos) return false;
+  const std::string_view head = name.substr(0, pid_dot);  // "." name ".tmp"
+  const std::string_view pid_text = name.substr(pid_dot + 1, last_dot - pid_dot - 1);
+  if (head.size() < 6 || head.front() != '.' || head.substr(head.size() - 4) != ".tmp" ||
+      !AllDigits(pid_text) || !AllDigits(name.substr(last_dot + 1))) {
+    return false;
+  }
+  *pid = std::stol(std::string(pid_text));
+  return true;
+}
+
+void RemoveOpenTemporaryFiles() noexcept {
+  for (TempSlot& slot : temp_slots) {
+    int expected = 2;
+    if (slot.state.compare_exchange_strong(expected, 3)) ::unlink(slot.path);
+  }
+}
 
 /// A std::streambuf over a POSIX file descriptor, with its own buffer. Remembers the first
 /// write error (errno) instead of throwing from inside the stream.
@@ -93,10 +164,11 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path path) : path_(std::move
                                       "': cannot create directory '" + dir.string() + "'");
     }
   }
+  SweepStaleTemporaryFilesOnce(dir.empty() ? std::filesystem::path(".") : dir);
   int fd = -1;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    const std::string name = "." + path_.filename().string() + ".tmp." +
-                             std::to_string(::getpid()) + "." + std::to_string(temp_counter++);
+    const std::string name =
+        TemporaryFileName(path_.filename().string(), ::getpid(), temp_counter++);
     temp_path_ = dir.empty() ? std::filesystem::path(name) : dir / name;
     fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) break;
@@ -106,6 +178,7 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path path) : path_(std::move
     ThrowErrno(err, "cannot write '" + path_.string() + "': cannot create temporary file '" +
                         temp_path_.string() + "'");
   }
+  registry_slot_ = RegisterTemp(temp_path_.string());
   buf_ = std::make_unique<FdBuf>(fd);
   stream_ = std::make_unique<std::ostream>(buf_.get());
 }
@@ -123,9 +196,22 @@ void AtomicFileWriter::Discard() noexcept {
     buf_.reset();
   }
   if (!temp_path_.empty()) {
+    UnregisterTemp(&registry_slot_);
     ::unlink(temp_path_.c_str());
     temp_path_.clear();
   }
+}
+
+void AtomicFileWriter::HandOver() {
+  if (committed_ || !buf_ || handed_over_) {
+    ThrowErrno(EINVAL, "cannot write '" + path_.string() + "': already handed over or committed");
+  }
+  if (const int err = buf_->Close(); err != 0) {
+    Discard();
+    ThrowErrno(err, "cannot write '" + path_.string() + "': close of '" + temp_path_.string() +
+                        "' failed");
+  }
+  handed_over_ = true;
 }
 
 void AtomicFileWriter::Commit() {
@@ -137,13 +223,24 @@ void AtomicFileWriter::Commit() {
     Discard();
     ThrowErrno(err, what + ": " + detail);
   };
-  stream_->flush();
-  if (!buf_->Flush()) fail(buf_->error(), "write to '" + temp_path_.string() + "' failed");
-  if (!*stream_) fail(EIO, "stream error while writing '" + temp_path_.string() + "'");
-  if (::fsync(buf_->fd()) != 0) fail(errno, "fsync of '" + temp_path_.string() + "' failed");
-  if (const int err = buf_->Close(); err != 0) {
-    fail(err, "close of '" + temp_path_.string() + "' failed");
+  if (handed_over_) {
+    // Written by another program: reopen to make its content durable.
+    const int fd = ::open(temp_path_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail(errno, "cannot open '" + temp_path_.string() + "'");
+    const int rc = ::fsync(fd);
+    const int err = errno;
+    ::close(fd);
+    if (rc != 0) fail(err, "fsync of '" + temp_path_.string() + "' failed");
+  } else {
+    stream_->flush();
+    if (!buf_->Flush()) fail(buf_->error(), "write to '" + temp_path_.string() + "' failed");
+    if (!*stream_) fail(EIO, "stream error while writing '" + temp_path_.string() + "'");
+    if (::fsync(buf_->fd()) != 0) fail(errno, "fsync of '" + temp_path_.string() + "' failed");
+    if (const int err = buf_->Close(); err != 0) {
+      fail(err, "close of '" + temp_path_.string() + "' failed");
+    }
   }
+  UnregisterTemp(&registry_slot_);
   if (::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     fail(errno, "rename of '" + temp_path_.string() + "' over the target failed");
   }

@@ -9,13 +9,30 @@
 // is thrown whose what() names the path and the system's reason (strerror).
 //
 // The new file gets mode 0666 & ~umask (the old file's mode is not carried over).
+//
+// Killed processes: a temporary file that is still open is registered (without allocation) so
+// that a signal handler ending the process can remove it (RemoveOpenTemporaryFiles, see
+// src/cli/interrupt.h). A SIGKILL cannot be caught: the first writer of a process in a
+// directory removes the temporaries that dead processes left there (temp_file_sweep.h).
 
 #include <filesystem>
 #include <memory>
 #include <ostream>
+#include <string>
 #include <string_view>
 
 namespace adrc {
+
+/// The temporary name of a target named `target_name`: ".<target_name>.tmp.<pid>.<n>".
+std::string TemporaryFileName(std::string_view target_name, long pid, unsigned long n);
+
+/// Whether `name` has the form of TemporaryFileName (a non-empty target name, decimal pid and
+/// counter); if so *pid gets the pid.
+bool ParseTemporaryFileName(std::string_view name, long* pid);
+
+/// Unlinks the temporary files of this process's writers that are still open. Async-signal-safe
+/// (for a handler that then calls _exit): no allocation, no lock.
+void RemoveOpenTemporaryFiles() noexcept;
 
 /// Writes `contents` to `path` atomically (see above). Throws std::system_error.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
@@ -36,6 +53,10 @@ class AtomicFileWriter {
 
   /// The stream to write to (buffered; a write error is reported by Commit()).
   std::ostream& stream();
+  /// For content another program writes (gnuplot): closes the temporary file, still empty, so
+  /// that the program can write temp_path(); stream() must not be used after this. Commit()
+  /// then fsyncs what is at temp_path() and renames it over the target.
+  void HandOver();
   /// Flushes, fsyncs and renames the temporary file over the target. Throws std::system_error
   /// (and removes the temporary file) on failure. At most once.
   void Commit();
@@ -52,6 +73,8 @@ class AtomicFileWriter {
   std::filesystem::path temp_path_;
   std::unique_ptr<FdBuf> buf_;
   std::unique_ptr<std::ostream> stream_;
+  int registry_slot_ = -1;  // see RemoveOpenTemporaryFiles
+  bool handed_over_ = false;
   bool committed_ = false;
 };
 

@@ -8,6 +8,7 @@
 #include "src/common/fnv1a.h"
 #include "src/common/input_error.h"
 #include "src/common/message_prefix.h"
+#include "src/common/output_marker.h"
 #include "src/io/fuzzy_export.h"
 #include "src/io/gain_export_shared.h"
 #include "src/io/json_reader.h"
@@ -115,6 +116,7 @@ GainSet GainSetFromJsonComplete(const json& j, const std::string& source) {
 }
 
 GainSet LoadGainSetFileComplete(const std::string& path) {
+  RequireCompleteOutput(path, "gain-set file");
   const std::string text = ReadTextFile(path, "gain-set file");
   return GainSetFromJsonComplete(ParseJsonStrict(text, path), path);
 }

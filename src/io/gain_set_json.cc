@@ -1,5 +1,6 @@
 #include "src/io/gain_set_json.h"
 
+#include "src/common/output_marker.h"
 #include "src/io/json_reader.h"
 #include "src/io/scenario_json.h"
 
@@ -31,6 +32,7 @@ GainSet GainSetFromJson(const nlohmann::json& j, const std::string& source) {
 }
 
 GainSet LoadGainSetFile(const std::string& path) {
+  RequireCompleteOutput(path, "gain-set file");
   const std::string text = ReadTextFile(path, "gain-set file");
   return GainSetFromJson(ParseJsonStrict(text, path), path);
 }

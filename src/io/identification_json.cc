@@ -6,6 +6,7 @@
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/common/message_prefix.h"
+#include "src/common/output_marker.h"
 #include "src/io/json_reader.h"
 #include "src/io/model_parameters_json.h"
 #include "src/io/run_result_json.h"
@@ -61,6 +62,7 @@ ModelParams ModelFileFromJson(const json& j, const std::string& source) {
 }
 
 ModelParams LoadModelFile(const std::string& path) {
+  RequireCompleteOutput(path, "model file");
   const std::string text = ReadTextFile(path, "model file");
   const json j = ParseJsonStrict(text, path);
   return ModelFileFromJson(j, path);

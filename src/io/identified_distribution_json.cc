@@ -7,6 +7,7 @@
 #include "src/common/fnv1a.h"
 #include "src/common/message_prefix.h"
 #include "src/common/number_format.h"
+#include "src/common/output_marker.h"
 #include "src/io/identification_json.h"
 
 namespace adrc {
@@ -146,6 +147,7 @@ IdentifiedPlantDistribution IdentifiedDistributionFromJson(const JsonNode& node,
 }
 
 IdentifiedPlantDistribution LoadIdentifiedDistribution(const std::string& path) {
+  RequireCompleteOutput(path, "identified.json");
   const std::string text = ReadTextFile(path, "identified.json");
   const json j = ParseJsonStrict(text, path);
   return IdentifiedDistributionFromJson(JsonNode(j, "$", path), Fnv1a64Hex(text));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "src/common/output_marker.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/run_result_json.h"
@@ -450,6 +451,7 @@ ReplayRun LoadReplayRun(const std::string& argument, const std::optional<std::st
   ReplayRun run;
   const std::string index_text = ParseReplayArgument(argument, &run);
   const std::string& source = run.runs_file;
+  RequireCompleteOutput(source, "runs file");
   const json j = ParseJsonStrict(ReadTextFile(source, "runs file"), source);
   const JsonNode root(j, "$", source);
   JsonObjectReader obj = root.Object();

@@ -14,11 +14,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
+#include <tuple>
 
 #include "src/common/atomic_file.h"
 #include "src/plot/csv_columns.h"
@@ -58,56 +59,17 @@ std::string Number(double x) {
   return buf;
 }
 
-// ---------------------------------------------------------------------------------------------
-// CSV inspection: header names and number of data rows.
-
-struct CsvInfo {
-  std::vector<std::string> columns;
-  long rows = 0;
-};
-
-CsvInfo InspectCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Fail("cannot open CSV file '" + path + "': " + std::strerror(errno));
-  }
-  std::string header;
-  if (!std::getline(in, header)) Fail("CSV file '" + path + "' is empty (no header row)");
-  CsvInfo info;
-  info.columns = SplitCsvHeader(header);
-  // Count the non-empty lines after the header, in large chunks.
-  std::vector<char> buf(1 << 20);
-  bool line_has_content = false;
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      const char c = buf[static_cast<std::size_t>(i)];
-      if (c == '\n') {
-        if (line_has_content) ++info.rows;
-        line_has_content = false;
-      } else if (c != '\r' && c != ' ' && c != '\t') {
-        line_has_content = true;
-      }
-    }
-  }
-  if (line_has_content) ++info.rows;
-  if (in.bad()) Fail("error reading CSV file '" + path + "'");
-  if (info.rows == 0) Fail("CSV file '" + path + "' has a header but no data rows");
-  return info;
-}
-
 // Remembers the files already inspected by one figure.
 class CsvCatalog {
  public:
-  const CsvInfo& Get(const std::string& path) {
+  const CsvShape& Get(const std::string& path) {
     auto it = cache_.find(path);
-    if (it == cache_.end()) it = cache_.emplace(path, InspectCsv(path)).first;
+    if (it == cache_.end()) it = cache_.emplace(path, InspectCsvFile(path)).first;
     return it->second;
   }
 
   void RequireColumn(const std::string& path, const std::string& column) {
-    const CsvInfo& info = Get(path);
+    const CsvShape& info = Get(path);
     if (std::find(info.columns.begin(), info.columns.end(), column) != info.columns.end()) return;
     std::string list;
     for (std::size_t i = 0; i < info.columns.size() && i < 24; ++i) {
@@ -119,7 +81,7 @@ class CsvCatalog {
   }
 
  private:
-  std::map<std::string, CsvInfo> cache_;
+  std::map<std::string, CsvShape> cache_;
 };
 
 int DecimationStep(long rows, int max_points) {
@@ -238,11 +200,6 @@ ProcessResult RunProcess(const std::string& exe, const std::vector<std::string>&
   return result;
 }
 
-void RemoveQuietly(const fs::path& p) {
-  std::error_code ec;
-  fs::remove(p, ec);
-}
-
 // The script: header comment, defaults for the output names, common settings, `body` (which
 // sets up axes and defines the plot command), rendering to PNG and SVG.
 std::string ComposeScript(const OutputPaths& out, const FigureOptions& o, const std::string& body,
@@ -293,54 +250,81 @@ std::string ComposeScript(const OutputPaths& out, const FigureOptions& o, const 
   return s.str();
 }
 
-// Writes the script, runs gnuplot on it and renames the outputs into place.
+// What is wrong with the figure gnuplot wrote at `path`, or "" if it is complete: gnuplot does
+// not report failed writes (a full disk leaves a truncated file and exit status 0), so the
+// file's end is checked: a PNG ends with its IEND chunk, an SVG with "</svg>".
+std::string IncompleteFigure(const fs::path& path, bool png) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot open it: ") + std::strerror(errno);
+  struct stat st {};
+  char tail[64] = {};
+  ssize_t n = -1;
+  if (::fstat(fd, &st) == 0) {
+    const off_t from = st.st_size > 64 ? st.st_size - 64 : 0;
+    n = ::pread(fd, tail, sizeof tail, from);
+  }
+  ::close(fd);
+  if (n < 0) return std::string("cannot read it: ") + std::strerror(errno);
+  if (n == 0) return "it is empty";
+  const std::string_view end(tail, static_cast<std::size_t>(n));
+  if (png) {
+    static constexpr char kIend[] = "\0\0\0\0IEND\xae\x42\x60\x82";
+    if (end.size() >= 12 && end.substr(end.size() - 12) == std::string_view(kIend, 12)) return "";
+    return "the PNG has no final IEND chunk (" + std::to_string(st.st_size) +
+           " bytes: cut short, e.g. by a full disk)";
+  }
+  const std::size_t last = end.find_last_not_of(" \t\r\n");
+  if (last != std::string_view::npos && last >= 5 && end.substr(last - 5, 6) == "</svg>") return "";
+  return "the SVG does not end with </svg> (" + std::to_string(st.st_size) +
+         " bytes: cut short, e.g. by a full disk)";
+}
+
+// Writes the script, runs gnuplot on it into temporary files beside the targets (names from
+// AtomicFileWriter, passed with -e) and renames them into place once both are complete.
+FigureFiles RenderFiles(const OutputPaths& out, const std::string& gnuplot, const FigureOptions& o,
+                        const std::string& body, const std::string& plot_command, int entries) {
+  const fs::path script = out.dir / (out.stem + ".gp");
+  WriteFileAtomically(script, ComposeScript(out, o, body, plot_command, entries));
+  AtomicFileWriter png(out.dir / (out.stem + ".png")), svg(out.dir / (out.stem + ".svg"));
+  png.HandOver();
+  svg.HandOver();
+  const std::string defs = "png_out = " + Quote(png.temp_path().filename().string()) +
+                           "; svg_out = " + Quote(svg.temp_path().filename().string());
+  const ProcessResult run = RunProcess(gnuplot, {"-e", defs, out.stem + ".gp"}, out.dir);
+  if (run.exit_status != 0) {
+    Fail("gnuplot exited with status " + std::to_string(run.exit_status) + " on script '" +
+         out.files.script + "'" +
+         (run.error_text.empty() ? std::string(" (no stderr output)")
+                                 : ": " + TrimCsvField(run.error_text)));
+  }
+  for (const auto& [writer, is_png, name] :
+       {std::tuple{&png, true, out.files.png}, std::tuple{&svg, false, out.files.svg}}) {
+    const std::string problem = IncompleteFigure(writer->temp_path(), is_png);
+    if (!problem.empty()) {
+      Fail("gnuplot wrote an incomplete '" + name + "': " + problem + "; script '" +
+           out.files.script + "'" +
+           (run.error_text.empty() ? std::string()
+                                   : ", gnuplot said: " + TrimCsvField(run.error_text)));
+    }
+  }
+  png.Commit();
+  svg.Commit();
+  return out.files;
+}
+
+// RenderFiles, its errors prefixed with the figure they concern. On error the old figure files
+// (if any) are left as they were and no temporary file remains; the script is kept.
 FigureFiles Render(const OutputPaths& out, const FigureOptions& options, const std::string& body,
                    const std::string& plot_command, int entries) {
   const std::string gnuplot = FindGnuplot();
   if (gnuplot.empty()) {
     Fail("gnuplot not found: run scripts/setup.sh (needed to draw " + out.files.png + ")");
   }
-  const fs::path script = out.dir / (out.stem + ".gp");
-  WriteFileAtomically(script, ComposeScript(out, options, body, plot_command, entries));
-
-  const std::string png_tmp = out.stem + ".png.tmp";
-  const std::string svg_tmp = out.stem + ".svg.tmp";
-  const fs::path png_tmp_path = out.dir / png_tmp;
-  const fs::path svg_tmp_path = out.dir / svg_tmp;
-  RemoveQuietly(png_tmp_path);
-  RemoveQuietly(svg_tmp_path);
-  const std::string defs = "png_out = " + Quote(png_tmp) + "; svg_out = " + Quote(svg_tmp);
-  ProcessResult run;
   try {
-    run = RunProcess(gnuplot, {"-e", defs, out.stem + ".gp"}, out.dir);
-  } catch (...) {
-    RemoveQuietly(png_tmp_path);
-    RemoveQuietly(svg_tmp_path);
-    throw;
+    return RenderFiles(out, gnuplot, options, body, plot_command, entries);
+  } catch (const std::exception& e) {
+    Fail("cannot draw '" + out.files.png + "' and '" + out.files.svg + "': " + e.what());
   }
-  std::error_code ec_png, ec_svg;
-  const bool png_ok = fs::file_size(png_tmp_path, ec_png) > 0 && !ec_png;
-  const bool svg_ok = fs::file_size(svg_tmp_path, ec_svg) > 0 && !ec_svg;
-  if (run.exit_status != 0 || !png_ok || !svg_ok) {
-    RemoveQuietly(png_tmp_path);
-    RemoveQuietly(svg_tmp_path);
-    std::string what = "gnuplot ";
-    what += run.exit_status != 0 ? "exited with status " + std::to_string(run.exit_status)
-                                 : std::string("wrote no (or an empty) PNG/SVG");
-    what += " on script '" + script.string() + "'";
-    what += run.error_text.empty() ? std::string(" (no stderr output)")
-                                   : ": " + TrimCsvField(run.error_text);
-    Fail(what);
-  }
-  try {
-    fs::rename(png_tmp_path, out.dir / (out.stem + ".png"));
-    fs::rename(svg_tmp_path, out.dir / (out.stem + ".svg"));
-  } catch (...) {
-    RemoveQuietly(png_tmp_path);
-    RemoveQuietly(svg_tmp_path);
-    throw;
-  }
-  return out.files;
 }
 
 // `(column('name') * scale)` or `(column('name'))`.

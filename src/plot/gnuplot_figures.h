@@ -7,9 +7,12 @@
 // gnuplot once, with the script's directory as working directory, to render
 //   <out_stem>.png   pngcairo, width × height pixels (default 1000 × 600)
 //   <out_stem>.svg   svg, same size, "dynamic" (scales in a browser)
-// gnuplot draws into "<out_stem>.png.tmp" / "<out_stem>.svg.tmp" (the names are passed with
-// `gnuplot -e`, the script's own defaults are the final names) and both are renamed over the
-// targets only when gnuplot succeeded, so a reader never sees a partial figure.
+// gnuplot draws into temporary files beside them (".<stem>.png.tmp.<pid>.<n>", named as
+// src/common/atomic_file.h names them and passed with `gnuplot -e`; the script's own defaults
+// are the final names). Both are renamed over the targets only when gnuplot exited with 0 and
+// both files are complete (the PNG ends with its IEND chunk, the SVG with "</svg>": gnuplot
+// does not report a failed write, so a full disk would otherwise leave a truncated figure), so
+// a reader never sees a partial figure; on failure the previous figures stay as they were.
 //
 // Data files are referred to in the script relative to the script's directory (results stay
 // relocatable together with their figures), or by absolute path when the only common ancestor
@@ -21,11 +24,13 @@
 // All text (titles, labels, legends) is printed literally (noenhanced: "e_xa" is not a
 // subscript) and may contain UTF-8.
 //
-// Errors: every function throws std::runtime_error (std::system_error for file-system
-// failures, which is one) with a message that names the problem: "gnuplot not found: run
-// scripts/setup.sh", a missing or unreadable CSV file (its path), a column missing from a CSV
-// header (the column and the file), a CSV without data rows, or gnuplot's exit status and
-// stderr. On error no .tmp file is left behind; the script is kept for inspection.
+// Errors: every function throws std::runtime_error with a message that names the problem:
+// "gnuplot not found: run scripts/setup.sh", a missing, unreadable or damaged CSV file (its
+// path and line, src/plot/csv_columns.h), a column missing from a CSV header (the column and
+// the file), a CSV without data rows; failures while drawing begin with the figure files
+// ("cannot draw 'D/paths.png' and 'D/paths.svg': …") and give gnuplot's exit status and stderr,
+// the incomplete file, or the system's reason. On error no temporary file is left behind; the
+// script is kept for inspection.
 
 #include <string>
 #include <utility>

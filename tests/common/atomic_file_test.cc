@@ -1,11 +1,14 @@
 #include "src/common/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +17,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "src/common/temp_file_sweep.h"
 
 namespace adrc {
 namespace {
@@ -192,6 +197,102 @@ TEST_F(AtomicFileTest, CommitTwiceIsAnError) {
   w.Commit();
   EXPECT_THROW(w.Commit(), std::system_error);
   EXPECT_EQ(Read(dir_ / "once.txt"), "1");
+}
+
+TEST(TemporaryFileNameTest, RoundTripsAndRejectsOtherNames) {
+  EXPECT_EQ(TemporaryFileName("trace.csv", 4242, 7), ".trace.csv.tmp.4242.7");
+  long pid = 0;
+  EXPECT_TRUE(ParseTemporaryFileName(".trace.csv.tmp.4242.7", &pid));
+  EXPECT_EQ(pid, 4242);
+  EXPECT_TRUE(ParseTemporaryFileName(".a.tmp.1.0", &pid));
+  EXPECT_EQ(pid, 1);
+  for (const char* other : {"trace.csv", ".tmp.1.2", "..tmp.1.2", ".a.tmp.x.2", ".a.tmp.1.",
+                            ".a.tmp..2", ".a.tmp.1.2x", "a.tmp.1.2", ".a.tm.1.2", ".a.tmp.1"}) {
+    EXPECT_FALSE(ParseTemporaryFileName(other, &pid)) << other;
+  }
+}
+
+// A pid that no process has: a child that has exited and been reaped.
+long DeadPid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+void SetModifiedSecondsAgo(const fs::path& p, int seconds) {
+  fs::last_write_time(p, fs::file_time_type::clock::now() - std::chrono::seconds(seconds));
+}
+
+TEST_F(AtomicFileTest, StaleTemporaryFilesOfDeadProcessesAreRemoved) {
+  const long dead = DeadPid();
+  const long self = ::getpid();
+  const std::string dead_temp = TemporaryFileName("trace.csv", dead, 3);
+  const std::string own_old = TemporaryFileName("result.json", self, 900);    // pid reused
+  const std::string own_fresh = TemporaryFileName("result.json", self, 901);  // a live writer's
+  const std::string init_fresh = TemporaryFileName("x.csv", 1, 0);            // pid 1 is alive
+  for (const std::string& name : {dead_temp, own_old, own_fresh, init_fresh}) {
+    Write(dir_ / name, "partial");
+  }
+  SetModifiedSecondsAgo(dir_ / own_old, 3600);  // before this process started
+  Write(dir_ / ".notes.tmp", "not ours");       // other names stay
+  Write(dir_ / ".a.tmp.x.1", "not ours");
+  fs::create_directories(dir_ / TemporaryFileName("dir", dead, 0));  // not a regular file
+  fs::create_symlink("/nonexistent", dir_ / TemporaryFileName("link", dead, 0));
+
+  EXPECT_EQ(RemoveStaleTemporaryFiles(dir_), 2u);
+  const std::vector<std::string> names = Names(dir_);
+  for (const std::string& gone : {dead_temp, own_old}) {
+    EXPECT_EQ(std::count(names.begin(), names.end(), gone), 0) << gone;
+  }
+  for (const std::string& kept :
+       {own_fresh, init_fresh, std::string(".notes.tmp"), std::string(".a.tmp.x.1"),
+        TemporaryFileName("dir", dead, 0), TemporaryFileName("link", dead, 0)}) {
+    EXPECT_EQ(std::count(names.begin(), names.end(), kept), 1) << kept;
+  }
+  EXPECT_EQ(RemoveStaleTemporaryFiles(dir_ / "missing"), 0u);  // best effort, no throw
+}
+
+TEST_F(AtomicFileTest, TheFirstWriterInADirectoryRemovesStaleTemporaryFiles) {
+  const fs::path sub = dir_ / "out";
+  fs::create_directories(sub);
+  const std::string stale = TemporaryFileName("trace.csv", DeadPid(), 0);
+  Write(sub / stale, std::string(100000, 'x'));
+  WriteFileAtomically(sub / "result.json", "{}\n");
+  EXPECT_EQ(Names(sub), std::vector<std::string>{"result.json"});
+}
+
+TEST_F(AtomicFileTest, OpenTemporaryFilesAreRemovedForASignalHandler) {
+  const fs::path target = dir_ / "trace.csv";
+  Write(target, "old\n");
+  AtomicFileWriter writer(target);
+  writer.stream() << "partial";
+  ASSERT_TRUE(fs::exists(writer.temp_path()));
+  RemoveOpenTemporaryFiles();
+  EXPECT_FALSE(fs::exists(writer.temp_path()));
+  EXPECT_THROW(writer.Commit(), std::system_error);  // nothing left to rename
+  EXPECT_EQ(Read(target), "old\n");
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"trace.csv"});
+}
+
+TEST_F(AtomicFileTest, HandedOverFileIsRenamedOnCommitOrRemoved) {
+  const fs::path target = dir_ / "figure.svg";
+  {
+    AtomicFileWriter writer(target);
+    writer.HandOver();
+    Write(writer.temp_path(), "<svg></svg>\n");  // as another program would
+    EXPECT_FALSE(fs::exists(target));
+    writer.Commit();
+  }
+  EXPECT_EQ(Read(target), "<svg></svg>\n");
+  {
+    AtomicFileWriter writer(target);
+    writer.HandOver();
+    Write(writer.temp_path(), "<svg>");  // not committed: discarded
+  }
+  EXPECT_EQ(Read(target), "<svg></svg>\n");
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"figure.svg"});
 }
 
 }  // namespace

@@ -262,5 +262,148 @@ TEST_F(GnuplotFiguresTest, GnuplotFailureReportsItsStderr) {
   ExpectNoTempFiles();
 }
 
+// A stand-in for gnuplot on PATH: a shell script that finds the output names in its `-e`
+// argument and runs `body` with $png and $svg set (gnuplot itself does not report a failed
+// write: a full disk leaves a truncated file and exit status 0).
+class FakeGnuplot {
+ public:
+  FakeGnuplot(const fs::path& dir, const std::string& body) : saved_(Getenv("PATH")) {
+    fs::create_directories(dir);
+    const fs::path exe = dir / "gnuplot";
+    std::ofstream(exe)
+        << "#!/bin/sh\n"
+        << "png=$(printf '%s' \"$2\" | sed -n \"s/^png_out = '\\([^']*\\)'.*/\\1/p\")\n"
+        << "svg=$(printf '%s' \"$2\" | sed -n \"s/.*svg_out = '\\([^']*\\)'.*/\\1/p\")\n"
+        << body << "\n";
+    fs::permissions(exe, fs::perms::owner_all);
+    ::setenv("PATH", (dir.string() + ":" + saved_).c_str(), 1);
+  }
+  ~FakeGnuplot() { ::setenv("PATH", saved_.c_str(), 1); }
+
+ private:
+  static std::string Getenv(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? v : "";
+  }
+  std::string saved_;
+};
+
+// A complete PNG's first and last bytes, as printf(1) octal escapes.
+const char* const kFakePng =
+    "printf '\\211PNG\\r\\n\\032\\n\\000\\000\\000\\000IEND\\256\\102\\140\\202' > \"$png\"";
+
+// What the figure calls must leave after `fake` failed: an error naming `figure`, the old
+// figures untouched, no temporary file.
+void ExpectFailureKeepsOldFigures(const fs::path& dir, const fs::path& trace,
+                                  const std::string& figure, const std::string& also) {
+  std::ofstream(dir / "paths.png") << "OLD PNG";
+  std::ofstream(dir / "paths.svg") << "OLD SVG";
+  std::string what;
+  try {
+    PlotPlanarPaths(trace.string(), (dir / "paths").string(), "x");
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("cannot draw '" + (dir / "paths.png").string() + "' and '" +
+                      (dir / "paths.svg").string() + "'"),
+            std::string::npos)
+      << what;
+  EXPECT_NE(what.find(figure), std::string::npos) << what;
+  EXPECT_NE(what.find(also), std::string::npos) << what;
+  EXPECT_EQ(ReadAll(dir / "paths.png"), "OLD PNG");
+  EXPECT_EQ(ReadAll(dir / "paths.svg"), "OLD SVG");
+}
+
+// A truncated SVG (what a full disk leaves), a truncated PNG, a gnuplot that fails: the old
+// figures stay, the error names the figure file and the problem, no temporary file is left.
+TEST_F(GnuplotFiguresTest, IncompleteOrFailedFiguresAreNotInstalled) {
+  const fs::path trace = WriteTrace("trace.csv", 50, 1.0);
+  const std::string svg = (dir_ / "figures" / "paths.svg").string();
+  const std::string png = (dir_ / "figures" / "paths.png").string();
+  struct Case {
+    std::string fake, figure, also;
+  };
+  const std::vector<Case> cases = {
+      {std::string(kFakePng) + "\nprintf '<svg><g>' > \"$svg\"\nexit 0", "incomplete '" + svg + "'",
+       "does not end with </svg>"},
+      {"printf '\\211PNG\\r\\n' > \"$png\"\nprintf '<svg></svg>\\n' > \"$svg\"\nexit 0",
+       "incomplete '" + png + "'", "no final IEND chunk"},
+      {"printf '<svg>' > \"$svg\"\necho 'write error' >&2\nexit 1", "gnuplot exited with status 1",
+       "write error"},
+  };
+  for (const Case& c : cases) {
+    FakeGnuplot fake(dir_ / "bin", c.fake);
+    ExpectFailureKeepsOldFigures(dir_ / "figures", trace, c.figure, c.also);
+    ExpectNoTempFiles();
+  }
+}
+
+TEST_F(GnuplotFiguresTest, UnwritableFigureDirectoryNamesTheFigure) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
+  const fs::path trace = WriteTrace("trace.csv", 50, 1.0);
+  FakeGnuplot fake(dir_ / "bin", std::string(kFakePng) + "\nprintf '<svg></svg>' > \"$svg\"");
+  const fs::path figures = dir_ / "figures";
+  fs::create_directories(figures);
+  std::ofstream(figures / "paths.png") << "OLD PNG";
+  std::ofstream(figures / "paths.svg") << "OLD SVG";
+  fs::permissions(figures, fs::perms::owner_read | fs::perms::owner_exec);
+  std::string what;
+  try {
+    PlotPlanarPaths(trace.string(), (figures / "paths").string(), "x");
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  fs::permissions(figures, fs::perms::owner_all);
+  EXPECT_EQ(what.rfind("cannot draw '" + (figures / "paths.png").string() + "'", 0), 0u) << what;
+  EXPECT_NE(what.find("Permission denied"), std::string::npos) << what;
+  EXPECT_EQ(ReadAll(figures / "paths.svg"), "OLD SVG");
+  ExpectNoTempFiles();
+}
+
+// The figures read our own CSV files: a damaged one is refused, naming the file and the line.
+TEST_F(GnuplotFiguresTest, DamagedCsvFilesAreRefusedWithFileAndLine) {
+  const fs::path good = WriteTrace("good.csv", 5, 1.0);
+  const std::string text = ReadAll(good);
+  struct Case {
+    std::string name, content, expected;
+  };
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  const std::string row =
+      text.substr(header.size(), text.find('\n', header.size()) + 1 - header.size());
+  const std::vector<Case> cases = {
+      {"cut.csv", text.substr(0, text.size() - 7), "line 6 has no end-of-line"},
+      {"short_row.csv", header + row + "0.5,1,2\n" + row, "line 3 has 3 fields, the header has 13"},
+      {"empty.csv", "", "is empty (no header row)"},
+  };
+  for (const Case& c : cases) {
+    const fs::path path = dir_ / c.name;
+    std::ofstream(path, std::ios::binary) << c.content;
+    for (int call = 0; call < 2; ++call) {
+      std::string what;
+      try {
+        if (call == 0) {
+          PlotErrorComparison({{"run", path.string()}}, "e_xa", "e", (dir_ / "f").string(), "x");
+        } else {
+          PlotPlanarPaths(path.string(), (dir_ / "p").string(), "x");  // ReadCsvColumns first
+        }
+      } catch (const std::runtime_error& e) {
+        what = e.what();
+      }
+      EXPECT_NE(what.find("CSV file '" + path.string() + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find(c.expected), std::string::npos) << c.name << ": " << what;
+    }
+  }
+  const fs::path word = dir_ / "word.csv";
+  std::ofstream(word) << header << row << "0,oops" << row.substr(row.find(',', 2));
+  std::string what;
+  try {
+    PlotPlanarPaths(word.string(), (dir_ / "p").string(), "x");
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("line 3, column 'X_xa': 'oops' is not a number"), std::string::npos) << what;
+  ExpectNoTempFiles();
+}
+
 }  // namespace
 }  // namespace adrc
