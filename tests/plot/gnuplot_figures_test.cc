@@ -296,6 +296,7 @@ const char* const kFakePng =
 // figures untouched, no temporary file.
 void ExpectFailureKeepsOldFigures(const fs::path& dir, const fs::path& trace,
                                   const std::string& figure, const std::string& also) {
+  fs::create_directories(dir);
   std::ofstream(dir / "paths.png") << "OLD PNG";
   std::ofstream(dir / "paths.svg") << "OLD SVG";
   std::string what;
