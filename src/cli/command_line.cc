@@ -9,6 +9,7 @@
 #include "src/cli/excite_command.h"
 #include "src/cli/export_command.h"
 #include "src/cli/identify_command.h"
+#include "src/cli/interrupt.h"
 #include "src/cli/robustness_command.h"
 #include "src/cli/simulate_command.h"
 #include "src/cli/tune_command.h"
@@ -47,6 +48,7 @@ int RunCommandLine(int argc, char** argv) {
     // --help / --version give 0; any usage error gives 1 (CLI11's own codes are 100+).
     return app.exit(e) == 0 ? 0 : 1;
   }
+  InstallTerminationCleanup();
   try {
     if (app.got_subcommand("simulate")) return RunSimulate(simulate);
     if (app.got_subcommand("compare")) return RunCompare(compare);

@@ -5,7 +5,8 @@
 //
 // Exit codes: 0 success; 1 usage error (bad flags); 2 bad input (file, field, value), reported
 // before any work; 3 the job ran but some simulation diverged or failed (recorded in the results);
-// 4 internal error; 130 interrupted (Ctrl-C) with partial results written.
+// 4 internal error; 128 + signal when stopped by SIGINT (130), SIGTERM (143) or SIGHUP (129): tune
+// and robustness write their partial results first (src/cli/interrupt.h).
 
 namespace adrc::cli {
 

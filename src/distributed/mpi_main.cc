@@ -16,16 +16,16 @@
 namespace {
 
 // mpirun turns Ctrl-C into SIGTERM to every rank (then SIGKILL one second later, Open MPI's
-// odls_base_sigkill_timeout) and exits 1; it forwards SIGUSR1 untouched, which is what
-// scripts/adrc-mpirun sends on Ctrl-C (docs/scaling.md § Stopping). On rank 0 both do what
-// Ctrl-C does without MPI: stop, write the partial results, exit 130.
+// odls_base_sigkill_timeout) and exits 1; rank 0 takes SIGTERM as adrc does (src/cli/interrupt.h:
+// stop, write the partial results, exit 143). mpirun forwards SIGUSR1 untouched, which is what
+// scripts/adrc-mpirun sends on Ctrl-C (docs/scaling.md § Stopping): on rank 0 it does what Ctrl-C
+// does without MPI (stop, write the partial results, exit 130).
 extern "C" void AdrcRankZeroOnTerm(int) { std::raise(SIGINT); }
 
 int RunRankZero(int argc, char** argv) {
   struct sigaction sa {};
   sa.sa_handler = AdrcRankZeroOnTerm;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGUSR1, &sa, nullptr);
   adrc::distributed::MpiRunEvaluator evaluator(MPI_COMM_WORLD);
   adrc::cli::SetProcessRunEvaluator(&evaluator);
