@@ -115,6 +115,32 @@ void PrepareOutputDirectory(const std::string& out, const std::string& option) {
   }
 }
 
+void PrepareOutputFile(const std::string& path, const std::string& option) {
+  RequireNonEmptyPath(path, option);
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError(
+        option + " " + path + ": " +
+        (std::filesystem::is_directory(st) ? "is a directory" : "is not a regular file") +
+        "; give the path of a file");
+  }
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  if (!dir.empty() && (ec || !std::filesystem::is_directory(dir))) {
+    throw InputError(option + " " + path + ": cannot create its directory " + dir.string() +
+                     (ec ? ": " + ec.message() : std::string()));
+  }
+  const std::filesystem::path probe = (dir.empty() ? std::filesystem::path(".") : dir) /
+                                      (".write-check." + std::to_string(::getpid()));
+  const bool writable = static_cast<bool>(std::ofstream(probe));
+  std::filesystem::remove(probe, ec);
+  if (!writable) {
+    throw InputError(option + " " + path + ": cannot write in its directory " +
+                     (dir.empty() ? std::string(".") : dir.string()));
+  }
+}
+
 void AddModelOption(CLI::App* cmd, std::optional<std::string>* model) {
   cmd->add_option("--model", *model,
                   "Controller's nominal model from a model file (identified.json from adrc "

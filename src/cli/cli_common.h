@@ -37,6 +37,12 @@ void RequireNonEmptyPath(const std::string& path, const std::string& option);
 /// can be written in it; throws InputError naming the directory otherwise (and for "").
 void PrepareOutputDirectory(const std::string& out, const std::string& option = "--out");
 
+/// Before any work, after every other check: for an output file `path` given as `option`,
+/// refuses an existing target that is not a regular file (a directory, a device), creates the
+/// file's directory and checks that a file can be written there; throws InputError naming the
+/// option and the path otherwise.
+void PrepareOutputFile(const std::string& path, const std::string& option);
+
 /// Adds `--model FILE` (the controller's nominal model from a model file) to a subcommand.
 void AddModelOption(CLI::App* cmd, std::optional<std::string>* model);
 

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <optional>
 #include <sstream>
 
@@ -104,21 +103,6 @@ ExcitationJob JobOf(const ExciteOptions& o, const Scenario& scenario) {
   return job;
 }
 
-// The output files' directories, before any work (the log would otherwise be lost to a design
-// file that cannot be written, or the other way round).
-void CreateParentDirectories(const std::vector<std::optional<std::string>>& files) {
-  for (const std::optional<std::string>& file : files) {
-    if (!file) continue;
-    const std::filesystem::path dir = std::filesystem::path(*file).parent_path();
-    std::error_code ec;
-    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-    if (!dir.empty() && (ec || !std::filesystem::is_directory(dir))) {
-      throw InputError(*file + ": cannot create its directory " + dir.string() +
-                       (ec ? ": " + ec.message() : std::string()));
-    }
-  }
-}
-
 void PrintSummary(const Scenario& scenario, const ExciteOptions& o, const ExcitationJobResult& r) {
   const ExcitationDesign& design = r.design;
   const ExcitationRunStats& stats = r.stats;
@@ -151,7 +135,10 @@ int RunExcite(const ExciteOptions& o) {
   const Scenario scenario = LoadScenarioFile(o.scenario);
   const ExcitationJob job = JobOf(o, scenario);
   if (const std::string err = job.Validate(); !err.empty()) throw InputError(err);
-  CreateParentDirectories({o.out, o.design});
+  // The output files' directories, last before the work (the log would otherwise be lost to a
+  // design file that cannot be written, or the other way round).
+  PrepareOutputFile(o.out, "--out");
+  if (o.design) PrepareOutputFile(*o.design, "--design");
 
   const ExcitationJobResult r = RunExcitationJob(scenario, job);
   WriteFileAtomically(o.out, FormatIdentificationLog(r.log, !o.no_force));

@@ -191,11 +191,9 @@ TuneJob ResumedJob(const TuneOptions& o, const std::filesystem::path& out,
                      "start a new one with --out)");
   }
   const std::string job_path = (out / "job.json").string();
-  TuneJob job = LoadTuneJobFile(job_path);
+  TuneJob job = LoadTuneJobFile(job_path);  // checked by the rules of a new job
   const std::string ck_path = (out / "checkpoint.json").string();
-  if (std::filesystem::exists(ck_path))
-    *replay = LoadTuneCheckpointFile(ck_path, TuneJobToJson(job), job_path);
-  if (const std::string e = job.Validate(); !e.empty()) throw InputError(job_path + ": " + e);
+  if (std::filesystem::exists(ck_path)) *replay = LoadTuneCheckpointFile(ck_path, job, job_path);
   return job;
 }
 
@@ -378,11 +376,11 @@ int RunTune(const TuneOptions& o) {
   TuneRunOptions run;
   const TuneJob job = o.resume ? ResumedJob(o, out, &run.replay) : NewJob(o, out);
   const auto pareto = ParetoOptionsFor(o, out, job.tuner.budget);
-  PrepareOutputDirectory(out.string(), o.resume ? "--resume" : "--out");
-  if (pareto) return RunParetoTune(o, job, *pareto, out);
   run.threads = o.threads;
   run.checkpoint_every = o.checkpoint_every;
   ThrowIfError(run.Validate());
+  PrepareOutputDirectory(out.string(), o.resume ? "--resume" : "--out");
+  if (pareto) return RunParetoTune(o, job, *pareto, out);
   const nlohmann::json job_json = TuneJobToJson(job);
   if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
 

@@ -22,7 +22,10 @@ std::optional<ParetoOptions> ParetoOptionsFor(const TuneOptions& o,
     const std::string path = (out / "job.json").string();
     const nlohmann::json j = ParseJsonStrict(ReadTextFile(path, "tune job file"), path);
     if (!j.contains("pareto")) return std::nullopt;
-    return ParetoOptionsFromJson(j.at("pareto"), path);
+    const ParetoOptions p = ParetoOptionsFromJson(j.at("pareto"), path);
+    if (std::string e = ValidateParetoOptions(p, budget); !e.empty())
+      throw InputError(JobFileMessage(e, path));  // the rules of a new sweep
+    return p;
   }
   if (!o.pareto) {
     if (o.points) throw InputError("--points needs --pareto METRIC (the front's second axis)");
@@ -96,13 +99,13 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
   run.threads = o.threads;
   run.checkpoint_every = o.checkpoint_every;
   if (o.resume && std::filesystem::exists(ck_path)) {
-    run.finished = LoadParetoCheckpointFile(ck_path, job_json);
+    run.finished = LoadParetoCheckpointFile(ck_path, job_json, job, pareto);
     const int k = static_cast<int>(run.finished.size());
     const std::filesystem::path point_ck = out / ParetoPointDir(k) / "checkpoint.json";
     if (k < pareto.points && std::filesystem::exists(point_ck)) {
       double epsilon = 0.0;
       const TuneJob next = NextParetoPointJob(job, pareto, run.finished, &epsilon);
-      run.replay = LoadTuneCheckpointFile(point_ck.string(), TuneJobToJson(next), ck_path);
+      run.replay = LoadTuneCheckpointFile(point_ck.string(), next, ck_path);
     }
   }
   if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));

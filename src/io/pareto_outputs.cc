@@ -1,12 +1,14 @@
 #include "src/io/pareto_outputs.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
+#include "src/io/tune_job_json.h"
 
 namespace adrc {
 
@@ -33,20 +35,40 @@ nlohmann::json PointToJson(const ParetoPoint& p) {
           {"knee", p.knee}};
 }
 
-ParetoPoint PointFromJson(const nlohmann::json& j) {
+// The training or validation figures of a point.
+void ReadFigures(JsonObjectReader r, double* objective, double* metric) {
+  *objective = r.Required("objective").Number(NumberRange::NonNegative());
+  *metric = r.Required("metric").Number(NumberRange::NonNegative());
+  r.Finish();
+}
+
+// A finished point of the sweep of `job`, the k-th.
+ParetoPoint PointFromJson(const JsonNode& node, int k, const TuneJob& job) {
+  JsonObjectReader r = node.Object();
   ParetoPoint p;
-  p.index = j.at("index");
-  if (!j.at("epsilon").is_null()) p.epsilon = j.at("epsilon");
-  p.best_x = j.at("best_x").get<std::vector<double>>();
-  p.objective = j.at("training").at("objective");
-  p.metric = j.at("training").at("metric");
-  p.validation_objective = j.at("validation").at("objective");
-  p.validation_metric = j.at("validation").at("metric");
-  p.feasible = j.at("feasible");
-  p.evaluations = j.at("evaluations");
-  p.lowest_metric = j.at("lowest_metric");
-  for (const auto& c : j.at("archive"))
-    p.archive.push_back({c.at("x").get<std::vector<double>>(), c.at("objective"), c.at("metric")});
+  const JsonNode index = r.Required("index");
+  p.index = static_cast<int>(index.Integer(0, kMaxParetoPoints - 1));
+  if (p.index != k) index.Fail("must be " + std::to_string(k) + " (the points in order)");
+  p.epsilon = r.Required("epsilon").NullableNumber(NumberRange::NonNegative(), NumberRange::kInf);
+  p.best_x = UnitCubePointFromJson(r.Required("best_x"), job.space.size());
+  ReadFigures(r.Required("training").Object(), &p.objective, &p.metric);
+  ReadFigures(r.Required("validation").Object(), &p.validation_objective, &p.validation_metric);
+  p.feasible = r.Required("feasible").Bool();
+  p.evaluations = static_cast<int>(r.Required("evaluations").Integer(0, job.tuner.budget));
+  p.lowest_metric = r.Required("lowest_metric").Number(NumberRange::NonNegative());
+  const JsonNode archive = r.Required("archive");
+  for (std::size_t i = 0; i < archive.ArraySize(); ++i) {
+    JsonObjectReader c = archive.Element(i).Object();
+    FrontCandidate candidate;
+    candidate.x = UnitCubePointFromJson(c.Required("x"), job.space.size());
+    candidate.objective = c.Required("objective").Number(NumberRange::NonNegative());
+    candidate.metric = c.Required("metric").Number(NumberRange::NonNegative());
+    c.Finish();
+    p.archive.push_back(std::move(candidate));
+  }
+  p.dominated = r.Required("dominated").Bool();
+  p.knee = r.Required("knee").Bool();
+  r.Finish();
   return p;
 }
 
@@ -57,14 +79,14 @@ nlohmann::json ParetoOptionsToJson(const ParetoOptions& o) {
 }
 
 ParetoOptions ParetoOptionsFromJson(const nlohmann::json& j, const std::string& source) {
+  JsonObjectReader r(JsonNode(j, "$.pareto", source));
   ParetoOptions o;
-  try {
-    if (std::string e = ParseParetoMetric(j.at("metric"), &o.metric); !e.empty())
-      throw InputError(source + ": $.pareto.metric: " + e);
-    o.points = j.at("points");
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(source + ": $.pareto: " + e.what());
-  }
+  const JsonNode metric = r.Required("metric", "total_variation, rms_torque or peak_after_start");
+  if (std::string e = ParseParetoMetric(metric.String(), &o.metric); !e.empty())
+    throw InputError(JobFileMessage(e, source));
+  o.points = static_cast<int>(r.Required("points").Integer(std::numeric_limits<int>::min(),
+                                                           std::numeric_limits<int>::max()));
+  r.Finish();
   return o;
 }
 
@@ -76,16 +98,22 @@ nlohmann::json ParetoCheckpointToJson(const nlohmann::json& job_json,
 }
 
 std::vector<ParetoPoint> LoadParetoCheckpointFile(const std::string& path,
-                                                  const nlohmann::json& job_json) {
+                                                  const nlohmann::json& job_json,
+                                                  const TuneJob& job,
+                                                  const ParetoOptions& options) {
   const nlohmann::json ck = ParseJsonStrict(ReadTextFile(path, "Pareto checkpoint"), path);
-  if (ck.value("job", nlohmann::json()) != job_json)
+  JsonObjectReader root(JsonNode(ck, "$", path));
+  const JsonNode schema = root.Required("schema");
+  if (schema.String() != kParetoCheckpointSchema)
+    schema.Fail(std::string("must be \"") + kParetoCheckpointSchema + "\"");
+  if (root.Required("job").value() != job_json)
     throw InputError(path + ": the checkpoint belongs to another job");
+  const JsonNode finished = root.Required("finished", "the points done");
+  const std::size_t n = finished.ArraySize(0, static_cast<std::size_t>(options.points));
   std::vector<ParetoPoint> points;
-  try {
-    for (const auto& p : ck.at("finished")) points.push_back(PointFromJson(p));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not a valid Pareto checkpoint (" + e.what() + ")");
-  }
+  for (std::size_t k = 0; k < n; ++k)
+    points.push_back(PointFromJson(finished.Element(k), static_cast<int>(k), job));
+  root.Finish();
   return points;
 }
 

@@ -31,15 +31,20 @@ namespace adrc {
 inline constexpr const char* kParetoSchema = "adrc.pareto/1";
 inline constexpr const char* kParetoCheckpointSchema = "adrc.pareto-checkpoint/1";
 
-/// job.json's "pareto" object, and back (InputError naming `source` on bad values).
+/// job.json's "pareto" object, and back (InputError naming `source` and the JSON path on a
+/// missing or unknown member or one of another type; the caller applies ValidateParetoOptions).
 nlohmann::json ParetoOptionsToJson(const ParetoOptions& options);
 ParetoOptions ParetoOptionsFromJson(const nlohmann::json& json, const std::string& source);
 
 nlohmann::json ParetoCheckpointToJson(const nlohmann::json& job_json,
                                       const std::vector<ParetoPoint>& finished);
-/// The finished points of DIR/pareto-checkpoint.json; refused when it belongs to another job.
+/// The finished points of DIR/pareto-checkpoint.json of the sweep `options` of `job` (job.json's
+/// object `job_json`); refused, naming the file and the JSON path, when it belongs to another
+/// job, holds more than options.points points or a point that is not of the job (out of order,
+/// a point of other dimensions or outside the unit cube, more evaluations than the budget, …).
 std::vector<ParetoPoint> LoadParetoCheckpointFile(const std::string& path,
-                                                  const nlohmann::json& job_json);
+                                                  const nlohmann::json& job_json,
+                                                  const TuneJob& job, const ParetoOptions& options);
 
 /// "points/K" (relative to DIR).
 std::string ParetoPointDir(int k);

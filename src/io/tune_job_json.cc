@@ -1,8 +1,12 @@
 #include "src/io/tune_job_json.h"
 
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <string_view>
 
 #include "src/common/input_error.h"
+#include "src/common/message_prefix.h"
 #include "src/io/identified_distribution_json.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
@@ -23,54 +27,154 @@ nlohmann::json RecordToJson(const TuningRecord& r) {
   return j;
 }
 
-TuningRecord RecordFromJson(const nlohmann::json& r) {
+constexpr long long kIntMin = std::numeric_limits<int>::min();
+constexpr long long kIntMax = std::numeric_limits<int>::max();
+
+// The shared rules (TuneJob::Validate, ValidateParetoOptions) name a field by its command-line
+// option; in job.json the same field is at a JSON path. Longer options before their prefixes.
+struct FieldName {
+  std::string_view option, path;
+};
+constexpr FieldName kFieldNames[] = {
+    {"--algorithm global", "$.global_algorithm"},
+    {"--algorithm local", "$.local_algorithm"},
+    {"--algorithm", "$.global_algorithm, $.local_algorithm"},
+    {"--budget", "$.budget"},
+    {"global fraction", "$.global_fraction"},
+    {"--time-limit", "$.time_limit"},
+    {"--objective", "$.objective"},
+    {"objective", "$.objective"},
+    {"weights", "$.weights"},
+    {"diverged penalty", "$.diverged_penalty"},
+    {"peak torque limit", "$.peak_torque_limit"},
+    {"--constraint", "$.constraints"},
+    {"--perturb", "$.perturbation"},
+    {"--train-seeds", "$.train_seeds"},
+    {"--validate-seeds", "$.validate_seeds"},
+    {"--pareto", "$.pareto.metric"},
+    {"--points", "$.pareto.points"},
+    {"$.", "$.space."},  // the search space's own messages
+};
+
+// `message` with its leading `option` replaced by `path` (unchanged when it does not start so).
+std::string Renamed(const std::string& message, std::string_view option, std::string_view path) {
+  if (message.rfind(option, 0) != 0) return message;
+  const std::string rest = message.substr(option.size());
+  if (option.back() != '.' && !rest.empty() && rest[0] != ' ' && rest[0] != ':') return message;
+  return std::string(path) + rest;
+}
+
+// A required member that is an int (its range is the shared rules' business).
+int RequiredInt(JsonObjectReader& r, std::string_view key) {
+  return static_cast<int>(r.Required(key).Integer(kIntMin, kIntMax));
+}
+
+void RequireSchema(JsonObjectReader& r, const char* schema) {
+  const std::string allowed = std::string("must be \"") + schema + "\"";
+  const JsonNode node = r.Required("schema", allowed);
+  if (!node.value().is_string() || node.value().get<std::string>() != schema) node.Fail(allowed);
+}
+
+// One record of a checkpoint's history, checked against its job.
+TuningRecord RecordFromJson(const JsonNode& node, const TuneJob& job) {
+  JsonObjectReader r = node.Object();
   TuningRecord rec;
-  rec.stage = r.at("stage");
-  rec.x = r.at("x").get<std::vector<double>>();
-  rec.objective = r.at("objective");
-  rec.diverged = r.at("diverged");
-  if (r.contains("constraints")) rec.constraints = r.at("constraints").get<std::vector<double>>();
+  const JsonNode stage = r.Required("stage", "\"start\", \"global\" or \"local\"");
+  rec.stage = stage.String();
+  if (rec.stage != "start" && rec.stage != "global" && rec.stage != "local")
+    stage.Fail("must be \"start\", \"global\" or \"local\"");
+  rec.x = UnitCubePointFromJson(r.Required("x", "the point in the unit cube"), job.space.size());
+  rec.objective = r.Required("objective").Number(NumberRange::NonNegative());
+  rec.diverged = static_cast<int>(r.Required("diverged").Integer(0, job.train_seeds));
+  r.Required("wall_time").Number(NumberRange::NonNegative());  // not replayed
+  const std::size_t k = job.objective.constraints.size();
+  if (k > 0) {
+    const JsonNode c = r.Required("constraints", "one statistic per constraint of the job");
+    for (std::size_t i = 0; i < c.ArraySize(k, k); ++i)
+      rec.constraints.push_back(c.Element(i).Number());
+  }
+  r.Finish();
   return rec;
 }
 
-// Everything of job.json but the scenario and the space (which have readers of their own).
-void ReadJobSettings(const nlohmann::json& j, const std::string& source, TuneJob* job) {
-  if (j.at("schema") != kTuneJobSchema) throw InputError(source + ": not a tune job file");
-  job->scenario_file = j.at("scenario_file");
-  static_cast<void>(j.at("scenario"));  // read by its own reader; here only checked, in order
-  job->space_file = j.at("space_file");
-  static_cast<void>(j.at("space"));
-  job->gains_file = j.at("gains_file");
-  job->tuner.global_algorithm = j.at("global_algorithm");
-  job->tuner.local_algorithm = j.at("local_algorithm");
-  job->tuner.budget = j.at("budget");
-  job->tuner.global_fraction = j.at("global_fraction");
-  job->tuner.time_limit = j.at("time_limit");
-  job->tuner.seed = j.at("nlopt_seed");
-  if (const std::string e = ParseObjectiveKind(j.at("objective"), &job->objective); !e.empty())
-    throw InputError(source + ": " + e);
-  job->objective.weight_end_effector = j.at("weights").at(0);
-  job->objective.weight_platform = j.at("weights").at(1);
-  job->objective.diverged_penalty = j.at("diverged_penalty");
-  if (!j.at("peak_torque_limit").is_null())
-    job->objective.peak_torque_limit = j.at("peak_torque_limit");
-  for (const std::string text : j.value("constraints", nlohmann::json::array())) {
+// $.global_algorithm … $.nlopt_seed.
+void ReadTuner(JsonObjectReader& r, TunerOptions* t) {
+  t->global_algorithm = r.Required("global_algorithm").String();
+  t->local_algorithm = r.Required("local_algorithm").String();
+  t->budget = RequiredInt(r, "budget");
+  t->global_fraction = r.Required("global_fraction").Number();
+  t->time_limit = r.Required("time_limit").Number();
+  t->seed = r.Required("nlopt_seed").Uint64();
+}
+
+// $.objective, $.weights, $.diverged_penalty, $.peak_torque_limit, $.constraints.
+void ReadObjective(JsonObjectReader& r, ObjectiveOptions* o) {
+  const JsonNode kind = r.Required("objective", "mean, mean_std:K, cvar:ALPHA or worst");
+  if (const std::string e = ParseObjectiveKind(kind.String(), o); !e.empty())
+    throw InputError(JobFileMessage(e, kind.source()));
+  const auto w = r.Required("weights").Numbers<2>(NumberRange::Finite(), ArrayForm::kArrayOnly);
+  o->weight_end_effector = w[0];
+  o->weight_platform = w[1];
+  o->diverged_penalty = r.Required("diverged_penalty").Number();
+  o->peak_torque_limit =
+      r.Required("peak_torque_limit").NullableNumber(NumberRange::Finite(), NumberRange::kInf);
+  const std::optional<JsonNode> constraints = r.Get("constraints");
+  for (std::size_t i = 0; constraints && i < constraints->ArraySize(1); ++i) {
+    const JsonNode text = constraints->Element(i);
     DeploymentConstraint c;
-    if (const std::string e = ParseDeploymentConstraint(text, &c); !e.empty())
-      throw InputError(source + ": $.constraints: " + e);
-    job->objective.constraints.push_back(c);
+    if (const std::string e = ParseDeploymentConstraint(text.String(), &c); !e.empty())
+      throw InputError(MessagePrefix(text.source()) + Renamed(e, "--constraint", text.path()));
+    o->constraints.push_back(c);
   }
-  const std::string p = j.at("perturbation");
-  if (p != "none") job->perturbation = ParsePerturbationText(p, source + ": perturbation");
-  if (j.contains("perturb_from")) {  // (absent from older jobs and without --perturb-from)
-    job->perturbation.identified = std::make_shared<const IdentifiedPlantDistribution>(
-        IdentifiedDistributionFromJson(JsonNode(j.at("perturb_from"), "$.perturb_from", source)));
-    if (const std::string e = ValidatePerturbationSpec(job->perturbation); !e.empty())
-      throw InputError(source + ": $.perturbation: " + e);
+}
+
+// $.perturbation and $.perturb_from (absent from older jobs and without --perturb-from).
+void ReadPerturbation(JsonObjectReader& r, PerturbationSpec* p) {
+  const JsonNode text = r.Required("perturbation", "its text form, or \"none\"");
+  if (text.String() != "none")
+    *p = ParsePerturbationText(text.String(), MessagePrefix(text.source()) + text.path());
+  if (const std::optional<JsonNode> from = r.Get("perturb_from")) {
+    p->identified =
+        std::make_shared<const IdentifiedPlantDistribution>(IdentifiedDistributionFromJson(*from));
+    if (const std::string e = ValidatePerturbationSpec(*p); !e.empty())
+      throw InputError(MessagePrefix(text.source()) + text.path() + ": " + e);
   }
-  job->train_seeds = j.at("train_seeds");
-  job->validate_seeds = j.at("validate_seeds");
-  job->seed = j.at("seed");
+}
+
+// $.sampling, $.train_seeds, $.validate_seeds, $.seed, $.validation_seed.
+void ReadRuns(JsonObjectReader& r, TuneJob* job) {
+  const JsonNode sampling = r.Required("sampling", "\"lhs\"");
+  if (sampling.String() != "lhs") sampling.Fail("must be \"lhs\"");
+  job->train_seeds = RequiredInt(r, "train_seeds");
+  job->validate_seeds = RequiredInt(r, "validate_seeds");
+  job->seed = r.Required("seed").Uint64();
+  const JsonNode validation = r.Required("validation_seed");
+  if (validation.Uint64() != job->validation_seed()) {
+    validation.Fail("must be $.seed + " + std::to_string(kValidationSeedOffset) + " = " +
+                    std::to_string(job->validation_seed()));
+  }
+}
+
+// Every member of job.json, present and of its type (ranges: the shared rules, after).
+TuneJob ReadJob(const JsonNode& node) {
+  const std::string& source = node.source();
+  JsonObjectReader r = node.Object();
+  RequireSchema(r, kTuneJobSchema);
+  TuneJob job;
+  job.scenario_file = r.Required("scenario_file").String();
+  job.scenario = ScenarioFromJson(r.Required("scenario").value(), "",
+                                  MessagePrefix(source) + JsonKeyPath(node.path(), "scenario"));
+  job.space_file = r.Required("space_file").String();
+  job.space = SearchSpaceFromJson(r.Required("space").value(),
+                                  MessagePrefix(source) + JsonKeyPath(node.path(), "space"));
+  job.gains_file = r.Required("gains_file").String();
+  ReadTuner(r, &job.tuner);
+  ReadObjective(r, &job.objective);
+  ReadPerturbation(r, &job.perturbation);
+  ReadRuns(r, &job);
+  r.Allow("pareto");  // a Pareto sweep's options (pareto_outputs.h)
+  r.Finish();
+  return job;
 }
 
 // Everything of job.json but the constraints and the identified distribution.
@@ -122,20 +226,33 @@ nlohmann::json TuneJobToJson(const TuneJob& j) {
   return json;
 }
 
-TuneJob TuneJobFromJson(const nlohmann::json& j, const std::string& source) {
-  TuneJob job;
-  try {
-    ReadJobSettings(j, source, &job);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(source + ": not a valid tune job file (" + e.what() + ")");
+std::string JobFileMessage(const std::string& message, const std::string& source) {
+  for (const FieldName& f : kFieldNames) {
+    const std::string renamed = Renamed(message, f.option, f.path);
+    if (renamed != message) return MessagePrefix(source) + renamed;
   }
-  job.scenario = ScenarioFromJson(j.at("scenario"), "", job.scenario_file);
-  job.space = SearchSpaceFromJson(j.at("space"), job.space_file);
+  return MessagePrefix(source) + message;
+}
+
+TuneJob TuneJobFromJson(const nlohmann::json& j, const std::string& source) {
+  TuneJob job = ReadJob(JsonNode(j, "$", source));
+  // The command line's rules; the space's messages are about $.space here, not its file.
+  TuneJob unnamed = job;
+  unnamed.space_file.clear();
+  if (const std::string e = unnamed.Validate(); !e.empty())
+    throw InputError(JobFileMessage(e, source));
   return job;
 }
 
 TuneJob LoadTuneJobFile(const std::string& path) {
   return TuneJobFromJson(ParseJsonStrict(ReadTextFile(path, "tune job file"), path), path);
+}
+
+std::vector<double> UnitCubePointFromJson(const JsonNode& node, int n) {
+  std::vector<double> x(node.ArraySize(n, n));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = node.Element(i).Number(NumberRange::Closed(0.0, 1.0));
+  return x;
 }
 
 nlohmann::json TuneCheckpointToJson(const nlohmann::json& job_json,
@@ -145,15 +262,22 @@ nlohmann::json TuneCheckpointToJson(const nlohmann::json& job_json,
   return {{"schema", kTuneCheckpointSchema}, {"job", job_json}, {"history", h}};
 }
 
-std::vector<TuningRecord> LoadTuneCheckpointFile(const std::string& path,
-                                                 const nlohmann::json& job_json,
+std::vector<TuningRecord> LoadTuneCheckpointFile(const std::string& path, const TuneJob& job,
                                                  const std::string& job_path) {
   const nlohmann::json ck = ParseJsonStrict(ReadTextFile(path, "checkpoint"), path);
-  if (ck.value("job", nlohmann::json()) != job_json) {
+  JsonObjectReader root(JsonNode(ck, "$", path));
+  RequireSchema(root, kTuneCheckpointSchema);
+  if (root.Required("job").value() != TuneJobToJson(job))
     throw InputError(path + ": the checkpoint belongs to another job than " + job_path);
+  const JsonNode h = root.Required("history", "the evaluations so far");
+  const std::size_t n = h.ArraySize();
+  if (n > static_cast<std::size_t>(job.tuner.budget)) {
+    h.Fail(std::to_string(n) + " evaluations, more than the job's budget ($.budget = " +
+           std::to_string(job.tuner.budget) + " in " + job_path + ")");
   }
   std::vector<TuningRecord> history;
-  for (const auto& r : ck.at("history")) history.push_back(RecordFromJson(r));
+  for (std::size_t i = 0; i < n; ++i) history.push_back(RecordFromJson(h.Element(i), job));
+  root.Finish();
   return history;
 }
 
