@@ -11,6 +11,7 @@ add_executable(adrc_tests
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
   cli/cli_test.cc
+  cli/early_refusal_cli_test.cc
   cli/export_cli_test.cc
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
@@ -18,6 +19,7 @@ add_executable(adrc_tests
   cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
   cli/tune_constraints_cli_test.cc
+  cli/tune_resume_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
   control/computed_torque_controller_test.cc
