@@ -81,6 +81,13 @@ fs::path WriteEditedScenario(const TempDir& dir, const std::string& source, cons
   return path;
 }
 
+/// scenarios/paper-ahead.json shortened to `seconds`, written to dir/short.json; returns its path.
+inline fs::path ShortPaperAhead(const TempDir& dir, double seconds) {
+  return WriteEditedScenario(
+      dir, "scenarios/paper-ahead.json", "short.json",
+      [seconds](nlohmann::json& j) { j["simulation"]["duration"] = seconds; });
+}
+
 /// A shell word: single-quoted, embedded single quotes escaped.
 inline std::string Quote(const std::string& s) {
   std::string q = "'";

@@ -4,6 +4,7 @@
 // only after every check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -13,14 +14,7 @@ namespace adrc {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using namespace cli_test;  // NOLINT(build/namespaces)
-
-// paper-ahead shortened to 2 s.
-fs::path ShortScenario(const TempDir& dir) {
-  return WriteEditedScenario(dir, "scenarios/paper-ahead.json", "short.json",
-                             [](json& j) { j["simulation"]["duration"] = 2; });
-}
 
 // Runs `adrc <command> <bad>` for each of `bad` with `--out DIR/out` (or `out` given in the
 // command) and expects a refusal that leaves nothing behind: only the files that were there.
@@ -49,7 +43,7 @@ std::string OutArg(const TempDir& dir) { return "--out " + Quote(dir / "out" / "
 
 TEST(EarlyRefusalCli, SimulateLeavesNoDirectoryOnABadInput) {
   const TempDir dir;
-  const std::string s = Quote(ShortScenario(dir));
+  const std::string s = Quote(ShortPaperAhead(dir, 2));
   WriteFile(dir / "bad.json", "{\"plant\": {\"m0\": -3}}");
   ExpectRefusedLeavingNothing(dir, "simulate",
                               {s + " --controller nope", s + " --gains " + Quote(dir / "no.json"),
@@ -60,7 +54,7 @@ TEST(EarlyRefusalCli, SimulateLeavesNoDirectoryOnABadInput) {
 
 TEST(EarlyRefusalCli, CompareLeavesNoDirectoryOnABadInput) {
   const TempDir dir;
-  const std::string s = Quote(ShortScenario(dir));
+  const std::string s = Quote(ShortPaperAhead(dir, 2));
   ExpectRefusedLeavingNothing(
       dir, "compare " + s,
       {"--seeds 0", "--threads -1", "--controllers nope", "--gains " + Quote(dir / "no.json")},
@@ -69,7 +63,7 @@ TEST(EarlyRefusalCli, CompareLeavesNoDirectoryOnABadInput) {
 
 TEST(EarlyRefusalCli, RobustnessLeavesNoDirectoryOnABadInput) {
   const TempDir dir;
-  const std::string s = Quote(ShortScenario(dir));
+  const std::string s = Quote(ShortPaperAhead(dir, 2));
   ExpectRefusedLeavingNothing(dir, "robustness " + s,
                               {"--runs 0", "--sampling nope", "--perturb m0=abc", "--threads -1",
                                "--worst -1", "--bootstrap -1", "--controllers nope", "--resume"},
@@ -78,7 +72,7 @@ TEST(EarlyRefusalCli, RobustnessLeavesNoDirectoryOnABadInput) {
 
 TEST(EarlyRefusalCli, TuneLeavesNoDirectoryOnABadInput) {
   const TempDir dir;
-  const std::string s = Quote(ShortScenario(dir)) + " --controller ladrc";
+  const std::string s = Quote(ShortPaperAhead(dir, 2)) + " --controller ladrc";
   ExpectRefusedLeavingNothing(
       dir, "tune " + s,
       {"--budget 0", "--threads -1", "--checkpoint-every 0", "--train-seeds 0",
@@ -111,7 +105,7 @@ TEST(EarlyRefusalCli, ExportLeavesNoFileOnABadInput) {
 
 TEST(EarlyRefusalCli, ExciteChecksEverythingBeforeTheDesign) {
   const TempDir dir;
-  const std::string s = Quote(ShortScenario(dir));
+  const std::string s = Quote(ShortPaperAhead(dir, 2));
   WriteFile(dir / "file", "a file\n");
   fs::create_directories(dir / "existing");
   ExpectRefusedLeavingNothing(dir, "excite " + s,

@@ -17,9 +17,7 @@ using namespace cli_test;  // NOLINT(build/namespaces)
 
 // A 2 s ladrc tune job of `budget` evaluations into dir/name; returns its arguments.
 std::string TuneJob(const TempDir& dir, const std::string& name, const std::string& extra) {
-  const fs::path scenario = WriteEditedScenario(dir, "scenarios/paper-ahead.json", "short.json",
-                                                [](json& j) { j["simulation"]["duration"] = 2; });
-  return "tune " + Quote(scenario) +
+  return "tune " + Quote(ShortPaperAhead(dir, 2)) +
          " --controller ladrc --train-seeds 1 --validate-seeds 1 --checkpoint-every 1 " + extra +
          " --out " + Quote(dir / name);
 }
