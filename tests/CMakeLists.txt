@@ -11,6 +11,7 @@ add_executable(adrc_tests
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
   cli/cli_test.cc
+  cli/early_refusal_cli_test.cc
   cli/export_cli_test.cc
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
@@ -19,6 +20,7 @@ add_executable(adrc_tests
   cli/robustness_cli_test.cc
   cli/signals_cli_test.cc
   cli/tune_constraints_cli_test.cc
+  cli/tune_resume_cli_test.cc
   distributed/wire_format_test.cc
   # adrc-mpi's wire records are plain C++ (no MPI): built here too, so the suite needs no MPI.
   ${CMAKE_SOURCE_DIR}/src/distributed/wire_format.cc
