@@ -2,6 +2,9 @@
 // sin and cos of one angle together, for the controller's and the simulator's hot path (about
 // 3x cheaper than two libm calls). Accurate to about 1 ulp on the angles the model meets:
 //   reduction  k = round(x * 2/pi),  r = (x - k*P1) - k*P1t   (Cody-Waite, P1 with 33 bits),
+//              round = to nearest, ties to even, by adding and subtracting 1.5 * 2^52 (exact for
+//              |x * 2/pi| < 2^51; the sign copied back so that it equals std::nearbyint, -0
+//              included, without a libm call: baseline x86-64 has no inline roundsd),
 //   kernels    fdlibm's __kernel_sin / __kernel_cos minimax polynomials on |r| <= pi/4,
 //   quadrant   k mod 4 picks +-sin r / +-cos r.
 // Pure double arithmetic (compile without FMA contraction), so the results do not depend on the
@@ -22,7 +25,9 @@ inline void FastSinCos(double x, double* s, double* c) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kP1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
   constexpr double kP1t = 6.07710050650619224932e-11;  // π/2 − kP1
-  const double kd = std::nearbyint(x * kTwoOverPi);
+  constexpr double kShift = 6755399441055744.0;       // 1.5 * 2^52
+  const double y = x * kTwoOverPi;
+  const double kd = std::copysign((y + kShift) - kShift, y);
   const double r = (x - kd * kP1) - kd * kP1t;
   const double z = r * r;
   // __kernel_sin(r, 0, 0)
