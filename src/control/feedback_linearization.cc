@@ -45,7 +45,7 @@ void FeedbackLinearization::Prepare(const Vec5<double>& q, const Eigen::Vector4d
   point->jacobian = kin.jacobian;
   point->task_velocity.noalias() = kin.jacobian * v;
   point->jacobian_rate_times_v = kin.jacobian_rate_times_v;
-  point->dynamics = ComputeReducedDynamics(model_, trig, v);
+  point->dynamics = ComputeReducedDynamics(model_, constants_, trig, v);
   point->sigma_min = SmallestSingularValue(point->jacobian);
 }
 

@@ -50,7 +50,7 @@ struct LinearizationResult {
 class FeedbackLinearization {
  public:
   FeedbackLinearization(const ModelParams& nominal, const FeedbackLinearizationOptions& options)
-      : model_(nominal), options_(options) {}
+      : model_(nominal), constants_(nominal), options_(options) {}
 
   /// Evaluates the nominal model at (q, v).
   void Prepare(const Vec5<double>& q, const Eigen::Vector4d& v, LinearizationPoint* point) const;
@@ -61,6 +61,7 @@ class FeedbackLinearization {
 
  private:
   ModelParams model_;
+  ReducedDynamicsConstants<double> constants_;  // of model_, for Prepare
   FeedbackLinearizationOptions options_;
 };
 

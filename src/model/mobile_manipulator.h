@@ -303,65 +303,92 @@ ReducedDynamics<T> ComputeReducedDynamicsReference(const ModelParameters<T>& p, 
   return out;
 }
 
+/// The parameter products ComputeReducedDynamics needs (m = m0 + m1 + m2, a = l2/2, K = m2 a,
+/// I2 = J2 + m2 a², hv = r/2, hw = r/2b and the constant factors of its products), computed
+/// once per parameter set. The expressions are the ones the products had inline, evaluated
+/// left to right as before, so the dynamics have the same bits with or without reuse.
+template <typename T>
+struct ReducedDynamicsConstants {
+  explicit ReducedDynamicsConstants(const ModelParameters<T>& p)
+      : m(p.m0 + p.m1 + p.m2),
+        a(p.l2 / T(2)),
+        K(p.m2 * a),
+        neg_K(-K),
+        two_K(T(2) * K),
+        I2(p.J2 + p.m2 * a * a),
+        neg_two_I2(T(-2) * I2),
+        hv(p.r / T(2)),
+        hw(p.r / (T(2) * p.b)),
+        hv_hv(hv * hv),
+        two_hv_hw(T(2) * hv * hw),
+        hw_hw(hw * hw),
+        neg_d(-p.d),
+        two_d(T(2) * p.d),
+        d_d_m(p.d * p.d * m),
+        gravity(p.m2 * p.g * a) {}
+  T m, a, K, neg_K, two_K, I2, neg_two_I2, hv, hw, hv_hv, two_hv_hw, hw_hw, neg_d, two_d, d_d_m;
+  T gravity;  ///< m2 g a
+};
+
 /// The same quantities, fast: Mr and h do not depend on (x_c, y_c, φ) (the plane's translations
 /// and rotations are symmetries), so they are evaluated in the platform frame (φ = 0, ψ = θ1)
 /// and in quasi-velocities w = [V, ω, θ̇1, θ̇2] = T v, T = [r/2 r/2 0 0; −r/2b r/2b 0 0; 0 0 1 0;
 /// 0 0 0 1], where S_w = ∂q̇/∂w at φ = 0 is constant and sparse:
 ///   Mr_w = S_wᵀ M S_w,   h_w = S_wᵀ (M Ṡ_w w + c + G),   Mr = Tᵀ Mr_w T,  h = Tᵀ h_w + F_v v.
 /// Only sin/cos of θ1 and θ2 are needed. If `force_body` is given (the end-effector force in
-/// the platform frame, F_b = R(φ)ᵀ F), also returns J_aᵀ F in `force_torque`.
+/// the platform frame, F_b = R(φ)ᵀ F), also returns J_aᵀ F in `force_torque`. `k` holds the
+/// products of p alone (ReducedDynamicsConstants(p)); the hot paths compute it once per run.
 template <typename T>
 ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p,
+                                          const ReducedDynamicsConstants<T>& k,
                                           const ConfigurationTrig<T>& trig, const Vec4<T>& v,
                                           const Vec2<T>* force_body = nullptr,
                                           Vec4<T>* force_torque = nullptr) {
   const T c1 = trig.c1, s1 = trig.s1;
   const T c2 = trig.c2, s2 = trig.s2;
-  const T m = p.m0 + p.m1 + p.m2;
-  const T a = p.l2 / T(2);
-  const T K = p.m2 * a;
-  const T I2 = p.J2 + p.m2 * a * a;
+  const T m = k.m;
+  const T I2 = k.I2;
   const T Ipsi = p.J1 + I2 * c2 * c2;
-  const T hv = p.r / T(2);
-  const T hw = p.r / (T(2) * p.b);
+  const T hv = k.hv;
+  const T hw = k.hw;
   const T V = hv * (v[0] + v[1]);
   const T w = hw * (v[1] - v[0]);
   const T psid = w + v[2];
   const T t2d = v[3];
   const T d = p.d;
   // Non-zero entries of M at ψ = θ1 that couple the platform with the arm.
-  const T Mxpsi = -K * c2 * s1, Mypsi = K * c2 * c1;
-  const T Mxt2 = -K * s2 * c1, Myt2 = -K * s2 * s1;
+  const T Mxpsi = k.neg_K * c2 * s1, Mypsi = k.K * c2 * c1;
+  const T Mxt2 = k.neg_K * s2 * c1, Myt2 = k.neg_K * s2 * s1;
   // Mr_w = S_wᵀ M S_w, S_w columns: x ; d·y + φ ; θ1 ; θ2.
   Mat4<T> Mw;
   Mw(0, 0) = m;
   Mw(0, 1) = Mxpsi;
   Mw(0, 2) = Mxpsi;
   Mw(0, 3) = Mxt2;
-  Mw(1, 1) = d * d * m + T(2) * d * Mypsi + p.J0 + Ipsi;
+  Mw(1, 1) = k.d_d_m + k.two_d * Mypsi + p.J0 + Ipsi;
   Mw(1, 2) = d * Mypsi + Ipsi;
   Mw(1, 3) = d * Myt2;
   Mw(2, 2) = Ipsi;
   Mw(2, 3) = T(0);
   Mw(3, 3) = I2;
   // a = M Ṡ_w w + c + G at φ = 0, with Ṡ_w w = [−d ω², V ω, 0, 0, 0].
-  const T ax0 = -d * w * w, ay0 = V * w;
+  const T ax0 = k.neg_d * w * w, ay0 = V * w;
   const T sq = t2d * t2d + psid * psid;
-  const T cx = -K * c2 * c1 * sq + T(2) * K * s2 * s1 * psid * t2d;
-  const T cy = -K * c2 * s1 * sq - T(2) * K * s2 * c1 * psid * t2d;
-  const T cpsi = T(-2) * I2 * c2 * s2 * t2d * psid;
+  const T cx = k.neg_K * c2 * c1 * sq + k.two_K * s2 * s1 * psid * t2d;
+  const T cy = k.neg_K * c2 * s1 * sq - k.two_K * s2 * c1 * psid * t2d;
+  const T cpsi = k.neg_two_I2 * c2 * s2 * t2d * psid;
   const T ct2 = I2 * c2 * s2 * psid * psid;
   const T a_x = m * ax0 + cx;
   const T a_y = m * ay0 + cy;
   const T a_psi = Mxpsi * ax0 + Mypsi * ay0 + cpsi;  // φ and θ1 rows are equal
-  const T a_t2 = Mxt2 * ax0 + Myt2 * ay0 + ct2 + p.m2 * p.g * a * c2;
+  const T a_t2 = Mxt2 * ax0 + Myt2 * ay0 + ct2 + k.gravity * c2;
   const Vec4<T> hwv(a_x, d * a_y + a_psi, a_psi, a_t2);
   // Back to v: Mr = Tᵀ Mr_w T, h = Tᵀ h_w (+ friction).
   ReducedDynamics<T> out;
   const T A00 = Mw(0, 0), A01 = Mw(0, 1), A11 = Mw(1, 1);
-  out.mass(0, 0) = hv * hv * A00 - T(2) * hv * hw * A01 + hw * hw * A11;
-  out.mass(1, 1) = hv * hv * A00 + T(2) * hv * hw * A01 + hw * hw * A11;
-  out.mass(0, 1) = out.mass(1, 0) = hv * hv * A00 - hw * hw * A11;
+  out.mass(0, 0) = k.hv_hv * A00 - k.two_hv_hw * A01 + k.hw_hw * A11;
+  out.mass(1, 1) = k.hv_hv * A00 + k.two_hv_hw * A01 + k.hw_hw * A11;
+  out.mass(0, 1) = out.mass(1, 0) = k.hv_hv * A00 - k.hw_hw * A11;
   for (int j = 2; j < 4; ++j) {
     out.mass(0, j) = out.mass(j, 0) = hv * Mw(0, j) - hw * Mw(1, j);
     out.mass(1, j) = out.mass(j, 1) = hv * Mw(0, j) + hw * Mw(1, j);
@@ -380,6 +407,16 @@ ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p,
     *force_torque << hv * w0 - hw * w1, hv * w0 + hw * w1, q_psi, q_t2;
   }
   return out;
+}
+
+/// The same with the constants of p computed here.
+template <typename T>
+ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p,
+                                          const ConfigurationTrig<T>& trig, const Vec4<T>& v,
+                                          const Vec2<T>* force_body = nullptr,
+                                          Vec4<T>* force_torque = nullptr) {
+  return ComputeReducedDynamics(p, ReducedDynamicsConstants<T>(p), trig, v, force_body,
+                                force_torque);
 }
 
 /// Convenience form: q in, optional world-frame force.

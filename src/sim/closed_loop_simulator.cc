@@ -83,14 +83,18 @@ PlantState ResolveInitialState(const Scenario& scenario) {
   return s;
 }
 
-void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vector4d& torque,
-                     const Eigen::Vector2d& force, PlantState* dx) {
+namespace {
+
+// PlantDerivative with the parameter products of p precomputed (k = ReducedDynamicsConstants(p)).
+void PlantDerivativeWith(const ModelParams& p, const ReducedDynamicsConstants<double>& k,
+                         const PlantState& x, const Eigen::Vector4d& torque,
+                         const Eigen::Vector2d& force, PlantState* dx) {
   const ConfigurationTrig<double> trig = ComputeTrig(x.q);
   const double c = trig.cphi, s = trig.sphi;
   const Eigen::Vector2d force_body(c * force[0] + s * force[1], -s * force[0] + c * force[1]);
   Eigen::Vector4d force_torque;
   const ReducedDynamics<double> dyn =
-      ComputeReducedDynamics(p, trig, x.v, &force_body, &force_torque);
+      ComputeReducedDynamics(p, k, trig, x.v, &force_body, &force_torque);
   // q̇ = S(q) v, written out (S is sparse) with the platform twist (V, ω).
   const Eigen::Vector2d twist = PlatformTwist(p, x.v);
   const double V = twist[0], w = twist[1];
@@ -98,19 +102,27 @@ void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vec
   dx->v = SolveSpd4<double>(dyn.mass, torque - dyn.bias + force_torque);
 }
 
+}  // namespace
+
+void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vector4d& torque,
+                     const Eigen::Vector2d& force, PlantState* dx) {
+  PlantDerivativeWith(p, ReducedDynamicsConstants<double>(p), x, torque, force, dx);
+}
+
 void Rk4Step(const ModelParams& p, double h, const Eigen::Vector4d& torque,
              const Eigen::Vector2d& force, PlantState* x) {
+  const ReducedDynamicsConstants<double> k(p);  // shared by the four derivatives
   PlantState k1, k2, k3, k4, tmp;
-  PlantDerivative(p, *x, torque, force, &k1);
+  PlantDerivativeWith(p, k, *x, torque, force, &k1);
   tmp.q = x->q + 0.5 * h * k1.q;
   tmp.v = x->v + 0.5 * h * k1.v;
-  PlantDerivative(p, tmp, torque, force, &k2);
+  PlantDerivativeWith(p, k, tmp, torque, force, &k2);
   tmp.q = x->q + 0.5 * h * k2.q;
   tmp.v = x->v + 0.5 * h * k2.v;
-  PlantDerivative(p, tmp, torque, force, &k3);
+  PlantDerivativeWith(p, k, tmp, torque, force, &k3);
   tmp.q = x->q + h * k3.q;
   tmp.v = x->v + h * k3.v;
-  PlantDerivative(p, tmp, torque, force, &k4);
+  PlantDerivativeWith(p, k, tmp, torque, force, &k4);
   x->q += (h / 6.0) * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
   x->v += (h / 6.0) * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
 }
