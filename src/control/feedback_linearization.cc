@@ -37,8 +37,10 @@ Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4
                          (J(0, 2) * r1 - r0 * J(1, 2)) / det_a);
 }
 
-void FeedbackLinearization::Prepare(const Vec5<double>& q, const Eigen::Vector4d& v,
-                                    LinearizationPoint* point) const {
+// Flattened: the kinematics, the dynamics and σ_min inlined (the same operations, the same bits).
+[[gnu::flatten]] void FeedbackLinearization::Prepare(const Vec5<double>& q,
+                                                     const Eigen::Vector4d& v,
+                                                     LinearizationPoint* point) const {
   const ConfigurationTrig<double> trig = ComputeTrig(q);
   const TaskKinematics<double> kin = ComputeTaskKinematics(model_, q, v, trig);
   point->task_position = kin.position;

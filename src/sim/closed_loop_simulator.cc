@@ -86,9 +86,12 @@ PlantState ResolveInitialState(const Scenario& scenario) {
 namespace {
 
 // PlantDerivative with the parameter products of p precomputed (k = ReducedDynamicsConstants(p)).
-void PlantDerivativeWith(const ModelParams& p, const ReducedDynamicsConstants<double>& k,
-                         const PlantState& x, const Eigen::Vector4d& torque,
-                         const Eigen::Vector2d& force, PlantState* dx) {
+// Flattened (the dynamics and the solve inlined, the upper triangle of Mr never stored): the
+// same operations in the same order, so the same bits.
+[[gnu::flatten]] void PlantDerivativeWith(const ModelParams& p,
+                                          const ReducedDynamicsConstants<double>& k,
+                                          const PlantState& x, const Eigen::Vector4d& torque,
+                                          const Eigen::Vector2d& force, PlantState* dx) {
   const ConfigurationTrig<double> trig = ComputeTrig(x.q);
   const double c = trig.cphi, s = trig.sphi;
   const Eigen::Vector2d force_body(c * force[0] + s * force[1], -s * force[0] + c * force[1]);
