@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <vector>
 
 namespace adrc {
 namespace {
@@ -28,6 +30,25 @@ TEST(FastSinCos, AgreesWithLibmToAboutOneUlp) {
   EXPECT_EQ(s, std::sin(1e7));
   FastSinCos(std::nan(""), &s, &c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+// The reduction rounds x·2/π to nearest with ties to even, which is symmetric: sin is exactly
+// odd and cos exactly even, also at the quadrant boundaries (odd multiples of π/4, where x·2/π
+// is closest to a half-integer) and on either side of them.
+TEST(FastSinCos, ExactlyOddAndEvenAcrossQuadrantBoundaries) {
+  std::vector<double> xs = {1e-300, 0.1, 0.5, 1.0, 2.0, 3.0, 1e4, 9.9e4};
+  for (int n = 0; n < 2000; ++n) {
+    const double x = (n + 0.5) * 1.5707963267948966;
+    xs.insert(xs.end(), {x, std::nextafter(x, 0.0), std::nextafter(x, 1e9)});
+  }
+  for (double x : xs) {
+    double s, c, sm, cm;
+    FastSinCos(x, &s, &c);
+    FastSinCos(-x, &sm, &cm);
+    ASSERT_EQ(sm, -s) << "x = " << x;
+    ASSERT_EQ(cm, c) << "x = " << x;
+    ASSERT_LT(std::abs(s - std::sin(x)), 1e-12) << "x = " << x;
+  }
 }
 
 }  // namespace

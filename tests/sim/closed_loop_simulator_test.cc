@@ -73,6 +73,37 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// Rk4Step shares the parameter products among its four derivatives (ReducedDynamicsConstants);
+// the step must be the classical RK4 of PlantDerivative to the bit.
+TEST(ClosedLoopSimulator, Rk4StepIsTheClassicalRk4OfPlantDerivativeToTheBit) {
+  const ModelParams p = LoadScenarioFile("scenarios/robot.json").plant;
+  PlantState x;
+  x.q << 0.3, -0.2, 0.7, -1.1, 0.4;
+  x.v << 2.0, -1.5, 0.8, -0.6;
+  const Eigen::Vector4d torque(3.0, -2.0, 1.5, 4.0);
+  const Eigen::Vector2d force(5.0, -3.0);
+  const double h = 1e-3;
+  PlantState k1, k2, k3, k4, t;
+  PlantDerivative(p, x, torque, force, &k1);
+  t.q = x.q + 0.5 * h * k1.q;
+  t.v = x.v + 0.5 * h * k1.v;
+  PlantDerivative(p, t, torque, force, &k2);
+  t.q = x.q + 0.5 * h * k2.q;
+  t.v = x.v + 0.5 * h * k2.v;
+  PlantDerivative(p, t, torque, force, &k3);
+  t.q = x.q + h * k3.q;
+  t.v = x.v + h * k3.v;
+  PlantDerivative(p, t, torque, force, &k4);
+  PlantState expected = x;
+  expected.q += (h / 6.0) * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
+  expected.v += (h / 6.0) * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
+  PlantState stepped = x;
+  Rk4Step(p, h, torque, force, &stepped);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(stepped.q[i], expected.q[i]) << "q[" << i << "]";
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(stepped.v[i], expected.v[i]) << "v[" << i << "]";
+  EXPECT_NE(stepped.v, x.v);  // the step moved the state
+}
+
 TEST(ClosedLoopSimulator, PaperTrajectoryMeetsTheSingularityAndPassesThroughIt) {
   const Scenario s = LoadScenarioFile("scenarios/paper.json");
   const RunResult r = RunScenario(s, 1);
