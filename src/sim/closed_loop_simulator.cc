@@ -112,8 +112,9 @@ void PlantDerivative(const ModelParams& p, const PlantState& x, const Eigen::Vec
   PlantDerivativeWith(p, ReducedDynamicsConstants<double>(p), x, torque, force, dx);
 }
 
-void Rk4Step(const ModelParams& p, double h, const Eigen::Vector4d& torque,
-             const Eigen::Vector2d& force, PlantState* x) {
+// Flattened as well: the four derivatives inlined into one body (no calls, fewer stores).
+[[gnu::flatten]] void Rk4Step(const ModelParams& p, double h, const Eigen::Vector4d& torque,
+                              const Eigen::Vector2d& force, PlantState* x) {
   const ReducedDynamicsConstants<double> k(p);  // shared by the four derivatives
   PlantState k1, k2, k3, k4, tmp;
   PlantDerivativeWith(p, k, *x, torque, force, &k1);
