@@ -25,7 +25,7 @@ inline void FastSinCos(double x, double* s, double* c) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kP1 = 1.57079632673412561417e+00;   // first 33 bits of π/2
   constexpr double kP1t = 6.07710050650619224932e-11;  // π/2 − kP1
-  constexpr double kShift = 6755399441055744.0;       // 1.5 * 2^52
+  constexpr double kShift = 6755399441055744.0;        // 1.5 * 2^52
   const double y = x * kTwoOverPi;
   const double kd = std::copysign((y + kShift) - kShift, y);
   const double r = (x - kd * kP1) - kd * kP1t;
