@@ -10,16 +10,19 @@ add_executable(adrc_tests
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc
   batch/run_statistics_test.cc
+  batch/study_memory_test.cc
   cli/cli_test.cc
   cli/export_cli_test.cc
   cli/failure_cli_test.cc
   cli/hardware_cli_test.cc
+  cli/interrupt_cli_test.cc
   cli/main_job_test.cc
   cli/perturb_from_cli_test.cc
   cli/robustness_cli_test.cc
   cli/tune_constraints_cli_test.cc
   cli/workflow_test.cc
   common/atomic_file_test.cc
+  common/available_memory_test.cc
   control/computed_torque_controller_test.cc
   control/controller_gains_test.cc
   control/controller_test.cc
@@ -37,6 +40,7 @@ add_executable(adrc_tests
   io/json_reader_test.cc
   io/perturbation_json_test.cc
   io/robustness_report_test.cc
+  io/robustness_traces_json_test.cc
   io/scenario_json_test.cc
   io/simulation_result_json_test.cc
   io/tune_job_json_test.cc

@@ -13,6 +13,7 @@ adrc_layer(batch
     robustness_analysis.cc
     robustness_study.cc
     run_statistics.cc
+    study_memory.cc
   HEADERS
     batch_runner.h
     controller_comparison.h
@@ -24,5 +25,6 @@ adrc_layer(batch
     robustness_analysis.h
     robustness_study.h
     run_statistics.h
+    study_memory.h
   LAYERS sim
   LIBS TBB::tbb)

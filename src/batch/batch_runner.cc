@@ -4,6 +4,7 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <mutex>
@@ -59,19 +60,27 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
                                                      std::span<const ControllerConfig> configs,
                                                      std::span<const PerturbationSample> runs,
                                                      const BatchOptions& options) const {
-  const std::size_t n_configs = configs.size();
-  const std::size_t n_runs = runs.size();
   // Preallocated slots: a run not reached (stop) stays kInterrupted with 0 steps.
-  std::vector<std::vector<RunResult>> results(n_configs);
-  for (std::size_t c = 0; c < n_configs; ++c) {
-    results[c].resize(n_runs);
-    for (std::size_t i = 0; i < n_runs; ++i) {
-      results[c][i].status = RunStatus::kInterrupted;
-      results[c][i].seed = runs[i].seed;
+  std::vector<std::vector<RunResult>> results(configs.size());
+  for (std::vector<RunResult>& per : results) {
+    per.resize(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      per[i].status = RunStatus::kInterrupted;
+      per[i].seed = runs[i].seed;
     }
   }
+  RunInto(base, configs, runs, options, &results);
+  return results;
+}
+
+void BatchRunner::RunInto(const Scenario& base, std::span<const ControllerConfig> configs,
+                          std::span<const PerturbationSample> runs, const BatchOptions& options,
+                          std::vector<std::vector<RunResult>>* out) const {
+  std::vector<std::vector<RunResult>>& results = *out;
+  const std::size_t n_configs = configs.size();
+  const std::size_t n_runs = runs.size();
   const std::size_t total = n_configs * n_runs;
-  if (total == 0) return results;
+  if (total == 0) return;
 
   tbb::enumerable_thread_specific<WorkerState> workers([&] {
     WorkerState w;
@@ -108,18 +117,23 @@ std::vector<std::vector<RunResult>> BatchRunner::Run(const Scenario& base,
   std::optional<tbb::task_arena> call_arena;  // only when options.threads asks for another size
   if (options.threads > 0 && options.threads != threads_) call_arena.emplace(options.threads);
   tbb::task_arena& arena = call_arena ? *call_arena : impl_->arena;
+  // Stopped: the jobs not started are cancelled at once (not each scheduled to return).
+  tbb::task_group_context context;
   arena.execute([&] {
     // Grain 1: a run is tens of milliseconds, so scheduling overhead is negligible and the
     // load stays balanced to the last run.
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, total, 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
+          if (options.stop != nullptr && *options.stop) {
+            context.cancel_group_execution();
+            return;
+          }
           WorkerState& w = workers.local();
           for (std::size_t job = range.begin(); job != range.end(); ++job) run_job(w, job);
         },
-        tbb::simple_partitioner());
+        tbb::simple_partitioner(), context);
   });
-  return results;
 }
 
 std::vector<RunResult> RunBatch(const Scenario& base, const ControllerConfig& config,

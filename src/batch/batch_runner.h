@@ -80,6 +80,13 @@ class BatchRunner {
                                           std::span<const PerturbationSample> runs,
                                           const BatchOptions& options = {}) const;
 
+  /// The same into (*results)[c][i], which must hold configs.size() × runs.size() results that
+  /// are kInterrupted with the run's seed (a large study's results are allocated once; a run not
+  /// reached is left as it is).
+  void RunInto(const Scenario& base, std::span<const ControllerConfig> configs,
+               std::span<const PerturbationSample> runs, const BatchOptions& options,
+               std::vector<std::vector<RunResult>>* results) const;
+
  private:
   struct Impl;
   int threads_;

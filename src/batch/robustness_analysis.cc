@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "src/model/mobile_manipulator.h"
 #include "src/sim/counter_random.h"
@@ -202,7 +203,16 @@ ErrorNormTrace::ErrorNormTrace(int every, std::size_t expected_rows) : every_(st
   platform_.reserve(expected_rows);
 }
 
+ErrorNormTrace::ErrorNormTrace(int every, std::vector<double> time,
+                               std::vector<double> end_effector, std::vector<double> platform)
+    : every_(std::max(1, every)),
+      count_(-1),
+      time_(std::move(time)),
+      ee_(std::move(end_effector)),
+      platform_(std::move(platform)) {}
+
 void ErrorNormTrace::Append(const TraceRow& row) {
+  if (count_ < 0) return;  // recorded before
   if (count_++ % every_ != 0) return;
   time_.push_back(row.time);
   ee_.push_back(std::hypot(row.error[0], row.error[1]));

@@ -112,7 +112,11 @@ std::vector<ControllerRobustness> AnalyzeRobustness(
 class ErrorNormTrace final : public TraceSink {
  public:
   explicit ErrorNormTrace(int every, std::size_t expected_rows = 0);
+  /// A trace recorded before (read back for a resumed study); it takes no more rows.
+  ErrorNormTrace(int every, std::vector<double> time, std::vector<double> end_effector,
+                 std::vector<double> platform);
   void Append(const TraceRow& row) override;
+  int every() const { return every_; }
   const std::vector<double>& time() const { return time_; }
   const std::vector<double>& end_effector() const { return ee_; }
   const std::vector<double>& platform() const { return platform_; }

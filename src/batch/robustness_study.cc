@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
+#include <utility>
 
 #include "src/control/controller.h"
 
@@ -31,40 +33,82 @@ std::vector<ControllerConfig> Configs(const RobustnessStudy& study) {
   return configs;
 }
 
-// Simulates the selected runs (tracing the first n_env of every controller into env) and merges
-// them into study->results.
+// A trace for (controller c, run i) is kept from before when that run completed before and
+// its trace is not empty.
+bool HasTrace(const std::vector<std::vector<ErrorNormTrace>>& traces, std::size_t c,
+              std::size_t i) {
+  return c < traces.size() && i < traces[c].size() && !traces[c][i].time().empty();
+}
+
+// study->envelope_traces as [controller][n_env]: the given traces of the runs `previous` holds as
+// completed, an empty trace ready to record for every other run.
+void PrepareEnvelopeTraces(std::size_t n_env, const std::vector<std::vector<RunResult>>& previous,
+                           RobustnessStudy* study) {
+  std::vector<std::vector<ErrorNormTrace>>& traces = study->envelope_traces;
+  traces.resize(study->controllers.size());
+  for (std::size_t c = 0; c < traces.size(); ++c) {
+    std::vector<ErrorNormTrace> kept =
+        MakeTraces(ErrorTraceShape{study->trace_shape.every, 0}, n_env);
+    for (std::size_t i = 0; i < n_env; ++i) {
+      const bool completed = c < previous.size() && previous[c][i].status == RunStatus::kCompleted;
+      if (completed && HasTrace(traces, c, i)) kept[i] = std::move(traces[c][i]);
+    }
+    traces[c] = std::move(kept);
+  }
+}
+
+// Simulates the selected runs (tracing those of the first n_env into study->envelope_traces) and
+// merges them into study->results. A new study's results are filled in place (no second copy).
 void SimulateSelection(const RobustnessStudyOptions& o, const RunSelection& selection,
-                       const RobustnessStudyHooks& hooks, std::size_t n_env,
-                       std::vector<std::vector<ErrorNormTrace>>* env, RobustnessStudy* study,
-                       RobustnessRunSummary* summary) {
-  std::vector<PerturbationSample> run_samples;
-  run_samples.reserve(selection.runs.size());
-  for (std::size_t i : selection.runs) run_samples.push_back(study->samples[i]);
+                       const RobustnessStudyHooks& hooks, std::size_t n_env, bool fresh_study,
+                       RobustnessStudy* study, RobustnessRunSummary* summary) {
+  std::vector<PerturbationSample> picked;
+  const bool all = selection.runs.size() == study->samples.size();  // positions 0 … n-1
+  if (!all) {
+    picked.reserve(selection.runs.size());
+    for (std::size_t i : selection.runs) picked.push_back(study->samples[i]);
+  }
+  const std::span<const PerturbationSample> run_samples =
+      all ? std::span<const PerturbationSample>(study->samples) : picked;
+  auto& env = study->envelope_traces;
+  for (std::size_t i : selection.runs) {
+    if (i >= n_env) break;
+    for (auto& per : env)
+      per[i] = ErrorNormTrace(study->trace_shape.every, study->trace_shape.rows);
+  }
   BatchOptions options;
   options.threads = o.threads;
   options.stop = hooks.stop;
   options.progress = hooks.progress;
   options.trace = [&](std::size_t c, std::size_t j) -> TraceSink* {
     const std::size_t i = selection.runs[j];
-    return i < n_env ? &(*env)[c][i] : nullptr;
+    return i < n_env ? &env[c][i] : nullptr;
   };
   const auto t0 = std::chrono::steady_clock::now();
   BatchRunner runner(o.threads);
   const std::vector<ControllerConfig> configs = Configs(*study);
-  const auto fresh = runner.Run(study->scenario, configs, run_samples, options);
+  if (fresh_study && all) {  // into the planned results, as they are
+    runner.RunInto(study->scenario, configs, run_samples, options, &study->results);
+    for (const auto& per : study->results) {
+      summary->simulated += std::count_if(per.begin(), per.end(), IsFinished);
+    }
+  } else {
+    const auto fresh = runner.Run(study->scenario, configs, run_samples, options);
+    summary->simulated = MergeResumedRuns(fresh, selection.runs, &study->results);
+  }
   summary->interrupted = hooks.stop != nullptr && *hooks.stop;
-  summary->simulated = MergeResumedRuns(fresh, selection.runs, &study->results);
   summary->wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void BuildEnvelopes(std::size_t n_env, const std::vector<std::vector<ErrorNormTrace>>& env,
-                    RobustnessStudy* study) {
+void BuildEnvelopes(std::size_t n_env, RobustnessStudy* study) {
   study->envelopes.clear();
   for (std::size_t c = 0; c < study->controllers.size(); ++c) {
     std::vector<const ErrorNormTrace*> complete;
     for (std::size_t i = 0; i < n_env; ++i) {
-      if (study->results[c][i].status == RunStatus::kCompleted) complete.push_back(&env[c][i]);
+      if (study->results[c][i].status == RunStatus::kCompleted) {
+        complete.push_back(&study->envelope_traces[c][i]);
+      }
     }
     study->envelopes.push_back(EndEffectorEnvelope(complete));
   }
@@ -85,6 +129,37 @@ void ReplayWorstRuns(bool interrupted, RobustnessStudy* study, RobustnessRunSumm
         RunClosedLoop(s, *controller, study->samples[pos].seed, &study->worst_traces[c]);
     if (!SameRecord(again, study->results[c][pos])) summary->not_reproduced.push_back(c);
   }
+}
+
+// The analysis over the runs some controller finished. A study interrupted early (at most an
+// eighth of its runs finished) is analysed on a copy of those runs only, its worst runs' positions
+// mapped back: every statistic leaves unfinished runs out and keeps the run order, so the result
+// is the same, in a moment however many runs were planned.
+std::vector<ControllerRobustness> Analyze(const RobustnessStudyOptions& o,
+                                          const RobustnessAnalysisOptions& options,
+                                          const RobustnessStudy& study) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < study.samples.size(); ++i) {
+    bool any = false;
+    for (const auto& per : study.results) any = any || IsFinished(per[i]);
+    if (any) kept.push_back(i);
+  }
+  if (kept.size() > study.samples.size() / 8) {
+    return AnalyzeRobustness(study.results, study.samples, o.spec, options);
+  }
+  std::vector<PerturbationSample> samples;
+  samples.reserve(kept.size());
+  for (std::size_t i : kept) samples.push_back(study.samples[i]);
+  std::vector<std::vector<RunResult>> results(study.results.size());
+  for (std::size_t c = 0; c < results.size(); ++c) {
+    results[c].reserve(kept.size());
+    for (std::size_t i : kept) results[c].push_back(study.results[c][i]);
+  }
+  std::vector<ControllerRobustness> out = AnalyzeRobustness(results, samples, o.spec, options);
+  for (ControllerRobustness& a : out) {
+    for (WorstRun& w : a.worst) w.position = kept[w.position];
+  }
+  return out;
 }
 
 void CountRuns(const RobustnessStudy& study, RobustnessRunSummary* summary) {
@@ -126,23 +201,32 @@ RobustnessStudy PlanRobustnessStudy(const Scenario& base,
   study.trace_shape = ErrorTraceShapeFor(base);
   study.samples =
       SamplePerturbations(o.spec, base.plant, base.hardware, o.runs, o.base_seed, o.sampling);
-  RunResult not_run;
-  not_run.status = RunStatus::kInterrupted;
-  study.results.assign(controllers.size(), std::vector<RunResult>(study.samples.size(), not_run));
+  study.results.assign(controllers.size(), std::vector<RunResult>(study.samples.size()));
+  for (std::vector<RunResult>& per : study.results) {
+    for (std::size_t i = 0; i < per.size(); ++i) {
+      per[i].status = RunStatus::kInterrupted;
+      per[i].seed = study.samples[i].seed;  // as the batch leaves a run it did not reach
+    }
+  }
   return study;
 }
 
 RunSelection SelectRunsToSimulate(const std::vector<std::vector<RunResult>>& previous,
-                                  std::size_t runs, int envelope_runs) {
+                                  std::size_t runs, int envelope_runs,
+                                  const std::vector<std::vector<ErrorNormTrace>>& traces) {
   const std::size_t n_env = std::min<std::size_t>(static_cast<std::size_t>(envelope_runs), runs);
   RunSelection selection;
   for (std::size_t i = 0; i < runs; ++i) {
-    bool all = true;
-    for (const auto& per : previous) all = all && IsFinished(per[i]);
-    if (previous.empty() || i < n_env || !all) selection.runs.push_back(i);
+    bool all = true, untraced = false;
+    for (std::size_t c = 0; c < previous.size(); ++c) {
+      all = all && IsFinished(previous[c][i]);
+      untraced = untraced || (i < n_env && previous[c][i].status == RunStatus::kCompleted &&
+                              !HasTrace(traces, c, i));
+    }
+    if (previous.empty() || !all || untraced) selection.runs.push_back(i);
     if (previous.empty()) continue;
     selection.finished_before += all;
-    selection.again += all && i < n_env;
+    selection.again += all && untraced;
   }
   return selection;
 }
@@ -176,11 +260,10 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
   RobustnessRunSummary summary;
   if (!previous.empty()) study->results = previous;
   const std::size_t n_env = EnvelopeRuns(o, *study);
-  std::vector<std::vector<ErrorNormTrace>> env(study->controllers.size());
-  for (auto& per : env) per = MakeTraces(study->trace_shape, n_env);
-  const RunSelection selection =
-      SelectRunsToSimulate(previous, study->samples.size(), o.envelope_runs);
-  SimulateSelection(o, selection, hooks, n_env, &env, study, &summary);
+  PrepareEnvelopeTraces(n_env, previous, study);
+  const RunSelection selection = SelectRunsToSimulate(previous, study->samples.size(),
+                                                      o.envelope_runs, study->envelope_traces);
+  SimulateSelection(o, selection, hooks, n_env, previous.empty(), study, &summary);
   CountRuns(*study, &summary);
   study->partial = summary.interrupted || summary.finished < summary.total;
 
@@ -189,13 +272,12 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
   analysis_options.worst_runs = o.worst;
   analysis_options.bootstrap_resamples = o.bootstrap;
   analysis_options.bootstrap_seed = o.base_seed;
-  study->analysis = AnalyzeRobustness(study->results, study->samples, o.spec, analysis_options);
+  study->analysis = Analyze(o, analysis_options, *study);
   for (const ControllerRobustness& a : study->analysis) {
     summary.diverged += a.diverged;
     summary.failed += a.failed;
   }
-  BuildEnvelopes(n_env, env, study);
-  env.clear();
+  BuildEnvelopes(n_env, study);
   ReplayWorstRuns(summary.interrupted, study, &summary);
   return summary;
 }

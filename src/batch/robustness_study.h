@@ -77,6 +77,10 @@ struct RobustnessStudy {
   std::vector<PercentileEnvelope> envelopes;    ///< per controller (may be empty)
   /// Per controller, the error-norm trace of its worst run (empty traces: none).
   std::vector<ErrorNormTrace> worst_traces;
+  /// [controller][run < M]: the error-norm traces of the first M = min(envelope_runs, runs)
+  /// runs, which make the envelope (empty: not traced). Given to RunRobustnessStudy, those of
+  /// the runs `previous` holds as completed are kept (a resumed study: not simulated again).
+  std::vector<std::vector<ErrorNormTrace>> envelope_traces;
   std::string out_dir;          ///< as given on the command line (used in replay commands)
   ErrorTraceShape trace_shape;  ///< of the base scenario as given to PlanRobustnessStudy
 };
@@ -89,15 +93,17 @@ RobustnessStudy PlanRobustnessStudy(const Scenario& base,
                                     const RobustnessStudyOptions& options);
 
 /// The runs that must be simulated: all of them when `previous` is empty, else those some
-/// controller did not finish before plus the first `envelope_runs` (their traces make the
-/// envelope).
+/// controller did not finish before plus those of the first `envelope_runs` that some controller
+/// completed without a trace in `traces` ([controller][run], as RobustnessStudy::envelope_traces;
+/// empty: none), whose traces make the envelope.
 struct RunSelection {
   std::vector<std::size_t> runs;    ///< positions, ascending
   std::size_t finished_before = 0;  ///< runs every controller finished before
   std::size_t again = 0;            ///< of those, simulated again for the envelope
 };
 RunSelection SelectRunsToSimulate(const std::vector<std::vector<RunResult>>& previous,
-                                  std::size_t runs, int envelope_runs);
+                                  std::size_t runs, int envelope_runs,
+                                  const std::vector<std::vector<ErrorNormTrace>>& traces = {});
 
 /// Merges fresh results (fresh[c][j] for run positions[j]) into results[c][run]: a run finished
 /// before keeps its record unless it was simulated to the end again. Returns the number of fresh
@@ -125,8 +131,9 @@ struct RobustnessRunSummary {
 };
 
 /// Runs `study` (from PlanRobustnessStudy with the same `options`), taking the runs finished in
-/// `previous` (results[controller][run] of an earlier batch of the same study; empty: none), and
-/// fills results, partial, analysis, envelopes and worst_traces.
+/// `previous` (results[controller][run] of an earlier batch of the same study; empty: none) and
+/// the envelope traces of those already in study->envelope_traces, and fills results, partial,
+/// analysis, envelope_traces, envelopes and worst_traces.
 RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& options,
                                         const std::vector<std::vector<RunResult>>& previous,
                                         const RobustnessStudyHooks& hooks, RobustnessStudy* study);

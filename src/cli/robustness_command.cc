@@ -9,15 +9,18 @@
 #include <system_error>
 
 #include "src/batch/robustness_study.h"
+#include "src/batch/study_memory.h"
 #include "src/cli/cli_common.h"
 #include "src/cli/gain_files.h"
 #include "src/cli/interrupt.h"
 #include "src/cli/perturb_from.h"
+#include "src/common/available_memory.h"
 #include "src/common/input_error.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_report_json.h"
 #include "src/io/robustness_report_markdown.h"
 #include "src/io/robustness_runs_json.h"
+#include "src/io/robustness_traces_json.h"
 #include "src/plot/robustness_figures.h"
 
 namespace adrc::cli {
@@ -225,6 +228,28 @@ RobustnessStudyOptions ResolveOptions(const RobustnessOptions& o, const GivenOpt
   return study;
 }
 
+// Refuses a study whose estimated peak memory (src/batch/study_memory.h) exceeds the memory
+// available now, before any sampling or allocation.
+void RequireMemoryFor(const RobustnessOptions& o, const RobustnessStudyOptions& options,
+                      const Scenario& base, std::size_t controllers) {
+  StudyMemoryInput input = StudyMemoryInputFor(options, base, controllers);
+  if (o.resume) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(std::filesystem::path(o.out) / "runs.json", ec);
+    input.resume = true;
+    input.resume_file_bytes = ec ? 0 : size;
+  }
+  const std::uint64_t needed = EstimateStudyMemory(input);
+  const std::optional<AvailableMemory> available = QueryAvailableMemory();
+  if (!available || needed <= available->bytes) return;
+  throw InputError("--runs = " + std::to_string(options.runs) + " with " +
+                   std::to_string(controllers) + " controller" + (controllers == 1 ? "" : "s") +
+                   ": the study needs about " + FormatBytes(needed) +
+                   " of memory (estimate: docs/robustness.md#memory), more than the " +
+                   FormatBytes(available->bytes) + " available (" + available->source +
+                   "); give fewer --runs or --controllers, or split the study with --seed");
+}
+
 // The planned study of the command line's job; its reference is options->reference.
 RobustnessStudy PlanStudy(const RobustnessOptions& o, RobustnessStudyOptions* options) {
   const GivenOptions given = ParseGivenOptions(o);
@@ -237,6 +262,7 @@ RobustnessStudy PlanStudy(const RobustnessOptions& o, RobustnessStudyOptions* op
   const std::size_t reference = ResolveReference(o, kinds, list);
   *options = ResolveOptions(o, given, settings, base, controllers);
   options->reference = reference;
+  RequireMemoryFor(o, *options, base, controllers.size());
   RobustnessStudy study = PlanRobustnessStudy(base, controllers, *options);
   study.scenario_file = o.scenario;
   study.model_file = o.model.value_or("");
@@ -244,16 +270,26 @@ RobustnessStudy PlanStudy(const RobustnessOptions& o, RobustnessStudyOptions* op
   return study;
 }
 
-// --resume: the runs an earlier batch of this job finished, taken from its runs.json.
+// --resume: the runs an earlier batch of this job finished, taken from its runs.json, and the
+// envelope traces it recorded (into study->envelope_traces).
 std::vector<std::vector<RunResult>> LoadResumeState(const RobustnessOptions& o,
-                                                    const RobustnessStudy& study) {
+                                                    RobustnessStudy* study) {
   if (!o.resume) return {};
-  const std::string runs_file = (std::filesystem::path(o.out) / "runs.json").string();
+  const std::filesystem::path dir(o.out);
+  const std::string runs_file = (dir / "runs.json").string();
   if (!std::filesystem::exists(runs_file)) {
     throw InputError("--resume: " + runs_file +
                      " does not exist (no batch to continue there; run without --resume)");
   }
-  return LoadFinishedRuns(runs_file, study);
+  std::vector<std::vector<RunResult>> previous = LoadFinishedRuns(runs_file, *study);
+  const std::string traces_file = (dir / kRobustnessTracesFile).string();
+  std::string why;
+  if (std::filesystem::exists(traces_file) && LoadEnvelopeTraces(traces_file, study, &why) == 0 &&
+      !why.empty()) {
+    std::fprintf(stderr, "warning: %s not used (%s): its runs are simulated again\n",
+                 traces_file.c_str(), why.c_str());
+  }
+  return previous;
 }
 
 void PrintStart(const RobustnessOptions& o, const RobustnessStudyOptions& options,
@@ -264,8 +300,8 @@ void PrintStart(const RobustnessOptions& o, const RobustnessStudyOptions& option
               PerturbationSummary(options.spec).c_str(), options.threads);
   std::fflush(stdout);
   if (!o.resume) return;
-  const RunSelection selection =
-      SelectRunsToSimulate(previous, study.samples.size(), options.envelope_runs);
+  const RunSelection selection = SelectRunsToSimulate(previous, study.samples.size(),
+                                                      options.envelope_runs, study.envelope_traces);
   std::printf(
       "resuming: %zu of %zu runs finished before; simulating %zu (%zu of them again, "
       "for the error envelope)\n",
@@ -348,7 +384,7 @@ int RunRobustness(const RobustnessOptions& o) {
   RequireNonEmptyPath(o.out, "--out");
   RobustnessStudyOptions options;
   RobustnessStudy study = PlanStudy(o, &options);
-  const std::vector<std::vector<RunResult>> previous = LoadResumeState(o, study);
+  const std::vector<std::vector<RunResult>> previous = LoadResumeState(o, &study);
   PrepareOutputDirectory(o.out);
 
   // Ctrl-C from here on: running simulations stop at their next control step, the rest are

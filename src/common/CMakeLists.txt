@@ -4,10 +4,12 @@ adrc_layer(common
   DIRS src/common
   SOURCES
     atomic_file.cc
+    available_memory.cc
     closest_match.cc
     number_format.cc
   HEADERS
     atomic_file.h
+    available_memory.h
     closest_match.h
     fnv1a.h
     input_error.h

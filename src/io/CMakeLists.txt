@@ -24,6 +24,7 @@ adrc_layer(io
     robustness_report_json.cc
     robustness_report_markdown.cc
     robustness_runs_json.cc
+    robustness_traces_json.cc
     run_result_json.cc
     scenario_json.cc
     search_space_json.cc
@@ -52,6 +53,7 @@ adrc_layer(io
     robustness_report_json.h
     robustness_report_markdown.h
     robustness_runs_json.h
+    robustness_traces_json.h
     run_result_json.h
     scenario_json.h
     search_space_json.h

@@ -2,11 +2,13 @@
 
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "src/common/atomic_file.h"
 #include "src/io/identified_distribution_json.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/robustness_runs_json.h"
+#include "src/io/robustness_traces_json.h"
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
 
@@ -194,8 +196,20 @@ ojson RobustnessReportJson(const RobustnessStudy& b) {
 
 void WriteRobustnessJsonFiles(const RobustnessStudy& b) {
   const std::filesystem::path dir(b.out_dir);
-  WriteFileAtomically(dir / "runs.json", RobustnessRunsJsonText(b));
+  const std::filesystem::path traces = dir / kRobustnessTracesFile;
+  if (b.partial) {  // for --resume (first: a kill between leaves older traces, of the same job)
+    AtomicFileWriter out(traces);
+    WriteRobustnessTracesJson(out.stream(), b);
+    out.Commit();
+  }
+  AtomicFileWriter runs(dir / "runs.json");
+  WriteRobustnessRunsJson(runs.stream(), b);
+  runs.Commit();
   WriteFileAtomically(dir / "report.json", RobustnessReportJson(b).dump(2) + "\n");
+  if (!b.partial) {
+    std::error_code ec;
+    std::filesystem::remove(traces, ec);  // complete: nothing left to resume
+  }
 }
 
 }  // namespace adrc

@@ -17,8 +17,9 @@ inline constexpr const char* kRobustnessReportSchema = "adrc.robustness/1";
 /// report.json (keys in a fixed, readable order).
 nlohmann::ordered_json RobustnessReportJson(const RobustnessStudy& study);
 
-/// Writes runs.json (robustness_runs_json.h) and report.json into study.out_dir, atomically.
-/// Throws std::system_error on a file-system failure.
+/// Writes runs.json (robustness_runs_json.h) and report.json into study.out_dir, atomically; a
+/// partial study also its envelope-traces.json (robustness_traces_json.h), which a complete one
+/// removes. Throws std::system_error on a file-system failure.
 void WriteRobustnessJsonFiles(const RobustnessStudy& study);
 
 }  // namespace adrc

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -55,25 +56,27 @@ bool IsJobKey(const std::string& key) {
   return key != "program" && key != "partial" && key != "scenario_file" && key != "model_file";
 }
 
+// A job key's value as compared: the controllers by name and configuration (not the gains
+// file), the perturbation without the identification's file name (provenance, like paths).
+void NormalizeJobEntry(const std::string& key, json* value) {
+  if (key == "controllers" && value->is_array()) {
+    for (json& c : *value) {
+      if (c.is_object()) c.erase("gains_file");
+    }
+  }
+  if (key == "perturbation" && value->is_object() && value->contains("identified")) {
+    (*value)["identified"].erase("source");
+  }
+}
+
 // Throws InputError when `have` (a runs file's header) is not the header of this job.
 void RequireSameJob(const json& have_file, const ojson& expected, const std::string& source) {
   for (const auto& item : expected.items()) {  // in file order: the first difference
     const std::string& key = item.key();
     if (!IsJobKey(key)) continue;
     json want = json::parse(item.value().dump()), have = have_file.value(key, json());
-    if (key == "controllers" && have.is_array()) {  // compare names and configurations only
-      for (json* list : {&want, &have}) {
-        for (json& c : *list) {
-          if (c.is_object()) c.erase("gains_file");
-        }
-      }
-    }
-    if (key == "perturbation") {  // the identification's file name is provenance, like paths
-      for (json* spec : {&want, &have}) {
-        if (spec->is_object() && spec->contains("identified"))
-          (*spec)["identified"].erase("source");
-      }
-    }
+    NormalizeJobEntry(key, &want);
+    NormalizeJobEntry(key, &have);
     if (want != have) {
       const std::string shown = have.dump();
       throw InputError("--resume: " + source + " was written by another job: $." + key +
@@ -388,15 +391,27 @@ ojson RobustnessRunsHeaderJson(const RobustnessStudy& b) {
   return h;
 }
 
-std::string RobustnessRunsJsonText(const RobustnessStudy& b) {
-  const ojson h = RobustnessRunsHeaderJson(b);
-  std::string text = "{";
-  for (const auto& item : h.items()) {
-    text += (text.size() > 1 ? ",\n  " : "\n  ") + ojson(item.key()).dump() + ": " +
-            item.value().dump();
+json RobustnessJobJson(const RobustnessStudy& study) {
+  const ojson header = RobustnessRunsHeaderJson(study);
+  json job = json::object();
+  for (const auto& item : header.items()) {
+    if (!IsJobKey(item.key())) continue;
+    json value = json::parse(item.value().dump());
+    NormalizeJobEntry(item.key(), &value);
+    job[item.key()] = std::move(value);
   }
-  text += ",\n  \"runs\": [";
+  return job;
+}
+
+void WriteRobustnessRunsJson(std::ostream& out, const RobustnessStudy& b) {
+  const ojson h = RobustnessRunsHeaderJson(b);
   bool first = true;
+  for (const auto& item : h.items()) {
+    out << (first ? "{\n  " : ",\n  ") << ojson(item.key()).dump() << ": " << item.value().dump();
+    first = false;
+  }
+  out << ",\n  \"runs\": [";
+  first = true;
   for (std::size_t i = 0; i < b.samples.size(); ++i) {
     const PerturbationSample& s = b.samples[i];
     ojson results = ojson::object();
@@ -413,12 +428,16 @@ std::string RobustnessRunsJsonText(const RobustnessStudy& b) {
     if (!s.hardware_relative.empty()) rec["hardware_relative"] = s.hardware_relative;
     if (s.latency) rec["latency"] = *s.latency;
     rec["results"] = results;
-    text += first ? "\n    " : ",\n    ";
-    text += rec.dump();
+    out << (first ? "\n    " : ",\n    ") << rec.dump();
     first = false;
   }
-  text += first ? "]\n}\n" : "\n  ]\n}\n";
-  return text;
+  out << (first ? "]\n}\n" : "\n  ]\n}\n");
+}
+
+std::string RobustnessRunsJsonText(const RobustnessStudy& b) {
+  std::ostringstream out;
+  WriteRobustnessRunsJson(out, b);
+  return out.str();
 }
 
 std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_file,

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,14 @@ nlohmann::ordered_json RobustnessFileHeadJson(const char* schema, const Robustne
 /// their configurations, seeds, sampling, perturbation), in file order.
 nlohmann::ordered_json RobustnessRunsHeaderJson(const RobustnessStudy& study);
 
-/// runs.json text: pretty header, one compact line per run.
+/// The header's keys that identify the job, as --resume compares them: every key but program,
+/// partial and the file paths; the controllers without their gains files, the perturbation
+/// without an identification's file name.
+nlohmann::json RobustnessJobJson(const RobustnessStudy& study);
+
+/// runs.json: pretty header, one compact line per run (streamed: no copy of the whole text).
+void WriteRobustnessRunsJson(std::ostream& out, const RobustnessStudy& study);
+/// The same, as a string.
 std::string RobustnessRunsJsonText(const RobustnessStudy& study);
 
 /// For `adrc robustness --resume`: the finished runs recorded in `runs_file` (the runs.json of an

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "src/io/scenario_json.h"
@@ -134,6 +135,25 @@ TEST(RobustnessStudy, SelectsTheUnfinishedRunsAndTheEnvelopeRuns) {
   EXPECT_EQ(resumed.again, 2u);
 }
 
+TEST(RobustnessStudy, AnEnvelopeRunWhoseTracesAreKeptIsNotSimulatedAgain) {
+  const std::vector<std::vector<RunResult>> previous = {{Finished(1), Finished(2), NotRun()},
+                                                        {Finished(1), Finished(2), Finished(3)}};
+  // Both controllers' traces of run 0, only the second's of run 1.
+  std::vector<std::vector<ErrorNormTrace>> traces(2);
+  for (auto& per : traces) per.assign(3, ErrorNormTrace(10));
+  traces[0][0] = ErrorNormTrace(10, {0.0}, {1.0}, {2.0});
+  traces[1][0] = ErrorNormTrace(10, {0.0}, {1.0}, {2.0});
+  traces[1][1] = ErrorNormTrace(10, {0.0}, {1.0}, {2.0});
+  const RunSelection s = SelectRunsToSimulate(previous, 3, 100, traces);
+  EXPECT_EQ(s.runs, (std::vector<std::size_t>{1, 2}));
+  EXPECT_EQ(s.finished_before, 2u);
+  EXPECT_EQ(s.again, 1u);
+  // A diverged run needs no trace (the envelope is over the completed runs).
+  std::vector<std::vector<RunResult>> diverged = {{Finished(1)}};
+  diverged[0][0].status = RunStatus::kDiverged;
+  EXPECT_TRUE(SelectRunsToSimulate(diverged, 1, 100, {}).runs.empty());
+}
+
 TEST(RobustnessStudy, TheMergeKeepsAFinishedRecordUnlessItFinishedAgain) {
   std::vector<std::vector<RunResult>> results = {{Finished(1), Finished(2), NotRun()}};
   // Run 0 interrupted this time (the old record stays), run 1 and 2 finished.
@@ -187,6 +207,71 @@ TEST(RobustnessStudy, AStudyResumedFromPartOfItsRunsEqualsTheUninterruptedOne) {
   EXPECT_EQ(rest.simulated, 10);
   EXPECT_EQ(rest.finished, 12);
   ExpectSameStudy(whole, resumed);
+}
+
+TEST(RobustnessStudy, AResumedStudyWithItsEnvelopeTracesSimulatesOnlyTheMissingRuns) {
+  // Every run is an envelope run (runs <= envelope_runs): before, each was simulated again.
+  const Scenario base = ShortScenario();
+  RobustnessStudyOptions o = SmallStudy();
+  o.envelope_runs = 10;
+  RobustnessStudy whole = PlanRobustnessStudy(base, TwoControllers(base), o);
+  RunRobustnessStudy(o, {}, {}, &whole);
+  ASSERT_EQ(whole.envelope_traces.size(), 2u);
+  ASSERT_EQ(whole.envelope_traces[0].size(), 6u);
+  EXPECT_EQ(whole.envelopes[0].traces, 6);
+
+  std::vector<std::vector<RunResult>> previous(2, std::vector<RunResult>(6, NotRun()));
+  RobustnessStudy resumed = PlanRobustnessStudy(base, TwoControllers(base), o);
+  resumed.envelope_traces.assign(2, std::vector<ErrorNormTrace>(6, ErrorNormTrace(10)));
+  for (std::size_t c = 0; c < 2; ++c) {
+    for (std::size_t i : {0, 2, 3}) {
+      previous[c][i] = whole.results[c][i];
+      resumed.envelope_traces[c][i] = whole.envelope_traces[c][i];
+    }
+  }
+  const RobustnessRunSummary rest = RunRobustnessStudy(o, previous, {}, &resumed);
+  EXPECT_EQ(rest.simulated, 6);  // runs 1, 4 and 5 of both controllers
+  EXPECT_EQ(rest.finished, 12);
+  ExpectSameStudy(whole, resumed);
+  EXPECT_EQ(whole.envelopes[1].p95, resumed.envelopes[1].p95);
+}
+
+TEST(RobustnessStudy, AStudyInterruptedEarlyIsAnalysedAsOverAllItsPlannedRuns) {
+  const Scenario base = ShortScenario();
+  RobustnessStudyOptions o = SmallStudy();
+  o.runs = 16;
+  o.threads = 1;  // run-major: runs 0 of both controllers and 1 of the first finish
+  RobustnessStudy study = PlanRobustnessStudy(base, TwoControllers(base), o);
+  volatile bool stop = false;
+  RobustnessStudyHooks hooks;
+  hooks.stop = &stop;
+  hooks.progress = [&stop](const BatchProgress& p) { stop = stop || p.done == 3; };
+  RunRobustnessStudy(o, {}, hooks, &study);
+  ASSERT_TRUE(study.partial);
+  RobustnessAnalysisOptions options;
+  options.worst_runs = o.worst;
+  options.bootstrap_resamples = o.bootstrap;
+  options.bootstrap_seed = o.base_seed;
+  const auto all = AnalyzeRobustness(study.results, study.samples, o.spec, options);
+  for (std::size_t c = 0; c < 2; ++c) {
+    const ControllerRobustness &a = study.analysis[c], &b = all[c];
+    EXPECT_EQ(a.finished, b.finished);
+    ASSERT_EQ(a.worst.size(), b.worst.size());
+    for (std::size_t k = 0; k < a.worst.size(); ++k) {
+      EXPECT_EQ(a.worst[k].position, b.worst[k].position);
+    }
+    EXPECT_EQ(a.metrics[4][0].mean, b.metrics[4][0].mean);
+    EXPECT_EQ(a.itae_vs_reference[4].n_pairs, b.itae_vs_reference[4].n_pairs);
+    EXPECT_EQ(a.itae_vs_reference[4].win_fraction, b.itae_vs_reference[4].win_fraction);
+    ASSERT_EQ(a.sensitivity.size(), b.sensitivity.size());
+    for (std::size_t d = 0; d < a.sensitivity.size(); ++d) {
+      const double x = a.sensitivity[d].spearman_itae, y = b.sensitivity[d].spearman_itae;
+      EXPECT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << x << " " << y;
+    }
+  }
+  EXPECT_EQ(study.analysis[0].finished, 2);
+  EXPECT_EQ(study.analysis[1].finished, 1);
+  for (const WorstRun& w : study.analysis[0].worst) EXPECT_LE(w.position, 1u);  // mapped back
 }
 
 TEST(RobustnessStudy, AStopBeforeTheStartLeavesAPartialStudyWithoutWorstRunReplays) {
