@@ -9,14 +9,12 @@ namespace adrc {
 namespace {
 
 StudyMemoryInput Input(long long runs, std::size_t controllers) {
-  StudyMemoryInput in;
-  in.runs = runs;
-  in.controllers = controllers;
-  in.parameters = 3;
-  in.dimensions = 3;
-  in.envelope_runs = 100;
-  in.trace_rows = 1002;
-  return in;
+  return {.runs = runs,
+          .controllers = controllers,
+          .parameters = 3,
+          .dimensions = 3,
+          .envelope_runs = 100,
+          .trace_rows = 1002};
 }
 
 TEST(StudyMemory, GrowsWithTheRunsAndTheControllers) {

@@ -18,11 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 RobustnessStudyOptions Options() {
-  RobustnessStudyOptions o;
-  o.runs = 4;
-  o.threads = 1;
-  o.envelope_runs = 10;
-  o.bootstrap = 100;
+  RobustnessStudyOptions o{.runs = 4, .threads = 1, .envelope_runs = 10, .bootstrap = 100};
   o.spec.parameters.push_back({"m0", PerturbationKind::kUniform, 20.0});
   return o;
 }
