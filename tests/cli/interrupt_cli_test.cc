@@ -78,7 +78,7 @@ TEST(InterruptCli, SigintStopsALargeStudyWithinSecondsWithAConsistentPartialOutp
   const Interrupted r = RunAndInterrupt(
       dir,
       "robustness " + ShortScenario(dir, 0.05) +
-          " --controllers all --runs 300000 --perturb masses=20% --threads 2 --no-figures --out " +
+          " --controllers all --runs 100000 --perturb masses=20% --threads 2 --no-figures --out " +
           Quote(dir / "out"),
       "robustness:", 0.5);
   EXPECT_EQ(r.exit_code, 130) << r.out;
@@ -90,7 +90,7 @@ TEST(InterruptCli, SigintStopsALargeStudyWithinSecondsWithAConsistentPartialOutp
   long most = 0;
   for (const json& c : report["controllers"]) most = std::max<long>(most, c["runs_finished"]);
   EXPECT_EQ(static_cast<long>(runs["runs"].size()), most);
-  EXPECT_LT(most, 300000);
+  EXPECT_LT(most, 100000);
   const json traces = ReadJson(dir / "out/envelope-traces.json");
   EXPECT_EQ(traces["schema"], "adrc.robustness-traces/1");
   EXPECT_LE(traces["traces"].size(), 400u);
@@ -99,7 +99,7 @@ TEST(InterruptCli, SigintStopsALargeStudyWithinSecondsWithAConsistentPartialOutp
 TEST(InterruptCli, AResumedStudyOfEnvelopeRunsOnlySimulatesTheMissingOnes) {
   TempDir dir;
   const std::string job = "robustness " + ShortScenario(dir, 2.0) +
-                          " --controllers adrc,ladrc --runs 60 --envelope-runs 100 --perturb "
+                          " --controllers adrc,ladrc --runs 150 --envelope-runs 200 --perturb "
                           "masses=20% --threads 2 --quiet --out ";
   const std::string out = Quote(dir / "out");
   ASSERT_EQ(RunAdrc(dir, job + out).exit_code, 0);
@@ -107,7 +107,7 @@ TEST(InterruptCli, AResumedStudyOfEnvelopeRunsOnlySimulatesTheMissingOnes) {
   for (const char* f : {"report.json", "runs.json", "report.md"})
     whole[f] = ReadFile(dir / "out" / f);
   fs::remove_all(dir / "out");
-  const Interrupted r = RunAndInterrupt(dir, job + out, "robustness:", 0.2);
+  const Interrupted r = RunAndInterrupt(dir, job + out, "robustness:", 0.1);
   ASSERT_EQ(r.exit_code, 130) << "the batch ended before the SIGINT";
   const long finished = ReadJson(dir / "out/runs.json")["runs"].size();
   ASSERT_TRUE(fs::exists(dir / "out/envelope-traces.json"));
@@ -116,7 +116,7 @@ TEST(InterruptCli, AResumedStudyOfEnvelopeRunsOnlySimulatesTheMissingOnes) {
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_TRUE(Contains(resumed.out, {"(0 of them again"})) << resumed.out;
   EXPECT_TRUE(Contains(resumed.out, {"simulated"})) << resumed.out;
-  EXPECT_LE(finished, 60);
+  EXPECT_LT(finished, 150);
   for (const char* f : {"report.json", "runs.json", "report.md"}) {
     EXPECT_EQ(ReadFile(dir / "out" / f), whole[f]) << f;
   }
