@@ -58,6 +58,12 @@ class BatchRunner : public RunEvaluator {
                                                std::span<const PerturbationSample> runs,
                                                const BatchOptions& options) const override;
 
+  /// In place (RunEvaluator::RunInto); runs not yet started when *options.stop becomes true are
+  /// cancelled.
+  void EvaluateInto(const Scenario& base, std::span<const ControllerConfig> configs,
+                    std::span<const PerturbationSample> runs, const BatchOptions& options,
+                    std::vector<std::vector<RunResult>>* results) const override;
+
  private:
   struct Impl;
   int threads_;

@@ -63,11 +63,28 @@ class RunEvaluator {
     return std::move(all.front());
   }
 
+  /// The multi-configuration Run into (*results)[c][i], which must hold configs.size() ×
+  /// runs.size() results that are kInterrupted with the run's seed (a large study's results are
+  /// allocated once; a run not reached is left as it is).
+  void RunInto(const Scenario& base, std::span<const ControllerConfig> configs,
+               std::span<const PerturbationSample> runs, const BatchOptions& options,
+               std::vector<std::vector<RunResult>>* results) const {
+    EvaluateInto(base, configs, runs, options, results);
+  }
+
  protected:
   virtual std::vector<std::vector<RunResult>> Evaluate(const Scenario& base,
                                                        std::span<const ControllerConfig> configs,
                                                        std::span<const PerturbationSample> runs,
                                                        const BatchOptions& options) const = 0;
+
+  /// Default: Evaluate, then the rows replace *results (whose unreached runs hold what
+  /// Evaluate leaves in them). Implementations that can fill in place override it.
+  virtual void EvaluateInto(const Scenario& base, std::span<const ControllerConfig> configs,
+                            std::span<const PerturbationSample> runs, const BatchOptions& options,
+                            std::vector<std::vector<RunResult>>* results) const {
+    *results = Evaluate(base, configs, runs, options);
+  }
 };
 
 }  // namespace adrc
