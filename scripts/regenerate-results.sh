@@ -6,21 +6,27 @@
 # history.csv, the "N s wall" of compare.txt and the commit in the exports' header comment. It is the check behind every change that must
 # not change behaviour (a refactoring): run it before and after.
 #
-# Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--adrc BIN] OUT_DIR
+# Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--update]
+#                                      [--adrc BIN] OUT_DIR
 #   --quick     only the fast folders (paper, paper-ahead, robustness-paper: about a minute);
 #               the default also reruns the main job (results/robot), the six tunes and the
 #               tuned robustness reports (about 30 minutes on the 2-core machine)
 #   --adrc BIN  the program to run (default: build/adrc)
 #   --only F1,F2  only these folders of results/ (e.g. --only paper,tune-paper-adrc)
 #   --compare-only  do not run anything: compare OUT_DIR (from an earlier run) with results/
+#   --update    replace each regenerated folder of results/ by the new one as soon as it is
+#               written (OUT_DIR's name in its files becomes results/, checkpoint.json is left
+#               out), so that the tuned robustness studies then run on the new tuned gain sets:
+#               what to run when a change of behaviour is meant (then review `git diff results`)
 # Exit status: 0 when every file matches, 1 when any differs or is missing (each is listed),
 # 2 on a usage error.
 set -euo pipefail
 
-usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 quick=0
 compare_only=0
+update=0
 only=""
 adrc=""
 out=""
@@ -28,6 +34,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
     --compare-only) compare_only=1 ;;
+    --update) update=1 ;;
     --only) shift; only=",${1:?--only needs folder names},"; quick=0 ;;
     --adrc) shift; adrc="${1:?--adrc needs a program}" ;;
     -h|--help) usage; exit 0 ;;
@@ -47,6 +54,18 @@ mkdir -p "$out"
 
 selected() { [[ -z "$only" || "$only" == *",$1,"* ]]; }
 
+install_result() {  # install_result FOLDER: with --update, $out/FOLDER replaces results/FOLDER
+  [[ "$update" -eq 1 ]] || return 0
+  local folder="$1" file
+  rm -rf "results/${folder:?}"
+  cp -R "$out/$folder" "results/$folder"
+  find "results/$folder" -name checkpoint.json -delete
+  while IFS= read -r -d '' file; do
+    sed -i "s|$out/|results/|g" "$file"
+  done < <(grep -rlIZ -F "$out/" "results/$folder" || true)
+  echo "   results/$folder updated"
+}
+
 run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
   local folder="$1"; shift
   selected "$folder" || return 0
@@ -61,7 +80,7 @@ run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
   fi
   # compare's table is committed as compare.txt (what the command prints).
   [[ "$1" == compare ]] && cp "$out/$folder.stdout" "$out/$folder/compare.txt"
-  return 0
+  install_result "$folder"
 }
 
 folders=(paper paper-ahead robustness-paper)
@@ -77,6 +96,7 @@ if [[ "$quick" -eq 0 ]]; then
     rm -rf "${out:?}/robot"
     bash scripts/main-job.sh --out "$out/robot" --adrc "$adrc" > "$out/robot.stdout" \
       2> "$out/robot.log" || { echo "FAILED   robot (see $out/robot.log)"; exit 1; }
+    install_result robot
   fi
   for scenario in paper paper-ahead; do
     for c in fuzzy-adrc adrc; do

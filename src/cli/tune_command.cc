@@ -163,8 +163,9 @@ TuneJob NewJob(const TuneOptions& o, const std::filesystem::path& out) {
   job.scenario_file = o.scenario;
   job.gains_file = o.gains.value_or("");
   job.model_file = o.model.value_or("");
-  job.space_file = o.space.value_or(DefaultSearchSpacePath(kind));
-  job.space = LoadSearchSpaceFile(job.space_file);
+  // The default space is recorded by its name in the repository, not this machine's path.
+  job.space_file = o.space.value_or(DefaultSearchSpaceName(kind));
+  job.space = LoadSearchSpaceFile(o.space.value_or(DefaultSearchSpacePath(kind)));
   job.tuner = TunerFromOptions(o);
   job.objective = ObjectiveFromOptions(o);
   if (o.perturb != "none") job.perturbation = ParsePerturbationText(o.perturb);

@@ -136,20 +136,22 @@ std::string FuzzySystemToFis(const FuzzyChannelParams& params, const FuzzyRules&
   const InputVariable inputs[2] = {{"e", "", params.ke}, {"edot", "", params.kec}};
   for (int n = 0; n < 2; ++n) {
     const std::array<double, 7> c = PhysicalCentres(scheduler, inputs[n].scale);
-    // Far outer vertices of the shoulders: any realistic input is inside them.
+    // Shoulders with four distinct vertices (Octave's trapmf refuses a == b or c == d): the
+    // membership rises from 2e6 to 1e6 range widths beyond the range and is 1 from there to
+    // the outer centre, so it is the same on the whole range as a true shoulder.
     const double far = 1e6 * (c[6] - c[0]);
     s += "\n[Input" + std::to_string(n + 1) + "]\n";
     s += std::string("Name='") + inputs[n].name + "'\n";
     s += "Range=[" + Num(c[0]) + " " + Num(c[6]) + "]\n";
     s += "NumMFs=7\n";
-    s += "MF1='NB':'trapmf',[" + Num(c[0] - far) + " " + Num(c[0] - far) + " " + Num(c[0]) + " " +
-         Num(c[1]) + "]\n";
+    s += "MF1='NB':'trapmf',[" + Num(c[0] - 2 * far) + " " + Num(c[0] - far) + " " + Num(c[0]) +
+         " " + Num(c[1]) + "]\n";
     for (std::size_t j = 1; j < 6; ++j) {
       s += "MF" + std::to_string(j + 1) + "='" + std::string(kFuzzyTermNames[j]) + "':'trimf',[" +
            Num(c[j - 1]) + " " + Num(c[j]) + " " + Num(c[j + 1]) + "]\n";
     }
     s += "MF7='PB':'trapmf',[" + Num(c[5]) + " " + Num(c[6]) + " " + Num(c[6] + far) + " " +
-         Num(c[6] + far) + "]\n";
+         Num(c[6] + 2 * far) + "]\n";
   }
   const char* output_names[2] = {"delta_b1", "delta_b2"};
   const double kb[2] = {params.kb1, params.kb2};

@@ -11,7 +11,9 @@
 //            the edge terms are shoulders that stay at 1 beyond the range, which reproduces
 //            the clamp of ê (FLL: NB/PB are `Ramp` terms and the inputs also have
 //            `lock-range: true`, i.e. fuzzylite clips them to the range; FIS: NB/PB are
-//            `trapmf` with the outer vertices 1e6 range widths beyond the range);
+//            `trapmf` rising from 2e6 to 1e6 range widths beyond the range, four distinct
+//            vertices as GNU Octave's fuzzy-logic-toolkit requires (a < b ≤ c < d); Octave's
+//            evalfis refuses inputs outside Range, so callers clamp to it);
 //   outputs  `delta_b1`, `delta_b2` with constant terms NB…PB = kb·o_m,
 //            o_m = sgn(m)(|m|/3)^β; weighted-average defuzzification (zero-order Sugeno);
 //   rules    49, "if e is Ti and edot is Tk then delta_b1 is R1[i][k] and delta_b2 is

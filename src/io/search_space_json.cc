@@ -88,10 +88,12 @@ nlohmann::json SearchSpaceToJson(const SearchSpace& space) {
           {"dimensions", dims}};
 }
 
+std::string DefaultSearchSpaceName(ControllerKind kind) {
+  return "optim/spaces/" + std::string(ControllerName(kind)) + ".json";
+}
+
 std::string DefaultSearchSpacePath(ControllerKind kind) {
-  return (std::filesystem::path(ADRC_SOURCE_DIR) / "optim" / "spaces" /
-          (std::string(ControllerName(kind)) + ".json"))
-      .string();
+  return (std::filesystem::path(ADRC_SOURCE_DIR) / DefaultSearchSpaceName(kind)).string();
 }
 
 }  // namespace adrc

@@ -27,7 +27,10 @@ SearchSpace SearchSpaceFromJson(const nlohmann::json& json, const std::string& s
 SearchSpace LoadSearchSpaceFile(const std::string& path);
 /// Dimensions written one per entry (channel as a one-element list).
 nlohmann::json SearchSpaceToJson(const SearchSpace& space);
-/// The shipped default space file of a controller: <repo>/optim/spaces/<name>.json.
+/// The shipped default space file of a controller as results record it, relative to the
+/// repository: "optim/spaces/<name>.json" (the same on every machine).
+std::string DefaultSearchSpaceName(ControllerKind kind);
+/// The same file as an absolute path to read it: <repo>/optim/spaces/<name>.json.
 std::string DefaultSearchSpacePath(ControllerKind kind);
 
 }  // namespace adrc
