@@ -7,6 +7,8 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "src/common/number_format.h"
+
 namespace adrc {
 
 namespace {
@@ -76,9 +78,9 @@ std::string ValidateTunerOptions(const TunerOptions& o) {
     return "--algorithm: both stages are none; give at least one algorithm";
   if (o.budget < 1) return "--budget = " + std::to_string(o.budget) + ": must be >= 1";
   if (!(o.global_fraction >= 0.0 && o.global_fraction <= 1.0))
-    return "global fraction = " + std::to_string(o.global_fraction) + ": must be in [0, 1]";
+    return "global fraction = " + FormatNumber(o.global_fraction) + ": must be in [0, 1]";
   if (!(o.time_limit >= 0.0 && std::isfinite(o.time_limit)))
-    return "--time-limit = " + std::to_string(o.time_limit) + ": must be >= 0 (0 = none)";
+    return "--time-limit = " + FormatNumber(o.time_limit) + ": must be >= 0 (0 = none)";
   return {};
 }
 

@@ -9,6 +9,7 @@
 #include "src/cli/cli_common.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/number_format.h"
 #include "src/control/controller.h"
 #include "src/io/robustness_runs_json.h"
 #include "src/io/run_result_json.h"
@@ -98,22 +99,22 @@ RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& t
 // Which failure criterion tripped, when, and its bound.
 void PrintFailure(const SimulationConfig& sim, const RunResult& result) {
   const FailureCriteria& f = sim.failure;
-  char bound[64] = "";
+  std::string bound;
   switch (result.failure) {
     case FailureReason::kTrackingError:
-      std::snprintf(bound, sizeof bound, "|e| > %g m", f.tracking_error);
+      bound = "|e| > " + FormatNumber(f.tracking_error) + " m";
       break;
     case FailureReason::kSaturation:
-      std::snprintf(bound, sizeof bound, "saturated > %g s", f.saturation_time);
+      bound = "saturated > " + FormatNumber(f.saturation_time) + " s";
       break;
     case FailureReason::kHeading:
-      std::snprintf(bound, sizeof bound, "|phi - phi(0)| > %g rad", f.heading_change);
+      bound = "|phi - phi(0)| > " + FormatNumber(f.heading_change) + " rad";
       break;
     case FailureReason::kNone:
       break;
   }
   std::printf("  failed: %s (%s) at t = %.4g s\n",
-              std::string(FailureReasonName(result.failure)).c_str(), bound,
+              std::string(FailureReasonName(result.failure)).c_str(), bound.c_str(),
               result.metrics.duration);
 }
 

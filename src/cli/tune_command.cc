@@ -19,6 +19,7 @@
 #include "src/cli/tune_pareto.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/number_format.h"
 #include "src/io/perturbation_json.h"
 #include "src/io/run_result_json.h"
 #include "src/io/search_space_json.h"
@@ -352,9 +353,9 @@ void PrintResult(const TuneJob& job, const TuneJobResult& r, const std::filesyst
   if (s.final_objective >= job.objective.diverged_penalty) {
     std::fprintf(stderr,
                  "warning: the best objective %.6g is a divergence penalty (diverged_penalty = "
-                 "%g, docs/tuning.md): runs diverged for every gain set tried; check the "
+                 "%s, docs/tuning.md): runs diverged for every gain set tried; check the "
                  "scenario (divergence_bound, initial state) and the search space\n",
-                 s.final_objective, job.objective.diverged_penalty);
+                 s.final_objective, FormatNumber(job.objective.diverged_penalty).c_str());
   }
   std::printf("wrote %s, %s, %s, %s\n", (out / "gains.json").c_str(),
               (out / "summary.json").c_str(), (out / "history.csv").c_str(),

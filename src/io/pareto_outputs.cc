@@ -5,6 +5,7 @@
 
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
+#include "src/common/number_format.h"
 #include "src/io/json_reader.h"
 #include "src/io/run_result_json.h"
 
@@ -93,14 +94,14 @@ std::string ParetoPointDir(int k) { return "points/" + std::to_string(k); }
 
 std::string ParetoCsv(const std::vector<ParetoPoint>& points) {
   std::ostringstream csv;
-  csv.precision(17);
   csv << "point,epsilon,feasible,dominated,knee,objective,metric,validation_objective,"
          "validation_metric,evaluations,gains_file\n";
   for (const ParetoPoint& p : points) {
     csv << p.index << ",";
-    if (std::isfinite(p.epsilon)) csv << p.epsilon;
-    csv << "," << p.feasible << "," << p.dominated << "," << p.knee << "," << p.objective << ","
-        << p.metric << "," << p.validation_objective << "," << p.validation_metric << ","
+    if (std::isfinite(p.epsilon)) csv << FormatNumber(p.epsilon);
+    csv << "," << p.feasible << "," << p.dominated << "," << p.knee << ","
+        << FormatNumber(p.objective) << "," << FormatNumber(p.metric) << ","
+        << FormatNumber(p.validation_objective) << "," << FormatNumber(p.validation_metric) << ","
         << p.evaluations << "," << ParetoPointDir(p.index) << "/gains.json\n";
   }
   return csv.str();

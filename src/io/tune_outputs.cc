@@ -6,6 +6,7 @@
 #include "optim/tuner/constraint_report.h"
 #include "optim/tuner/tune_diagnostics.h"
 #include "src/common/atomic_file.h"
+#include "src/common/number_format.h"
 #include "src/io/hardware_provenance.h"
 #include "src/io/identification_json.h"
 #include "src/io/run_result_json.h"
@@ -85,16 +86,15 @@ std::string TuneHistoryCsv(const SearchSpace& space, const std::vector<TuningRec
   for (const SearchDimension& d : space.dimensions) csv << "," << d.Label();
   csv << "\n";
   double best = std::numeric_limits<double>::infinity();
-  csv.precision(17);
   for (std::size_t i = 0; i < history.size(); ++i) {
     const TuningRecord& r = history[i];
     best = std::min(best, r.objective);
-    csv << i << "," << r.stage << "," << r.objective << "," << best << "," << r.diverged << ","
-        << r.wall_time;
+    csv << i << "," << r.stage << "," << FormatNumber(r.objective) << "," << FormatNumber(best)
+        << "," << r.diverged << "," << FormatNumber(r.wall_time);
     for (std::size_t k = 0; k < constraints.size(); ++k)
-      csv << "," << (k < r.constraints.size() ? r.constraints[k] : 0.0);
+      csv << "," << FormatNumber(k < r.constraints.size() ? r.constraints[k] : 0.0);
     for (int d = 0; d < space.size(); ++d)
-      csv << "," << space.ToValue(d, r.x[static_cast<std::size_t>(d)]);
+      csv << "," << FormatNumber(space.ToValue(d, r.x[static_cast<std::size_t>(d)]));
     csv << "\n";
   }
   return csv.str();
