@@ -15,6 +15,7 @@ ADRC_PACKAGES=(
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox fuzzylite clang-format python3-jsonschema
+  octave octave-fuzzy-logic-toolkit
 )
 
 # Prints the packages of ADRC_PACKAGES that are not installed, one per line.
