@@ -29,6 +29,7 @@ add_executable(adrc_tests
   control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
   control/linear_adrc_controller_test.cc
+  io/committed_results_test.cc
   io/fuzzy_export_test.cc
   io/gain_export_test.cc
   io/hardware_provenance_test.cc

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The JSON Schemas checked by an independent validator (Debian's python3-jsonschema), exactly as
-# docs/deployment.md tells a user to run it: every shipped scenario and every committed gain set
-# must validate, and the structurally broken scenarios of tests/data/bad_scenarios must not.
+# docs/deployment.md tells a user to run it: every shipped scenario, every committed gain set and
+# the resolved scenario every committed result file embeds must validate, and the structurally
+# broken scenarios of tests/data/bad_scenarios must not.
 # Exit 77 (ctest: skipped) when the validator is not installed.
 #
 # Usage: validate_with_jsonschema.sh SOURCE_DIR
@@ -25,6 +26,34 @@ while IFS= read -r -d '' f; do
   checked=$((checked + 1))
   validate adrc.gains-1.schema.json "$f" || { echo "FAILS  $f"; status=1; }
 done < <(find "$src/results" -name gains.json -print0 | sort -z)
+# The resolved scenario every committed result file embeds (job.json, runs.json: "scenario")
+# against the scenario schema, in one validator process (tests/io/committed_results_test.cc
+# reads the same files with the program's own readers).
+embedded="$("$py" - "$src" <<'PY'
+import glob, json, os, sys
+from jsonschema import RefResolver, validators
+src = sys.argv[1]
+schema_dir = os.path.join(src, "schema")
+schema = json.load(open(os.path.join(schema_dir, "adrc.scenario-1.schema.json")))
+resolver = RefResolver("file://" + schema_dir + "/", schema)
+validator = validators.validator_for(schema)(schema, resolver=resolver)
+checked = 0
+for f in sorted(glob.glob(os.path.join(src, "results", "**", "*.json"), recursive=True)):
+    doc = json.load(open(f))
+    if not isinstance(doc.get("scenario"), dict):
+        continue
+    checked += 1
+    for e in validator.iter_errors(doc["scenario"]):
+        print("FAILS  %s ($.scenario%s): %s" % (f, "".join("[%r]" % p for p in e.path),
+                                                e.message[:200]))
+print("checked", checked)
+PY
+)" || status=1
+echo "$embedded" | grep -v '^checked' && status=1
+n_embedded="$(echo "$embedded" | sed -n 's/^checked //p')"
+[[ "${n_embedded:-0}" -gt 0 ]] || { echo "no embedded scenario found in results/"; status=1; }
+checked=$((checked + ${n_embedded:-0}))
+
 # The structurally broken scenarios (the list of tests/io/json_schema_test.cc).
 structural=(bad_rule_term controller_name_typo delta_zero feedforward_not_bool heading_string
   initial_q_scalar missing_schema negative_disturbance_amplitude negative_friction negative_mass

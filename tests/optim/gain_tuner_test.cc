@@ -158,6 +158,17 @@ TEST(GainTuner, RejectsBadSettingsBeforeAnyWork) {
   EXPECT_NE(ValidateTunerOptions(o).find("--budget = 0"), std::string::npos);
 }
 
+// A person reads the value as it was given: the shortest text that reads back as the same
+// double, not std::to_string's "-0.350000" nor %.17g's "-0.34999999999999998".
+TEST(GainTuner, MessagesPrintNumbersInTheirShortestRoundTripForm) {
+  TunerOptions o;
+  o.time_limit = -0.35;
+  EXPECT_EQ(ValidateTunerOptions(o), "--time-limit = -0.35: must be >= 0 (0 = none)");
+  o = TunerOptions{};
+  o.global_fraction = 1.0 + 1e-12;
+  EXPECT_EQ(ValidateTunerOptions(o), "global fraction = 1.000000000001: must be in [0, 1]");
+}
+
 TEST(GainSetFile, RoundTripsUnchangedAndRefusesAnotherControllerOrVersion) {
   GainSet g;
   g.controller.kind = ControllerKind::kFuzzyAdrc;
