@@ -4,12 +4,12 @@
 // Octave's trapmf refuses shoulders with two equal vertices (a == b or c == d) and evalfis
 // refuses inputs outside an input's Range, so the points are clamped to the range first, as
 // docs/deployment.md tells callers to; the comparison is with FuzzyGainScheduler::Evaluate at
-// the unclamped point (the scheduler clamps ê itself), on a 21 × 21 grid over ±1.5 normalized
+// the unclamped point (the scheduler clamps ê itself), on an 11 × 11 grid over ±1.5 normalized
 // units plus every pair of term vertices, for the default scheduler and a non-trivial one
-// (uneven terms and outputs, other scales, another rule table). Tolerance: 1e-9 absolute in
-// the outputs' units (|Δb| ≤ kb ≤ 66 here, so about 1e-11 relative: rounding only; Octave
-// has no vertex snapping like fuzzylite's 1e-6). One Octave process for both systems (its
-// start-up takes a few seconds).
+// (uneven terms and outputs, other scales, another rule table). Tolerance: 1e-12 absolute in
+// the outputs' units (|Δb| ≤ kb ≤ 66 here; measured 1.4e-14: rounding only, Octave has no
+// vertex snapping like fuzzylite's 1e-6). One Octave process for both systems: its
+// start-up takes a few seconds and its evalfis about 15 ms per point, hence the small grid.
 
 #include "src/io/fuzzy_export.h"
 
@@ -36,7 +36,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTolerance = 1e-9;
+constexpr double kTolerance = 1e-12;
 
 // Absolute path of the octave-cli executable on PATH, or empty.
 std::string FindOctave() {
@@ -86,13 +86,13 @@ struct Point {
   double e, edot;  // the point the scheduler evaluates (may lie outside the range)
 };
 
-// The grid over ±1.5 normalized units, then every pair of term vertices (exactly on them).
+// An 11 × 11 grid over ±1.5 normalized units, then every pair of term vertices (exactly on them).
 std::vector<Point> GridPoints(const FuzzyGainScheduler& s) {
   const FuzzyChannelParams& p = s.params();
   std::vector<Point> points;
-  for (int a = 0; a <= 20; ++a) {
-    for (int b = 0; b <= 20; ++b)
-      points.push_back({(-1.5 + 0.15 * a) / p.ke, (-1.5 + 0.15 * b) / p.kec});
+  for (int a = 0; a <= 10; ++a) {
+    for (int b = 0; b <= 10; ++b)
+      points.push_back({(-1.5 + 0.3 * a) / p.ke, (-1.5 + 0.3 * b) / p.kec});
   }
   for (const double ce : s.centres()) {
     for (const double cd : s.centres()) points.push_back({ce / p.ke, cd / p.kec});
@@ -200,8 +200,11 @@ TEST(FuzzyExportOctaveTest, EveryMembershipFunctionHasTheStrictOrderOctaveRequir
       ASSERT_EQ(v.size(), trap ? 4u : 3u) << line;
       EXPECT_LT(v[0], v[1]) << line;
       EXPECT_LT(v[v.size() - 2], v.back()) << line;
-      if (trap) EXPECT_LE(v[1], v[2]) << line;
-      if (tri) EXPECT_LT(v[1], v[2]) << line;
+      if (trap) {
+        EXPECT_LE(v[1], v[2]) << line;
+      } else {
+        EXPECT_LT(v[1], v[2]) << line;
+      }
       ++checked;
     }
     EXPECT_EQ(checked, 14) << sys.name;
