@@ -27,6 +27,7 @@
 
 #include "src/control/controller_gains.h"
 #include "src/io/fuzzy_export.h"
+#include "tests/control/fuzzy_test_util.h"
 
 namespace adrc {
 namespace {
@@ -86,17 +87,6 @@ FuzzyRules RandomRules(unsigned seed) {
     }
   }
   return r;
-}
-
-FuzzyChannelParams NonTrivialParams() {
-  FuzzyChannelParams p;
-  p.ke = 35.0;
-  p.kec = 2.5;
-  p.kb1 = 7.5;
-  p.kb2 = 3.25;
-  p.input_shape = 1.7;
-  p.output_shape = 0.6;
-  return p;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -346,28 +336,12 @@ TEST(FuzzyExportTest, FllAndFisAreWellFormed) {
   EXPECT_EQ(count(fis, " (1) : 1\n"), 49);
 }
 
-// Absolute path of the fuzzylite executable, or empty.
+// Absolute path of the fuzzylite executable ($FUZZYLITE, else on PATH), or empty.
 std::string FindFuzzylite() {
   if (const char* env = std::getenv("FUZZYLITE")) {
     if (fs::exists(env)) return env;
   }
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path != nullptr ? path : "/usr/bin:/usr/local/bin");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / "fuzzylite";
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
-  }
-  return {};
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return FindOnPath("fuzzylite");
 }
 
 struct Sample {
@@ -438,7 +412,7 @@ void CompareWithFuzzylite(const FuzzyChannelParams& params, const FuzzyRules& ru
       input_file.string() + "\" -o \"" + output_file.string() +
       "\" -decimals 15 -dheader true -dinputs true > \"" + log_file.string() + "\" 2>&1";
   const int status = std::system(command.c_str());
-  ASSERT_EQ(status, 0) << command << "\n" << ReadFile(log_file);
+  ASSERT_EQ(status, 0) << command << "\n" << ReadWholeFile(log_file);
 
   std::ifstream result(output_file);
   std::string header;

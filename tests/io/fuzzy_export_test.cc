@@ -30,6 +30,7 @@
 #include "src/common/number_format.h"
 #include "src/control/controller_gains.h"
 #include "src/control/fuzzy_gain_scheduler.h"
+#include "tests/control/fuzzy_test_util.h"
 
 namespace adrc {
 namespace {
@@ -38,26 +39,6 @@ namespace fs = std::filesystem;
 
 constexpr double kTolerance = 1e-12;
 
-// Absolute path of the octave-cli executable on PATH, or empty.
-std::string FindOctave() {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path != nullptr ? path : "/usr/bin:/usr/local/bin");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / "octave-cli";
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
-  }
-  return {};
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 struct System {
   std::string name;
   FuzzyChannelParams params;
@@ -65,13 +46,6 @@ struct System {
 };
 
 std::vector<System> Systems() {
-  FuzzyChannelParams odd;
-  odd.ke = 35.0;
-  odd.kec = 2.5;
-  odd.kb1 = 7.5;
-  odd.kb2 = 3.25;
-  odd.input_shape = 1.7;
-  odd.output_shape = 0.6;
   FuzzyRules shuffled;
   for (std::size_t i = 0; i < 7; ++i) {
     for (std::size_t k = 0; k < 7; ++k) {
@@ -79,7 +53,8 @@ std::vector<System> Systems() {
       shuffled.delta_b2[i][k] = static_cast<int>((2 * i + 4 * k + 1) % 7) - 3;
     }
   }
-  return {{"default", FuzzyChannelParams{}, DefaultFuzzyRules()}, {"odd", odd, shuffled}};
+  return {{"default", FuzzyChannelParams{}, DefaultFuzzyRules()},
+          {"odd", NonTrivialParams(), shuffled}};
 }
 
 struct Point {
@@ -154,7 +129,7 @@ double CompareOutputs(const System& sys, const std::vector<Point>& points, const
 }
 
 TEST(FuzzyExportOctaveTest, OctaveEvalfisOfTheFisMatchesTheSchedulerOnAGrid) {
-  const std::string octave = FindOctave();
+  const std::string octave = FindOnPath("octave-cli");
   ASSERT_FALSE(octave.empty())
       << "octave-cli was not found on PATH; run scripts/install-deps.sh (Debian packages "
          "octave, octave-fuzzy-logic-toolkit)";
@@ -170,7 +145,7 @@ TEST(FuzzyExportOctaveTest, OctaveEvalfisOfTheFisMatchesTheSchedulerOnAGrid) {
                               (dir / "check.m").string() + "\" > \"" +
                               (dir / "octave.log").string() + "\" 2>&1";
   const int status = std::system(command.c_str());
-  ASSERT_EQ(status, 0) << command << "\n" << ReadFile(dir / "octave.log");
+  ASSERT_EQ(status, 0) << command << "\n" << ReadWholeFile(dir / "octave.log");
   for (std::size_t s = 0; s < systems.size(); ++s) {
     const double max_error = CompareOutputs(systems[s], points[s], dir);
     char text[32];
