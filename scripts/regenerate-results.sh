@@ -14,15 +14,17 @@
 #   --adrc BIN  the program to run (default: build/adrc)
 #   --only F1,F2  only these folders of results/ (e.g. --only paper,tune-paper-adrc)
 #   --compare-only  do not run anything: compare OUT_DIR (from an earlier run) with results/
-#   --update    replace each regenerated folder of results/ by the new one as soon as it is
-#               written (OUT_DIR's name in its files becomes results/, checkpoint.json is left
-#               out), so that the tuned robustness studies then run on the new tuned gain sets:
-#               what to run when a change of behaviour is meant (then review `git diff results`)
+#   --update    replace each regenerated folder of results/ that differs by the new one as soon
+#               as it is written (OUT_DIR's name in its files becomes results/, checkpoint.json
+#               is left out; a folder that differs only in the commit, version or wall times is
+#               kept), so that the tuned robustness studies then run on the new tuned gain
+#               sets: what to run when a change of behaviour is meant (then review
+#               `git diff results` and the README's numbers that quote them)
 # Exit status: 0 when every file matches, 1 when any differs or is missing (each is listed),
 # 2 on a usage error.
 set -euo pipefail
 
-usage() { sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 quick=0
 compare_only=0
@@ -54,9 +56,44 @@ mkdir -p "$out"
 
 selected() { [[ -z "$only" || "$only" == *",$1,"* ]]; }
 
+normalize() {  # normalize FILE: prints FILE without the fields that may differ between runs
+  # Regenerated files name their own folder where the committed ones say results/.
+  normalize_fields "$1" | sed "s|$out/|results/|g"
+}
+
+normalize_fields() {
+  case "$1" in
+    *history.csv)
+      awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time") w = i }
+                        { if (w) $w = "*"; print }' "$1" ;;
+    *.json)
+      sed -E 's/("(git_commit|version|wall_time)": ?)("[^"]*"|[-+0-9.eE]+)/\1*/g' "$1" ;;
+    *compare.txt)
+      sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
+    */export/*)  # the exports name the commit that wrote them in a comment
+      sed -E 's/commit [0-9a-f]+(-dirty)?/commit */; s/(kExporterCommit = )"[^"]*"/\1"*"/' "$1" ;;
+    *) cat "$1" ;;
+  esac
+}
+
+same_folder() {  # same_folder FOLDER: results/FOLDER and $out/FOLDER hold the same files,
+  # equal but for the fields normalize leaves out (checkpoint.json is not committed)
+  local a b file
+  a="$(cd "results/$1" && find . -type f | sort)"
+  b="$(cd "$out/$1" && find . -type f ! -name checkpoint.json | sort)"
+  [[ "$a" == "$b" ]] || return 1
+  while IFS= read -r file; do
+    cmp -s <(normalize "results/$1/$file") <(normalize "$out/$1/$file") || return 1
+  done <<< "$a"
+}
+
 install_result() {  # install_result FOLDER: with --update, $out/FOLDER replaces results/FOLDER
   [[ "$update" -eq 1 ]] || return 0
   local folder="$1" file
+  if [[ -d "results/$folder" ]] && same_folder "$folder"; then
+    echo "   results/$folder unchanged (only the commit, version or wall times differ): kept"
+    return 0
+  fi
   rm -rf "results/${folder:?}"
   cp -R "$out/$folder" "results/$folder"
   find "results/$folder" -name checkpoint.json -delete
@@ -120,26 +157,6 @@ if [[ "$quick" -eq 0 ]]; then
       --runs 500 --perturb masses=20%,inertias=20% --sampling lhs --seed 2000001 --threads 2
   done
 fi
-
-normalize() {  # normalize FILE: prints FILE without the fields that may differ between runs
-  # Regenerated files name their own folder where the committed ones say results/.
-  normalize_fields "$1" | sed "s|$out/|results/|g"
-}
-
-normalize_fields() {
-  case "$1" in
-    *history.csv)
-      awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time") w = i }
-                        { if (w) $w = "*"; print }' "$1" ;;
-    *.json)
-      sed -E 's/("(git_commit|version|wall_time)": ?)("[^"]*"|[-+0-9.eE]+)/\1*/g' "$1" ;;
-    *compare.txt)
-      sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
-    */export/*)  # the exports name the commit that wrote them in a comment
-      sed -E 's/commit [0-9a-f]+(-dirty)?/commit */; s/(kExporterCommit = )"[^"]*"/\1"*"/' "$1" ;;
-    *) cat "$1" ;;
-  esac
-}
 
 status=0
 checked=0
