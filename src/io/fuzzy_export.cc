@@ -2,20 +2,16 @@
 
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 
+#include "src/common/number_format.h"
 #include "src/control/fuzzy_gain_scheduler.h"
 
 namespace adrc {
 
 namespace {
 
-// Round-trip decimal representation.
-std::string Num(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", x);
-  return buffer;
-}
+// The shortest decimal text that reads back as the same double.
+std::string Num(double x) { return FormatNumber(x); }
 
 std::string SanitizedName(std::string_view name) {
   std::string out;

@@ -19,8 +19,8 @@
 //   rules    49, "if e is Ti and edot is Tk then delta_b1 is R1[i][k] and delta_b2 is
 //            R2[i][k]", product conjunction (FLL: AlgebraicProduct, activation General;
 //            FIS: AndMethod 'prod').
-// Numbers are printed with round-trip precision (%.17g). The engine name is sanitized to
-// [A-Za-z0-9_] (other characters become '_'; empty gives "adrc_fuzzy").
+// Numbers are the shortest text that reads back as the same double (FormatNumber). The engine name
+// is sanitized to [A-Za-z0-9_] (other characters become '_'; empty gives "adrc_fuzzy").
 // Preconditions as for FuzzyGainScheduler (ke, kec > 0, shapes > 0).
 
 #include <string>
