@@ -16,6 +16,7 @@ ADRC_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox fuzzylite clang-format python3-jsonschema
   libopenmpi-dev openmpi-bin
+  octave octave-fuzzy-logic-toolkit
 )
 
 # Prints the packages of ADRC_PACKAGES that are not installed, one per line.

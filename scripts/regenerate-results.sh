@@ -6,21 +6,29 @@
 # history.csv, the "N s wall" of compare.txt and the commit in the exports' header comment. It is the check behind every change that must
 # not change behaviour (a refactoring): run it before and after.
 #
-# Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--adrc BIN] OUT_DIR
+# Usage: scripts/regenerate-results.sh [--quick] [--only F1,F2] [--compare-only] [--update]
+#                                      [--adrc BIN] OUT_DIR
 #   --quick     only the fast folders (paper, paper-ahead, robustness-paper: about a minute);
 #               the default also reruns the main job (results/robot), the six tunes and the
 #               tuned robustness reports (about 30 minutes on the 2-core machine)
 #   --adrc BIN  the program to run (default: build/adrc)
 #   --only F1,F2  only these folders of results/ (e.g. --only paper,tune-paper-adrc)
 #   --compare-only  do not run anything: compare OUT_DIR (from an earlier run) with results/
+#   --update    replace each regenerated folder of results/ that differs by the new one as soon
+#               as it is written (OUT_DIR's name in its files becomes results/, checkpoint.json
+#               is left out; a folder that differs only in the commit, version or wall times is
+#               kept), so that the tuned robustness studies then run on the new tuned gain
+#               sets: what to run when a change of behaviour is meant (then review
+#               `git diff results` and the README's numbers that quote them)
 # Exit status: 0 when every file matches, 1 when any differs or is missing (each is listed),
 # 2 on a usage error.
 set -euo pipefail
 
-usage() { sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 quick=0
 compare_only=0
+update=0
 only=""
 adrc=""
 out=""
@@ -28,6 +36,7 @@ while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
     --compare-only) compare_only=1 ;;
+    --update) update=1 ;;
     --only) shift; only=",${1:?--only needs folder names},"; quick=0 ;;
     --adrc) shift; adrc="${1:?--adrc needs a program}" ;;
     -h|--help) usage; exit 0 ;;
@@ -47,6 +56,53 @@ mkdir -p "$out"
 
 selected() { [[ -z "$only" || "$only" == *",$1,"* ]]; }
 
+normalize() {  # normalize FILE: prints FILE without the fields that may differ between runs
+  # Regenerated files name their own folder where the committed ones say results/.
+  normalize_fields "$1" | sed "s|$out/|results/|g"
+}
+
+normalize_fields() {
+  case "$1" in
+    *history.csv)
+      awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time") w = i }
+                        { if (w) $w = "*"; print }' "$1" ;;
+    *.json)
+      sed -E 's/("(git_commit|version|wall_time)": ?)("[^"]*"|[-+0-9.eE]+)/\1*/g' "$1" ;;
+    *compare.txt)
+      sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
+    */export/*)  # the exports name the commit that wrote them in a comment
+      sed -E 's/commit [0-9a-f]+(-dirty)?/commit */; s/(kExporterCommit = )"[^"]*"/\1"*"/' "$1" ;;
+    *) cat "$1" ;;
+  esac
+}
+
+same_folder() {  # same_folder FOLDER: results/FOLDER and $out/FOLDER hold the same files,
+  # equal but for the fields normalize leaves out (checkpoint.json is not committed)
+  local a b file
+  a="$(cd "results/$1" && find . -type f | sort)"
+  b="$(cd "$out/$1" && find . -type f ! -name checkpoint.json | sort)"
+  [[ "$a" == "$b" ]] || return 1
+  while IFS= read -r file; do
+    cmp -s <(normalize "results/$1/$file") <(normalize "$out/$1/$file") || return 1
+  done <<< "$a"
+}
+
+install_result() {  # install_result FOLDER: with --update, $out/FOLDER replaces results/FOLDER
+  [[ "$update" -eq 1 ]] || return 0
+  local folder="$1" file
+  if [[ -d "results/$folder" ]] && same_folder "$folder"; then
+    echo "   results/$folder unchanged (only the commit, version or wall times differ): kept"
+    return 0
+  fi
+  rm -rf "results/${folder:?}"
+  cp -R "$out/$folder" "results/$folder"
+  find "results/$folder" -name checkpoint.json -delete
+  while IFS= read -r -d '' file; do
+    sed -i "s|$out/|results/|g" "$file"
+  done < <(grep -rlIZ -F "$out/" "results/$folder" || true)
+  echo "   results/$folder updated"
+}
+
 run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
   local folder="$1"; shift
   selected "$folder" || return 0
@@ -61,7 +117,7 @@ run() {  # run FOLDER ARGS...: regenerates results/FOLDER into $out/FOLDER
   fi
   # compare's table is committed as compare.txt (what the command prints).
   [[ "$1" == compare ]] && cp "$out/$folder.stdout" "$out/$folder/compare.txt"
-  return 0
+  install_result "$folder"
 }
 
 folders=(paper paper-ahead robustness-paper)
@@ -77,6 +133,7 @@ if [[ "$quick" -eq 0 ]]; then
     rm -rf "${out:?}/robot"
     bash scripts/main-job.sh --out "$out/robot" --adrc "$adrc" > "$out/robot.stdout" \
       2> "$out/robot.log" || { echo "FAILED   robot (see $out/robot.log)"; exit 1; }
+    install_result robot
   fi
   for scenario in paper paper-ahead; do
     for c in fuzzy-adrc adrc; do
@@ -100,26 +157,6 @@ if [[ "$quick" -eq 0 ]]; then
       --runs 500 --perturb masses=20%,inertias=20% --sampling lhs --seed 2000001 --threads 2
   done
 fi
-
-normalize() {  # normalize FILE: prints FILE without the fields that may differ between runs
-  # Regenerated files name their own folder where the committed ones say results/.
-  normalize_fields "$1" | sed "s|$out/|results/|g"
-}
-
-normalize_fields() {
-  case "$1" in
-    *history.csv)
-      awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "wall_time") w = i }
-                        { if (w) $w = "*"; print }' "$1" ;;
-    *.json)
-      sed -E 's/("(git_commit|version|wall_time)": ?)("[^"]*"|[-+0-9.eE]+)/\1*/g' "$1" ;;
-    *compare.txt)
-      sed -E 's/[0-9.]+ s wall/* s wall/' "$1" ;;
-    */export/*)  # the exports name the commit that wrote them in a comment
-      sed -E 's/commit [0-9a-f]+(-dirty)?/commit */; s/(kExporterCommit = )"[^"]*"/\1"*"/' "$1" ;;
-    *) cat "$1" ;;
-  esac
-}
 
 status=0
 checked=0

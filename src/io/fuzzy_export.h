@@ -11,14 +11,16 @@
 //            the edge terms are shoulders that stay at 1 beyond the range, which reproduces
 //            the clamp of ê (FLL: NB/PB are `Ramp` terms and the inputs also have
 //            `lock-range: true`, i.e. fuzzylite clips them to the range; FIS: NB/PB are
-//            `trapmf` with the outer vertices 1e6 range widths beyond the range);
+//            `trapmf` rising from 2e6 to 1e6 range widths beyond the range, four distinct
+//            vertices as GNU Octave's fuzzy-logic-toolkit requires (a < b ≤ c < d); Octave's
+//            evalfis refuses inputs outside Range, so callers clamp to it);
 //   outputs  `delta_b1`, `delta_b2` with constant terms NB…PB = kb·o_m,
 //            o_m = sgn(m)(|m|/3)^β; weighted-average defuzzification (zero-order Sugeno);
 //   rules    49, "if e is Ti and edot is Tk then delta_b1 is R1[i][k] and delta_b2 is
 //            R2[i][k]", product conjunction (FLL: AlgebraicProduct, activation General;
 //            FIS: AndMethod 'prod').
-// Numbers are printed with round-trip precision (%.17g). The engine name is sanitized to
-// [A-Za-z0-9_] (other characters become '_'; empty gives "adrc_fuzzy").
+// Numbers are the shortest text that reads back as the same double (FormatNumber). The engine name
+// is sanitized to [A-Za-z0-9_] (other characters become '_'; empty gives "adrc_fuzzy").
 // Preconditions as for FuzzyGainScheduler (ke, kec > 0, shapes > 0).
 
 #include <string>
