@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "src/common/number_format.h"
 #include "src/common/output_marker.h"
 #include "src/io/json_reader.h"
 #include "src/io/perturbation_json.h"
@@ -96,7 +98,39 @@ struct NotExactlyRecorded {};
 
 double Number(const json& v) {
   if (v.is_null()) throw NotExactlyRecorded{};
+  if (!v.is_number()) throw std::invalid_argument("not a number: " + v.dump());
   return v.get<double>();
+}
+
+// r[key], or an error naming the key (instead of the library's out_of_range text).
+const json& Field(const json& r, const char* key) {
+  const auto it = r.find(key);
+  if (it == r.end())
+    throw std::invalid_argument(std::string("missing required key \"") + key + "\"");
+  return *it;
+}
+
+std::string StringField(const json& r, const char* key) {
+  const json& v = Field(r, key);
+  if (!v.is_string()) throw std::invalid_argument(std::string(key) + ": must be a string");
+  return v.get<std::string>();
+}
+
+// A whole number ≥ 0 (steps, index, seed).
+std::uint64_t CountField(const json& r, const char* key) {
+  const json& v = Field(r, key);
+  if (!v.is_number_unsigned()) {
+    throw std::invalid_argument(std::string(key) + " = " + v.dump() + ": must be an integer >= 0");
+  }
+  return v.get<std::uint64_t>();
+}
+
+double NonNegativeNumber(const json& r, const char* key) {
+  const double x = Number(Field(r, key));
+  if (!(x >= 0.0)) {
+    throw std::invalid_argument(std::string(key) + " = " + FormatNumber(x) + ": must be >= 0");
+  }
+  return x;
 }
 
 // The channel metrics of a record, one array [x_a, y_a, x_c, y_c] each.
@@ -121,12 +155,12 @@ FailureReason FailureReasonFromRecord(const std::string& reason) {
 RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
   RunResult out;
   out.seed = seed;
-  const std::string status = r.at("status").get<std::string>();
+  const std::string status = StringField(r, "status");
   if (status == RunStatusName(RunStatus::kCompleted)) {
     out.status = RunStatus::kCompleted;
   } else if (status == RunStatusName(RunStatus::kDiverged)) {
     out.status = RunStatus::kDiverged;
-    const std::string reason = r.at("divergence_reason").get<std::string>();
+    const std::string reason = StringField(r, "divergence_reason");
     for (DivergenceReason d : {DivergenceReason::kNonFiniteState, DivergenceReason::kErrorBound}) {
       if (reason == DivergenceReasonName(d)) out.divergence = d;
     }
@@ -135,14 +169,18 @@ RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
     }
   } else if (status == RunStatusName(RunStatus::kFailed)) {
     out.status = RunStatus::kFailed;
-    out.failure = FailureReasonFromRecord(r.at("failure_reason").get<std::string>());
+    out.failure = FailureReasonFromRecord(StringField(r, "failure_reason"));
   } else {
     throw std::invalid_argument("status \"" + status + "\" is not a finished run");
   }
-  out.steps = r.at("steps").get<long>();
+  const std::uint64_t steps = CountField(r, "steps");
+  if (steps > static_cast<std::uint64_t>(std::numeric_limits<long>::max())) {
+    throw std::invalid_argument("steps = " + std::to_string(steps) + ": too large");
+  }
+  out.steps = static_cast<long>(steps);
   RunMetrics& m = out.metrics;
   const auto read4 = [&r](const char* key, auto&& element) {
-    const json& a = r.at(key);
+    const json& a = Field(r, key);
     if (!a.is_array() || a.size() != 4)
       throw std::invalid_argument(std::string(key) + ": not 4 numbers");
     for (std::size_t i = 0; i < 4; ++i) element(i) = Number(a[i]);
@@ -156,29 +194,38 @@ RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
       return m.deployment.actuator[i].*kRecordedActuatorField[f];
     });
   }
-  m.deployment.heading_excursion = Number(r.at("heading_excursion"));
-  m.control_effort = Number(r.at("control_effort"));
-  m.peak_torque = Number(r.at("peak_torque"));
-  m.jacobian_sigma_min = Number(r.at("jacobian_sigma_min"));
-  m.duration = Number(r.at("duration"));
+  m.deployment.heading_excursion = NonNegativeNumber(r, "heading_excursion");
+  m.control_effort = NonNegativeNumber(r, "control_effort");
+  m.peak_torque = NonNegativeNumber(r, "peak_torque");
+  m.jacobian_sigma_min = NonNegativeNumber(r, "jacobian_sigma_min");
+  m.duration = NonNegativeNumber(r, "duration");
   ComputeChannelSum(&m);
   return out;
 }
 
 // Reads one run record of runs.json into results[controller][its index].
+// `seen[index]` marks the runs read so far: a run listed twice is refused.
 void ReadFinishedRun(const json& rec, const RobustnessStudy& study,
-                     std::vector<std::vector<RunResult>>* results) {
-  const long index = rec.at("index").get<long>();
-  if (index < 0 || static_cast<std::size_t>(index) >= study.samples.size()) {
-    throw std::invalid_argument("index " + std::to_string(index) + " out of range");
+                     std::vector<std::vector<RunResult>>* results, std::vector<bool>* seen) {
+  if (!rec.is_object()) throw std::invalid_argument("not an object");
+  const std::uint64_t index = CountField(rec, "index");
+  if (index >= study.samples.size()) {
+    throw std::invalid_argument("index " + std::to_string(index) + " out of range [0, " +
+                                std::to_string(study.samples.size()) + ")");
   }
+  if ((*seen)[index]) {
+    throw std::invalid_argument("index " + std::to_string(index) + ": run listed twice");
+  }
+  (*seen)[index] = true;
   const PerturbationSample& s = study.samples[static_cast<std::size_t>(index)];
-  if (rec.at("seed").get<std::uint64_t>() != s.seed) {
+  if (CountField(rec, "seed") != s.seed) {
     throw std::invalid_argument("seed differs from this job's run " + std::to_string(index));
   }
+  const json& per_controller = Field(rec, "results");
+  if (!per_controller.is_object()) throw std::invalid_argument("results: must be an object");
   for (std::size_t c = 0; c < study.controllers.size(); ++c) {
-    const auto it = rec.at("results").find(study.controllers[c].name);
-    if (it == rec.at("results").end()) continue;
+    const auto it = per_controller.find(study.controllers[c].name);
+    if (it == per_controller.end()) continue;
     try {
       (*results)[c][static_cast<std::size_t>(index)] = RunResultFromRecord(*it, s.seed);
     } catch (const NotExactlyRecorded&) {
@@ -455,9 +502,11 @@ std::vector<std::vector<RunResult>> LoadFinishedRuns(const std::string& runs_fil
   std::vector<std::vector<RunResult>> results(
       study.controllers.size(), std::vector<RunResult>(study.samples.size(), not_run));
   const json& runs = j.value("runs", json::array());
+  if (!runs.is_array()) throw InputError(source + ": $.runs: must be an array");
+  std::vector<bool> seen(study.samples.size(), false);
   for (std::size_t k = 0; k < runs.size(); ++k) {
     try {
-      ReadFinishedRun(runs[k], study, &results);
+      ReadFinishedRun(runs[k], study, &results, &seen);
     } catch (const std::exception& e) {  // nlohmann type/out_of_range errors and ours
       throw InputError(source + ": $.runs[" + std::to_string(k) + "]: malformed run record (" +
                        e.what() + ")");

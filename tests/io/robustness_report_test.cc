@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <tuple>
 
 #include "src/common/atomic_file.h"
@@ -249,6 +250,40 @@ std::string RefusalOf(const std::string& file, const RobustnessStudy& study) {
     return e.what();
   }
   return "";
+}
+
+// A tampered record is refused with what is wrong in words, never the JSON library's text.
+TEST_F(RobustnessRunsFile, RefusesATamperedRecordSayingWhatIsWrong) {
+  const RobustnessStudy study = KnownStudy();
+  const nlohmann::json original = nlohmann::json::parse(RobustnessRunsJsonText(study));
+  const std::string controller = study.controllers[0].name;
+  struct Case {
+    const char* what;
+    std::function<void(nlohmann::json&)> tamper;
+    const char* expected;
+  };
+  const std::vector<Case> cases = {
+      {"no seed", [](nlohmann::json& j) { j["runs"][0].erase("seed"); },
+       "$.runs[0]: malformed run record (missing required key \"seed\")"},
+      {"run twice", [](nlohmann::json& j) { j["runs"].push_back(j["runs"][0]); },
+       "$.runs[5]: malformed run record (index 0: run listed twice)"},
+      {"negative duration",
+       [&](nlohmann::json& j) { j["runs"][1]["results"][controller]["duration"] = -1.0; },
+       "$.runs[1]: malformed run record (duration = -1: must be >= 0)"},
+      {"steps as text",
+       [&](nlohmann::json& j) { j["runs"][2]["results"][controller]["steps"] = "many"; },
+       "$.runs[2]: malformed run record (steps = \"many\": must be an integer >= 0)"},
+      {"index out of range", [](nlohmann::json& j) { j["runs"][0]["index"] = 99; },
+       "$.runs[0]: malformed run record (index 99 out of range [0, 5))"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json j = original;
+    c.tamper(j);
+    WriteFileAtomically(file_, j.dump(2) + "\n");
+    const std::string message = RefusalOf(file_, study);
+    EXPECT_NE(message.find(c.expected), std::string::npos) << c.what << ": " << message;
+    EXPECT_EQ(message.find("json.exception"), std::string::npos) << c.what << ": " << message;
+  }
 }
 
 TEST_F(RobustnessRunsFile, RefusesTheFileOfAnotherJobNamingTheField) {
