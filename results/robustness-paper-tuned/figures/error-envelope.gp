@@ -27,7 +27,7 @@ set bmargin 6.9
 set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 2 box opaque samplen 3
 set logscale y
 set format y '%g'
-set yrange [1e-06:*]
+set yrange [1e-05:*]
 
 set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
 set output png_out

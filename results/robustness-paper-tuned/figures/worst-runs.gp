@@ -27,12 +27,12 @@ set bmargin 5.7
 set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 2 box opaque samplen 3
 set logscale y
 set format y '%g'
-set yrange [1e-06:*]
+set yrange [1e-05:*]
 
 set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
 set output png_out
 plot 'worst-fuzzy-adrc.csv' using (column('t')):(column('e_a_mm')) with lines lt 1 title 'fuzzy-adrc, run 293', \
-     'worst-adrc.csv' using (column('t')):(column('e_a_mm')) with lines lt 2 title 'adrc, run 416'
+     'worst-adrc.csv' using (column('t')):(column('e_a_mm')) with lines lt 2 title 'adrc, run 293'
 set terminal svg size 1000,600 dynamic noenhanced font 'sans,11' background rgb 'white'
 set output svg_out
 replot
