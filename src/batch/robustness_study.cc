@@ -269,6 +269,7 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
   SimulateSelection(o, selection, hooks, n_env, previous.empty(), study, &summary);
   CountRuns(*study, &summary);
   study->partial = summary.interrupted || summary.finished < summary.total;
+  if (!study->partial && hooks.runs_finished) hooks.runs_finished(*study);
 
   RobustnessAnalysisOptions analysis_options;
   analysis_options.reference = o.reference;

@@ -118,6 +118,9 @@ struct RobustnessStudyHooks {
   const volatile bool* stop = nullptr;                 ///< may be null
   /// Runs the simulations; null: a BatchRunner of options.threads in this process.
   const RunEvaluator* evaluator = nullptr;
+  /// Called once every run of the study has finished (never for a partial study), before the
+  /// analysis, whose bootstrap does not poll `stop`: e.g. to save the runs. May be empty.
+  std::function<void(const RobustnessStudy&)> runs_finished;
 };
 
 /// What RunRobustnessStudy did.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstring>
 
 #include "src/common/atomic_file.h"
 
@@ -12,7 +13,8 @@ namespace {
 
 volatile bool g_interrupted = false;
 volatile std::sig_atomic_t g_signal = 0;
-volatile std::sig_atomic_t g_poll = 0;  // 1: the first signal only sets g_interrupted
+volatile std::sig_atomic_t g_poll = 0;      // 1: the first signal only sets g_interrupted
+const char* volatile g_end_note = nullptr;  // EndAtOnceOnSignal's line, if set
 
 void Say(const char* text, std::size_t size) { (void)!write(2, text, size); }
 
@@ -20,7 +22,12 @@ extern "C" void AdrcOnSignal(int sig) {
   if (!g_poll || g_interrupted) {
     RemoveOpenTemporaryFiles();
     static const char kEnd[] = "\nadrc: stopped by a signal (its temporary files removed)\n";
-    Say(kEnd, sizeof(kEnd) - 1);
+    const char* note = g_end_note;
+    if (note != nullptr) {
+      Say(note, std::strlen(note));
+    } else {
+      Say(kEnd, sizeof(kEnd) - 1);
+    }
     _exit(128 + sig);
   }
   g_signal = sig;
@@ -52,6 +59,11 @@ const volatile bool* InstallInterruptHandler() {
   g_poll = 1;
   Install();
   return &g_interrupted;
+}
+
+void EndAtOnceOnSignal(const char* note) {
+  g_end_note = note;
+  g_poll = 0;
 }
 
 int InterruptExitCode() { return g_signal != 0 ? 128 + g_signal : 130; }

@@ -22,6 +22,11 @@ void InstallTerminationCleanup();
 /// ends the process as above.
 const volatile bool* InstallInterruptHandler();
 
+/// From now on the first signal ends the process at once too (open temporaries removed, exit
+/// 128 + the signal), printing `note` (a string literal) instead of the usual line: for a phase
+/// that does not poll the flag but whose work is already saved (a finished study's analysis).
+void EndAtOnceOnSignal(const char* note);
+
 /// 128 + the number of the signal that set the flag (130 if none did).
 int InterruptExitCode();
 

@@ -399,6 +399,19 @@ int RunRobustness(const RobustnessOptions& o) {
   hooks.stop = stop;
   hooks.evaluator = ProcessRunEvaluator();
   hooks.progress = [&](const BatchProgress& p) { progress.Update(p); };
+  // Every run finished: save them first, so that a signal during the analysis (which does not
+  // poll `stop`) can end the process at once and lose nothing.
+  hooks.runs_finished = [&o](const RobustnessStudy& finished) {
+    WriteRobustnessResumeFiles(finished);
+    if (!o.quiet) {
+      std::printf("every run finished (saved in %s); analysing: %d bootstrap resamples\n",
+                  (std::filesystem::path(o.out) / "runs.json").string().c_str(), o.bootstrap);
+      std::fflush(stdout);
+    }
+    EndAtOnceOnSignal(
+        "\nadrc robustness: stopped during the analysis; runs.json holds every run, and "
+        "--resume writes the report without simulating them\n");
+  };
   const RobustnessRunSummary run = RunRobustnessStudy(options, previous, hooks, &study);
   progress.Finish();
   for (const std::size_t c : run.not_reproduced) {

@@ -194,17 +194,33 @@ ojson RobustnessReportJson(const RobustnessStudy& b) {
   return j;
 }
 
+namespace {
+
+void WriteRobustnessTracesFile(const RobustnessStudy& b) {
+  AtomicFileWriter traces(std::filesystem::path(b.out_dir) / kRobustnessTracesFile);
+  WriteRobustnessTracesJson(traces.stream(), b);
+  traces.Commit();
+}
+
+}  // namespace
+
+void WriteRobustnessResumeFiles(const RobustnessStudy& b) {
+  WriteRobustnessTracesFile(b);
+  WriteRobustnessRunsFile(b);
+}
+
+void WriteRobustnessRunsFile(const RobustnessStudy& b) {
+  AtomicFileWriter runs(std::filesystem::path(b.out_dir) / "runs.json");
+  WriteRobustnessRunsJson(runs.stream(), b);
+  runs.Commit();
+}
+
 void WriteRobustnessJsonFiles(const RobustnessStudy& b) {
   const std::filesystem::path dir(b.out_dir);
   const std::filesystem::path traces = dir / kRobustnessTracesFile;
-  if (b.partial) {  // for --resume (first: a kill between leaves older traces, of the same job)
-    AtomicFileWriter out(traces);
-    WriteRobustnessTracesJson(out.stream(), b);
-    out.Commit();
-  }
-  AtomicFileWriter runs(dir / "runs.json");
-  WriteRobustnessRunsJson(runs.stream(), b);
-  runs.Commit();
+  // for --resume (first: a kill between leaves older traces, of the same job)
+  if (b.partial) WriteRobustnessTracesFile(b);
+  WriteRobustnessRunsFile(b);
   WriteFileAtomically(dir / "report.json", RobustnessReportJson(b).dump(2) + "\n");
   if (!b.partial) {
     std::error_code ec;

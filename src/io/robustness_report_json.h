@@ -20,6 +20,13 @@ nlohmann::ordered_json RobustnessReportJson(const RobustnessStudy& study);
 /// Writes runs.json (robustness_runs_json.h) and report.json into study.out_dir, atomically; a
 /// partial study also its envelope-traces.json (robustness_traces_json.h), which a complete one
 /// removes. Throws std::system_error on a file-system failure.
+/// Writes study.out_dir/runs.json alone, atomically.
+void WriteRobustnessRunsFile(const RobustnessStudy& study);
+
+/// Writes what --resume reads (the envelope traces, then runs.json), atomically: the runs of a
+/// finished study, saved before its analysis, so that a resume simulates nothing.
+void WriteRobustnessResumeFiles(const RobustnessStudy& study);
+
 void WriteRobustnessJsonFiles(const RobustnessStudy& study);
 
 }  // namespace adrc

@@ -123,5 +123,36 @@ TEST(InterruptCli, AResumedStudyOfEnvelopeRunsOnlySimulatesTheMissingOnes) {
   EXPECT_FALSE(fs::exists(dir / "out/envelope-traces.json"));  // complete: nothing to resume
 }
 
+// The analysis after the last run (its bootstrap) does not poll the flag: the runs are saved
+// first, so a signal then ends the process at once, and --resume writes the report from them
+// without simulating anything, the same bytes as a study never interrupted.
+TEST(InterruptCli, SigintDuringTheAnalysisEndsAtOnceAndTheResumeSimulatesNothing) {
+  TempDir dir;
+  const std::string job = "robustness " + ShortScenario(dir, 0.2) +
+                          " --controllers fuzzy-adrc,adrc --runs 200 --bootstrap 300000 "
+                          "--perturb masses=20% --threads 2 --no-figures --out ";
+  const std::string out = Quote(dir / "out");
+  ASSERT_EQ(RunAdrc(dir, job + out + " --quiet").exit_code, 0);
+  std::map<std::string, std::string> whole;
+  for (const char* f : {"report.json", "runs.json", "report.md"})
+    whole[f] = ReadFile(dir / "out" / f);
+  fs::remove_all(dir / "out");
+
+  const Interrupted r = RunAndInterrupt(dir, job + out, "every run finished", 0.05);
+  EXPECT_EQ(r.exit_code, 130);
+  EXPECT_LT(r.stop_seconds, 2.0);  // 12 ms measured
+  EXPECT_TRUE(fs::exists(dir / "out/INCOMPLETE"));
+  EXPECT_FALSE(fs::exists(dir / "out/report.json"));
+  EXPECT_EQ(ReadFile(dir / "out/runs.json"), whole["runs.json"]);
+
+  const CommandResult resumed = RunAdrc(dir, job + out + " --resume --quiet");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.out, {"simulating 0 (0 of them again"})) << resumed.out;
+  for (const char* f : {"report.json", "runs.json", "report.md"}) {
+    EXPECT_EQ(ReadFile(dir / "out" / f), whole[f]) << f;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out/INCOMPLETE"));
+}
+
 }  // namespace
 }  // namespace adrc
