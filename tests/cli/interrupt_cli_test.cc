@@ -57,6 +57,19 @@ Interrupted RunAndInterrupt(const TempDir& dir, const std::string& args, const s
   return r;
 }
 
+constexpr const char* kStudyOutputs[] = {"report.json", "runs.json", "report.md"};
+
+// Runs `job` (a robustness command ending in --out) into DIR/out to the end and returns its
+// outputs by name; DIR/out is removed afterwards, for the interrupted run of the same job.
+std::map<std::string, std::string> UninterruptedOutputs(const TempDir& dir,
+                                                        const std::string& job) {
+  EXPECT_EQ(RunAdrc(dir, job + Quote(dir / "out")).exit_code, 0);
+  std::map<std::string, std::string> whole;
+  for (const char* f : kStudyOutputs) whole[f] = ReadFile(dir / "out" / f);
+  fs::remove_all(dir / "out");
+  return whole;
+}
+
 TEST(InterruptCli, AStudyThatCannotFitIsRefusedAtOnce) {
   TempDir dir;
   const std::optional<AvailableMemory> available = QueryAvailableMemory();
@@ -102,11 +115,7 @@ TEST(InterruptCli, AResumedStudyOfEnvelopeRunsOnlySimulatesTheMissingOnes) {
                           " --controllers adrc,ladrc --runs 150 --envelope-runs 200 --perturb "
                           "masses=20% --threads 2 --quiet --out ";
   const std::string out = Quote(dir / "out");
-  ASSERT_EQ(RunAdrc(dir, job + out).exit_code, 0);
-  std::map<std::string, std::string> whole;
-  for (const char* f : {"report.json", "runs.json", "report.md"})
-    whole[f] = ReadFile(dir / "out" / f);
-  fs::remove_all(dir / "out");
+  std::map<std::string, std::string> whole = UninterruptedOutputs(dir, job);
   const Interrupted r = RunAndInterrupt(dir, job + out, "robustness:", 0.1);
   ASSERT_EQ(r.exit_code, 130) << "the batch ended before the SIGINT";
   const long finished = ReadJson(dir / "out/runs.json")["runs"].size();
@@ -117,7 +126,7 @@ TEST(InterruptCli, AResumedStudyOfEnvelopeRunsOnlySimulatesTheMissingOnes) {
   EXPECT_TRUE(Contains(resumed.out, {"(0 of them again"})) << resumed.out;
   EXPECT_TRUE(Contains(resumed.out, {"simulated"})) << resumed.out;
   EXPECT_LT(finished, 150);
-  for (const char* f : {"report.json", "runs.json", "report.md"}) {
+  for (const char* f : kStudyOutputs) {
     EXPECT_EQ(ReadFile(dir / "out" / f), whole[f]) << f;
   }
   EXPECT_FALSE(fs::exists(dir / "out/envelope-traces.json"));  // complete: nothing to resume
@@ -132,11 +141,7 @@ TEST(InterruptCli, SigintDuringTheAnalysisEndsAtOnceAndTheResumeSimulatesNothing
                           " --controllers fuzzy-adrc,adrc --runs 200 --bootstrap 300000 "
                           "--perturb masses=20% --threads 2 --no-figures --out ";
   const std::string out = Quote(dir / "out");
-  ASSERT_EQ(RunAdrc(dir, job + out + " --quiet").exit_code, 0);
-  std::map<std::string, std::string> whole;
-  for (const char* f : {"report.json", "runs.json", "report.md"})
-    whole[f] = ReadFile(dir / "out" / f);
-  fs::remove_all(dir / "out");
+  std::map<std::string, std::string> whole = UninterruptedOutputs(dir, job);
 
   const Interrupted r = RunAndInterrupt(dir, job + out, "every run finished", 0.05);
   EXPECT_EQ(r.exit_code, 130);
@@ -148,7 +153,7 @@ TEST(InterruptCli, SigintDuringTheAnalysisEndsAtOnceAndTheResumeSimulatesNothing
   const CommandResult resumed = RunAdrc(dir, job + out + " --resume --quiet");
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_TRUE(Contains(resumed.out, {"simulating 0 (0 of them again"})) << resumed.out;
-  for (const char* f : {"report.json", "runs.json", "report.md"}) {
+  for (const char* f : kStudyOutputs) {
     EXPECT_EQ(ReadFile(dir / "out" / f), whole[f]) << f;
   }
   EXPECT_FALSE(fs::exists(dir / "out/INCOMPLETE"));
