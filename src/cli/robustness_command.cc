@@ -342,8 +342,8 @@ RobustnessFigureData FigureData(const RobustnessStudy& study) {
 }
 
 // runs.json, report.json, the figures (unless `figures` is false) and report.md.
-RobustnessFigures WriteReport(const RobustnessStudy& study, bool figures) {
-  WriteRobustnessJsonFiles(study);
+RobustnessFigures WriteReport(const RobustnessStudy& study, bool figures, bool runs_saved) {
+  WriteRobustnessJsonFiles(study, runs_saved);
   RobustnessFigures drawn;
   if (figures) {
     drawn = DrawRobustnessFigures(FigureData(study), study.out_dir);
@@ -401,8 +401,10 @@ int RunRobustness(const RobustnessOptions& o) {
   hooks.progress = [&](const BatchProgress& p) { progress.Update(p); };
   // Every run finished: save them first, so that a signal during the analysis (which does not
   // poll `stop`) can end the process at once and lose nothing.
-  hooks.runs_finished = [&o](const RobustnessStudy& finished) {
+  bool runs_saved = false;
+  hooks.runs_finished = [&o, &runs_saved](const RobustnessStudy& finished) {
     WriteRobustnessResumeFiles(finished);
+    runs_saved = true;
     if (!o.quiet) {
       std::printf("every run finished (saved in %s); analysing: %d bootstrap resamples\n",
                   (std::filesystem::path(o.out) / "runs.json").string().c_str(), o.bootstrap);
@@ -420,7 +422,7 @@ int RunRobustness(const RobustnessOptions& o) {
                  "again (non-deterministic build?)\n",
                  study.analysis[c].worst.front().position, study.controllers[c].name.c_str());
   }
-  const RobustnessFigures figures = WriteReport(study, !o.no_figures);
+  const RobustnessFigures figures = WriteReport(study, !o.no_figures, runs_saved);
   MarkOutputComplete(o.out);
   PrintEnd(o, options, study, run, figures);
   if (run.interrupted) return InterruptExitCode();

@@ -20,11 +20,11 @@ namespace {
 // stop, write the partial results, exit 143). mpirun forwards SIGUSR1 untouched, which is what
 // scripts/adrc-mpirun sends on Ctrl-C (docs/scaling.md § Stopping): on rank 0 it does what Ctrl-C
 // does without MPI (stop, write the partial results, exit 130).
-extern "C" void AdrcRankZeroOnTerm(int) { std::raise(SIGINT); }
+extern "C" void AdrcRankZeroOnUsr1(int) { std::raise(SIGINT); }
 
 int RunRankZero(int argc, char** argv) {
   struct sigaction sa {};
-  sa.sa_handler = AdrcRankZeroOnTerm;
+  sa.sa_handler = AdrcRankZeroOnUsr1;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGUSR1, &sa, nullptr);
   adrc::distributed::MpiRunEvaluator evaluator(MPI_COMM_WORLD);

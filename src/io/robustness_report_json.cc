@@ -215,12 +215,12 @@ void WriteRobustnessRunsFile(const RobustnessStudy& b) {
   runs.Commit();
 }
 
-void WriteRobustnessJsonFiles(const RobustnessStudy& b) {
+void WriteRobustnessJsonFiles(const RobustnessStudy& b, bool runs_saved) {
   const std::filesystem::path dir(b.out_dir);
   const std::filesystem::path traces = dir / kRobustnessTracesFile;
   // for --resume (first: a kill between leaves older traces, of the same job)
   if (b.partial) WriteRobustnessTracesFile(b);
-  WriteRobustnessRunsFile(b);
+  if (!runs_saved) WriteRobustnessRunsFile(b);
   WriteFileAtomically(dir / "report.json", RobustnessReportJson(b).dump(2) + "\n");
   if (!b.partial) {
     std::error_code ec;

@@ -17,9 +17,6 @@ inline constexpr const char* kRobustnessReportSchema = "adrc.robustness/1";
 /// report.json (keys in a fixed, readable order).
 nlohmann::ordered_json RobustnessReportJson(const RobustnessStudy& study);
 
-/// Writes runs.json (robustness_runs_json.h) and report.json into study.out_dir, atomically; a
-/// partial study also its envelope-traces.json (robustness_traces_json.h), which a complete one
-/// removes. Throws std::system_error on a file-system failure.
 /// Writes study.out_dir/runs.json alone, atomically.
 void WriteRobustnessRunsFile(const RobustnessStudy& study);
 
@@ -27,6 +24,11 @@ void WriteRobustnessRunsFile(const RobustnessStudy& study);
 /// finished study, saved before its analysis, so that a resume simulates nothing.
 void WriteRobustnessResumeFiles(const RobustnessStudy& study);
 
-void WriteRobustnessJsonFiles(const RobustnessStudy& study);
+/// Writes runs.json (robustness_runs_json.h; not again when `runs_saved`: the
+/// WriteRobustnessResumeFiles of this study wrote the same bytes) and report.json into
+/// study.out_dir, atomically; a partial study also its envelope-traces.json
+/// (robustness_traces_json.h), which a complete one removes. Throws std::system_error on a
+/// file-system failure.
+void WriteRobustnessJsonFiles(const RobustnessStudy& study, bool runs_saved);
 
 }  // namespace adrc
