@@ -12,6 +12,15 @@ void AdrcObserverBank::Reset(const ControllerInput& first) {
 
 void AdrcObserverBank::Observe(const ControllerInput& in) {
   linearization_.Prepare(in.q, in.v, &point_);
+  UpdateObservers();
+}
+
+void AdrcObserverBank::ObserveAt(const ControllerInput&, const LinearizationPoint& point) {
+  point_ = point;
+  UpdateObservers();
+}
+
+void AdrcObserverBank::UpdateObservers() {
   for (int i = 0; i < kChannels; ++i) {
     // The observer sees the task acceleration actually applied over the last period (after
     // torque limits and near-singular damping), not the one the law asked for.

@@ -31,6 +31,9 @@ class AdrcObserverBank {
   void Reset(const ControllerInput& first);
   /// Prepares the nominal model at the measured (q, v) and updates every observer.
   void Observe(const ControllerInput& in);
+  /// The same with the point already prepared at (in.q, in.v) (Controller::ComputeAt).
+  void ObserveAt(const ControllerInput& in, const LinearizationPoint& point);
+  const ModelParams& model() const { return linearization_.model(); }
   /// Observer state z = [z1, z2, z3] of channel i after the last Observe or Reset.
   const Eigen::Vector3d& state(int i) const {
     return observers_[static_cast<std::size_t>(i)].state();
@@ -42,6 +45,8 @@ class AdrcObserverBank {
  private:
   FeedbackLinearization linearization_;
   PerChannel<ExtendedStateObserver> observers_;
+  void UpdateObservers();
+
   LinearizationPoint point_;
   Eigen::Vector4d last_u_applied_ = Eigen::Vector4d::Zero();
 };

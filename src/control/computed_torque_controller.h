@@ -23,6 +23,17 @@ class ComputedTorqueController final : public Controller {
   void Reset(const ControllerInput&) override {}
   void Compute(const ControllerInput& in, ControllerOutput* out) override {
     linearization_.Prepare(in.q, in.v, &point_);
+    ApplyLaw(in, out);
+  }
+  const ModelParams* linearization_model() const override { return &linearization_.model(); }
+  void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
+                 ControllerOutput* out) override {
+    point_ = point;
+    ApplyLaw(in, out);
+  }
+
+ private:
+  void ApplyLaw(const ControllerInput& in, ControllerOutput* out) {
     const Eigen::Vector4d u = in.reference.acceleration +
                               kp_.cwiseProduct(in.reference.position - point_.task_position) +
                               kd_.cwiseProduct(in.reference.velocity - point_.task_velocity);
@@ -36,7 +47,6 @@ class ComputedTorqueController final : public Controller {
     out->b2 = kd_;
   }
 
- private:
   FeedbackLinearization linearization_;
   Eigen::Vector4d kp_, kd_;
   LinearizationPoint point_;

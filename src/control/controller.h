@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "src/control/controller_gains.h"
+#include "src/control/linearization_point.h"
 #include "src/model/model_parameters.h"
 #include "src/trajectory/task_sample.h"
 
@@ -42,6 +43,17 @@ class Controller {
   /// Re-initializes the internal state (observers start at the first measurement, z3 = 0).
   virtual void Reset(const ControllerInput& first) = 0;
   virtual void Compute(const ControllerInput& in, ControllerOutput* out) = 0;
+
+  /// The nominal model whose point (PrepareLinearizationPoint at the measured q, v) Compute
+  /// evaluates first, or null for a law that does not: the batched loop
+  /// (src/sim/lane_simulator.h) evaluates the points of K runs at once and calls ComputeAt.
+  virtual const ModelParams* linearization_model() const { return nullptr; }
+  /// Compute with that point already evaluated at (in.q, in.v): the same output, bit for bit.
+  virtual void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
+                         ControllerOutput* out) {
+    (void)point;
+    Compute(in, out);
+  }
 };
 
 /// Builds the controller named by config.kind with its own copy of the nominal model.

@@ -3,26 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "adrc_runtime/characteristic_quartic.h"
 #include "src/model/small_linear_solve.h"
 
 namespace adrc {
 
-double SmallestSingularValue(const Eigen::Matrix4d& J) {
-  // Characteristic polynomial of G = JᵀJ: λ⁴ − e1 λ³ + e2 λ² − e3 λ + e4 (Newton's identities).
-  const Eigen::Matrix4d G = J.transpose() * J;
-  const Eigen::Matrix4d G2 = G * G;
-  const double p1 = G.trace();
-  const double p2 = G2.trace();
-  const double p3 = (G2.cwiseProduct(G.transpose())).sum();  // tr(G³) = Σ (G²)_ij G_ji
-  const double e1 = p1;
-  const double e2 = 0.5 * (e1 * p1 - p2);
-  const double e3 = (e2 * p1 - e1 * p2 + p3) / 3.0;
-  const double det = J.determinant();
-  const double e4 = det * det;
-  return std::sqrt(
-      std::max(adrc_runtime::SmallestRootOfCharacteristicQuartic(e1, e2, e3, e4), 0.0));
-}
+double SmallestSingularValue(const Eigen::Matrix4d& J) { return SmallestSingularValueOf(J); }
 
 Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4d& b) {
   // J = [Pa A; P 0] (rows x_a, y_a, x_c, y_c; columns wheels, joints): the platform point C
@@ -41,14 +26,7 @@ Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4
 [[gnu::flatten]] void FeedbackLinearization::Prepare(const Vec5<double>& q,
                                                      const Eigen::Vector4d& v,
                                                      LinearizationPoint* point) const {
-  const ConfigurationTrig<double> trig = ComputeTrig(q);
-  const TaskKinematics<double> kin = ComputeTaskKinematics(model_, q, v, trig);
-  point->task_position = kin.position;
-  point->jacobian = kin.jacobian;
-  point->task_velocity.noalias() = kin.jacobian * v;
-  point->jacobian_rate_times_v = kin.jacobian_rate_times_v;
-  point->dynamics = ComputeReducedDynamics(model_, constants_, trig, v);
-  point->sigma_min = SmallestSingularValue(point->jacobian);
+  PrepareLinearizationPoint(model_, constants_, q, v, point);
 }
 
 LinearizationResult FeedbackLinearization::Torque(const LinearizationPoint& point,

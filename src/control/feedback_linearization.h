@@ -21,6 +21,7 @@
 #include <Eigen/LU>
 
 #include "src/control/controller_gains.h"
+#include "src/control/linearization_point.h"
 #include "src/model/mobile_manipulator.h"
 
 namespace adrc {
@@ -28,18 +29,8 @@ namespace adrc {
 /// Solves J x = b for the task Jacobian's block structure (J(2:3, 2:3) = 0) by two 2×2 solves.
 Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4d& b);
 
-/// Smallest singular value of a 4×4 matrix (see the header comment for the method).
+/// Smallest singular value of a 4×4 matrix (SmallestSingularValueOf, linearization_point.h).
 double SmallestSingularValue(const Eigen::Matrix4d& J);
-
-/// Everything the control laws need from the nominal model at the measured (q, v).
-struct LinearizationPoint {
-  Eigen::Vector4d task_position;          ///< X(q)
-  Eigen::Vector4d task_velocity;          ///< Ẋ = J v
-  Eigen::Matrix4d jacobian;               ///< J
-  Eigen::Vector4d jacobian_rate_times_v;  ///< J̇ v
-  ReducedDynamics<double> dynamics;       ///< Mr, h
-  double sigma_min = 0.0;
-};
 
 struct LinearizationResult {
   Eigen::Vector4d torque;     ///< after limits

@@ -41,6 +41,16 @@ void FuzzyAdrcController::Reset(const ControllerInput& first) { observers_.Reset
 
 void FuzzyAdrcController::Compute(const ControllerInput& in, ControllerOutput* out) {
   observers_.Observe(in);
+  ApplyLaw(in, out);
+}
+
+void FuzzyAdrcController::ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
+                                    ControllerOutput* out) {
+  observers_.ObserveAt(in, point);
+  ApplyLaw(in, out);
+}
+
+void FuzzyAdrcController::ApplyLaw(const ControllerInput& in, ControllerOutput* out) {
   Eigen::Vector4d u;
   for (int i = 0; i < kChannels; ++i) {
     const Channel& c = channels_[static_cast<std::size_t>(i)];

@@ -32,6 +32,9 @@ class FuzzyAdrcController final : public Controller {
   }
   void Reset(const ControllerInput& first) override;
   void Compute(const ControllerInput& in, ControllerOutput* out) override;
+  const ModelParams* linearization_model() const override { return &observers_.model(); }
+  void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
+                 ControllerOutput* out) override;
 
  private:
   struct Channel {
@@ -39,6 +42,9 @@ class FuzzyAdrcController final : public Controller {
     double b1 = 0.0, b2 = 0.0;  // b'1, b'2
     FuzzyGainScheduler fuzzy;
   };
+  // The law after Observe/ObserveAt: u from the observer states, then Actuate.
+  void ApplyLaw(const ControllerInput& in, ControllerOutput* out);
+
   AdrcObserverBank observers_;  // ESOs (11) and the linearization (8)
   bool use_fuzzy_;
   bool feedforward_;  // add Ẍ_d to u

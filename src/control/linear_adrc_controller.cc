@@ -38,6 +38,16 @@ void LinearAdrcController::Compute(const ControllerInput& in, ControllerOutput* 
   // The LADRC input u is the task acceleration sent to the linearization; the observer sees
   // the one actually applied (after limits), scaled by b0 inside the observer.
   observers_.Observe(in);
+  ApplyLaw(in, out);
+}
+
+void LinearAdrcController::ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
+                                     ControllerOutput* out) {
+  observers_.ObserveAt(in, point);
+  ApplyLaw(in, out);
+}
+
+void LinearAdrcController::ApplyLaw(const ControllerInput& in, ControllerOutput* out) {
   Eigen::Vector4d u;
   for (int i = 0; i < kChannels; ++i) {
     const Channel& c = channels_[static_cast<std::size_t>(i)];

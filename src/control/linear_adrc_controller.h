@@ -21,8 +21,14 @@ class LinearAdrcController final : public Controller {
   ControllerKind kind() const override { return ControllerKind::kLadrc; }
   void Reset(const ControllerInput& first) override;
   void Compute(const ControllerInput& in, ControllerOutput* out) override;
+  const ModelParams* linearization_model() const override { return &observers_.model(); }
+  void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
+                 ControllerOutput* out) override;
 
  private:
+  // The law after Observe/ObserveAt: u from the observer states, then Actuate.
+  void ApplyLaw(const ControllerInput& in, ControllerOutput* out);
+
   struct Channel {
     double kp = 0.0, kd = 0.0, b0 = 1.0;
   };

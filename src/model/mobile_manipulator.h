@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "src/model/fast_sincos.h"
+#include "src/model/fast_sincos_lanes.h"
 #include "src/model/model_parameters.h"
 #include "src/model/task_space.h"
 
@@ -69,6 +70,18 @@ ConfigurationTrig<T> ComputeTrig(const Vec5<T>& q) {
 /// The double overload (preferred over the template): FastSinCos, about 1 ulp.
 inline ConfigurationTrig<double> ComputeTrig(const Vec5<double>& q) {
   ConfigurationTrig<double> t;
+  FastSinCos(q[kPhi], &t.sphi, &t.cphi);
+  FastSinCos(q[kTheta1], &t.s1, &t.c1);
+  FastSinCos(q[kTheta2], &t.s2, &t.c2);
+  t.cpsi = t.cphi * t.c1 - t.sphi * t.s1;
+  t.spsi = t.sphi * t.c1 + t.cphi * t.s1;
+  return t;
+}
+
+/// The Lanes<K> overload: FastSinCos on every lane, the double overload's bits per lane.
+template <int K>
+ConfigurationTrig<Lanes<K>> ComputeTrig(const Vec5<Lanes<K>>& q) {
+  ConfigurationTrig<Lanes<K>> t;
   FastSinCos(q[kPhi], &t.sphi, &t.cphi);
   FastSinCos(q[kTheta1], &t.s1, &t.c1);
   FastSinCos(q[kTheta2], &t.s2, &t.c2);

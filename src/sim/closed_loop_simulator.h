@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "src/control/controller.h"
+#include "src/sim/plant_step.h"
 #include "src/sim/run_metrics.h"
 #include "src/sim/scenario.h"
 
@@ -30,11 +31,8 @@ std::string_view RunStatusName(RunStatus status);
 enum class DivergenceReason { kNone, kNonFiniteState, kErrorBound };
 std::string_view DivergenceReasonName(DivergenceReason reason);
 
-/// The plant state.
-struct PlantState {
-  Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();
-  Eigen::Vector4d v = Eigen::Vector4d::Zero();
-};
+/// The plant state (q, v).
+using PlantState = PlantStateOf<double>;
 
 /// One control step, as handed to a TraceSink (one trace.csv row).
 struct TraceRow {

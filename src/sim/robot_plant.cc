@@ -17,7 +17,7 @@ void RobotPlant::Advance(const ModelParams& p, double h, const Eigen::Vector4d& 
                          const Eigen::Vector2d& force) {
   const Eigen::Vector2d wheel_rate = x.v.head<2>();
   Rk4Step(p, h, torque, force, &x);
-  if (integrate_wheels) wheel_angle += 0.5 * h * (wheel_rate + x.v.head<2>());
+  IntegrateWheels(h, wheel_rate);
 }
 
 }  // namespace adrc

@@ -26,6 +26,11 @@ struct RobotPlant {
   /// One plant step of length h with the applied torque and the force held.
   void Advance(const ModelParams& p, double h, const Eigen::Vector4d& torque,
                const Eigen::Vector2d& force);
+  /// After x has advanced by h from wheel rates `wheel_rate_before`: the wheel angles by the
+  /// trapezoidal rule (when the encoders count them).
+  void IntegrateWheels(double h, const Eigen::Vector2d& wheel_rate_before) {
+    if (integrate_wheels) wheel_angle += 0.5 * h * (wheel_rate_before + x.v.head<2>());
+  }
 
   PlantState x;
   SensorModel sensors;

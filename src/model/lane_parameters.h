@@ -1,0 +1,20 @@
+#pragma once
+// Per-lane model parameters for the lane kernels: lane i of a ModelParameters<Lanes<K>> holds
+// run i's parameters (Lanes<K>, simd_lanes.h).
+
+#include "src/model/model_parameters.h"
+#include "src/model/simd_lanes.h"
+
+namespace adrc {
+
+/// Sets lane `lane` of every parameter of `lanes` to the value in `p`.
+template <int K>
+void SetLaneParameters(const ModelParams& p, int lane, ModelParameters<Lanes<K>>* lanes) {
+  for (int f = 0; f < kNumModelParameters; ++f) {
+    const auto k = static_cast<std::size_t>(f);
+    kModelParameterTable<ModelParameters<Lanes<K>>>[k].Of(*lanes).Set(
+        lane, kModelParameterTable<ModelParams>[k].Of(p));
+  }
+}
+
+}  // namespace adrc

@@ -1,0 +1,74 @@
+#pragma once
+// One closed-loop run as a state stepped from outside, so that the single-run loop
+// (RunClosedLoop) and the batched loop (lane_simulator.h, K runs in lockstep) execute the same
+// code per run and give the same bits. The loop, per control step k (closed_loop_simulator.h
+// has the equations):
+//
+//   BeginControlStep(stop)        stop check, X_d(t_k), the sensors at k   (false: run ended)
+//   FinishControlStep(point, ..)  τ_c from the controller (at a prepared nominal point when
+//                                 given), X, error, drives, metrics, the bounds (false: ended)
+//   for j < substeps():           BeginSubstep(j) → τ_a, F;   x ← Rk4 step;   EndSubstep()
+//   NextControlStep()             k + 1 (false: every step done)
+//   Finish()                      the RunResult
+//
+// Allocation-free per step; never throws.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+
+#include "src/control/controller.h"
+#include "src/sim/closed_loop_simulator.h"
+#include "src/sim/deployment_metrics.h"
+#include "src/sim/disturbance_force.h"
+#include "src/sim/robot_plant.h"
+#include "src/sim/run_metrics.h"
+
+namespace adrc {
+
+class ClosedLoopRun {
+ public:
+  /// `scenario` and `controller` must outlive the run; the controller is Reset() at k = 0.
+  ClosedLoopRun(const Scenario& scenario, Controller& controller, std::uint64_t seed);
+
+  /// Starts control step k; false when the run has ended (stopped, or no step left).
+  bool BeginControlStep(const volatile bool* stop);
+  /// What the controller sees at this step (after BeginControlStep).
+  const ControllerInput& input() const { return in_; }
+  /// Ends control step k; `point` (may be null) is the controller's nominal point at the
+  /// measured (q, v) when it was prepared outside. False when the run has ended here.
+  bool FinishControlStep(const LinearizationPoint* point, TraceSink* trace);
+
+  long substeps() const { return substeps_; }
+  double plant_step() const { return hp_; }
+  /// The applied torque and the force for plant substep j of this control step.
+  void BeginSubstep(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force);
+  /// After the plant state has advanced by one substep (state()).
+  void EndSubstep();
+  /// k + 1; false when every control step is done.
+  bool NextControlStep();
+
+  PlantState& state() { return plant_.x; }
+  const ModelParams& plant_model() const { return scenario_.plant; }
+  Controller& controller() { return controller_; }
+
+  RunResult Finish();
+
+ private:
+  const Scenario& scenario_;
+  Controller& controller_;
+  double hp_, hc_;
+  long substeps_, control_steps_;
+  DisturbanceForce force_;
+  RobotPlant plant_;
+  MetricsAccumulator metrics_;
+  DeploymentMetricsAccumulator deployment_;
+  RunResult result_;
+  ControllerInput in_;
+  ControllerOutput out_;
+  Eigen::Vector4d applied_ = Eigen::Vector4d::Zero();
+  Eigen::Vector2d wheel_rate_ = Eigen::Vector2d::Zero();
+  long k_ = 0;
+};
+
+}  // namespace adrc

@@ -1,0 +1,218 @@
+#include "src/sim/lane_simulator.h"
+
+#include <array>
+#include <optional>
+
+#include "src/control/linearization_lanes.h"
+#include "src/model/lane_parameters.h"
+#include "src/sim/closed_loop_run.h"
+#include "src/sim/plant_lanes.h"
+
+namespace adrc {
+
+LaneOptions LaneOptions::ForThisCpu() {
+  LaneOptions options;
+  options.isa = DetectInstructionSet();
+  options.lanes = NaturalLanes(options.isa);
+  return options;
+}
+
+std::string LaneOptions::Validate() const {
+  if (lanes != 0 && lanes != 1 && lanes != 2 && lanes != 4 && lanes != 8) {
+    return "lanes = " + std::to_string(lanes) +
+           ": must be 1, 2, 4 or 8 (0: the instruction set's natural number)";
+  }
+  if (!Supports(isa)) {
+    return "instruction set = " + std::string(InstructionSetName(isa)) +
+           ": this CPU does not support it (it supports up to " +
+           std::string(InstructionSetName(DetectInstructionSet())) + ")";
+  }
+  return "";
+}
+
+namespace {
+
+// K runs in lockstep (see the header). Lane i's plant state, torque and force live in the
+// lane vectors only for the RK4 step; the run's own state (ClosedLoopRun) is the master copy.
+template <int K>
+class LaneEngine {
+ public:
+  LaneEngine(LaneJobSource& source, InstructionSet isa, const volatile bool* stop)
+      : source_(source), isa_(isa), stop_(stop) {}
+
+  void Run() {
+    for (int i = 0; i < K; ++i) Fill(i);
+    while (active_ > 0) {
+      ControlSteps();
+      if (active_ > 0) PlantSubstep();
+    }
+  }
+
+ private:
+  struct Lane {
+    std::optional<ClosedLoopRun> run;
+    LaneJob job;
+    bool needs_control = false;  // at the start of a control step
+    bool batched_point = false;  // the controller takes a prepared nominal point
+    long substep = 0;
+  };
+
+  // Lane i takes the next run (a run with another plant step than the lanes' runs alone);
+  // false when none is left.
+  bool Fill(int i) {
+    Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    lane.run.reset();
+    LaneJob job;
+    while (source_.Next(i, &job)) {
+      const double hp = job.scenario->simulation.plant_step;
+      if (active_ > 0 && hp != plant_step_) {
+        source_.Finish(job,
+                       RunClosedLoop(*job.scenario, *job.controller, job.seed, nullptr, stop_));
+        continue;
+      }
+      plant_step_ = hp;
+      lane.job = job;
+      lane.run.emplace(*job.scenario, *job.controller, job.seed);
+      SetLaneParameters(job.scenario->plant, i, &plant_.model);
+      plant_.constants = ReducedDynamicsConstants<Lanes<K>>(plant_.model);
+      const ModelParams* nominal = job.controller->linearization_model();
+      lane.batched_point = nominal != nullptr;
+      if (nominal != nullptr) {
+        SetLaneParameters(*nominal, i, &nominal_.model);
+        nominal_.constants = ReducedDynamicsConstants<Lanes<K>>(nominal_.model);
+      }
+      lane.needs_control = true;
+      lane.substep = 0;
+      ++active_;
+      return true;
+    }
+    return false;
+  }
+
+  // The run in lane i has ended: its result goes back and the lane takes the next run.
+  void End(int i) {
+    Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    source_.Finish(lane.job, lane.run->Finish());
+    lane.run.reset();
+    --active_;
+    Fill(i);
+  }
+
+  // Every lane at the start of a control step takes it, with the nominal points of the lanes
+  // evaluated together; lanes refilled meanwhile take theirs in another round.
+  void ControlSteps() {
+    for (;;) {
+      std::array<bool, K> pending{};
+      bool any = false, any_batched = false;
+      for (int i = 0; i < K; ++i) {
+        Lane& lane = lanes_[static_cast<std::size_t>(i)];
+        while (lane.run && lane.needs_control && !lane.run->BeginControlStep(stop_)) End(i);
+        if (!lane.run || !lane.needs_control) continue;
+        pending[static_cast<std::size_t>(i)] = any = true;
+        if (!lane.batched_point) continue;
+        any_batched = true;
+        const ControllerInput& in = lane.run->input();
+        for (int r = 0; r < 5; ++r) q_[r].Set(i, in.q[r]);
+        for (int r = 0; r < 4; ++r) v_[r].Set(i, in.v[r]);
+      }
+      if (!any) return;
+      if (any_batched) PrepareLinearizationLanes<K>(isa_, nominal_, q_, v_, &points_);
+      for (int i = 0; i < K; ++i) {
+        Lane& lane = lanes_[static_cast<std::size_t>(i)];
+        if (!pending[static_cast<std::size_t>(i)]) continue;
+        lane.needs_control = false;
+        const LinearizationPoint* point = nullptr;
+        if (lane.batched_point) {
+          ExtractLane(points_, i, &point_);
+          point = &point_;
+        }
+        if (lane.run->FinishControlStep(point, nullptr)) {
+          lane.substep = 0;
+        } else {
+          End(i);
+        }
+      }
+    }
+  }
+
+  // One plant substep of every lane with a run; idle lanes integrate a state at rest.
+  void PlantSubstep() {
+    Eigen::Vector4d torque;
+    Eigen::Vector2d force;
+    for (int i = 0; i < K; ++i) {
+      Lane& lane = lanes_[static_cast<std::size_t>(i)];
+      if (lane.run) {
+        lane.run->BeginSubstep(lane.substep, &torque, &force);
+        const PlantState& x = lane.run->state();
+        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x.q[r]);
+        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x.v[r]);
+      } else {
+        torque.setZero();
+        force.setZero();
+        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, 0.0);
+        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, 0.0);
+      }
+      for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
+      for (int r = 0; r < 2; ++r) force_[r].Set(i, force[r]);
+    }
+    Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
+    for (int i = 0; i < K; ++i) {
+      Lane& lane = lanes_[static_cast<std::size_t>(i)];
+      if (!lane.run) continue;
+      PlantState& x = lane.run->state();
+      for (int r = 0; r < 5; ++r) x.q[r] = x_.q[r][i];
+      for (int r = 0; r < 4; ++r) x.v[r] = x_.v[r][i];
+      lane.run->EndSubstep();
+      if (++lane.substep < lane.run->substeps()) continue;
+      if (lane.run->NextControlStep()) {
+        lane.needs_control = true;
+      } else {
+        End(i);
+      }
+    }
+  }
+
+  LaneJobSource& source_;
+  InstructionSet isa_;
+  const volatile bool* stop_;
+  std::array<Lane, K> lanes_;
+  int active_ = 0;
+  double plant_step_ = 0.0;
+  PlantLaneParameters<K> plant_;
+  NominalLaneParameters<K> nominal_;
+  PlantStateOf<Lanes<K>> x_;
+  Vec4<Lanes<K>> torque_;
+  Vec2<Lanes<K>> force_;
+  Vec5<Lanes<K>> q_;
+  Vec4<Lanes<K>> v_;
+  LinearizationPointOf<Lanes<K>> points_;
+  LinearizationPoint point_;
+};
+
+template <int K>
+void RunLanes(LaneJobSource& source, InstructionSet isa, const volatile bool* stop) {
+  LaneEngine<K>(source, isa, stop).Run();
+}
+
+}  // namespace
+
+void RunClosedLoopsInLanes(LaneJobSource& source, const LaneOptions& options,
+                           const volatile bool* stop) {
+  const int lanes = options.lanes == 0 ? NaturalLanes(options.isa) : options.lanes;
+  switch (lanes) {
+    case 2:
+      return RunLanes<2>(source, options.isa, stop);
+    case 4:
+      return RunLanes<4>(source, options.isa, stop);
+    case 8:
+      return RunLanes<8>(source, options.isa, stop);
+    default:
+      break;
+  }
+  LaneJob job;
+  while (source.Next(0, &job)) {
+    source.Finish(job, RunClosedLoop(*job.scenario, *job.controller, job.seed, nullptr, stop));
+  }
+}
+
+}  // namespace adrc
