@@ -4,12 +4,15 @@
 // paper scenario (ideal hardware) and on the robot scenario (scenarios/robot.json: limited,
 // lagging drives, pose noise, encoders, latency; the main job's objective).
 //
-//   BM_TuningObjectivePaper/threads:T   one TuningObjective::Evaluate per iteration (wall time;
+//   BM_TuningObjectivePaper/threads:T/lanes:L   one TuningObjective::Evaluate per iteration (wall
+//   time;
 //                                       items_per_second = evaluations/s); the points cycle
 //                                       through the start point and 15 fixed points of a
 //                                       scrambled grid of the unit cube, as a search visits
 //                                       both good and poor gains.
-//   BM_TuningObjectiveRobot/threads:T   the same on scenarios/robot.json.
+//   BM_TuningObjectiveRobot/threads:T/lanes:L   the same on scenarios/robot.json.
+//   L = 1 runs each training run alone (RunClosedLoop, the path before the batched loop), L = 0
+//   runs them in this CPU's lanes (src/sim/lane_simulator.h; the same objective values).
 //
 // Run: ./build/adrc_bench --benchmark_filter=TuningObjective --benchmark_min_time=10
 // (on an otherwise idle machine; a default tune of 1000 evaluations then takes about
@@ -52,6 +55,7 @@ std::vector<std::vector<double>> BenchmarkPoints(const std::vector<double>& star
 
 void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file) {
   const int threads = static_cast<int>(state.range(0));
+  const int lanes = static_cast<int>(state.range(1));
   const Scenario base = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/" + scenario_file);
   const SearchSpace space = LoadSearchSpaceFile(DefaultSearchSpacePath(ControllerKind::kFuzzyAdrc));
   PerturbationSpec spec;
@@ -60,7 +64,7 @@ void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file
   }
   const auto runs =
       SamplePerturbations(spec, base.plant, base.hardware, kTrainingRuns, 1, SamplingMethod::kLhs);
-  const BatchRunner runner(threads);
+  const BatchRunner runner(threads, lanes);
   const TuningObjective objective(base, space, runs, ObjectiveOptions{}, runner);
   const auto points = BenchmarkPoints(space.StartPoint(base.controller));
   std::size_t k = 0;
@@ -76,6 +80,7 @@ void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file
       benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
   state.counters["diverged_runs"] = static_cast<double>(diverged);
   state.counters["threads"] = threads;
+  state.counters["lanes"] = lanes;
 }
 
 void BM_TuningObjectivePaper(benchmark::State& state) {
@@ -84,16 +89,15 @@ void BM_TuningObjectivePaper(benchmark::State& state) {
 void BM_TuningObjectiveRobot(benchmark::State& state) {
   TuningObjectiveBenchmark(state, "scenarios/robot.json");
 }
+// lanes 1: each run alone (the path before the batched loop); 0: this CPU's lanes.
 BENCHMARK(BM_TuningObjectivePaper)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+    ->ArgsProduct({{1, 2}, {1, 0}})
+    ->ArgNames({"threads", "lanes"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_TuningObjectiveRobot)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+    ->ArgsProduct({{1, 2}, {1, 0}})
+    ->ArgNames({"threads", "lanes"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

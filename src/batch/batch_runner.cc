@@ -1,12 +1,11 @@
 #include "src/batch/batch_runner.h"
 
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <tbb/task_group.h>
 
 #include <algorithm>
+#include <atomic>
 #include <mutex>
 #include <optional>
 
@@ -14,21 +13,111 @@ namespace adrc {
 
 namespace {
 
-// What one worker thread owns: a scenario copy whose plant, hardware and disturbance are
-// overwritten per run, and one controller per configuration (Reset() by RunClosedLoop at the
-// start of a run).
-struct WorkerState {
-  Scenario scenario;
-  std::vector<std::unique_ptr<Controller>> controllers;
-};
-
 // A controller of its own for a run whose drives have other torque limits than the base's (a
 // hardware perturbation): the controller knows the limits of the drives it runs on
-// (ControllerForPlant), as in a replay. Null otherwise: the worker's controller serves.
+// (ControllerForPlant), as in a replay. Null otherwise: the lane's controller serves.
 std::unique_ptr<Controller> ControllerForRun(const ControllerConfig& config, const Scenario& base,
                                              const Scenario& run) {
   if (run.hardware.actuators.torque_limit == base.hardware.actuators.torque_limit) return nullptr;
   return MakeController(ControllerForPlant(config, run.hardware), base.nominal);
+}
+
+// What the call shares between its worker tasks: the jobs (run-major: job = i · configs + c),
+// the next one to start, the results and the progress count.
+struct SharedJobs {
+  SharedJobs(const Scenario& b, std::span<const ControllerConfig> c,
+             std::span<const PerturbationSample> r, const BatchOptions& o,
+             std::vector<std::vector<RunResult>>& out)
+      : base(b), configs(c), runs(r), options(o), results(out), total(c.size() * r.size()) {}
+
+  const Scenario& base;
+  std::span<const ControllerConfig> configs;
+  std::span<const PerturbationSample> runs;
+  const BatchOptions& options;
+  std::vector<std::vector<RunResult>>& results;
+  std::size_t total;
+  std::atomic<std::size_t> next{0};
+  std::mutex progress_mutex;
+  long done = 0;
+
+  void Done(std::size_t job, RunResult&& result) {
+    results[job % configs.size()][job / configs.size()] = std::move(result);
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    options.progress(BatchProgress{done, static_cast<long>(total)});
+  }
+};
+
+// One worker task's runs: jobs taken from the shared queue in order, each lane with its own
+// scenario copy (plant, hardware and disturbance overwritten per run) and one controller per
+// configuration (Reset() at the start of a run). Traced runs are run alone, at once.
+class WorkerJobs final : public LaneJobSource {
+ public:
+  WorkerJobs(SharedJobs& shared, int lanes)
+      : shared_(shared), lanes_(static_cast<std::size_t>(lanes)) {
+    for (Lane& lane : lanes_) {
+      lane.scenario = shared.base;
+      for (const ControllerConfig& config : shared.configs) {
+        lane.controllers.push_back(
+            MakeController(ControllerForPlant(config, shared.base.hardware), shared.base.nominal));
+      }
+    }
+  }
+
+  bool Next(int lane_index, LaneJob* job) override {
+    Lane& lane = lanes_[static_cast<std::size_t>(lane_index)];
+    const BatchOptions& options = shared_.options;
+    for (;;) {
+      if (options.stop != nullptr && *options.stop) return false;  // the rest stay kInterrupted
+      const std::size_t j = shared_.next.fetch_add(1);
+      if (j >= shared_.total) return false;
+      const std::size_t i = j / shared_.configs.size();
+      const std::size_t c = j % shared_.configs.size();
+      lane.scenario.plant = shared_.base.plant;
+      lane.scenario.hardware = shared_.base.hardware;
+      lane.scenario.disturbance = shared_.base.disturbance;
+      ApplyPerturbation(shared_.runs[i], &lane.scenario);
+      lane.scenario.controller = shared_.configs[c];
+      lane.own = ControllerForRun(shared_.configs[c], shared_.base, lane.scenario);
+      Controller& controller = lane.own ? *lane.own : *lane.controllers[c];
+      const std::uint64_t seed = shared_.runs[i].seed;
+      if (TraceSink* sink = options.trace ? options.trace(c, i) : nullptr) {
+        shared_.Done(j, RunClosedLoop(lane.scenario, controller, seed, sink, options.stop));
+        continue;
+      }
+      job->scenario = &lane.scenario;
+      job->controller = &controller;
+      job->seed = seed;
+      job->id = j;
+      return true;
+    }
+  }
+
+  void Finish(const LaneJob& job, RunResult&& result) override {
+    shared_.Done(job.id, std::move(result));
+  }
+
+ private:
+  struct Lane {
+    Scenario scenario;
+    std::vector<std::unique_ptr<Controller>> controllers;
+    std::unique_ptr<Controller> own;
+  };
+  SharedJobs& shared_;
+  std::vector<Lane> lanes_;
+};
+
+// The lanes of each task: the requested number (0: this CPU's natural one), but no more than
+// a task's share of the jobs, so that a small batch (a tune's training runs) still spreads
+// over every thread.
+LaneOptions LanesPerTask(int requested, std::size_t jobs, int tasks) {
+  LaneOptions lanes = LaneOptions::ForThisCpu();
+  if (requested > 0) lanes.lanes = requested;
+  const std::size_t share =
+      (jobs + static_cast<std::size_t>(tasks) - 1) / static_cast<std::size_t>(tasks);
+  while (lanes.lanes > 1 && static_cast<std::size_t>(lanes.lanes) > share) lanes.lanes /= 2;
+  return lanes;
 }
 
 }  // namespace
@@ -43,8 +132,10 @@ int ResolveThreadCount(int threads) {
   return std::max(1, tbb::info::default_concurrency());
 }
 
-BatchRunner::BatchRunner(int threads)
-    : threads_(ResolveThreadCount(threads)), impl_(std::make_unique<Impl>(threads_)) {}
+BatchRunner::BatchRunner(int threads, int lanes)
+    : threads_(ResolveThreadCount(threads)),
+      lanes_(lanes),
+      impl_(std::make_unique<Impl>(threads_)) {}
 
 BatchRunner::~BatchRunner() = default;
 
@@ -69,63 +160,25 @@ void BatchRunner::EvaluateInto(const Scenario& base, std::span<const ControllerC
                                std::span<const PerturbationSample> runs,
                                const BatchOptions& options,
                                std::vector<std::vector<RunResult>>* out) const {
-  std::vector<std::vector<RunResult>>& results = *out;
-  const std::size_t n_configs = configs.size();
-  const std::size_t n_runs = runs.size();
-  const std::size_t total = n_configs * n_runs;
-  if (total == 0) return;
-
-  tbb::enumerable_thread_specific<WorkerState> workers([&] {
-    WorkerState w;
-    w.scenario = base;
-    w.controllers.reserve(n_configs);
-    for (const ControllerConfig& config : configs) {
-      w.controllers.push_back(
-          MakeController(ControllerForPlant(config, base.hardware), base.nominal));
-    }
-    return w;
-  });
-  std::mutex progress_mutex;
-  long done = 0;
-  const auto run_job = [&](WorkerState& w, std::size_t job) {
-    const std::size_t i = job / n_configs;  // run-major order
-    const std::size_t c = job % n_configs;
-    if (options.stop != nullptr && *options.stop) return;  // left kInterrupted
-    w.scenario.plant = base.plant;
-    w.scenario.hardware = base.hardware;
-    w.scenario.disturbance = base.disturbance;
-    ApplyPerturbation(runs[i], &w.scenario);
-    w.scenario.controller = configs[c];
-    TraceSink* sink = options.trace ? options.trace(c, i) : nullptr;
-    const std::unique_ptr<Controller> own = ControllerForRun(configs[c], base, w.scenario);
-    Controller& controller = own ? *own : *w.controllers[c];
-    results[c][i] = RunClosedLoop(w.scenario, controller, runs[i].seed, sink, options.stop);
-    if (options.progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      options.progress(BatchProgress{done, static_cast<long>(total)});
-    }
-  };
-
+  if (configs.empty() || runs.empty()) return;
+  SharedJobs shared(base, configs, runs, options, *out);
   std::optional<tbb::task_arena> call_arena;  // only when options.threads asks for another size
   if (options.threads > 0 && options.threads != threads_) call_arena.emplace(options.threads);
   tbb::task_arena& arena = call_arena ? *call_arena : impl_->arena;
-  // Stopped: the jobs not started are cancelled at once (not each scheduled to return).
-  tbb::task_group_context context;
+  // One task per thread, each running its lanes on jobs taken in order from the shared queue
+  // until it is empty (or stopped): the load stays balanced to the last run, and the lanes
+  // stay full until then.
+  const int tasks = arena.max_concurrency();
+  const LaneOptions lanes =
+      LanesPerTask(options.lanes > 0 ? options.lanes : lanes_, shared.total, tasks);
   arena.execute([&] {
-    // Grain 1: a run is tens of milliseconds, so scheduling overhead is negligible and the
-    // load stays balanced to the last run.
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, total, 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          if (options.stop != nullptr && *options.stop) {
-            context.cancel_group_execution();
-            return;
-          }
-          WorkerState& w = workers.local();
-          for (std::size_t job = range.begin(); job != range.end(); ++job) run_job(w, job);
+        0, tasks,
+        [&](int) {
+          WorkerJobs jobs(shared, lanes.lanes);
+          RunClosedLoopsInLanes(jobs, lanes, options.stop);
         },
-        tbb::simple_partitioner(), context);
+        tbb::static_partitioner());
   });
 }
 

@@ -4,9 +4,11 @@
 // Each run i is RunClosedLoop(ApplyPerturbation(base, runs[i]) with controller = config,
 // seed = runs[i].seed): a pure function of its inputs, so the results do not depend on the
 // number of threads or on scheduling. Results land in a slot preallocated per run (result[i]
-// for runs[i]); each worker thread owns its controller and scenario copy (no sharing, no
-// allocation per control step). A run that diverges returns RunStatus::kDiverged in its slot;
-// nothing throws inside the parallel loop.
+// for runs[i]). One task per thread takes the runs in order from a shared queue and runs
+// them options.lanes at a time in lockstep (src/sim/lane_simulator.h: the same bits as one run
+// alone), each lane with its own controllers and scenario copy (no sharing, no allocation per
+// control step). A run that diverges returns RunStatus::kDiverged in its slot; nothing throws
+// inside the parallel loop.
 //
 // Stopping: when *stop becomes true, running simulations end at their next control step with
 // RunStatus::kInterrupted and runs not yet started are left with status kInterrupted and
@@ -23,6 +25,7 @@
 #include "src/batch/run_evaluator.h"
 #include "src/control/controller_gains.h"
 #include "src/sim/closed_loop_simulator.h"
+#include "src/sim/lane_simulator.h"
 #include "src/sim/scenario.h"
 
 namespace adrc {
@@ -35,8 +38,9 @@ inline bool IsFinished(const RunResult& r) { return r.status != RunStatus::kInte
 /// The RunEvaluator of one process.
 class BatchRunner : public RunEvaluator {
  public:
-  /// threads ≥ 0 (0 = all cores).
-  explicit BatchRunner(int threads = 0);
+  /// threads ≥ 0 (0 = all cores); lanes as BatchOptions::lanes (0 = this CPU's), the default
+  /// of the calls whose options.lanes is 0.
+  explicit BatchRunner(int threads = 0, int lanes = 0);
   ~BatchRunner() override;
   BatchRunner(const BatchRunner&) = delete;
   BatchRunner& operator=(const BatchRunner&) = delete;
@@ -67,6 +71,7 @@ class BatchRunner : public RunEvaluator {
  private:
   struct Impl;
   int threads_;
+  int lanes_;
   std::unique_ptr<Impl> impl_;
 };
 

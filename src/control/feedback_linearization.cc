@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/model/instruction_set.h"
 #include "src/model/small_linear_solve.h"
 
 namespace adrc {
@@ -22,11 +23,12 @@ Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4
                          (J(0, 2) * r1 - r0 * J(1, 2)) / det_a);
 }
 
-// Flattened: the kinematics, the dynamics and σ_min inlined (the same operations, the same bits).
-[[gnu::flatten]] void FeedbackLinearization::Prepare(const Vec5<double>& q,
-                                                     const Eigen::Vector4d& v,
-                                                     LinearizationPoint* point) const {
-  PrepareLinearizationPoint(model_, constants_, q, v, point);
+// The kinematics, the dynamics and σ_min inlined into one body compiled for this CPU's
+// instruction set (the same operations in the same order, so the same bits).
+void FeedbackLinearization::Prepare(const Vec5<double>& q, const Eigen::Vector4d& v,
+                                    LinearizationPoint* point) const {
+  RunForInstructionSet(ThisCpuInstructionSet(),
+                       [&] { PrepareLinearizationPoint(model_, constants_, q, v, point); });
 }
 
 LinearizationResult FeedbackLinearization::Torque(const LinearizationPoint& point,

@@ -16,9 +16,15 @@ bool Supports(InstructionSet isa) {
 }
 
 InstructionSet DetectInstructionSet() {
+  __builtin_cpu_init();  // also when called from a static initializer before libgcc's
   if (Supports(InstructionSet::kAvx512)) return InstructionSet::kAvx512;
   if (Supports(InstructionSet::kAvx2)) return InstructionSet::kAvx2;
   return InstructionSet::kBaseline;
+}
+
+InstructionSet ThisCpuInstructionSet() {
+  static const InstructionSet isa = DetectInstructionSet();
+  return isa;
 }
 
 std::string_view InstructionSetName(InstructionSet isa) {

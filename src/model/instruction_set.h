@@ -20,6 +20,8 @@ enum class InstructionSet { kBaseline, kAvx2, kAvx512 };
 
 /// The best instruction set this CPU (and its operating system) supports.
 InstructionSet DetectInstructionSet();
+/// DetectInstructionSet(), detected once per process.
+InstructionSet ThisCpuInstructionSet();
 /// True if this CPU can run kernels compiled for `isa`.
 bool Supports(InstructionSet isa);
 /// "baseline", "avx2", "avx512".
