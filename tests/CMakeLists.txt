@@ -30,6 +30,7 @@ add_executable(adrc_tests
   common/atomic_file_test.cc
   common/available_memory_test.cc
   common/output_marker_test.cc
+  control/characteristic_quartic_lanes_test.cc
   control/computed_torque_controller_test.cc
   control/controller_gains_test.cc
   control/controller_test.cc
@@ -39,6 +40,7 @@ add_executable(adrc_tests
   control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
   control/linear_adrc_controller_test.cc
+  control/linearization_lanes_test.cc
   io/committed_results_test.cc
   io/fuzzy_export_test.cc
   io/gain_export_test.cc
@@ -54,8 +56,12 @@ add_executable(adrc_tests
   io/simulation_result_json_test.cc
   io/tune_job_json_test.cc
   model/fast_sincos_test.cc
+  model/fast_sincos_lanes_test.cc
+  model/instruction_set_test.cc
   model/mobile_manipulator_test.cc
   model/model_parameter_table_test.cc
+  model/simd_lanes_test.cc
+  model/small_products_test.cc
   optim/constrained_tune_test.cc
   optim/deployment_constraint_test.cc
   optim/gain_tuner_test.cc
@@ -81,6 +87,7 @@ add_executable(adrc_tests
   sim/closed_loop_simulator_test.cc
   sim/hardware_in_the_loop_test.cc
   sim/lane_simulator_test.cc
+  sim/plant_lanes_test.cc
   sim/feedforward_test.cc
   sim/scenario_test.cc
   sim/sensor_model_test.cc

@@ -13,6 +13,7 @@
 
 #include "src/io/run_result_json.h"
 #include "src/io/scenario_json.h"
+#include "tests/model/lane_test_util.h"
 
 namespace adrc {
 namespace {
@@ -84,20 +85,11 @@ std::vector<Scenario> MixedRuns() {
   return runs;
 }
 
-std::vector<InstructionSet> SupportedSets() {
-  std::vector<InstructionSet> sets;
-  for (InstructionSet isa :
-       {InstructionSet::kBaseline, InstructionSet::kAvx2, InstructionSet::kAvx512}) {
-    if (Supports(isa)) sets.push_back(isa);
-  }
-  return sets;
-}
-
 TEST(LaneSimulator, EveryRunHasTheBytesOfItsSingleRunForEveryLaneCountAndInstructionSet) {
   const std::vector<Scenario> runs = MixedRuns();
   const std::vector<std::string> expected = SingleRuns(runs);
   ASSERT_NE(expected[5].find("\"diverged\""), std::string::npos) << expected[5];
-  for (InstructionSet isa : SupportedSets()) {
+  for (InstructionSet isa : lane_test::SupportedInstructionSets()) {
     for (int lanes : {1, 2, 4, 8}) {
       VectorSource source(runs, lanes);
       LaneOptions options;
