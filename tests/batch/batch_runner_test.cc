@@ -18,6 +18,7 @@
 #include "src/batch/robustness_analysis.h"
 #include "src/batch/run_statistics.h"
 #include "src/io/scenario_json.h"
+#include "src/sim/closed_loop_simulator.h"
 
 namespace adrc {
 namespace {
@@ -206,6 +207,55 @@ TEST(BatchRunner, ResultsDoNotDependOnTheThreadsOption) {
   for (std::size_t i = 0; i < r1.size(); ++i) {
     SCOPED_TRACE(i);
     ExpectSameResult(r1[i], r2[i]);
+  }
+}
+
+// The lanes (BatchOptions::lanes, src/sim/lane_simulator.h) change nothing: two
+// configurations on runs that perturb the plant and the drives' torque limits (a controller of
+// its own per run), on 1 and 2 threads, with a traced run among them, give the same results
+// for 1, 2, 4 and 8 lanes as each run alone.
+TEST(BatchRunner, ResultsDoNotDependOnTheLanes) {
+  Scenario base = LoadScenarioFile("scenarios/robot.json");
+  base.simulation.duration = 0.6;
+  PerturbationSpec spec = MassesAndInertias();
+  spec.hardware.scaled.push_back({"torque_limit", PerturbationKind::kUniform, 30.0});
+  const auto runs =
+      SamplePerturbations(spec, base.plant, base.hardware, 11, 5, SamplingMethod::kLhs);
+  ControllerConfig other = base.controller;
+  other.kind = ControllerKind::kLadrc;
+  const std::vector<ControllerConfig> configs = {base.controller, other};
+  const auto run_all = [&](int lanes, int threads) {
+    BatchOptions options;
+    options.lanes = lanes;
+    options.threads = threads;
+    std::vector<TraceRow> rows;
+    struct Collect final : TraceSink {
+      std::vector<TraceRow>* rows;
+      void Append(const TraceRow& row) override { rows->push_back(row); }
+    } sink;
+    sink.rows = &rows;
+    options.trace = [&](std::size_t c, std::size_t i) -> TraceSink* {
+      return c == 1 && i == 3 ? &sink : nullptr;
+    };
+    auto results = BatchRunner(threads).Run(base, configs, runs, options);
+    EXPECT_EQ(rows.size(), static_cast<std::size_t>(results[1][3].steps));
+    return results;
+  };
+  const auto alone = run_all(1, 1);
+  for (int threads : {1, 2}) {
+    for (int lanes : {2, 4, 8}) {
+      const auto batched = run_all(lanes, threads);
+      for (std::size_t c = 0; c < configs.size(); ++c) {
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+          SCOPED_TRACE(testing::Message() << "config " << c << ", run " << i << ", " << lanes
+                                          << " lanes, " << threads << " threads");
+          ExpectSameResult(batched[c][i], alone[c][i]);
+          EXPECT_EQ(batched[c][i].final_state.v, alone[c][i].final_state.v);
+          EXPECT_EQ(batched[c][i].metrics.deployment.actuator[0].peak_applied_after_start,
+                    alone[c][i].metrics.deployment.actuator[0].peak_applied_after_start);
+        }
+      }
+    }
   }
 }
 
