@@ -1,6 +1,7 @@
 #include "src/sim/lane_simulator.h"
 
 #include <array>
+#include <memory>
 #include <optional>
 
 #include "src/control/linearization_lanes.h"
@@ -191,7 +192,8 @@ class LaneEngine {
 
 template <int K>
 void RunLanes(LaneJobSource& source, InstructionSet isa, const volatile bool* stop) {
-  LaneEngine<K>(source, isa, stop).Run();
+  // On the heap: K runs' state is about 8.4 kB each, too much for a worker thread's stack.
+  std::make_unique<LaneEngine<K>>(source, isa, stop)->Run();
 }
 
 }  // namespace

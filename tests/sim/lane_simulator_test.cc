@@ -62,7 +62,9 @@ std::vector<std::string> SingleRuns(const std::vector<Scenario>& scenarios) {
 }
 
 // 11 runs of the robot scenario: each controller, perturbed plants, durations from 0.4 s to
-// 1.4 s (so lanes end at different steps), and one run that diverges (run 5).
+// 1.4 s (so lanes end at different steps), one run that diverges (run 5), one with another
+// plant step (run 8: it runs alone), one with two plant steps per control step (run 9) and
+// one with ideal hardware (run 10).
 std::vector<Scenario> MixedRuns() {
   const Scenario robot = LoadScenarioFile("scenarios/robot.json");
   const ControllerKind kinds[] = {ControllerKind::kFuzzyAdrc, ControllerKind::kAdrc,
@@ -80,6 +82,9 @@ std::vector<Scenario> MixedRuns() {
       s.simulation.failure.tracking_error = s.simulation.failure.saturation_time =
           s.simulation.failure.heading_change = 1e9;
     }
+    if (i == 8) s.simulation.plant_step = 0.0005;
+    if (i == 9) s.controller.sample_time = 0.002;
+    if (i == 10) s.hardware = PlantHardware{};
     runs.push_back(s);
   }
   return runs;
