@@ -9,9 +9,9 @@
 //   BM_ClosedLoopHardware/<controller>   the same with every option of the plant's hardware on
 //                                (torque and rate limits, lag and computation delay of the
 //                                drives; pose noise and bias, encoders with the rates from
-//                                their counts, one period of latency; FullHardware() below):
-//                                its cost per step is the difference to BM_ClosedLoop.
-//                                Target: >= 1e6 steps/s for fuzzy-adrc.
+//                                their counts, one period of latency; FullHardware(),
+//                                full_hardware.h): its cost per step is the difference to
+//                                BM_ClosedLoop. Target: >= 1e6 steps/s for fuzzy-adrc.
 //   BM_ClosedLoopHardwareAllNoisy/fuzzy_adrc   and Gaussian noise on all 9 measured components.
 //   BM_PlantDerivative, BM_Rk4Step, BM_FeedbackLinearizationPrepare,
 //   BM_SmallestSingularValue, BM_ControllerCompute/<controller>
@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/full_hardware.h"
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
 #include "src/io/scenario_json.h"
@@ -111,23 +112,6 @@ bool CheckSamples(benchmark::State& state, const std::vector<Sample>& samples) {
 }
 
 // ---- the whole closed loop ----
-
-// Every option of the drives and sensors on, as a robot of this size has them: limited, lagging
-// drives with a computation delay; the pose from a localisation (noise and bias on x_c, y_c, φ),
-// the joints and wheels on encoders, the rates differenced from the counts; one period latency.
-PlantHardware FullHardware() {
-  PlantHardware h;
-  h.actuators.torque_limit = {60, 60, 25, 25};
-  h.actuators.rate_limit = {2e4, 2e4, 1e4, 1e4};
-  h.actuators.lag = {5e-4, 5e-4, 5e-4, 5e-4};
-  h.actuators.computation_delay = true;
-  h.sensors.q_noise = {1e-5, 1e-5, 1e-5, 0, 0};
-  h.sensors.q_bias = {1e-5, 0, 0, 0, 0};
-  h.sensors.encoder_counts = {1 << 16, 1 << 16, 1 << 18, 1 << 18};
-  h.sensors.velocity_source = VelocitySource::kEncoder;
-  h.sensors.latency = 1e-3;
-  return h;
-}
 
 // The same with Gaussian noise on every measured component as well (9 draws per sample).
 PlantHardware FullHardwareAllNoisy() {

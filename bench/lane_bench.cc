@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/full_hardware.h"
 #include "src/control/controller.h"
 #include "src/io/scenario_json.h"
 #include "src/sim/lane_simulator.h"
@@ -23,20 +24,6 @@ namespace adrc {
 namespace {
 
 constexpr int kRunsPerIteration = 16;
-
-PlantHardware EveryHardwareOption() {
-  PlantHardware h;
-  h.actuators.torque_limit = {60, 60, 25, 25};
-  h.actuators.rate_limit = {2e4, 2e4, 1e4, 1e4};
-  h.actuators.lag = {5e-4, 5e-4, 5e-4, 5e-4};
-  h.actuators.computation_delay = true;
-  h.sensors.q_noise = {1e-5, 1e-5, 1e-5, 0, 0};
-  h.sensors.q_bias = {1e-5, 0, 0, 0, 0};
-  h.sensors.encoder_counts = {1 << 16, 1 << 16, 1 << 18, 1 << 18};
-  h.sensors.velocity_source = VelocitySource::kEncoder;
-  h.sensors.latency = 1e-3;
-  return h;
-}
 
 // kRunsPerIteration seeds of one scenario, one controller per lane; counts the steps.
 class SeedSource final : public LaneJobSource {
@@ -83,7 +70,7 @@ void BM_ClosedLoopLanes(benchmark::State& state, ControllerKind kind) {
   }
   Scenario s = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/scenarios/paper.json");
   s.controller.kind = kind;
-  s.hardware = EveryHardwareOption();
+  s.hardware = FullHardware();
   SeedSource source(s, options.lanes);
   std::uint64_t seed = s.seed;
   for (auto _ : state) {

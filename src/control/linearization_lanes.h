@@ -5,16 +5,14 @@
 
 #include "src/control/linearization_point.h"
 #include "src/model/instruction_set.h"
+#include "src/model/lane_parameters.h"
 #include "src/model/simd_lanes.h"
 
 namespace adrc {
 
 /// The controllers' nominal models, per lane.
 template <int K>
-struct NominalLaneParameters {
-  ModelParameters<Lanes<K>> model;
-  ReducedDynamicsConstants<Lanes<K>> constants{ModelParameters<Lanes<K>>()};
-};
+using NominalLaneParameters = LaneModel<K>;
 
 template <int K>
 void PrepareLinearizationLanes(InstructionSet isa, const NominalLaneParameters<K>& p,

@@ -67,9 +67,11 @@ ConfigurationTrig<T> ComputeTrig(const Vec5<T>& q) {
   return t;
 }
 
-/// The double overload (preferred over the template): FastSinCos, about 1 ulp.
-inline ConfigurationTrig<double> ComputeTrig(const Vec5<double>& q) {
-  ConfigurationTrig<double> t;
+/// ComputeTrig with FastSinCos (about 1 ulp) for the scalars that have it: double and
+/// Lanes<K> (the double function's bits per lane).
+template <typename T>
+ConfigurationTrig<T> ComputeTrigWithFastSinCos(const Vec5<T>& q) {
+  ConfigurationTrig<T> t;
   FastSinCos(q[kPhi], &t.sphi, &t.cphi);
   FastSinCos(q[kTheta1], &t.s1, &t.c1);
   FastSinCos(q[kTheta2], &t.s2, &t.c2);
@@ -78,16 +80,15 @@ inline ConfigurationTrig<double> ComputeTrig(const Vec5<double>& q) {
   return t;
 }
 
-/// The Lanes<K> overload: FastSinCos on every lane, the double overload's bits per lane.
+/// The double overload (preferred over the template).
+inline ConfigurationTrig<double> ComputeTrig(const Vec5<double>& q) {
+  return ComputeTrigWithFastSinCos(q);
+}
+
+/// The Lanes<K> overload.
 template <int K>
 ConfigurationTrig<Lanes<K>> ComputeTrig(const Vec5<Lanes<K>>& q) {
-  ConfigurationTrig<Lanes<K>> t;
-  FastSinCos(q[kPhi], &t.sphi, &t.cphi);
-  FastSinCos(q[kTheta1], &t.s1, &t.c1);
-  FastSinCos(q[kTheta2], &t.s2, &t.c2);
-  t.cpsi = t.cphi * t.c1 - t.sphi * t.s1;
-  t.spsi = t.sphi * t.c1 + t.cphi * t.s1;
-  return t;
+  return ComputeTrigWithFastSinCos(q);
 }
 
 /// Nonholonomic constraint row A(q) (1×5): A q̇ = 0.

@@ -10,7 +10,7 @@
 //   - the code generation follows the *function's* target, so one body compiled inside
 //     [[gnu::target("avx2")]] or ("avx512f") entry points with [[gnu::flatten]] becomes ymm/zmm
 //     code, while the same body in a default-target function is SSE2: run-time dispatch without
-//     per-ISA translation units and their one-definition hazards (batch/lane_dispatch);
+//     per-ISA translation units and their one-definition hazards (instruction_set.h);
 //   - Eigen takes it as a scalar (NumTraits below), so the model runs on it unchanged.
 // Branches become masks: Mask<K> holds all-ones / all-zeros per lane; Select(m, a, b) = m ? a : b.
 // Functions without a lane-wise instruction (libm's sin, pow, ...) are applied lane by lane

@@ -74,14 +74,10 @@ class LaneEngine {
       plant_step_ = hp;
       lane.job = job;
       lane.run.emplace(*job.scenario, *job.controller, job.seed);
-      SetLaneParameters(job.scenario->plant, i, &plant_.model);
-      plant_.constants = ReducedDynamicsConstants<Lanes<K>>(plant_.model);
+      plant_.SetLane(job.scenario->plant, i);
       const ModelParams* nominal = job.controller->linearization_model();
       lane.batched_point = nominal != nullptr;
-      if (nominal != nullptr) {
-        SetLaneParameters(*nominal, i, &nominal_.model);
-        nominal_.constants = ReducedDynamicsConstants<Lanes<K>>(nominal_.model);
-      }
+      if (nominal != nullptr) nominal_.SetLane(*nominal, i);
       lane.needs_control = true;
       lane.substep = 0;
       ++active_;

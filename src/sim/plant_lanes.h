@@ -4,17 +4,15 @@
 // instruction set chosen at run time (src/model/instruction_set.h). K = 2, 4 or 8.
 
 #include "src/model/instruction_set.h"
+#include "src/model/lane_parameters.h"
 #include "src/model/simd_lanes.h"
 #include "src/sim/plant_step.h"
 
 namespace adrc {
 
-/// The per-lane parameters and their products (ReducedDynamicsConstants), set per run.
+/// The plants' parameters per lane.
 template <int K>
-struct PlantLaneParameters {
-  ModelParameters<Lanes<K>> model;
-  ReducedDynamicsConstants<Lanes<K>> constants{ModelParameters<Lanes<K>>()};
-};
+using PlantLaneParameters = LaneModel<K>;
 
 /// x ← one RK4 step of length h with τ and F held, every lane.
 template <int K>
