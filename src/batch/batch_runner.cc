@@ -90,6 +90,7 @@ class WorkerJobs final : public LaneJobSource {
       job->controller = &controller;
       job->seed = seed;
       job->id = j;
+      job->trajectory = &shared_.base.trajectory;  // perturbations leave X_d as it is
       return true;
     }
   }

@@ -72,15 +72,15 @@ ClosedLoopRun::ClosedLoopRun(const Scenario& scenario, Controller& controller, s
   result_.seed = seed;
 }
 
-bool ClosedLoopRun::BeginControlStep(const volatile bool* stop) {
+bool ClosedLoopRun::BeginControlStep(const volatile bool* stop, const TaskSample* reference) {
   if (k_ >= control_steps_) return false;
   if (stop != nullptr && *stop) {
     result_.status = RunStatus::kInterrupted;
     return false;
   }
-  const double t = static_cast<double>(k_) * hc_;
+  const double t = next_time();
   in_.time = t;
-  in_.reference = scenario_.trajectory.Evaluate(t);
+  in_.reference = reference != nullptr ? *reference : scenario_.trajectory.Evaluate(t);
   const SensorReading& reading = plant_.Measure(k_);
   in_.q = reading.q;
   in_.v = reading.v;

@@ -32,7 +32,11 @@ class ClosedLoopRun {
   ClosedLoopRun(const Scenario& scenario, Controller& controller, std::uint64_t seed);
 
   /// Starts control step k; false when the run has ended (stopped, or no step left).
-  bool BeginControlStep(const volatile bool* stop);
+  /// `reference` (may be null) is X_d at next_time() when it was evaluated outside from a
+  /// trajectory equal to the scenario's (lanes at the same time share one evaluation).
+  bool BeginControlStep(const volatile bool* stop, const TaskSample* reference = nullptr);
+  /// t_k of the next control step [s].
+  double next_time() const { return static_cast<double>(k_) * hc_; }
   /// What the controller sees at this step (after BeginControlStep).
   const ControllerInput& input() const { return in_; }
   /// Ends control step k; `point` (may be null) is the controller's nominal point at the

@@ -1,5 +1,6 @@
 #include "src/sim/lane_simulator.h"
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <optional>
@@ -95,15 +96,38 @@ class LaneEngine {
     Fill(i);
   }
 
+  // X_d(t) of lane i's trajectory at its next control step, evaluated once per trajectory
+  // object and time in a tick (the same call with the same argument: the same bits).
+  const TaskSample& Reference(int i) {
+    const Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    const TaskTrajectory* trajectory =
+        lane.job.trajectory != nullptr ? lane.job.trajectory : &lane.job.scenario->trajectory;
+    const double t = lane.run->next_time();
+    for (int r = 0; r < references_; ++r) {
+      const CachedReference& c = reference_cache_[static_cast<std::size_t>(r)];
+      if (c.trajectory == trajectory && c.time == t) return c.sample;
+    }
+    CachedReference& c = reference_cache_[static_cast<std::size_t>(references_ % K)];
+    references_ = std::min(references_ + 1, K);
+    c.trajectory = trajectory;
+    c.time = t;
+    c.sample = trajectory->Evaluate(t);
+    return c.sample;
+  }
+
   // Every lane at the start of a control step takes it, with the nominal points of the lanes
   // evaluated together; lanes refilled meanwhile take theirs in another round.
   void ControlSteps() {
+    references_ = 0;
     for (;;) {
       std::array<bool, K> pending{};
       bool any = false, any_batched = false;
       for (int i = 0; i < K; ++i) {
         Lane& lane = lanes_[static_cast<std::size_t>(i)];
-        while (lane.run && lane.needs_control && !lane.run->BeginControlStep(stop_)) End(i);
+        while (lane.run && lane.needs_control &&
+               !lane.run->BeginControlStep(stop_, &Reference(i))) {
+          End(i);
+        }
         if (!lane.run || !lane.needs_control) continue;
         pending[static_cast<std::size_t>(i)] = any = true;
         if (!lane.batched_point) continue;
@@ -169,6 +193,12 @@ class LaneEngine {
     }
   }
 
+  struct CachedReference {
+    const TaskTrajectory* trajectory = nullptr;
+    double time = 0.0;
+    TaskSample sample;
+  };
+
   LaneJobSource& source_;
   InstructionSet isa_;
   const volatile bool* stop_;
@@ -184,6 +214,8 @@ class LaneEngine {
   Vec4<Lanes<K>> v_;
   LinearizationPointOf<Lanes<K>> points_;
   LinearizationPoint point_;
+  std::array<CachedReference, K> reference_cache_;
+  int references_ = 0;  // entries of reference_cache_ valid in this tick
 };
 
 template <int K>

@@ -28,6 +28,9 @@ struct LaneJob {
   Controller* controller = nullptr;    ///< used by this run alone until it is finished
   std::uint64_t seed = 0;
   std::size_t id = 0;  ///< the caller's, handed back with the result
+  /// The run's reference, equal to scenario->trajectory (null: that one). Runs given the same
+  /// object share its samples: lanes at the same time evaluate X_d(t) once.
+  const TaskTrajectory* trajectory = nullptr;
 };
 
 /// Where the runs come from and where their results go.

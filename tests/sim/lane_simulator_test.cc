@@ -2,7 +2,8 @@
 // RunClosedLoop's (its JSON with shortest round-trip numbers, the final state included), for
 // every controller, with the robot scenario's hardware on, for K = 2, 4, 8 on every
 // instruction set this CPU has; lanes end at different steps and are refilled; a diverging
-// run does not disturb its neighbours; a stop ends every lane's run as interrupted.
+// run does not disturb its neighbours; lanes at the same time share one reference sample; a
+// stop ends every lane's run as interrupted.
 #include "src/sim/lane_simulator.h"
 
 #include <gtest/gtest.h>
@@ -35,6 +36,7 @@ class VectorSource final : public LaneJobSource {
     job->scenario = &scenarios_[next_];
     job->controller = controllers_[static_cast<std::size_t>(lane)][next_].get();
     job->seed = 100 + next_;
+    job->trajectory = &scenarios_.front().trajectory;  // all equal: lanes share the samples
     job->id = next_++;
     return true;
   }
