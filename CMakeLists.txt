@@ -37,9 +37,11 @@ set(ADRC_WARNINGS -Wall -Wextra -Wpedantic -Wno-deprecated-copy)
 
 # Floating point: no FMA contraction anywhere (g++ contracts by default, even in ISO mode,
 # wherever the target has FMA; the AVX-512 lane kernels have it), so that a run gets the same
-# bits on every instruction set and in every lane (src/model/simd_lanes.h); and no errno from
-# sqrt, so that √ compiles to one instruction per lane (the results are the same bits).
-add_compile_options(-ffp-contract=off -fno-math-errno)
+# bits on every instruction set and in every lane (src/model/simd_lanes.h). The lane kernels'
+# files add -fno-math-errno (src/sim, src/control), so that √ is one instruction per lane; it
+# gives the same bits, but elsewhere it costs: the scalar RK4 takes 21 % more instructions
+# with it (callgrind), so it is not global.
+add_compile_options(-ffp-contract=off)
 
 # One static library per layer, each linking only the layers it may use (cmake/adrc_layer.cmake
 # checks every include at build time). From the bottom:

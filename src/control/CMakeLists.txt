@@ -29,3 +29,5 @@ adrc_layer(control
     linearization_point.h
     runtime_controller_adapter.h
   LAYERS model trajectory runtime)
+# The lane kernel: √ as one instruction per lane (the same bits; see the top-level CMakeLists.txt).
+set_source_files_properties(linearization_lanes.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)

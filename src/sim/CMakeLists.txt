@@ -29,3 +29,5 @@ adrc_layer(sim
     scenario.h
     sensor_model.h
   LAYERS control)
+# The lane kernel: √ as one instruction per lane (the same bits; see the top-level CMakeLists.txt).
+set_source_files_properties(plant_lanes.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
