@@ -14,7 +14,7 @@ namespace adrc {
 
 LaneOptions LaneOptions::ForThisCpu() {
   LaneOptions options;
-  options.isa = DetectInstructionSet();
+  options.isa = ThisCpuInstructionSet();
   options.lanes = NaturalLanes(options.isa);
   return options;
 }
@@ -27,7 +27,7 @@ std::string LaneOptions::Validate() const {
   if (!Supports(isa)) {
     return "instruction set = " + std::string(InstructionSetName(isa)) +
            ": this CPU does not support it (it supports up to " +
-           std::string(InstructionSetName(DetectInstructionSet())) + ")";
+           std::string(InstructionSetName(ThisCpuInstructionSet())) + ")";
   }
   return "";
 }
@@ -107,7 +107,8 @@ class LaneEngine {
       const CachedReference& c = reference_cache_[static_cast<std::size_t>(r)];
       if (c.trajectory == trajectory && c.time == t) return c.sample;
     }
-    CachedReference& c = reference_cache_[static_cast<std::size_t>(references_ % K)];
+    // A new entry; once all K are taken (refill rounds), the last one is reused.
+    CachedReference& c = reference_cache_[static_cast<std::size_t>(std::min(references_, K - 1))];
     references_ = std::min(references_ + 1, K);
     c.trajectory = trajectory;
     c.time = t;

@@ -1,7 +1,7 @@
 // PrepareLinearizationLanes<K> + ExtractLane (src/control/linearization_lanes.h) give lane i the
 // bits FeedbackLinearization::Prepare gives run i alone (X, Ẋ, J, J̇ v, Mr, h, σ_min(J)), for
 // K = 2, 4, 8 on every instruction set this CPU has, each lane with its own nominal parameters
-// (SetLaneParameters), q and v: random configurations, and θ2 at and near 90° (J singular:
+// (LaneModel::SetLane), q and v: random configurations, and θ2 at and near 90° (J singular:
 // σ_min ≈ 1e-17 at θ2 = π/2 in double, about proportional to |θ2 − π/2| nearby) beside regular
 // lanes.
 #include "src/control/linearization_lanes.h"
@@ -76,9 +76,8 @@ TYPED_TEST(LinearizationLanes, EveryLaneHasTheBitsOfItsScalarPrepare) {
         params.push_back(lane_test::RandomModelParameters(rng, 0.2, 0.5));
         q.push_back(RandomConfiguration(rng));
         v.push_back(RandomRates(rng));
-        SetLaneParameters(params.back(), i, &nominal.model);
+        nominal.SetLane(params.back(), i);
       }
-      nominal.constants = ReducedDynamicsConstants<L>(nominal.model);
       const Vec5<L> lq = lane_test::LanesOf<K>(q);
       const Vec4<L> lv = lane_test::LanesOf<K>(v);
       LinearizationPointOf<L> lanes;

@@ -47,11 +47,10 @@ TYPED_TEST(PlantLanes, EveryLaneStepsWithTheBitsOfItsScalarRk4) {
       for (int i = 0; i < K; ++i) {
         params.push_back(lane_test::RandomModelParameters(rng, 0.3, 1.0));
         x.push_back(RandomState(rng));
-        SetLaneParameters(params.back(), i, &lanes_p.model);
+        lanes_p.SetLane(params.back(), i);
         for (int j = 0; j < 5; ++j) lanes_x.q[j].Set(i, x.back().q[j]);
         for (int j = 0; j < 4; ++j) lanes_x.v[j].Set(i, x.back().v[j]);
       }
-      lanes_p.constants = ReducedDynamicsConstants<L>(lanes_p.model);
       for (int step = 0; step < 150; ++step) {
         std::vector<Eigen::Vector4d> tau;
         std::vector<Eigen::Vector2d> f;
