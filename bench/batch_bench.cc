@@ -12,12 +12,20 @@
 //
 // Run: ./build/adrc_bench --benchmark_filter=BatchPaper --benchmark_min_time=5
 // (on an otherwise idle machine: other load on the cores lowers the 2-thread figure).
+//
+//   BM_BatchSetup/configs:C   what a batch costs besides its steps: one BatchRunner::Run on 1
+//                             thread of 8 runs × C configurations of the robot scenario
+//                             (scenarios/robot.json) cut to one control period, so the time is
+//                             the set-up (lanes, controllers, scenario copies) and the results.
+//                             A tune pays it once per evaluation, a chunk of an MPI batch once
+//                             per chunk.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "src/batch/batch_runner.h"
 #include "src/batch/plant_perturbation.h"
@@ -70,6 +78,25 @@ BENCHMARK(BM_BatchPaper)
     ->ArgName("threads")
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+
+void BM_BatchSetup(benchmark::State& state) {
+  const int configs = static_cast<int>(state.range(0));
+  Scenario base = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/scenarios/robot.json");
+  base.simulation.duration = base.controller.sample_time;
+  PerturbationSpec spec;
+  spec.parameters.push_back({"m0", PerturbationKind::kUniform, 20.0});
+  const auto samples =
+      SamplePerturbations(spec, base.plant, base.hardware, 8, 1, SamplingMethod::kLhs);
+  const std::vector<ControllerConfig> candidates(static_cast<std::size_t>(configs),
+                                                 base.controller);
+  const BatchRunner runner(1);
+  for (auto _ : state) {
+    const auto results = runner.Run(base, candidates, samples);
+    benchmark::DoNotOptimize(results.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 8 * configs);
+}
+BENCHMARK(BM_BatchSetup)->Arg(1)->Arg(4)->ArgName("configs")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace adrc

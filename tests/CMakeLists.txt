@@ -4,6 +4,7 @@ add_executable(adrc_tests
   batch/batch_runner_test.cc
   batch/controller_comparison_test.cc
   batch/deployment_summary_test.cc
+  batch/gathering_evaluator_test.cc
   batch/hardware_perturbation_test.cc
   batch/identified_distribution_test.cc
   batch/paired_deployment_test.cc
@@ -145,9 +146,9 @@ foreach(mode install subdirectory)
     TIMEOUT 120)
 endforeach()
 
-# adrc-mpi under mpirun (tests/mpi/mpi_test.sh): identical outputs for 1, 2 and 3 ranks, a
-# killed rank, an input error, Ctrl-C. Skipped (77) only when MPI was not found at configure time.
-foreach(case robustness tune killed-rank input-error interrupt)
+# adrc-mpi under mpirun (tests/mpi/mpi_test.sh): identical outputs for 1, 2 and 3 ranks (a
+# study, a tune, a sweep with its points at once), a killed rank, an input error, Ctrl-C. Skipped (77) only when MPI was not found at configure time.
+foreach(case robustness tune pareto killed-rank input-error interrupt)
   if(TARGET adrc-mpi)
     add_test(NAME Mpi.${case}
       COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/mpi_test.sh ${case} $<TARGET_FILE:adrc>

@@ -2,7 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
+#include <thread>
+
+#include "src/batch/batch_runner.h"
+#include "src/batch/gathering_evaluator.h"
 
 namespace adrc {
 
@@ -47,16 +54,40 @@ TuneJob ParetoPointJob(const TuneJob& job, const ParetoOptions& options, int k, 
   return p;
 }
 
-TuneJob NextParetoPointJob(const TuneJob& job, const ParetoOptions& options,
-                           const std::vector<ParetoPoint>& finished, double* epsilon) {
-  const int k = static_cast<int>(finished.size());
-  *epsilon = k == 0 ? std::numeric_limits<double>::infinity()
-                    : SweepEpsilon(finished.front().metric, finished.front().lowest_metric, k,
-                                   options.points);
-  if (k == 0) return ParetoPointJob(job, options, k, *epsilon, job.scenario.controller);
-  const std::vector<double>* x = &finished.back().best_x;
+std::string ParseParetoStart(const std::string& name, ParetoStart* out) {
+  if (name == "chain") {
+    *out = ParetoStart::kChain;
+  } else if (name == "first") {
+    *out = ParetoStart::kFirstPoint;
+  } else {
+    return "--pareto-start = \"" + name + "\": allowed: chain, first";
+  }
+  return {};
+}
+
+std::string_view ParetoStartName(ParetoStart start) {
+  return start == ParetoStart::kChain ? "chain" : "first";
+}
+
+TuneJob ParetoPointJobAt(const TuneJob& job, const ParetoOptions& options,
+                         const std::vector<ParetoPoint>& finished, int k, double* epsilon) {
+  const bool chain = options.start == ParetoStart::kChain;
+  if (k < 0 || k >= options.points ||
+      (chain ? static_cast<int>(finished.size()) != k
+             : k > 0 && (finished.empty() || finished.front().index != 0))) {
+    throw std::invalid_argument("ParetoPointJobAt: point " + std::to_string(k) +
+                                " cannot start from the finished points given");
+  }
+  if (k == 0) {
+    *epsilon = std::numeric_limits<double>::infinity();
+    return ParetoPointJob(job, options, k, *epsilon, job.scenario.controller);
+  }
+  const ParetoPoint& first = finished.front();
+  *epsilon = SweepEpsilon(first.metric, first.lowest_metric, k, options.points);
+  const std::vector<double>* x = chain ? &finished.back().best_x : &first.best_x;
   double best = std::numeric_limits<double>::infinity();
   for (const ParetoPoint& p : finished) {
+    if (!chain && p.index != 0) continue;
     for (const FrontCandidate& c : p.archive) {
       if (c.metric <= *epsilon && c.objective < best) {
         best = c.objective;
@@ -65,6 +96,27 @@ TuneJob NextParetoPointJob(const TuneJob& job, const ParetoOptions& options,
     }
   }
   return ParetoPointJob(job, options, k, *epsilon, job.space.Apply(job.scenario.controller, *x));
+}
+
+std::vector<int> PointsUnderWay(const ParetoOptions& options,
+                                const std::vector<ParetoPoint>& finished) {
+  const int n = static_cast<int>(finished.size());
+  if (options.start == ParetoStart::kChain || n == 0 || finished.front().index != 0) {
+    if (n < options.points) return {options.start == ParetoStart::kChain ? n : 0};
+    return {};
+  }
+  std::vector<int> out;
+  for (int k = 1; k < options.points; ++k) {
+    if (std::none_of(finished.begin(), finished.end(),
+                     [k](const ParetoPoint& p) { return p.index == k; }))
+      out.push_back(k);
+  }
+  return out;
+}
+
+TuneJob NextParetoPointJob(const TuneJob& job, const ParetoOptions& options,
+                           const std::vector<ParetoPoint>& finished, double* epsilon) {
+  return ParetoPointJobAt(job, options, finished, static_cast<int>(finished.size()), epsilon);
 }
 
 namespace {
@@ -112,34 +164,114 @@ void Mark(ParetoResult* result) {
 
 }  // namespace
 
+namespace {
+
+// The tune options of point k (callbacks forwarded with its index, replay if any).
+TuneRunOptions PointRunOptions(const ParetoRunOptions& run, const TuneJob& point_job, int k,
+                               const RunEvaluator* evaluator, std::mutex* callbacks) {
+  TuneRunOptions o;
+  o.threads = run.threads;
+  o.checkpoint_every = run.checkpoint_every;
+  o.stop = run.stop;
+  o.evaluator = evaluator;
+  if (auto it = run.replay.find(k); it != run.replay.end()) o.replay = it->second;
+  o.checkpoint = [&run, &point_job, k, callbacks](const std::vector<TuningRecord>& h) {
+    if (!run.checkpoint) return;
+    std::unique_lock<std::mutex> lock;
+    if (callbacks != nullptr) lock = std::unique_lock<std::mutex>(*callbacks);
+    run.checkpoint(point_job, k, h);
+  };
+  o.progress = [&run, k, callbacks](const TuningRecord&, const std::vector<TuningRecord>& h) {
+    if (!run.progress) return;
+    std::unique_lock<std::mutex> lock;
+    if (callbacks != nullptr) lock = std::unique_lock<std::mutex>(*callbacks);
+    run.progress(k, h);
+  };
+  return o;
+}
+
+// Point after point up to `end` (exclusive), each from the ones before (kChain; point 0).
+void RunChain(const TuneJob& job, const ParetoOptions& options, const ParetoRunOptions& run,
+              int end, ParetoResult* result) {
+  for (int k = static_cast<int>(result->points.size()); k < end; ++k) {
+    double epsilon = 0.0;
+    const TuneJob point_job = NextParetoPointJob(job, options, result->points, &epsilon);
+    const TuneJobResult r =
+        RunTuneJob(point_job, PointRunOptions(run, point_job, k, run.evaluator, nullptr));
+    if (r.interrupted()) {
+      result->interrupted = true;
+      return;
+    }
+    result->points.push_back(PointOf(k, epsilon, r));
+    if (run.point_done) run.point_done(result->points.back(), point_job, r);
+  }
+}
+
+// kFirstPoint after point 0: the unfinished points at once, one thread each, their
+// evaluations gathered into shared batches by this thread (the one that may call MPI).
+void RunAtOnce(const TuneJob& job, const ParetoOptions& options, const ParetoRunOptions& run,
+               ParetoResult* result) {
+  struct Pending {
+    int k;
+    double epsilon;
+    TuneJob job;
+  };
+  std::vector<Pending> pending;
+  for (const int k : PointsUnderWay(options, result->points)) {
+    Pending p{k, 0.0, {}};
+    p.job = ParetoPointJobAt(job, options, result->points, k, &p.epsilon);
+    pending.push_back(std::move(p));
+  }
+  std::optional<BatchRunner> local;
+  if (run.evaluator == nullptr) local.emplace(run.threads);
+  GatheringEvaluator gather(run.evaluator ? *run.evaluator : *local,
+                            static_cast<int>(pending.size()));
+  std::mutex callbacks;
+  std::vector<ParetoPoint> fresh;
+  std::exception_ptr error;
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    threads.emplace_back([&, i] {
+      GatheringEvaluator::Membership member(gather, static_cast<int>(i));
+      const Pending& p = pending[i];
+      try {
+        const TuneJobResult r = RunTuneJob(
+            p.job,
+            PointRunOptions(run, p.job, p.k, &gather.Client(static_cast<int>(i)), &callbacks));
+        std::lock_guard<std::mutex> lock(callbacks);
+        if (r.interrupted()) {
+          result->interrupted = true;
+          return;
+        }
+        fresh.push_back(PointOf(p.k, p.epsilon, r));
+        if (run.point_done) run.point_done(fresh.back(), p.job, r);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(callbacks);
+        if (!error) error = std::current_exception();
+      }
+    });
+  }
+  gather.Serve();
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  result->points.insert(result->points.end(), fresh.begin(), fresh.end());
+  std::sort(result->points.begin(), result->points.end(),
+            [](const ParetoPoint& a, const ParetoPoint& b) { return a.index < b.index; });
+}
+
+}  // namespace
+
 ParetoResult RunParetoSweep(const TuneJob& job, const ParetoOptions& options,
                             const ParetoRunOptions& run) {
   if (std::string e = ValidateParetoOptions(options, job.tuner.budget); !e.empty())
     throw std::invalid_argument("RunParetoSweep: " + e);
   ParetoResult result;
   result.points = run.finished;
-  for (int k = static_cast<int>(result.points.size()); k < options.points; ++k) {
-    double epsilon = 0.0;
-    const TuneJob point_job = NextParetoPointJob(job, options, result.points, &epsilon);
-    TuneRunOptions o;
-    o.threads = run.threads;
-    o.checkpoint_every = run.checkpoint_every;
-    o.stop = run.stop;
-    o.evaluator = run.evaluator;
-    if (k == static_cast<int>(run.finished.size())) o.replay = run.replay;
-    o.checkpoint = [&](const std::vector<TuningRecord>& h) {
-      if (run.checkpoint) run.checkpoint(result.points, k, h);
-    };
-    o.progress = [&](const TuningRecord&, const std::vector<TuningRecord>& h) {
-      if (run.progress) run.progress(k, h);
-    };
-    const TuneJobResult r = RunTuneJob(point_job, o);
-    if (r.interrupted()) {
-      result.interrupted = true;
-      break;
-    }
-    result.points.push_back(PointOf(k, epsilon, r));
-    if (run.point_done) run.point_done(result.points.back(), point_job, r);
+  if (options.start == ParetoStart::kChain) {
+    RunChain(job, options, run, options.points, &result);
+  } else {
+    if (result.points.empty()) RunChain(job, options, run, 1, &result);
+    if (!result.interrupted) RunAtOnce(job, options, run, &result);
   }
   Mark(&result);
   return result;

@@ -6,6 +6,7 @@ adrc_layer(batch
     batch_runner.cc
     controller_comparison.cc
     deployment_summary.cc
+    gathering_evaluator.cc
     hardware_perturbation.cc
     identified_distribution.cc
     plant_perturbation.cc
@@ -19,6 +20,7 @@ adrc_layer(batch
     run_evaluator.h
     controller_comparison.h
     deployment_summary.h
+    gathering_evaluator.h
     hardware_perturbation.h
     identified_distribution.h
     plant_perturbation.h

@@ -65,6 +65,9 @@ void AddTuneCommand(CLI::App& app, TuneOptions* o) {
                   "Pareto front of the objective against total_variation, rms_torque or "
                   "peak_after_start (docs/tuning.md)");
   cmd->add_option("--points", o->points, "Points of the --pareto front (default 5)");
+  cmd->add_option("--pareto-start", o->pareto_start,
+                  "Where the points after the first start: chain (from the points before, one "
+                  "after another; default) or first (from point 0, all at once)");
   cmd->add_option("--seed", o->seed, "Seed of the training runs and of NLopt")
       ->capture_default_str()
       ->check(SeedValidator());

@@ -2,7 +2,8 @@
 // `adrc tune SCENARIO --controller NAME [--space FILE] [--algorithm GLOBAL[,LOCAL]]
 //            [--budget EVALS] [--time-limit S] [--train-seeds N] [--validate-seeds M]
 //            [--objective SPEC] [--weights A,C] [--perturb SPEC] [--perturb-from FILE]
-//            [--peak-torque T] [--constraint METRIC<=LIMIT[@STAT]]… [--pareto METRIC [--points N]]
+//            [--peak-torque T] [--constraint METRIC<=LIMIT[@STAT]]… [--pareto METRIC [--points N]
+//            [--pareto-start chain|first]]
 //            [--seed S] [--threads T]
 //            [--gains FILE] [--model FILE] [--out DIR] [--force]`
 // `adrc tune --resume DIR [--threads T] [--checkpoint-every K]`
@@ -34,9 +35,10 @@ struct TuneOptions {
   std::string perturb = "masses=20%,inertias=20%";
   std::optional<std::string> perturb_from;  ///< identified.json: plants from its distribution
   std::optional<double> peak_torque;
-  std::vector<std::string> constraints;  ///< --constraint METRIC<=LIMIT[@STAT], repeatable
-  std::optional<std::string> pareto;     ///< --pareto METRIC: a front instead of one optimum
-  std::optional<int> points;             ///< --points N of the front
+  std::vector<std::string> constraints;     ///< --constraint METRIC<=LIMIT[@STAT], repeatable
+  std::optional<std::string> pareto;        ///< --pareto METRIC: a front instead of one optimum
+  std::optional<int> points;                ///< --points N of the front
+  std::optional<std::string> pareto_start;  ///< --pareto-start chain|first
   std::uint64_t seed = 1;
   int threads = 0;
   std::optional<std::string> gains;

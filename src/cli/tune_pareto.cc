@@ -1,5 +1,6 @@
 #include "src/cli/tune_pareto.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,11 +32,16 @@ std::optional<ParetoOptions> ParetoOptionsFor(const TuneOptions& o,
   }
   if (!o.pareto) {
     if (o.points) throw InputError("--points needs --pareto METRIC (the front's second axis)");
+    if (o.pareto_start) throw InputError("--pareto-start needs --pareto METRIC");
     return std::nullopt;
   }
   ParetoOptions p;
   if (std::string e = ParseParetoMetric(*o.pareto, &p.metric); !e.empty()) throw InputError(e);
   if (o.points) p.points = *o.points;
+  if (o.pareto_start) {
+    if (std::string e = ParseParetoStart(*o.pareto_start, &p.start); !e.empty())
+      throw InputError(e);
+  }
   if (std::string e = ValidateParetoOptions(p, budget); !e.empty()) throw InputError(e);
   return p;
 }
@@ -103,29 +109,29 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
   run.checkpoint_every = o.checkpoint_every;
   if (o.resume && std::filesystem::exists(ck_path)) {
     run.finished = LoadParetoCheckpointFile(ck_path, job_json, job, pareto);
-    const int k = static_cast<int>(run.finished.size());
-    const std::filesystem::path point_ck = out / ParetoPointDir(k) / "checkpoint.json";
-    if (k < pareto.points && std::filesystem::exists(point_ck)) {
+    for (const int k : PointsUnderWay(pareto, run.finished)) {
+      const std::filesystem::path point_ck = out / ParetoPointDir(k) / "checkpoint.json";
+      if (!std::filesystem::exists(point_ck)) continue;
       double epsilon = 0.0;
-      const TuneJob next = NextParetoPointJob(job, pareto, run.finished, &epsilon);
-      run.replay = LoadTuneCheckpointFile(point_ck.string(), next, ck_path);
+      const TuneJob point = ParetoPointJobAt(job, pareto, run.finished, k, &epsilon);
+      run.replay[k] = LoadTuneCheckpointFile(point_ck.string(), point, ck_path);
     }
   }
   MarkOutputIncomplete(out, "adrc tune");
   if (!o.resume) WriteFileAtomically(out / "job.json", DumpJson(job_json));
   WriteFileAtomically(ck_path, DumpJson(ParetoCheckpointToJson(job_json, run.finished)));
-  std::fprintf(stderr, "pareto: %d points of %s against the objective, budget %d\n", pareto.points,
-               Metric(pareto).c_str(), job.tuner.budget);
+  std::fprintf(stderr, "pareto: %d points of %s against the objective, budget %d%s\n",
+               pareto.points, Metric(pareto).c_str(), job.tuner.budget,
+               pareto.start == ParetoStart::kFirstPoint ? ", points 2 on at once" : "");
   if (o.resume) {
+    std::size_t replayed = 0;
+    for (const auto& [k, h] : run.replay) replayed += h.size();
     std::fprintf(stderr, "pareto: resuming after %zu finished points, replaying %zu evaluations\n",
-                 run.finished.size(), run.replay.size());
+                 run.finished.size(), replayed);
   }
   run.stop = InstallInterruptHandler();
   // Point jobs are rebuilt by index for their checkpoint's fingerprint.
-  run.checkpoint = [&](const std::vector<ParetoPoint>& finished, int k,
-                       const std::vector<TuningRecord>& h) {
-    double epsilon = 0.0;
-    const TuneJob point = NextParetoPointJob(job, pareto, finished, &epsilon);
+  run.checkpoint = [&](const TuneJob& point, int k, const std::vector<TuningRecord>& h) {
     WriteFileAtomically(out / ParetoPointDir(k) / "checkpoint.json",
                         DumpJson(TuneCheckpointToJson(TuneJobToJson(point), h)));
   };
@@ -142,7 +148,10 @@ int RunParetoTune(const TuneOptions& o, const TuneJob& job, const ParetoOptions&
   std::vector<ParetoPoint> done = run.finished;
   run.point_done = [&](const ParetoPoint& p, const TuneJob& point_job, const TuneJobResult& r) {
     WriteTuneOutputs(out / ParetoPointDir(p.index), point_job, r);
-    done.push_back(p);
+    done.insert(std::upper_bound(
+                    done.begin(), done.end(), p,
+                    [](const ParetoPoint& a, const ParetoPoint& b) { return a.index < b.index; }),
+                p);
     WriteFileAtomically(ck_path, DumpJson(ParetoCheckpointToJson(job_json, done)));
     PrintPoint(p, pareto);
   };

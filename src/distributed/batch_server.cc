@@ -81,6 +81,16 @@ std::vector<char> RunChunk(WorkerContext& w, const std::vector<PerturbationSampl
   return out;
 }
 
+// MPI_Probe from rank 0 without spinning: Open MPI's blocking calls poll at full speed, and a
+// worker spinning on the core rank 0's serving thread needs would delay the very answer it
+// waits for (2 ranks on 2 cores: a few ms per chunk).
+void ProbeSleeping(MPI_Comm comm, int tag, MPI_Status* status) {
+  for (int flag = 0; !flag;) {
+    MPI_Iprobe(0, tag, comm, &flag, status);
+    if (!flag) std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+
 // Serves the chunks of one batch until rank 0 says it is over.
 void ServeBatch(WorkerContext& w) {
   g_stop = g_signalled;
@@ -89,7 +99,7 @@ void ServeBatch(WorkerContext& w) {
   while (true) {
     MPI_Send(request.data(), static_cast<int>(request.size()), MPI_BYTE, 0, kTagRequest, w.comm);
     MPI_Status status;
-    MPI_Probe(0, kTagWork, w.comm, &status);
+    ProbeSleeping(w.comm, kTagWork, &status);
     int bytes = 0;
     MPI_Get_count(&status, MPI_BYTE, &bytes);
     std::vector<char> in(static_cast<std::size_t>(bytes));

@@ -18,19 +18,27 @@ namespace adrc::distributed {
 namespace {
 
 // The run positions not yet handed out, taken by rank 0's compute thread and (through the
-// serving thread) by the workers: guided self-scheduling.
+// serving thread) by the workers: guided self-scheduling (a rank's share of what remains, at
+// most 16 runs per thread). A chunk keeps every lane of the asking rank busy (at least
+// kJobsPerThread run × configuration jobs per thread) until the queue runs dry, so the tail is
+// not run a lane at a time; and a tune's small batch goes out in one chunk per rank, whose
+// lanes refill from the chunk instead of draining at every chunk's end.
 class ChunkQueue {
  public:
-  ChunkQueue(std::vector<std::size_t> positions, int ranks, const volatile bool* stop)
-      : positions_(std::move(positions)), ranks_(ranks), stop_(stop) {}
+  static constexpr std::size_t kJobsPerThread = 4;
+
+  ChunkQueue(std::vector<std::size_t> positions, int ranks, std::size_t configs,
+             const volatile bool* stop)
+      : positions_(std::move(positions)), ranks_(ranks), configs_(configs), stop_(stop) {}
 
   std::vector<std::size_t> Take(long threads) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_ != nullptr && *stop_) return {};
     const std::size_t remaining = positions_.size() - next_;
     const std::size_t t = static_cast<std::size_t>(std::max(1L, threads));
-    const std::size_t n =
-        std::min(remaining, std::max(t, std::min(16 * t, remaining / (2 * ranks_))));
+    const std::size_t least = std::max(t, (kJobsPerThread * t + configs_ - 1) / configs_);
+    const std::size_t share = (remaining + ranks_ - 1) / ranks_;
+    const std::size_t n = std::min(remaining, std::max(least, std::min(16 * t, share)));
     std::vector<std::size_t> chunk(positions_.begin() + static_cast<long>(next_),
                                    positions_.begin() + static_cast<long>(next_ + n));
     next_ += n;
@@ -42,6 +50,7 @@ class ChunkQueue {
   std::vector<std::size_t> positions_;
   std::size_t next_ = 0;
   std::size_t ranks_;
+  std::size_t configs_;
   const volatile bool* stop_;
 };
 
@@ -154,6 +163,9 @@ class WorkerService {
         warned_(ranks, 0),
         open_(ranks - 1) {}
 
+  // Polls every 1 ms: a request waits at most that long (a chunk computes for tens of ms),
+  // while a 100 µs poll took 5-8 % of a core from rank 0's compute thread (robustness study on
+  // 2 ranks × 1 thread: 86 % efficiency against 92 % with 1 ms; docs/scaling.md).
   void Serve(const std::atomic<bool>& local_done) {
     while (open_ > 0 || !local_done.load()) {
       SendStopOnce();
@@ -161,7 +173,7 @@ class WorkerService {
       MPI_Status status;
       if (open_ > 0) MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, comm_, &flag, &status);
       if (!flag) {
-        std::this_thread::sleep_for(std::chrono::microseconds(100));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
       Answer(status);
@@ -304,11 +316,15 @@ std::vector<std::vector<RunResult>> MpiRunEvaluator::Evaluate(
   if (batch.total == 0) return std::move(batch.results);
   const int threads = ResolveThreadCount(options.threads);
   if (!local_ || local_->threads() != threads) local_ = std::make_unique<BatchRunner>(threads);
-  if (ranks_ > 1) BroadcastBatch(base, configs, runs.size(), options.threads);
+  if (ranks_ == 1) {  // no one to serve: the batch runner's own queue, without chunks
+    local_->RunInto(base, configs, runs, options, &batch.results);
+    return std::move(batch.results);
+  }
+  BroadcastBatch(base, configs, runs.size(), options.threads);
 
   std::vector<std::vector<TraceSink*>> sinks;
   const std::vector<std::size_t> traced = TracedRuns(batch, &sinks);
-  ChunkQueue queue(UntracedRuns(runs.size(), traced), ranks_, options.stop);
+  ChunkQueue queue(UntracedRuns(runs.size(), traced), ranks_, configs.size(), options.stop);
   std::atomic<bool> local_done{false};
   std::thread compute([&] {
     if (!traced.empty()) RunHere(batch, traced, &sinks, *local_);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "src/common/atomic_file.h"
@@ -43,13 +44,21 @@ void ReadFigures(JsonObjectReader r, double* objective, double* metric) {
   r.Finish();
 }
 
-// A finished point of the sweep of `job`, the k-th.
-ParetoPoint PointFromJson(const JsonNode& node, int k, const TuneJob& job) {
+// A finished point of the sweep of `job`, the one after point `before` (−1: the first). In a
+// chain the points finish in order (its index is before + 1); with --pareto-start first,
+// point 0 comes first and the others finish in any order (indices increasing).
+ParetoPoint PointFromJson(const JsonNode& node, int before, const TuneJob& job,
+                          const ParetoOptions& options) {
   JsonObjectReader r = node.Object();
   ParetoPoint p;
   const JsonNode index = r.Required("index");
-  p.index = static_cast<int>(index.Integer(0, kMaxParetoPoints - 1));
-  if (p.index != k) index.Fail("must be " + std::to_string(k) + " (the points in order)");
+  p.index = static_cast<int>(index.Integer(0, options.points - 1));
+  if (options.start == ParetoStart::kChain || before < 0) {
+    if (p.index != before + 1)
+      index.Fail("must be " + std::to_string(before + 1) + " (the points in order)");
+  } else if (p.index <= before) {
+    index.Fail("must be > " + std::to_string(before) + " (the points in order)");
+  }
   p.epsilon = r.Required("epsilon").NullableNumber(NumberRange::NonNegative(), NumberRange::kInf);
   p.best_x = UnitCubePointFromJson(r.Required("best_x"), job.space.size());
   ReadFigures(r.Required("training").Object(), &p.objective, &p.metric);
@@ -76,7 +85,9 @@ ParetoPoint PointFromJson(const JsonNode& node, int k, const TuneJob& job) {
 }  // namespace
 
 nlohmann::json ParetoOptionsToJson(const ParetoOptions& o) {
-  return {{"metric", ConstraintMetricName(o.metric)}, {"points", o.points}};
+  return {{"metric", ConstraintMetricName(o.metric)},
+          {"points", o.points},
+          {"start", ParetoStartName(o.start)}};
 }
 
 ParetoOptions ParetoOptionsFromJson(const nlohmann::json& j, const std::string& source) {
@@ -87,6 +98,10 @@ ParetoOptions ParetoOptionsFromJson(const nlohmann::json& j, const std::string& 
     throw InputError(JobFileMessage(e, source));
   o.points = static_cast<int>(r.Required("points").Integer(std::numeric_limits<int>::min(),
                                                            std::numeric_limits<int>::max()));
+  if (const std::optional<JsonNode> start = r.Get("start")) {  // absent: a chain
+    if (std::string e = ParseParetoStart(start->String(), &o.start); !e.empty())
+      start->Fail("allowed: chain, first");
+  }
   r.Finish();
   return o;
 }
@@ -112,8 +127,10 @@ std::vector<ParetoPoint> LoadParetoCheckpointFile(const std::string& path,
   const JsonNode finished = root.Required("finished", "the points done");
   const std::size_t n = finished.ArraySize(0, static_cast<std::size_t>(options.points));
   std::vector<ParetoPoint> points;
-  for (std::size_t k = 0; k < n; ++k)
-    points.push_back(PointFromJson(finished.Element(k), static_cast<int>(k), job));
+  for (std::size_t k = 0; k < n; ++k) {
+    const int before = points.empty() ? -1 : points.back().index;
+    points.push_back(PointFromJson(finished.Element(k), before, job, options));
+  }
   root.Finish();
   return points;
 }

@@ -5,7 +5,9 @@
 // `adrc tune --pareto METRIC --points N`: bad values are refused with what is allowed; a sweep
 // writes pareto.csv, pareto.json (a gain set per point, the dominated points and the knee
 // marked), the points' tune outputs and the figure; a point's gains.json is usable with
-// --gains; --resume takes the finished points as they are and computes only the rest.
+// --gains; --resume takes the finished points as they are and computes only the rest. With
+// --pareto-start first the points after the first run at once, the front is the same on 1 and
+// 2 threads, and a resume with points finished out of order computes only the missing ones.
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_test_util.h"
@@ -143,6 +145,9 @@ TEST(CliTuneParetoTest, BadParetoAndPointsAreRefusedWithWhatIsAllowed) {
       {"--pareto total_variation --points 1", "--points = 1: must be in [2, 50]"},
       {"--pareto total_variation --points 30", "at most --budget / 2 = 24"},
       {"--points 4", "--points needs --pareto METRIC"},
+      {"--pareto total_variation --pareto-start sideways",
+       "--pareto-start = \"sideways\": allowed: chain, first"},
+      {"--pareto-start first", "--pareto-start needs --pareto METRIC"},
   };
   for (const auto& [args, message] : cases) {
     const fs::path out = dir / "out";
@@ -195,6 +200,46 @@ TEST(CliTuneParetoTest, ASweepWritesTheFrontWithUsableGainsAndResumesWithoutReco
     EXPECT_EQ(again["points"][i]["best_x"], front["points"][i]["best_x"]) << i;
     EXPECT_EQ(again["points"][i]["training"], front["points"][i]["training"]) << i;
     EXPECT_EQ(again["points"][i]["knee"], front["points"][i]["knee"]) << i;
+  }
+  EXPECT_EQ(again["knee"], front["knee"]);
+}
+
+TEST(CliTuneParetoTest, PointsFromTheFirstRunAtOnceWhateverTheThreadsAndResumeOutOfOrder) {
+  const TempDir dir;
+  const fs::path out = dir / "front";
+  const std::string sweep = "--pareto total_variation --points 4 --pareto-start first --out ";
+  const CommandResult r = RunAdrc(dir, Sweep(dir, sweep + Quote(out)));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, {"points 2 on at once"}));
+  EXPECT_EQ(ReadJson(out / "job.json")["pareto"]["start"], "first");
+  std::string on_one_thread = Sweep(dir, sweep + Quote(dir / "one"));
+  on_one_thread.replace(on_one_thread.find("--threads 2"), 11, "--threads 1");
+  const CommandResult one = RunAdrc(dir, on_one_thread);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const json front = ReadJson(out / "pareto.json");
+  const json front1 = ReadJson(dir / "one" / "pareto.json");
+  ASSERT_EQ(front["points"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(front1["points"][i]["best_x"], front["points"][i]["best_x"]) << i;
+    EXPECT_EQ(front1["points"][i]["training"], front["points"][i]["training"]) << i;
+    EXPECT_EQ(front1["points"][i]["validation"], front["points"][i]["validation"]) << i;
+  }
+
+  // Points 0 and 2 finished, 1 and 3 not begun: the resume computes 1 and 3 only.
+  json ck = ReadJson(out / "pareto-checkpoint.json");
+  ck["finished"] = json::array({ck["finished"][0], ck["finished"][2]});
+  WriteFile(out / "pareto-checkpoint.json", ck.dump(2));
+  fs::remove(out / "points" / "1" / "checkpoint.json");
+  fs::remove(out / "points" / "3" / "checkpoint.json");
+  const CommandResult resumed = RunAdrc(dir, "tune --resume " + Quote(out));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.err, {"resuming after 2 finished points, replaying 0 evaluations",
+                                     "point 2/4", "point 4/4"}));
+  EXPECT_FALSE(Contains(resumed.err, {"point 3/4,"}));
+  const json again = ReadJson(out / "pareto.json");
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(again["points"][i]["best_x"], front["points"][i]["best_x"]) << i;
+    EXPECT_EQ(again["points"][i]["training"], front["points"][i]["training"]) << i;
   }
   EXPECT_EQ(again["knee"], front["knee"]);
 }

@@ -164,5 +164,30 @@ TEST(TuneResumeCli, ATamperedParetoSweepIsRefusedWithItsPath) {
   ExpectResumeRefused(dir, bad, "pareto-checkpoint.json", "$.finished = [{\"archive\"");
 }
 
+TEST(TuneResumeCli, AFirstPointSweepRefusesPointsOutOfOrderWithTheirPath) {
+  const TempDir dir;
+  const CommandResult sweep = RunAdrc(
+      dir,
+      TuneJob(dir, "sweep", "--budget 6 --pareto total_variation --points 3 --pareto-start first"));
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const fs::path bad = dir / "bad";
+  CopyEdited(dir / "sweep", bad, "job.json", [](json& j) { j["pareto"]["start"] = "middle"; });
+  ExpectResumeRefused(dir, bad, "job.json", "$.pareto.start = \"middle\": allowed: chain, first");
+  const struct {
+    const char* pointer;
+    json value;
+    const char* message;
+  } cases[] = {
+      {"/finished/0/index", 1, "$.finished[0].index = 1: must be 0 (the points in order)"},
+      {"/finished/2/index", 1, "$.finished[2].index = 1: must be > 1 (the points in order)"},
+      {"/finished/2/index", 3, "$.finished[2].index = 3: must be an integer in [0, 2]"},
+  };
+  for (const auto& c : cases) {
+    CopyEdited(dir / "sweep", bad, "pareto-checkpoint.json",
+               [&](json& j) { j[json::json_pointer(c.pointer)] = c.value; });
+    ExpectResumeRefused(dir, bad, "pareto-checkpoint.json", c.message);
+  }
+}
+
 }  // namespace
 }  // namespace adrc

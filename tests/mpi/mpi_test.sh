@@ -6,6 +6,9 @@
 #                and compare's outputs for 2 and 3 ranks
 #   tune         gains.json (and the history) of 1, 2 and 3 ranks identical to adrc's; a job
 #                interrupted on 2 ranks and resumed on 3 equals the job run at once by adrc
+#   pareto       a --pareto-start first sweep (points 2 on at once, their evaluations in shared
+#                batches over the ranks): pareto.csv and pareto.json of 1, 2 and 3 ranks
+#                identical to adrc's
 #   killed-rank  a rank killed with SIGKILL ends the job within seconds, non-zero, naming the rank
 #   input-error  a bad input is reported once (not once per rank), exit 2
 #   interrupt    SIGINT to scripts/adrc-mpirun: exit 130 and a partial report, as adrc
@@ -134,6 +137,20 @@ os.execvp(sys.argv[1], sys.argv[1:])' "$source_dir/scripts/adrc-mpirun" --oversu
   same_but_wall_time "$work/ref-long/gains.json" "$work/long/gains.json"
   same_but_wall_time "$work/ref-long/history.csv" "$work/long/history.csv"
   echo "tune interrupted on 2 ranks and resumed on 3 equals the uninterrupted job"
+}
+
+case_pareto() {
+  local s
+  s=$(short_scenario 1.0)
+  local args=(tune "$s" --controller ladrc --train-seeds 3 --validate-seeds 2 --threads 1
+              --budget 16 --pareto total_variation --points 4 --pareto-start first)
+  "$adrc" "${args[@]}" --out "$work/ref" >/dev/null 2>&1
+  for n in 1 2 3; do
+    mpi "$n" "${args[@]}" --out "$work/np$n" >/dev/null 2>&1 || fail "sweep on $n ranks failed"
+    same_files "$work/ref" "$work/np$n" pareto.csv
+    same_but_wall_time "$work/ref/pareto.json" "$work/np$n/pareto.json"
+  done
+  echo "a sweep with its points at once: the same front for 1, 2 and 3 ranks"
 }
 
 # The pid of rank $2 of the mpirun whose pid is $1 (Open MPI puts the rank in its environment).

@@ -3,12 +3,18 @@
 // geometrically between its ends, and bad --pareto / --points are refused with what is allowed;
 // a real sweep (ladrc, short robot-like scenario) gives mutually non-dominated points whose gain
 // sets reproduce their figures on the training runs, and a resumed sweep takes the finished
-// points as they are and ends as the uninterrupted one.
+// points as they are and ends as the uninterrupted one. With --pareto-start first the points
+// after the first run at once, their evaluations in shared batches, and each ends exactly as its
+// tune job run alone (on another thread count); interrupted with three points under way, the
+// sweep resumes to the same front.
 #include "optim/tuner/pareto_front.h"
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "optim/tuner/pareto_sweep.h"
+#include "tests/batch/counting_evaluator.h"
 #include "tests/optim/tune_test_util.h"
 
 namespace adrc {
@@ -76,6 +82,20 @@ TEST(ParetoFront, RefusesBadParetoAndPointsWithWhatIsAllowed) {
 
 TuneJob SweepJob() { return tune_test::RobotLikeLadrcJob(3.0, 60, 2, 3); }
 
+void ExpectSamePoints(const ParetoResult& a, const ParetoResult& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].index, b.points[i].index) << i;
+    EXPECT_EQ(a.points[i].best_x, b.points[i].best_x) << i;
+    EXPECT_EQ(a.points[i].objective, b.points[i].objective) << i;
+    EXPECT_EQ(a.points[i].metric, b.points[i].metric) << i;
+    EXPECT_EQ(a.points[i].evaluations, b.points[i].evaluations) << i;
+    EXPECT_EQ(a.points[i].validation_objective, b.points[i].validation_objective) << i;
+    EXPECT_EQ(a.points[i].dominated, b.points[i].dominated) << i;
+    EXPECT_EQ(a.points[i].knee, b.points[i].knee) << i;
+  }
+}
+
 TEST(ParetoSweep, PointsAreNonDominatedReproduceTheirFiguresAndResumeToTheSameFront) {
   const TuneJob job = SweepJob();
   ParetoOptions o;
@@ -120,10 +140,11 @@ TEST(ParetoSweep, PointsAreNonDominatedReproduceTheirFiguresAndResumeToTheSameFr
   first.stop = &stop;
   std::vector<TuningRecord> point_history;
   std::vector<ParetoPoint> finished;
-  first.checkpoint = [&](const std::vector<ParetoPoint>& f, int k,
-                         const std::vector<TuningRecord>& h) {
+  first.point_done = [&](const ParetoPoint& p, const TuneJob&, const TuneJobResult&) {
+    finished.push_back(p);
+  };
+  first.checkpoint = [&](const TuneJob&, int k, const std::vector<TuningRecord>& h) {
     if (k == 2) {
-      finished = f;
       point_history = h;
       if (h.size() >= 5) stop = true;
     }
@@ -134,21 +155,75 @@ TEST(ParetoSweep, PointsAreNonDominatedReproduceTheirFiguresAndResumeToTheSameFr
   ASSERT_EQ(finished.size(), 2u);
   ParetoRunOptions again = run;
   again.finished = finished;
-  again.replay = point_history;
+  again.replay[2] = point_history;
   int recomputed = 0;
   again.point_done = [&](const ParetoPoint&, const TuneJob&, const TuneJobResult&) {
     ++recomputed;
   };
   const ParetoResult resumed = RunParetoSweep(job, o, again);
   EXPECT_EQ(recomputed, 2);  // points 2 and 3 only
-  ASSERT_EQ(resumed.points.size(), full.points.size());
-  for (std::size_t i = 0; i < full.points.size(); ++i) {
-    EXPECT_EQ(resumed.points[i].best_x, full.points[i].best_x) << i;
-    EXPECT_EQ(resumed.points[i].objective, full.points[i].objective) << i;
-    EXPECT_EQ(resumed.points[i].metric, full.points[i].metric) << i;
-    EXPECT_EQ(resumed.points[i].dominated, full.points[i].dominated) << i;
-    EXPECT_EQ(resumed.points[i].knee, full.points[i].knee) << i;
+  ExpectSamePoints(resumed, full);
+}
+
+TEST(ParetoSweep, FromTheFirstPointThePointsRunAtOnceEachAsItsJobAlone) {
+  const TuneJob job = SweepJob();
+  ParetoOptions o;
+  o.metric = ConstraintMetric::kTotalVariation;
+  o.points = 4;
+  o.start = ParetoStart::kFirstPoint;
+  const BatchRunner runner(2);
+  const CountingEvaluator counting(runner);
+  ParetoRunOptions run;
+  run.threads = 2;
+  run.evaluator = &counting;
+  const ParetoResult full = RunParetoSweep(job, o, run);
+  ASSERT_EQ(full.points.size(), 4u);
+  EXPECT_FALSE(full.interrupted);
+  EXPECT_LT(full.points.back().metric, full.points.front().metric);
+
+  // Point 0 is the job's own tune; each later point equals its job run alone, on 1 thread.
+  int after_first = 0;
+  for (const ParetoPoint& p : full.points) {
+    double epsilon = 0.0;
+    const TuneJob point_job = ParetoPointJobAt(job, o, {full.points.front()}, p.index, &epsilon);
+    EXPECT_EQ(epsilon, p.epsilon);
+    if (p.index == 0) continue;
+    TuneRunOptions alone;
+    alone.threads = 1;
+    const TuneJobResult r = RunTuneJob(point_job, alone);
+    EXPECT_EQ(r.summary.best_x, p.best_x) << p.index;
+    EXPECT_EQ(r.summary.final_objective, p.objective) << p.index;
+    EXPECT_EQ(r.summary.evaluations, p.evaluations) << p.index;
+    after_first += p.evaluations + 2;  // and the two held-out evaluations
   }
+  // Their evaluations went out side by side: fewer batches than evaluations.
+  EXPECT_LT(counting.calls.load(), full.points.front().evaluations + 2 + after_first * 2 / 3);
+
+  // Stopped with points 1-3 under way: point 0 is kept, the three replay their histories.
+  volatile bool stop = false;
+  ParetoRunOptions first = run;
+  first.stop = &stop;
+  first.checkpoint_every = 1;
+  std::vector<ParetoPoint> finished;
+  std::map<int, std::vector<TuningRecord>> histories;
+  first.point_done = [&](const ParetoPoint& p, const TuneJob&, const TuneJobResult&) {
+    finished.push_back(p);
+  };
+  first.checkpoint = [&](const TuneJob&, int k, const std::vector<TuningRecord>& h) {
+    if (k == 0) return;
+    histories[k] = h;
+    if (k == 2 && h.size() >= 4) stop = true;
+  };
+  const ParetoResult interrupted = RunParetoSweep(job, o, first);
+  EXPECT_TRUE(interrupted.interrupted);
+  ASSERT_GE(finished.size(), 1u);
+  EXPECT_EQ(finished.front().index, 0);
+  EXPECT_EQ(PointsUnderWay(o, {finished.front()}), (std::vector<int>{1, 2, 3}));
+  ParetoRunOptions again = run;
+  again.finished = {finished.front()};
+  again.replay = histories;
+  const ParetoResult resumed = RunParetoSweep(job, o, again);
+  ExpectSamePoints(resumed, full);
 }
 
 }  // namespace
