@@ -207,21 +207,29 @@ void RunChain(const TuneJob& job, const ParetoOptions& options, const ParetoRunO
   }
 }
 
+// A point of a kFirstPoint sweep still to run: its index, bound and tune job.
+struct PendingPoint {
+  int k;
+  double epsilon;
+  TuneJob job;
+};
+
+std::vector<PendingPoint> PendingPoints(const TuneJob& job, const ParetoOptions& options,
+                                        const std::vector<ParetoPoint>& finished) {
+  std::vector<PendingPoint> pending;
+  for (const int k : PointsUnderWay(options, finished)) {
+    PendingPoint p{k, 0.0, {}};
+    p.job = ParetoPointJobAt(job, options, finished, k, &p.epsilon);
+    pending.push_back(std::move(p));
+  }
+  return pending;
+}
+
 // kFirstPoint after point 0: the unfinished points at once, one thread each, their
 // evaluations gathered into shared batches by this thread (the one that may call MPI).
 void RunAtOnce(const TuneJob& job, const ParetoOptions& options, const ParetoRunOptions& run,
                ParetoResult* result) {
-  struct Pending {
-    int k;
-    double epsilon;
-    TuneJob job;
-  };
-  std::vector<Pending> pending;
-  for (const int k : PointsUnderWay(options, result->points)) {
-    Pending p{k, 0.0, {}};
-    p.job = ParetoPointJobAt(job, options, result->points, k, &p.epsilon);
-    pending.push_back(std::move(p));
-  }
+  const std::vector<PendingPoint> pending = PendingPoints(job, options, result->points);
   std::optional<BatchRunner> local;
   if (run.evaluator == nullptr) local.emplace(run.threads);
   GatheringEvaluator gather(run.evaluator ? *run.evaluator : *local,
@@ -230,26 +238,33 @@ void RunAtOnce(const TuneJob& job, const ParetoOptions& options, const ParetoRun
   std::vector<ParetoPoint> fresh;
   std::exception_ptr error;
   std::vector<std::thread> threads;
-  for (std::size_t i = 0; i < pending.size(); ++i) {
-    threads.emplace_back([&, i] {
-      GatheringEvaluator::Membership member(gather, static_cast<int>(i));
-      const Pending& p = pending[i];
-      try {
-        const TuneJobResult r = RunTuneJob(
-            p.job,
-            PointRunOptions(run, p.job, p.k, &gather.Client(static_cast<int>(i)), &callbacks));
-        std::lock_guard<std::mutex> lock(callbacks);
-        if (r.interrupted()) {
-          result->interrupted = true;
-          return;
-        }
-        fresh.push_back(PointOf(p.k, p.epsilon, r));
-        if (run.point_done) run.point_done(fresh.back(), p.job, r);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(callbacks);
-        if (!error) error = std::current_exception();
+  auto point = [&](std::size_t i) {
+    GatheringEvaluator::Membership member(gather, static_cast<int>(i));
+    const PendingPoint& p = pending[i];
+    try {
+      const TuneJobResult r = RunTuneJob(
+          p.job, PointRunOptions(run, p.job, p.k, &gather.Client(static_cast<int>(i)), &callbacks));
+      std::lock_guard<std::mutex> lock(callbacks);
+      if (r.interrupted()) {
+        result->interrupted = true;
+        return;
       }
-    });
+      fresh.push_back(PointOf(p.k, p.epsilon, r));
+      if (run.point_done) run.point_done(fresh.back(), p.job, r);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(callbacks);
+      if (!error) error = std::current_exception();
+    }
+  };
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    try {
+      threads.emplace_back(point, i);
+    } catch (...) {  // no thread for points i on: they leave, the others still finish
+      std::lock_guard<std::mutex> lock(callbacks);
+      if (!error) error = std::current_exception();
+      for (std::size_t j = i; j < pending.size(); ++j) gather.Leave(static_cast<int>(j));
+      break;
+    }
   }
   gather.Serve();
   for (std::thread& t : threads) t.join();

@@ -165,15 +165,16 @@ rank_pid() {
 }
 
 # Starts a long robustness study on $1 ranks in the background (through launcher $2, default
-# mpirun); sets $job_pid once it runs. 20,000 runs of 2 s: about 10 s of the 2 cores with the
-# batched loop, so that it is still running when a case kills a rank or interrupts it.
+# mpirun); sets $job_pid once it runs (its first progress line, after 5 s). 60,000 runs of 2 s:
+# about 20 s of the 2 cores with the batched loop, so that it is still running when a case
+# kills a rank or interrupts it (with 20,000 the workers could be done by the first line).
 start_long_study() {
   local s
   s=$(short_scenario 2.0)
   rm -rf "$work/long" "$work/long.out" "$work/long.err"
   # A background job of a script starts with SIGINT ignored; a terminal's Ctrl-C does not.
   python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL)
-os.execvp(sys.argv[1], sys.argv[1:])' "${2:-$mpiexec}" --oversubscribe -n "$1" "$adrc_mpi" robustness "$s" --runs 20000 --threads 1 \
+os.execvp(sys.argv[1], sys.argv[1:])' "${2:-$mpiexec}" --oversubscribe -n "$1" "$adrc_mpi" robustness "$s" --runs 60000 --threads 1 \
     --no-figures --out "$work/long" >"$work/long.out" 2>"$work/long.err" &
   job_pid=$!
   for _ in $(seq 1 600); do
