@@ -38,8 +38,10 @@ void AddSimulateCommand(CLI::App& app, SimulateOptions* o) {
                   "Re-run run K of an adrc robustness batch exactly: DIR/runs.json#K (with "
                   "--controller NAME when the batch had several controllers)");
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
-  cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv (nor the figures)");
-  cmd->add_flag("--no-figures", o->no_figures, "Do not draw figures");
+  cmd->add_flag("--no-trace", o->no_trace,
+                "Do not write trace.csv (nor the figures); an earlier run's in --out are removed");
+  cmd->add_flag("--no-figures", o->no_figures,
+                "Do not draw figures; an earlier run's in --out are removed");
 }
 
 namespace {
@@ -169,6 +171,18 @@ void PrintReplayCheck(const ReplayCheck& check) {
                                    : "DIFFERS from its record (different build or platform?)");
 }
 
+// A folder written by an earlier `simulate` may hold a trace and figures this run did not
+// write (--no-trace, --no-figures): they would be taken for this run's, so they go.
+void RemoveEarlierRunsOutputs(const SimulateOptions& o, const std::filesystem::path& out) {
+  std::error_code ec;
+  const bool trace = o.no_trace && std::filesystem::remove(out / "trace.csv", ec);
+  const int figures = o.no_trace || o.no_figures ? RemoveRunFigures((out / "figures").string()) : 0;
+  if (trace || figures > 0) {
+    std::printf("removed the earlier run's %s%s%s in %s\n", trace ? "trace.csv" : "",
+                trace && figures > 0 ? " and " : "", figures > 0 ? "figures" : "", out.c_str());
+  }
+}
+
 void DrawFigures(const std::filesystem::path& trace_path, const std::filesystem::path& out,
                  const std::string& controller_name, const Scenario& scenario) {
   RunFigureData data{trace_path.string(), controller_name, scenario.name};
@@ -214,6 +228,7 @@ int RunSimulate(const SimulateOptions& o) {
     std::printf("wrote %s\n", trace_path.c_str());
     if (!o.no_figures) DrawFigures(trace_path, out, controller_name, in.scenario);
   }
+  RemoveEarlierRunsOutputs(o, out);
   MarkOutputComplete(out);
   if (check && !check->matches_record) return 4;
   return result.status == RunStatus::kCompleted ? 0 : 3;

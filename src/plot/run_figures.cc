@@ -32,4 +32,19 @@ std::vector<FigureFiles> DrawRunFigures(const RunFigureData& d, const std::strin
   return files;
 }
 
+int RemoveRunFigures(const std::string& fig_dir) {
+  const std::filesystem::path fig(fig_dir);
+  int removed = 0;
+  for (const char* name : kRunFigureNames) {
+    for (const char* ext : {".png", ".svg", ".gp", ".data.csv"}) {
+      std::error_code ec;
+      removed += std::filesystem::remove(fig / (std::string(name) + ext), ec) ? 1 : 0;
+    }
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(fig, ec) && std::filesystem::is_empty(fig, ec))
+    std::filesystem::remove(fig, ec);
+  return removed;
+}
+
 }  // namespace adrc

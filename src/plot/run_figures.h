@@ -32,4 +32,13 @@ struct RunFigureData {
 /// gnuplot_figures.h says.
 std::vector<FigureFiles> DrawRunFigures(const RunFigureData& data, const std::string& fig_dir);
 
+/// The six figures' base names, in the order above.
+inline constexpr std::array<const char*, 6> kRunFigureNames = {
+    "paths", "error-x", "error-y", "tracking-error", "heading", "torques"};
+
+/// Removes the files DrawRunFigures writes (NAME.png, .svg, .gp, .data.csv) from `fig_dir`,
+/// and the folder if that leaves it empty: an earlier run's figures, which a run that draws
+/// none must not leave beside its own outputs. Returns how many files it removed.
+int RemoveRunFigures(const std::string& fig_dir);
+
 }  // namespace adrc

@@ -528,6 +528,42 @@ TEST(CliBadInputTest, SeedsAboveTwoToTheSixtyFourAreRefusedNotClamped) {
   EXPECT_TRUE(Contains(max.out, {"seed 18446744073709551615"})) << max.out;
 }
 
+// A run that writes no trace (or no figures) into an earlier run's folder removes that run's
+// trace.csv and figures, which would otherwise pass for its own; other files stay.
+TEST(CliTest, NoTraceIntoAnOldFolderRemovesTheEarlierRunsTraceAndFigures) {
+  const TempDir dir;
+  const fs::path out = dir / "run";
+  const std::string s = Quote(ShortScenario(dir));
+  ASSERT_EQ(RunAdrc(dir, "simulate " + s + " --no-figures --out " + Quote(out)).exit_code, 0);
+  ASSERT_TRUE(fs::exists(out / "trace.csv"));
+  fs::create_directories(out / "figures");
+  WriteFile(out / "figures" / "paths.png", "earlier");  // as an earlier run's figures
+  WriteFile(out / "figures" / "heading.data.csv", "earlier");
+  WriteFile(out / "figures" / "notes.txt", "the user's");
+  const CommandResult figures_only =
+      RunAdrc(dir, "simulate " + s + " --no-figures --out " + Quote(out));
+  ASSERT_EQ(figures_only.exit_code, 0) << figures_only.err;
+  EXPECT_TRUE(Contains(figures_only.out, {"removed the earlier run's figures"}));
+  EXPECT_TRUE(fs::exists(out / "trace.csv"));
+  EXPECT_FALSE(fs::exists(out / "figures" / "paths.png"));
+  EXPECT_FALSE(fs::exists(out / "figures" / "heading.data.csv"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "notes.txt"));
+
+  WriteFile(out / "figures" / "torques.svg", "earlier");
+  const CommandResult r = RunAdrc(dir, "simulate " + s + " --no-trace --out " + Quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, {"removed the earlier run's trace.csv and figures"})) << r.out;
+  EXPECT_FALSE(fs::exists(out / "trace.csv"));
+  EXPECT_FALSE(fs::exists(out / "figures" / "torques.svg"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "notes.txt"));
+  EXPECT_TRUE(fs::exists(out / "result.json"));
+
+  fs::remove(out / "figures" / "notes.txt");
+  const CommandResult again = RunAdrc(dir, "simulate " + s + " --no-trace --out " + Quote(out));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_FALSE(Contains(again.out, {"removed"})) << again.out;  // nothing left to remove
+}
+
 // The names of the entries of `dir`, sorted.
 std::vector<std::string> Listing(const fs::path& dir) {
   std::vector<std::string> names;
