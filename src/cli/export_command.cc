@@ -200,8 +200,8 @@ int RunExport(const ExportOptions& o) {
     return std::fflush(stdout) == 0 ? 0 : 4;
   }
   CheckExportTargets(files, o.force);
+  WriteFilesAtomically(files);  // the channels of one export: all or none
   for (const auto& [path, content] : files) {
-    WriteFileAtomically(path, content);
     std::printf("wrote %s (%s, %s, gains hash %s)\n", path.c_str(), o.format.c_str(),
                 std::string(ControllerName(gains.controller.kind)).c_str(),
                 GainSetHash(gains.controller).c_str());

@@ -214,9 +214,9 @@ void AtomicFileWriter::HandOver() {
   handed_over_ = true;
 }
 
-void AtomicFileWriter::Commit() {
-  if (committed_ || !buf_) {
-    ThrowErrno(EINVAL, "cannot write '" + path_.string() + "': already committed or failed");
+void AtomicFileWriter::Sync() {
+  if (committed_ || synced_ || !buf_) {
+    ThrowErrno(EINVAL, "cannot write '" + path_.string() + "': already synced or failed");
   }
   const std::string what = "cannot write '" + path_.string() + "'";
   auto fail = [&](int err, const std::string& detail) {
@@ -240,6 +240,19 @@ void AtomicFileWriter::Commit() {
       fail(err, "close of '" + temp_path_.string() + "' failed");
     }
   }
+  synced_ = true;
+}
+
+void AtomicFileWriter::Commit() {
+  if (committed_ || !buf_) {
+    ThrowErrno(EINVAL, "cannot write '" + path_.string() + "': already committed or failed");
+  }
+  if (!synced_) Sync();
+  const std::string what = "cannot write '" + path_.string() + "'";
+  auto fail = [&](int err, const std::string& detail) {
+    Discard();
+    ThrowErrno(err, what + ": " + detail);
+  };
   UnregisterTemp(&registry_slot_);
   if (::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     fail(errno, "rename of '" + temp_path_.string() + "' over the target failed");
@@ -261,6 +274,16 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   AtomicFileWriter writer(path);
   writer.stream().write(contents.data(), static_cast<std::streamsize>(contents.size()));
   writer.Commit();
+}
+
+void WriteFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::unique_ptr<AtomicFileWriter>> writers;
+  for (const auto& [path, contents] : files) {
+    writers.push_back(std::make_unique<AtomicFileWriter>(path));
+    writers.back()->stream().write(contents.data(), static_cast<std::streamsize>(contents.size()));
+  }
+  for (const auto& w : writers) w->Sync();
+  for (const auto& w : writers) w->Commit();
 }
 
 }  // namespace adrc

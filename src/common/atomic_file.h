@@ -20,6 +20,8 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace adrc {
 
@@ -36,6 +38,12 @@ void RemoveOpenTemporaryFiles() noexcept;
 
 /// Writes `contents` to `path` atomically (see above). Throws std::system_error.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
+
+/// Several files that belong together (the channels of one export): every one is written and
+/// made durable in its temporary file before the first rename, so a failure while writing
+/// (disk full, an unwritable folder) leaves every target as it was; only the renames, which
+/// take microseconds, come after. Throws std::system_error.
+void WriteFilesAtomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 /// Streaming variant for large outputs (CSV traces):
 ///   AtomicFileWriter out(path);
@@ -57,8 +65,12 @@ class AtomicFileWriter {
   /// that the program can write temp_path(); stream() must not be used after this. Commit()
   /// then fsyncs what is at temp_path() and renames it over the target.
   void HandOver();
-  /// Flushes, fsyncs and renames the temporary file over the target. Throws std::system_error
-  /// (and removes the temporary file) on failure. At most once.
+  /// Flushes, fsyncs and closes the temporary file (the first half of Commit(), for a set of
+  /// files made durable before any of them is renamed). Throws std::system_error (and removes
+  /// the temporary file) on failure. At most once, before Commit().
+  void Sync();
+  /// Sync() if not done, then renames the temporary file over the target. Throws
+  /// std::system_error (and removes the temporary file) on failure. At most once.
   void Commit();
 
   const std::filesystem::path& path() const { return path_; }
@@ -75,6 +87,7 @@ class AtomicFileWriter {
   std::unique_ptr<std::ostream> stream_;
   int registry_slot_ = -1;  // see RemoveOpenTemporaryFiles
   bool handed_over_ = false;
+  bool synced_ = false;
   bool committed_ = false;
 };
 

@@ -191,6 +191,37 @@ TEST_F(AtomicFileTest, ParentThatIsAFileIsReportedWithThePath) {
   EXPECT_EQ(Read(dir_ / "plain"), "x");
 }
 
+// A set of files is all or nothing while writing: here the last one cannot be created (its
+// parent is a file), and the first two keep their old content with no temporaries left.
+TEST_F(AtomicFileTest, FilesWrittenTogetherChangeNoneWhenOneCannotBeWritten) {
+  Write(dir_ / "a.fis", "old a");
+  Write(dir_ / "b.fis", "old b");
+  Write(dir_ / "plain", "x");
+  const std::vector<std::pair<fs::path, std::string>> files = {
+      {dir_ / "a.fis", "new a"}, {dir_ / "b.fis", "new b"}, {dir_ / "plain" / "c.fis", "new c"}};
+  EXPECT_THROW(WriteFilesAtomically(files), std::system_error);
+  EXPECT_EQ(Read(dir_ / "a.fis"), "old a");
+  EXPECT_EQ(Read(dir_ / "b.fis"), "old b");
+  EXPECT_EQ(Names(dir_), (std::vector<std::string>{"a.fis", "b.fis", "plain"}));
+
+  const std::vector<std::pair<fs::path, std::string>> good = {{dir_ / "a.fis", "new a"},
+                                                              {dir_ / "b.fis", "new b"}};
+  WriteFilesAtomically(good);
+  EXPECT_EQ(Read(dir_ / "a.fis"), "new a");
+  EXPECT_EQ(Read(dir_ / "b.fis"), "new b");
+  EXPECT_EQ(Names(dir_), (std::vector<std::string>{"a.fis", "b.fis", "plain"}));
+}
+
+TEST_F(AtomicFileTest, SyncThenCommitRenamesAndSyncTwiceIsAnError) {
+  AtomicFileWriter w(dir_ / "two.txt");
+  w.stream() << "2";
+  w.Sync();
+  EXPECT_FALSE(fs::exists(dir_ / "two.txt"));  // durable in the temporary, not yet renamed
+  EXPECT_THROW(w.Sync(), std::system_error);
+  w.Commit();
+  EXPECT_EQ(Read(dir_ / "two.txt"), "2");
+}
+
 TEST_F(AtomicFileTest, CommitTwiceIsAnError) {
   AtomicFileWriter w(dir_ / "once.txt");
   w.stream() << "1";
