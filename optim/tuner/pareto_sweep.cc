@@ -239,18 +239,21 @@ void RunAtOnce(const TuneJob& job, const ParetoOptions& options, const ParetoRun
   std::exception_ptr error;
   std::vector<std::thread> threads;
   auto point = [&](std::size_t i) {
-    GatheringEvaluator::Membership member(gather, static_cast<int>(i));
     const PendingPoint& p = pending[i];
     try {
-      const TuneJobResult r = RunTuneJob(
-          p.job, PointRunOptions(run, p.job, p.k, &gather.Client(static_cast<int>(i)), &callbacks));
+      std::optional<TuneJobResult> r;
+      {
+        GatheringEvaluator::Membership member(gather, static_cast<int>(i));
+        r = RunTuneJob(p.job, PointRunOptions(run, p.job, p.k, &gather.Client(static_cast<int>(i)),
+                                              &callbacks));
+      }  // left: the other points' batches need not wait for this one's files
       std::lock_guard<std::mutex> lock(callbacks);
-      if (r.interrupted()) {
+      if (r->interrupted()) {
         result->interrupted = true;
         return;
       }
-      fresh.push_back(PointOf(p.k, p.epsilon, r));
-      if (run.point_done) run.point_done(fresh.back(), p.job, r);
+      fresh.push_back(PointOf(p.k, p.epsilon, *r));
+      if (run.point_done) run.point_done(fresh.back(), p.job, *r);
     } catch (...) {
       std::lock_guard<std::mutex> lock(callbacks);
       if (!error) error = std::current_exception();

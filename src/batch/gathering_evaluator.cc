@@ -50,12 +50,18 @@ bool Alone(const BatchOptions& o) { return o.progress || o.trace; }
 
 }  // namespace
 
+namespace {
+int NonNegative(int clients) {
+  if (clients < 0) throw std::invalid_argument("GatheringEvaluator: clients < 0");
+  return clients;
+}
+}  // namespace
+
 GatheringEvaluator::GatheringEvaluator(const RunEvaluator& inner, int clients)
     : inner_(inner),
-      waiting_(static_cast<std::size_t>(clients), nullptr),
+      waiting_(static_cast<std::size_t>(NonNegative(clients)), nullptr),
       in_(static_cast<std::size_t>(clients), 1),
       active_(clients) {
-  if (clients < 0) throw std::invalid_argument("GatheringEvaluator: clients < 0");
   for (int k = 0; k < clients; ++k) clients_.push_back(std::make_unique<ClientEvaluator>(*this, k));
 }
 
@@ -95,6 +101,8 @@ void GatheringEvaluator::RunGroup(const std::vector<Request*>& group) {
       configs.insert(configs.end(), r->configs.begin(), r->configs.end());
     std::vector<std::vector<RunResult>> rows =
         inner_.Run(*first.base, configs, first.runs, *first.options);
+    if (rows.size() != configs.size())
+      throw std::logic_error("GatheringEvaluator: the inner evaluator returned another row count");
     std::size_t row = 0;
     for (Request* r : group) {
       for (std::size_t c = 0; c < r->configs.size(); ++c)
@@ -121,30 +129,40 @@ void GatheringEvaluator::Serve() {
         r = nullptr;
       }
     }
-    // Groups in client order, each one batch.
-    std::vector<std::vector<Request*>> groups;
-    for (Request* r : pending) {
-      auto same = [r](const std::vector<Request*>& g) {
-        const Request& f = *g.front();
-        return !Alone(*r->options) && !Alone(*f.options) && SameRuns(r->runs, f.runs) &&
-               r->options->threads == f.options->threads && r->options->lanes == f.options->lanes &&
-               r->options->stop == f.options->stop;
-      };
-      auto it = std::find_if(groups.begin(), groups.end(), same);
-      if (it == groups.end()) {
-        groups.push_back({r});
-      } else {
-        it->push_back(r);
+    try {
+      RunPending(pending);
+    } catch (...) {  // (only an allocation failure while grouping): every client hears of it
+      for (Request* r : pending) {
+        if (!r->error) r->error = std::current_exception();
       }
-    }
-    for (const std::vector<Request*>& g : groups) {
-      RunGroup(g);
-      ++batches_;
-      for (const Request* r : g) candidates_ += static_cast<long>(r->configs.size());
     }
     std::lock_guard<std::mutex> lock(mutex_);
     for (Request* r : pending) r->done = true;
     changed_.notify_all();
+  }
+}
+
+void GatheringEvaluator::RunPending(const std::vector<Request*>& pending) {
+  // Groups in client order, each one batch.
+  std::vector<std::vector<Request*>> groups;
+  for (Request* r : pending) {
+    auto same = [r](const std::vector<Request*>& g) {
+      const Request& f = *g.front();
+      return !Alone(*r->options) && !Alone(*f.options) && SameRuns(r->runs, f.runs) &&
+             r->options->threads == f.options->threads && r->options->lanes == f.options->lanes &&
+             r->options->stop == f.options->stop;
+    };
+    auto it = std::find_if(groups.begin(), groups.end(), same);
+    if (it == groups.end()) {
+      groups.push_back({r});
+    } else {
+      it->push_back(r);
+    }
+  }
+  for (const std::vector<Request*>& g : groups) {
+    RunGroup(g);
+    ++batches_;
+    for (const Request* r : g) candidates_ += static_cast<long>(r->configs.size());
   }
 }
 

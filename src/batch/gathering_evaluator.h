@@ -68,6 +68,7 @@ class GatheringEvaluator {
   class ClientEvaluator;
 
   std::vector<std::vector<RunResult>> Submit(int k, Request* request);
+  void RunPending(const std::vector<Request*>& pending);
   void RunGroup(const std::vector<Request*>& group);
 
   const RunEvaluator& inner_;

@@ -171,9 +171,12 @@ void PrintReplayCheck(const ReplayCheck& check) {
                                    : "DIFFERS from its record (different build or platform?)");
 }
 
-// A folder written by an earlier `simulate` may hold a trace and figures this run did not
-// write (--no-trace, --no-figures): they would be taken for this run's, so they go.
-void RemoveEarlierRunsOutputs(const SimulateOptions& o, const std::filesystem::path& out) {
+// A folder written by an earlier `simulate` (it holds a result.json) may hold a trace and
+// figures this run did not write (--no-trace, --no-figures): they would be taken for this
+// run's, so they go. Another command's folder keeps its figures.
+void RemoveEarlierRunsOutputs(const SimulateOptions& o, const std::filesystem::path& out,
+                              bool earlier_simulate) {
+  if (!earlier_simulate) return;
   std::error_code ec;
   const bool trace = o.no_trace && std::filesystem::remove(out / "trace.csv", ec);
   const int figures = o.no_trace || o.no_figures ? RemoveRunFigures((out / "figures").string()) : 0;
@@ -207,6 +210,7 @@ int RunSimulate(const SimulateOptions& o) {
   const SimulationInput in = LoadSimulation(o);
   PrepareOutputDirectory(o.out);
   const std::filesystem::path out(o.out);
+  const bool earlier_simulate = std::filesystem::exists(out / "result.json");
   MarkOutputIncomplete(out, "adrc simulate");
   const std::filesystem::path trace_path = out / "trace.csv";
   const std::string controller_name(ControllerName(in.scenario.controller.kind));
@@ -228,7 +232,7 @@ int RunSimulate(const SimulateOptions& o) {
     std::printf("wrote %s\n", trace_path.c_str());
     if (!o.no_figures) DrawFigures(trace_path, out, controller_name, in.scenario);
   }
-  RemoveEarlierRunsOutputs(o, out);
+  RemoveEarlierRunsOutputs(o, out, earlier_simulate);
   MarkOutputComplete(out);
   if (check && !check->matches_record) return 4;
   return result.status == RunStatus::kCompleted ? 0 : 3;

@@ -36,7 +36,10 @@ class ChunkQueue {
     if (stop_ != nullptr && *stop_) return {};
     const std::size_t remaining = positions_.size() - next_;
     const std::size_t t = static_cast<std::size_t>(std::max(1L, threads));
-    const std::size_t least = std::max(t, (kJobsPerThread * t + configs_ - 1) / configs_);
+    // No more than one rank's share of the whole batch, so that a small batch still reaches
+    // every rank.
+    const std::size_t least = std::min(std::max(t, (kJobsPerThread * t + configs_ - 1) / configs_),
+                                       (positions_.size() + ranks_ - 1) / ranks_);
     const std::size_t share = (remaining + ranks_ - 1) / ranks_;
     const std::size_t n = std::min(remaining, std::max(least, std::min(16 * t, share)));
     std::vector<std::size_t> chunk(positions_.begin() + static_cast<long>(next_),
@@ -318,6 +321,8 @@ std::vector<std::vector<RunResult>> MpiRunEvaluator::Evaluate(
   if (!local_ || local_->threads() != threads) local_ = std::make_unique<BatchRunner>(threads);
   if (ranks_ == 1) {  // no one to serve: the batch runner's own queue, without chunks
     local_->RunInto(base, configs, runs, options, &batch.results);
+    ++stats_[0].chunks;
+    stats_[0].runs += static_cast<long>(configs.size() * runs.size());
     return std::move(batch.results);
   }
   BroadcastBatch(base, configs, runs.size(), options.threads);

@@ -5,14 +5,16 @@
 // Evaluate() broadcasts the batch (scenario, configurations; mpi_protocol.h), then hands out
 // chunks of run positions on request: a rank asking with t threads, in a batch of C
 // configurations, gets
-//   max(least, min(16 t, ⌈remaining / ranks⌉)),  least = max(t, ⌈4 t / C⌉)
+//   max(least, min(16 t, ⌈remaining / ranks⌉)),
+//   least = min(max(t, ⌈4 t / C⌉), ⌈batch / ranks⌉)
 // runs (or the remaining ones), so chunks shrink towards the end but still fill 4 lanes per
-// thread, and a rank whose runs end early (diverged, failed) simply asks again. With one rank
-// the batch goes to the BatchRunner whole, as in adrc. Rank 0 computes chunks of the same queue on
-// a thread of its own while its main thread serves the requests (MPI is only called from that
-// thread: MPI_THREAD_FUNNELED). Runs that have a trace sink (options.trace non-null) run on rank 0
-// only, first. The results land in their run's slot, so they are those of BatchRunner for any
-// number of ranks and threads (each run is a pure function of its inputs).
+// thread where the batch has enough runs for every rank, and a rank whose runs end early (diverged,
+// failed) simply asks again. With one rank the batch goes to the BatchRunner whole, as in adrc.
+// Rank 0 computes chunks of the same queue on a thread of its own while its main thread serves the
+// requests (MPI is only called from that thread: MPI_THREAD_FUNNELED). Runs that have a trace sink
+// (options.trace non-null) run on rank 0 only, first. The results land in their run's slot, so they
+// are those of BatchRunner for any number of ranks and threads (each run is a pure function of its
+// inputs).
 //
 // Stop: when *options.stop becomes true, every worker with a chunk under way gets kTagStop and
 // no more chunks are handed out; the runs not finished stay kInterrupted.

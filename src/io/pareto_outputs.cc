@@ -85,9 +85,10 @@ ParetoPoint PointFromJson(const JsonNode& node, int before, const TuneJob& job,
 }  // namespace
 
 nlohmann::json ParetoOptionsToJson(const ParetoOptions& o) {
-  return {{"metric", ConstraintMetricName(o.metric)},
-          {"points", o.points},
-          {"start", ParetoStartName(o.start)}};
+  nlohmann::json j = {{"metric", ConstraintMetricName(o.metric)}, {"points", o.points}};
+  // A chain's job file stays as before --pareto-start (whose checkpoints still resume).
+  if (o.start != ParetoStart::kChain) j["start"] = ParetoStartName(o.start);
+  return j;
 }
 
 ParetoOptions ParetoOptionsFromJson(const nlohmann::json& j, const std::string& source) {

@@ -528,8 +528,9 @@ TEST(CliBadInputTest, SeedsAboveTwoToTheSixtyFourAreRefusedNotClamped) {
   EXPECT_TRUE(Contains(max.out, {"seed 18446744073709551615"})) << max.out;
 }
 
-// A run that writes no trace (or no figures) into an earlier run's folder removes that run's
-// trace.csv and figures, which would otherwise pass for its own; other files stay.
+// A run that writes no trace (or no figures) into an earlier simulate's folder removes that
+// run's trace.csv and figures, which would otherwise pass for its own; other files stay, and
+// so do the figures in another command's folder.
 TEST(CliTest, NoTraceIntoAnOldFolderRemovesTheEarlierRunsTraceAndFigures) {
   const TempDir dir;
   const fs::path out = dir / "run";
@@ -562,6 +563,15 @@ TEST(CliTest, NoTraceIntoAnOldFolderRemovesTheEarlierRunsTraceAndFigures) {
   const CommandResult again = RunAdrc(dir, "simulate " + s + " --no-trace --out " + Quote(out));
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_FALSE(Contains(again.out, {"removed"})) << again.out;  // nothing left to remove
+
+  // Another command's folder (no result.json: not a simulate's) keeps its figures.
+  const fs::path other = dir / "compare";
+  fs::create_directories(other / "figures");
+  WriteFile(other / "figures" / "heading.png", "compare's");
+  const CommandResult into_other =
+      RunAdrc(dir, "simulate " + s + " --no-trace --out " + Quote(other));
+  ASSERT_EQ(into_other.exit_code, 0) << into_other.err;
+  EXPECT_TRUE(fs::exists(other / "figures" / "heading.png"));
 }
 
 // The names of the entries of `dir`, sorted.

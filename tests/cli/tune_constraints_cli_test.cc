@@ -167,6 +167,8 @@ TEST(CliTuneParetoTest, ASweepWritesTheFrontWithUsableGainsAndResumesWithoutReco
   EXPECT_TRUE(Contains(r.out, {"Pareto front", "total_variation [N·m]", "held-out"}));
   const json front = ReadJson(out / "pareto.json");
   EXPECT_EQ(front["schema"], "adrc.pareto/1");
+  // A chain's job file is as before --pareto-start, so older checkpoints still resume.
+  EXPECT_FALSE(ReadJson(out / "job.json")["pareto"].contains("start"));
   ASSERT_EQ(front["points"].size(), 4u);
   EXPECT_TRUE(front["points"][0]["epsilon"].is_null());
   for (const json& p : front["points"]) {
