@@ -162,9 +162,10 @@ void Mark(ParetoResult* result) {
   }
 }
 
-}  // namespace
-
-namespace {
+// A lock on `m` if there is one (the points' callbacks when they run at once), else none.
+std::unique_lock<std::mutex> LockIfShared(std::mutex* m) {
+  return m != nullptr ? std::unique_lock<std::mutex>(*m) : std::unique_lock<std::mutex>();
+}
 
 // The tune options of point k (callbacks forwarded with its index, replay if any).
 TuneRunOptions PointRunOptions(const ParetoRunOptions& run, const TuneJob& point_job, int k,
@@ -177,14 +178,12 @@ TuneRunOptions PointRunOptions(const ParetoRunOptions& run, const TuneJob& point
   if (auto it = run.replay.find(k); it != run.replay.end()) o.replay = it->second;
   o.checkpoint = [&run, &point_job, k, callbacks](const std::vector<TuningRecord>& h) {
     if (!run.checkpoint) return;
-    std::unique_lock<std::mutex> lock;
-    if (callbacks != nullptr) lock = std::unique_lock<std::mutex>(*callbacks);
+    const std::unique_lock<std::mutex> lock = LockIfShared(callbacks);
     run.checkpoint(point_job, k, h);
   };
   o.progress = [&run, k, callbacks](const TuningRecord&, const std::vector<TuningRecord>& h) {
     if (!run.progress) return;
-    std::unique_lock<std::mutex> lock;
-    if (callbacks != nullptr) lock = std::unique_lock<std::mutex>(*callbacks);
+    const std::unique_lock<std::mutex> lock = LockIfShared(callbacks);
     run.progress(k, h);
   };
   return o;

@@ -214,30 +214,30 @@ void AtomicFileWriter::HandOver() {
   handed_over_ = true;
 }
 
+void AtomicFileWriter::Fail(int err, const std::string& detail) {
+  Discard();
+  ThrowErrno(err, "cannot write '" + path_.string() + "': " + detail);
+}
+
 void AtomicFileWriter::Sync() {
   if (committed_ || synced_ || !buf_) {
     ThrowErrno(EINVAL, "cannot write '" + path_.string() + "': already synced or failed");
   }
-  const std::string what = "cannot write '" + path_.string() + "'";
-  auto fail = [&](int err, const std::string& detail) {
-    Discard();
-    ThrowErrno(err, what + ": " + detail);
-  };
   if (handed_over_) {
     // Written by another program: reopen to make its content durable.
     const int fd = ::open(temp_path_.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) fail(errno, "cannot open '" + temp_path_.string() + "'");
+    if (fd < 0) Fail(errno, "cannot open '" + temp_path_.string() + "'");
     const int rc = ::fsync(fd);
     const int err = errno;
     ::close(fd);
-    if (rc != 0) fail(err, "fsync of '" + temp_path_.string() + "' failed");
+    if (rc != 0) Fail(err, "fsync of '" + temp_path_.string() + "' failed");
   } else {
     stream_->flush();
-    if (!buf_->Flush()) fail(buf_->error(), "write to '" + temp_path_.string() + "' failed");
-    if (!*stream_) fail(EIO, "stream error while writing '" + temp_path_.string() + "'");
-    if (::fsync(buf_->fd()) != 0) fail(errno, "fsync of '" + temp_path_.string() + "' failed");
+    if (!buf_->Flush()) Fail(buf_->error(), "write to '" + temp_path_.string() + "' failed");
+    if (!*stream_) Fail(EIO, "stream error while writing '" + temp_path_.string() + "'");
+    if (::fsync(buf_->fd()) != 0) Fail(errno, "fsync of '" + temp_path_.string() + "' failed");
     if (const int err = buf_->Close(); err != 0) {
-      fail(err, "close of '" + temp_path_.string() + "' failed");
+      Fail(err, "close of '" + temp_path_.string() + "' failed");
     }
   }
   synced_ = true;
@@ -248,14 +248,9 @@ void AtomicFileWriter::Commit() {
     ThrowErrno(EINVAL, "cannot write '" + path_.string() + "': already committed or failed");
   }
   if (!synced_) Sync();
-  const std::string what = "cannot write '" + path_.string() + "'";
-  auto fail = [&](int err, const std::string& detail) {
-    Discard();
-    ThrowErrno(err, what + ": " + detail);
-  };
   UnregisterTemp(&registry_slot_);
   if (::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    fail(errno, "rename of '" + temp_path_.string() + "' over the target failed");
+    Fail(errno, "rename of '" + temp_path_.string() + "' over the target failed");
   }
   committed_ = true;
   temp_path_.clear();

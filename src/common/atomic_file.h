@@ -80,6 +80,8 @@ class AtomicFileWriter {
  private:
   class FdBuf;
   void Discard() noexcept;
+  /// Discard(), then throws "cannot write '<path>': <detail>" with errno `err`.
+  [[noreturn]] void Fail(int err, const std::string& detail);
 
   std::filesystem::path path_;
   std::filesystem::path temp_path_;

@@ -81,13 +81,13 @@ std::vector<char> RunChunk(WorkerContext& w, const std::vector<PerturbationSampl
   return out;
 }
 
-// MPI_Probe from rank 0 without spinning: Open MPI's blocking calls poll at full speed, and a
-// worker spinning on the core rank 0's serving thread needs would delay the very answer it
-// waits for (2 ranks on 2 cores: a few ms per chunk).
-void ProbeSleeping(MPI_Comm comm, int tag, MPI_Status* status) {
+// MPI_Probe from rank 0 without spinning, sleeping `interval` between looks: Open MPI's
+// blocking calls poll at full speed, and a worker spinning on the core rank 0's serving thread
+// needs would delay the very answer it waits for (2 ranks on 2 cores: a few ms per chunk).
+void ProbeSleeping(MPI_Comm comm, int tag, MPI_Status* status, std::chrono::microseconds interval) {
   for (int flag = 0; !flag;) {
     MPI_Iprobe(0, tag, comm, &flag, status);
-    if (!flag) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    if (!flag) std::this_thread::sleep_for(interval);
   }
 }
 
@@ -99,7 +99,7 @@ void ServeBatch(WorkerContext& w) {
   while (true) {
     MPI_Send(request.data(), static_cast<int>(request.size()), MPI_BYTE, 0, kTagRequest, w.comm);
     MPI_Status status;
-    ProbeSleeping(w.comm, kTagWork, &status);
+    ProbeSleeping(w.comm, kTagWork, &status, std::chrono::microseconds(50));
     int bytes = 0;
     MPI_Get_count(&status, MPI_BYTE, &bytes);
     std::vector<char> in(static_cast<std::size_t>(bytes));
@@ -121,10 +121,7 @@ void ServeBatch(WorkerContext& w) {
 bool ReceiveBatch(WorkerContext& w) {
   // Polled rather than a blocking receive: Open MPI's blocking calls spin, and between
   // batches rank 0 may work alone for a while (analysis, outputs) on the same cores.
-  for (int flag = 0; !flag;) {
-    MPI_Iprobe(0, kTagBatch, w.comm, &flag, MPI_STATUS_IGNORE);
-    if (!flag) std::this_thread::sleep_for(std::chrono::microseconds(500));
-  }
+  ProbeSleeping(w.comm, kTagBatch, MPI_STATUS_IGNORE, std::chrono::microseconds(500));
   BatchHeader h;
   MPI_Recv(&h, sizeof h, MPI_BYTE, 0, kTagBatch, w.comm, MPI_STATUS_IGNORE);
   if (h.kind == BatchKind::kQuit) return false;
