@@ -16,6 +16,10 @@
 //   BM_PlantDerivative, BM_Rk4Step, BM_FeedbackLinearizationPrepare,
 //   BM_SmallestSingularValue, BM_ControllerCompute/<controller>
 //                                one call per iteration.
+//   BM_AdrcLawLanes/K:<K>/isa:<isa>   the fuzzy-adrc law of K runs at once (StepAdrcLawLanes,
+//                                lane l at the recorded step n + 128 l, points prepared
+//                                beforehand); K = 1 is FuzzyAdrcController::ComputeAt.
+//                                items_per_second = law steps per second (lanes × calls).
 //
 // The micro-benchmarks cycle through states recorded from a real closed-loop run of the paper
 // scenario (kSamples consecutive control steps from t = 20 s, and, for the *AtSingularity
@@ -37,8 +41,10 @@
 #include <vector>
 
 #include "bench/full_hardware.h"
+#include "src/control/adrc_law_lanes.h"
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
+#include "src/control/linearization_lanes.h"
 #include "src/io/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
 
@@ -292,6 +298,104 @@ void BM_ControllerComputeAtSingularity(benchmark::State& state, ControllerKind k
   RunCompute(state, kind, SingularSamples());
 }
 BENCHMARK_CAPTURE(BM_ControllerComputeAtSingularity, fuzzy_adrc, ControllerKind::kFuzzyAdrc);
+
+// The nominal point of every recorded step, and the controller's law (the paper scenario's
+// fuzzy-adrc gains).
+std::vector<LinearizationPoint> RecordedPoints(const Scenario& s) {
+  const FeedbackLinearization linearization(s.nominal, s.controller.linearization);
+  std::vector<LinearizationPoint> points(kSamples);
+  for (std::size_t n = 0; n < kSamples; ++n) {
+    linearization.Prepare(RegularSamples()[n].input.q, RegularSamples()[n].input.v, &points[n]);
+  }
+  return points;
+}
+
+template <int K>
+void RunAdrcLawLanes(benchmark::State& state, InstructionSet isa) {
+  const std::vector<Sample>& samples = RegularSamples();
+  if (!CheckSamples(state, samples)) return;
+  const Scenario& s = PaperScenarioFromFile();
+  const std::vector<LinearizationPoint> points = RecordedPoints(s);
+  const AdrcLaw law = MakeAdrcLaw(s.controller, true);
+  AdrcLawOf<Lanes<K>> lanes;
+  for (int l = 0; l < K; ++l) SetAdrcLawLane<K>(law, l, &lanes);
+  struct Step {
+    LinearizationPointOf<Lanes<K>> point;
+    Vec4<Lanes<K>> position, velocity, acceleration;
+  };
+  std::vector<Step> steps(kSamples);
+  for (std::size_t n = 0; n < kSamples; ++n) {
+    for (int l = 0; l < K; ++l) {
+      const std::size_t m = (n + 128 * static_cast<std::size_t>(l)) & (kSamples - 1);
+      const LinearizationPoint& p = points[m];
+      const TaskSample& r = samples[m].input.reference;
+      Step& st = steps[n];
+      for (int i = 0; i < 4; ++i) {
+        st.point.task_position[i].Set(l, p.task_position[i]);
+        st.point.task_velocity[i].Set(l, p.task_velocity[i]);
+        st.point.jacobian_rate_times_v[i].Set(l, p.jacobian_rate_times_v[i]);
+        st.point.dynamics.bias[i].Set(l, p.dynamics.bias[i]);
+        for (int j = 0; j < 4; ++j) {
+          st.point.jacobian(i, j).Set(l, p.jacobian(i, j));
+          st.point.dynamics.mass(i, j).Set(l, p.dynamics.mass(i, j));
+        }
+        st.position[i].Set(l, r.position[i]);
+        st.velocity[i].Set(l, r.velocity[i]);
+        st.acceleration[i].Set(l, r.acceleration[i]);
+      }
+      st.point.sigma_min.Set(l, p.sigma_min);
+    }
+  }
+  AdrcLawStateOf<Lanes<K>> law_state;
+  for (int l = 0; l < K; ++l) ResetAdrcLawLane(steps[0].point, l, &law_state);
+  AdrcLawOutputOf<Lanes<K>> out;
+  Mask<K> all;
+  for (int l = 0; l < K; ++l) all.Set(l, true);
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const Step& st = steps[n];
+    StepAdrcLawLanes<K>(isa, lanes, st.point, st.position, st.velocity, st.acceleration, all,
+                        &law_state, &out);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * K);
+}
+
+void BM_AdrcLawLanes(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  const auto isa = static_cast<InstructionSet>(state.range(1));
+  if (!Supports(isa)) {
+    state.SkipWithError("this CPU lacks the instruction set");
+    return;
+  }
+  if (k == 1) {
+    const std::vector<Sample>& samples = RegularSamples();
+    if (!CheckSamples(state, samples)) return;
+    const Scenario& s = PaperScenarioFromFile();
+    const std::vector<LinearizationPoint> points = RecordedPoints(s);
+    auto controller = MakeController(s.controller, s.nominal);
+    controller->Reset(samples.front().input);
+    ControllerOutput out;
+    std::size_t n = 0;
+    for (auto _ : state) {
+      controller->ComputeAt(samples[n].input, points[n], &out);
+      benchmark::DoNotOptimize(out);
+      benchmark::ClobberMemory();
+      n = (n + 1) & (kSamples - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
+    return;
+  }
+  if (k == 2) return RunAdrcLawLanes<2>(state, isa);
+  if (k == 4) return RunAdrcLawLanes<4>(state, isa);
+  return RunAdrcLawLanes<8>(state, isa);
+}
+BENCHMARK(BM_AdrcLawLanes)
+    ->ArgNames({"K", "isa"})
+    ->Args({1, 0})
+    ->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
 
 }  // namespace
 }  // namespace adrc

@@ -41,6 +41,7 @@ add_executable(adrc_tests
   control/fuzzy_adrc_controller_test.cc
   control/fuzzy_gain_scheduler_test.cc
   control/linear_adrc_controller_test.cc
+  control/adrc_law_lanes_test.cc
   control/linearization_lanes_test.cc
   io/committed_results_test.cc
   io/fuzzy_export_test.cc

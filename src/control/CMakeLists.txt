@@ -3,6 +3,8 @@
 adrc_layer(control
   DIRS src/control
   SOURCES
+    adrc_law.cc
+    adrc_law_lanes.cc
     adrc_observer_bank.cc
     controller_factory.cc
     controller_gains.cc
@@ -14,6 +16,8 @@ adrc_layer(control
     linearization_lanes.cc
     runtime_controller_adapter.cc
   HEADERS
+    adrc_law.h
+    adrc_law_lanes.h
     adrc_observer_bank.h
     characteristic_quartic_lanes.h
     computed_torque_controller.h
@@ -30,4 +34,4 @@ adrc_layer(control
     runtime_controller_adapter.h
   LAYERS model trajectory runtime)
 # The lane kernel: √ as one instruction per lane (the same bits; see the top-level CMakeLists.txt).
-set_source_files_properties(linearization_lanes.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+set_source_files_properties(adrc_law_lanes.cc linearization_lanes.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -1,5 +1,6 @@
 #pragma once
-// The front and back end the two ADRC controllers (fuzzy-adrc/adrc and ladrc) share: the
+// The front and back end of the linear ADRC controller (ladrc; fuzzy-adrc and adrc run the
+// same steps in StepAdrcLaw, adrc_law.h, which the batched loop also runs in lanes): the
 // nominal model evaluated at the measured (q, v), one extended state observer per task
 // channel, and the feedback linearization whose applied task acceleration the observers see
 // one period later.

@@ -17,6 +17,10 @@
 
 namespace adrc {
 
+template <typename T>
+struct AdrcLawOf;
+using AdrcLaw = AdrcLawOf<double>;  // adrc_law.h
+
 struct ControllerInput {
   double time = 0.0;                                                    ///< [s]
   Eigen::Matrix<double, 5, 1> q = Eigen::Matrix<double, 5, 1>::Zero();  ///< measured q
@@ -54,6 +58,10 @@ class Controller {
     (void)point;
     Compute(in, out);
   }
+  /// The gains of a fuzzy-adrc / adrc law (adrc_law.h), or null: the batched loop then runs
+  /// that law for K runs at once (StepAdrcLawLanes) instead of calling ComputeAt, with the
+  /// same bits. Such a controller must take a prepared point (linearization_model()).
+  virtual const AdrcLaw* adrc_law() const { return nullptr; }
 };
 
 /// Builds the controller named by config.kind with its own copy of the nominal model.

@@ -23,6 +23,28 @@
 
 namespace adrc {
 
+/// L_d (3×2), b0 and h of one observer, on double or Lanes<K> (one run per lane).
+template <typename T>
+struct EsoCoefficientsOf {
+  T gain[3][2] = {};
+  T b0 = T(1.0);
+  T h = T(1e-3);
+};
+
+/// One period of the current estimator above on z = [z1, z2, z3]: predict with the input
+/// applied over the last period, correct with (y, ẏ).
+template <typename T>
+void UpdateEsoState(const EsoCoefficientsOf<T>& c, T y, T ydot, T u_previous, T z[3]) {
+  const T h = c.h;
+  const T p1 = z[0] + h * z[1] + T(0.5) * h * h * (z[2] + c.b0 * u_previous);
+  const T p2 = z[1] + h * (z[2] + c.b0 * u_previous);
+  const T p3 = z[2];
+  const T r1 = y - p1, r2 = ydot - p2;
+  z[0] = p1 + c.gain[0][0] * r1 + c.gain[0][1] * r2;
+  z[1] = p2 + c.gain[1][0] * r1 + c.gain[1][1] * r2;
+  z[2] = p3 + c.gain[2][0] * r1 + c.gain[2][1] * r2;
+}
+
 class ExtendedStateObserver {
  public:
   ExtendedStateObserver() = default;
@@ -42,21 +64,13 @@ class ExtendedStateObserver {
   void Reset(double y, double ydot, double disturbance = 0.0) { z_ << y, ydot, disturbance; }
   /// One period: predict with the input applied over the last period, correct with (y, ẏ).
   void Update(double y, double ydot, double u_previous) {
-    const double h = h_;
-    const double p1 = z_[0] + h * z_[1] + 0.5 * h * h * (z_[2] + b0_ * u_previous);
-    const double p2 = z_[1] + h * (z_[2] + b0_ * u_previous);
-    const double p3 = z_[2];
-    const double r1 = y - p1, r2 = ydot - p2;
-    z_[0] = p1 + gain_(0, 0) * r1 + gain_(0, 1) * r2;
-    z_[1] = p2 + gain_(1, 0) * r1 + gain_(1, 1) * r2;
-    z_[2] = p3 + gain_(2, 0) * r1 + gain_(2, 1) * r2;
+    UpdateEsoState(coefficients_, y, ydot, u_previous, z_.data());
   }
   const Eigen::Vector3d& state() const { return z_; }
+  const EsoCoefficientsOf<double>& coefficients() const { return coefficients_; }
 
  private:
-  Eigen::Matrix<double, 3, 2> gain_ = Eigen::Matrix<double, 3, 2>::Zero();
-  double b0_ = 1.0;
-  double h_ = 1e-3;
+  EsoCoefficientsOf<double> coefficients_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
 };
 

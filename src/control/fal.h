@@ -7,7 +7,27 @@
 
 #include <cmath>
 
+#include "src/model/simd_lanes.h"
+
 namespace adrc {
+
+/// fal(ξ) with its slope δ^(θ−1) given, on double or Lanes<K> (one run per lane): the linear
+/// branch for every lane, |ξ|^θ = exp(θ log|ξ|) by libm only on the lanes outside δ, so each
+/// lane has the bits of the double.
+template <typename T>
+T FalOf(T xi, T theta, T delta, T linear_slope) {
+  using std::abs;
+  const T a = abs(xi);
+  const MaskOf<T> inside = a <= delta;
+  const T linear = xi * linear_slope;
+  if (AllLanes(inside)) return linear;
+  T m(0.0);
+  for (int l = 0; l < kLaneCount<T>; ++l) {
+    if (LaneOf(inside, l)) continue;
+    SetLaneValue(&m, l, std::exp(LaneValue(theta, l) * std::log(LaneValue(a, l))));
+  }
+  return Select(inside, linear, Select(xi > T(0.0), m, -m));
+}
 
 /// Precomputed fal for fixed (θ, δ): the slope δ^(θ−1) is computed once.
 struct FalFunction {
@@ -19,12 +39,7 @@ struct FalFunction {
   FalFunction(double theta_in, double delta_in)
       : theta(theta_in), delta(delta_in), linear_slope(std::pow(delta_in, theta_in - 1.0)) {}
 
-  double operator()(double xi) const {
-    const double a = std::abs(xi);
-    if (a <= delta) return xi * linear_slope;
-    const double m = std::exp(theta * std::log(a));
-    return xi > 0 ? m : -m;
-  }
+  double operator()(double xi) const { return FalOf(xi, theta, delta, linear_slope); }
 };
 
 /// fal(ξ, θ, δ) without precomputation (reference form of eq. 13).

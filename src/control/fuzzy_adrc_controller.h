@@ -13,15 +13,13 @@
 // X_i and Ẋ_i come from the measured q, v through the nominal kinematics. As in the paper
 // there is no Ẍ_d feed-forward unless config.feedforward is set.
 
-#include <array>
-
-#include "src/control/adrc_observer_bank.h"
+#include "src/control/adrc_law.h"
 #include "src/control/controller.h"
-#include "src/control/fal.h"
-#include "src/control/fuzzy_gain_scheduler.h"
+#include "src/control/feedback_linearization.h"
 
 namespace adrc {
 
+/// The law itself is StepAdrcLaw (adrc_law.h), shared with the batched loop.
 class FuzzyAdrcController final : public Controller {
  public:
   /// `use_fuzzy` false gives the plain `adrc` law with constant b'1, b'2.
@@ -32,23 +30,20 @@ class FuzzyAdrcController final : public Controller {
   }
   void Reset(const ControllerInput& first) override;
   void Compute(const ControllerInput& in, ControllerOutput* out) override;
-  const ModelParams* linearization_model() const override { return &observers_.model(); }
+  const ModelParams* linearization_model() const override { return &linearization_.model(); }
   void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
                  ControllerOutput* out) override;
+  const AdrcLaw* adrc_law() const override { return &law_; }
 
  private:
-  struct Channel {
-    FalFunction fal1, fal2;
-    double b1 = 0.0, b2 = 0.0;  // b'1, b'2
-    FuzzyGainScheduler fuzzy;
-  };
-  // The law after Observe/ObserveAt: u from the observer states, then Actuate.
-  void ApplyLaw(const ControllerInput& in, ControllerOutput* out);
+  // One period of the law at the point of (in.q, in.v).
+  void Step(const ControllerInput& in, const LinearizationPoint& point, ControllerOutput* out);
 
-  AdrcObserverBank observers_;  // ESOs (11) and the linearization (8)
+  FeedbackLinearization linearization_;  // the nominal model's point (Prepare)
+  AdrcLaw law_;
+  AdrcLawStateOf<double> state_;
+  LinearizationPoint point_;
   bool use_fuzzy_;
-  bool feedforward_;  // add Ẍ_d to u
-  PerChannel<Channel> channels_;
 };
 
 }  // namespace adrc

@@ -57,8 +57,8 @@ FuzzyGainScheduler::FuzzyGainScheduler(const FuzzyChannelParams& params, const F
 void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const FuzzyRules& rules) {
   params_ = params;
   rules_ = rules;
-  ke_ = params.ke;
-  kec_ = params.kec;
+  schedule_.ke = params.ke;
+  schedule_.kec = params.kec;
   // Positive side computed once and mirrored, so the centres are exactly antisymmetric.
   centre_[Index(0)] = 0.0;
   singleton_[Index(0)] = 0.0;
@@ -70,8 +70,9 @@ void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const Fuzzy
     singleton_[Index(j)] = o;
     singleton_[Index(-j)] = -o;
   }
-  for (std::size_t c = 0; c < inv_width_.size(); ++c) {
-    inv_width_[c] = 1.0 / (centre_[c + 1] - centre_[c]);
+  for (std::size_t c = 0; c < centre_.size(); ++c) schedule_.centre[c] = centre_[c];
+  for (std::size_t c = 0; c + 1 < centre_.size(); ++c) {
+    schedule_.inv_width[c] = 1.0 / (centre_[c + 1] - centre_[c]);
   }
   for (std::size_t i = 0; i < 7; ++i) {
     for (std::size_t k = 0; k < 7; ++k) {
@@ -79,7 +80,8 @@ void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const Fuzzy
       const int m2 = std::clamp(rules.delta_b2[i][k], -3, 3);
       rules_.delta_b1[i][k] = m1;
       rules_.delta_b2[i][k] = m2;
-      table_[i][k] = {params.kb1 * singleton_[Index(m1)], params.kb2 * singleton_[Index(m2)]};
+      schedule_.delta_b1[i][k] = params.kb1 * singleton_[Index(m1)];
+      schedule_.delta_b2[i][k] = params.kb2 * singleton_[Index(m2)];
     }
   }
 }
@@ -87,8 +89,8 @@ void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const Fuzzy
 std::array<double, 7> FuzzyGainScheduler::Memberships(double x) const {
   std::array<double, 7> mu{};
   x = std::clamp(x, -1.0, 1.0);
-  const int c = Cell(x);
-  const double u = (x - centre_[c]) * inv_width_[c];
+  const int c = fuzzy_detail::CellOf(schedule_, x, 0);
+  const double u = (x - centre_[static_cast<std::size_t>(c)]) * schedule_.inv_width[c];
   mu[static_cast<std::size_t>(c)] = 1.0 - u;
   mu[static_cast<std::size_t>(c) + 1] = u;
   return mu;

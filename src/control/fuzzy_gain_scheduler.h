@@ -48,8 +48,109 @@
 #include <string_view>
 
 #include "src/control/controller_gains.h"
+#include "src/model/simd_lanes.h"
 
 namespace adrc {
+
+/// The precomputed schedule of one channel, on double or Lanes<K> (one run per lane): the
+/// input scales, the centres c_j and inverse cell widths, and the consequent table scaled by
+/// kb1, kb2 (entry [i][k] of rule (i, k)).
+template <typename T>
+struct FuzzyScheduleOf {
+  T ke = T(0.0), kec = T(0.0);
+  T centre[7] = {};
+  T inv_width[6] = {};  ///< 1 / (c_{j+1} − c_j)
+  T delta_b1[7][7] = {};
+  T delta_b2[7][7] = {};
+};
+
+namespace fuzzy_detail {
+
+/// clamp(x, −1, 1) as std::clamp: (x < −1) ? −1 : (1 < x) ? 1 : x (NaN stays NaN).
+template <typename T>
+T ClampUnit(T x) {
+  return Select(x < T(-1.0), T(-1.0), Select(T(1.0) < x, T(1.0), x));
+}
+
+/// Index c of the cell [c_c, c_{c+1}] holding x ∈ [−1, 1] in lane l, c in 0…5.
+template <typename T>
+int CellOf(const FuzzyScheduleOf<T>& s, const T& x, int l) {
+  const double xl = LaneValue(x, l);
+  return static_cast<int>(xl > LaneValue(s.centre[1], l)) +
+         static_cast<int>(xl > LaneValue(s.centre[2], l)) +
+         static_cast<int>(xl > LaneValue(s.centre[3], l)) +
+         static_cast<int>(xl > LaneValue(s.centre[4], l)) +
+         static_cast<int>(xl > LaneValue(s.centre[5], l));
+}
+
+/// CellOf for every lane: the five comparisons on T, counted per lane.
+template <typename T>
+void CellsOf(const FuzzyScheduleOf<T>& s, const T& x, int* cells) {
+  if constexpr (kLaneCount<T> == 1) {
+    cells[0] = CellOf(s, x, 0);
+  } else {
+    const auto minus_count = (x > s.centre[1]).bits + (x > s.centre[2]).bits +
+                             (x > s.centre[3]).bits + (x > s.centre[4]).bits +
+                             (x > s.centre[5]).bits;  // true is −1 per lane
+    for (int l = 0; l < kLaneCount<T>; ++l) cells[l] = static_cast<int>(-minus_count[l]);
+  }
+}
+
+}  // namespace fuzzy_detail
+
+/// Δb1, Δb2 for position error e and velocity error edot (see the header comment): the cell
+/// of each input and its four corner consequents are looked up lane by lane, the bilinear
+/// weights and sums run on T in the scalar order.
+template <typename T>
+inline void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* delta_b1,
+                                  T* delta_b2) {
+  const T x = fuzzy_detail::ClampUnit(s.ke * e);
+  const T y = fuzzy_detail::ClampUnit(s.kec * edot);
+  T cx, wx, cy, wy, a00, a10, a01, a11, b00, b10, b01, b11;
+  if constexpr (kLaneCount<T> == 1) {
+    const int i = fuzzy_detail::CellOf(s, x, 0);
+    const int k = fuzzy_detail::CellOf(s, y, 0);
+    cx = s.centre[i], wx = s.inv_width[i], cy = s.centre[k], wy = s.inv_width[k];
+    a00 = s.delta_b1[i][k], a10 = s.delta_b1[i + 1][k];
+    a01 = s.delta_b1[i][k + 1], a11 = s.delta_b1[i + 1][k + 1];
+    b00 = s.delta_b2[i][k], b10 = s.delta_b2[i + 1][k];
+    b01 = s.delta_b2[i][k + 1], b11 = s.delta_b2[i + 1][k + 1];
+  } else {
+    // The look-ups, lane by lane, into one array per value (lane l at [l]).
+    constexpr int L = kLaneCount<T>;
+    int ix[L], iy[L];
+    fuzzy_detail::CellsOf(s, x, ix);
+    fuzzy_detail::CellsOf(s, y, iy);
+    alignas(64) double g[12][L];
+    for (int l = 0; l < L; ++l) {
+      const int i = ix[l], k = iy[l];
+      g[0][l] = LaneValue(s.centre[i], l);
+      g[1][l] = LaneValue(s.inv_width[i], l);
+      g[2][l] = LaneValue(s.centre[k], l);
+      g[3][l] = LaneValue(s.inv_width[k], l);
+      g[4][l] = LaneValue(s.delta_b1[i][k], l);
+      g[5][l] = LaneValue(s.delta_b1[i + 1][k], l);
+      g[6][l] = LaneValue(s.delta_b1[i][k + 1], l);
+      g[7][l] = LaneValue(s.delta_b1[i + 1][k + 1], l);
+      g[8][l] = LaneValue(s.delta_b2[i][k], l);
+      g[9][l] = LaneValue(s.delta_b2[i + 1][k], l);
+      g[10][l] = LaneValue(s.delta_b2[i][k + 1], l);
+      g[11][l] = LaneValue(s.delta_b2[i + 1][k + 1], l);
+    }
+    cx = T::Load(g[0]), wx = T::Load(g[1]), cy = T::Load(g[2]), wy = T::Load(g[3]);
+    a00 = T::Load(g[4]), a10 = T::Load(g[5]), a01 = T::Load(g[6]), a11 = T::Load(g[7]);
+    b00 = T::Load(g[8]), b10 = T::Load(g[9]), b01 = T::Load(g[10]), b11 = T::Load(g[11]);
+  }
+  // μ of the upper term of the cell; the lower term has 1 − u (partition of unity).
+  const T u = (x - cx) * wx;
+  const T v = (y - cy) * wy;
+  const T w00 = (T(1.0) - u) * (T(1.0) - v);
+  const T w10 = u * (T(1.0) - v);
+  const T w01 = (T(1.0) - u) * v;
+  const T w11 = u * v;
+  *delta_b1 = w00 * a00 + w10 * a10 + w01 * a01 + w11 * a11;
+  *delta_b2 = w00 * b00 + w10 * b10 + w01 * b01 + w11 * b11;
+}
 
 /// Linguistic term names, index 0…6 = term −3…3.
 inline constexpr std::array<std::string_view, 7> kFuzzyTermNames = {"NB", "NM", "NS", "ZO",
@@ -67,23 +168,7 @@ class FuzzyGainScheduler {
 
   /// Δb1, Δb2 for position error e and velocity error edot (see the header comment).
   void Evaluate(double e, double edot, double* delta_b1, double* delta_b2) const {
-    const double x = std::clamp(ke_ * e, -1.0, 1.0);
-    const double y = std::clamp(kec_ * edot, -1.0, 1.0);
-    const int i = Cell(x);
-    const int k = Cell(y);
-    // μ of the upper term of the cell; the lower term has 1 − u (partition of unity).
-    const double u = (x - centre_[i]) * inv_width_[i];
-    const double v = (y - centre_[k]) * inv_width_[k];
-    const double w00 = (1.0 - u) * (1.0 - v);
-    const double w10 = u * (1.0 - v);
-    const double w01 = (1.0 - u) * v;
-    const double w11 = u * v;
-    const Consequent& r00 = table_[i][k];
-    const Consequent& r10 = table_[i + 1][k];
-    const Consequent& r01 = table_[i][k + 1];
-    const Consequent& r11 = table_[i + 1][k + 1];
-    *delta_b1 = w00 * r00.b1 + w10 * r10.b1 + w01 * r01.b1 + w11 * r11.b1;
-    *delta_b2 = w00 * r00.b2 + w10 * r10.b2 + w01 * r01.b2 + w11 * r11.b2;
+    EvaluateFuzzySchedule(schedule_, e, edot, delta_b1, delta_b2);
   }
 
   /// Membership of every input term (index 0…6 = NB…PB) at the normalized input x (clamped to
@@ -96,28 +181,15 @@ class FuzzyGainScheduler {
   const std::array<double, 7>& centres() const { return centre_; }
   /// o_m for m = −3…3 at index m + 3 (unscaled, in [−1, 1]).
   const std::array<double, 7>& singletons() const { return singleton_; }
+  /// The precomputed schedule Evaluate() runs on.
+  const FuzzyScheduleOf<double>& schedule() const { return schedule_; }
 
   /// sgn(j)·(|j|/3)^shape for j in −3…3: the centre / singleton formula.
   static double TermValue(int j, double shape);
 
  private:
-  struct Consequent {
-    double b1;  // kb1 · o_{R1[i][k]}
-    double b2;  // kb2 · o_{R2[i][k]}
-  };
-
-  // Index c of the cell [centre_[c], centre_[c+1]] holding x ∈ [−1, 1], c in 0…5 (branch-free).
-  int Cell(double x) const {
-    return static_cast<int>(x > centre_[1]) + static_cast<int>(x > centre_[2]) +
-           static_cast<int>(x > centre_[3]) + static_cast<int>(x > centre_[4]) +
-           static_cast<int>(x > centre_[5]);
-  }
-
-  double ke_ = 0.0;
-  double kec_ = 0.0;
+  FuzzyScheduleOf<double> schedule_;
   std::array<double, 7> centre_{};
-  std::array<double, 6> inv_width_{};  // 1 / (c_{j+1} − c_j)
-  std::array<std::array<Consequent, 7>, 7> table_{};
   std::array<double, 7> singleton_{};
   FuzzyChannelParams params_;
   FuzzyRules rules_{};

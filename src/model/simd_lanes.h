@@ -45,9 +45,15 @@ struct LaneVectors<8> {
   typedef std::int64_t Bits __attribute__((vector_size(64)));
 };
 
+// Both structs state their alignment (8 K bytes) explicitly: GCC gives a vector type the
+// alignment of the *current function's* target (alignof(Lanes<8>) is 16 in default-target code,
+// 64 inside an avx512f function), so an object laid out or allocated by default-target code
+// could be loaded by a kernel with an aligned AVX-512 move and fault. With alignas the layout
+// and every allocation (aligned operator new, stack realignment) agree with the kernels.
+
 /// Per-lane truth values of a comparison (all bits set where true).
 template <int K>
-struct Mask {
+struct alignas(8 * K) Mask {
   using Bits = typename LaneVectors<K>::Bits;
   Bits bits;
 
@@ -62,13 +68,14 @@ struct Mask {
     return true;
   }
   bool operator[](int i) const { return bits[i] != 0; }
+  void Set(int i, bool value) { bits[i] = value ? -1 : 0; }
   friend Mask operator&(Mask a, Mask b) { return {a.bits & b.bits}; }
   friend Mask operator|(Mask a, Mask b) { return {a.bits | b.bits}; }
   friend Mask operator!(Mask a) { return {~a.bits}; }
 };
 
 template <int K>
-struct Lanes {
+struct alignas(8 * K) Lanes {
   using Vec = typename LaneVectors<K>::Value;
   Vec v;
 
@@ -77,6 +84,12 @@ struct Lanes {
   static Lanes FromVec(Vec x) {
     Lanes r;
     r.v = x;
+    return r;
+  }
+  /// Lane i = x[i].
+  static Lanes Load(const double* x) {
+    Lanes r;
+    std::memcpy(&r.v, x, sizeof r.v);
     return r;
   }
   double operator[](int i) const { return v[i]; }
@@ -162,6 +175,46 @@ Lanes<K> min(Lanes<K> a, Lanes<K> b) {
 template <int K>
 Mask<K> IsFinite(Lanes<K> a) {
   return abs(a) <= Lanes<K>(1.7976931348623157e308);
+}
+
+// The scalar counterparts, so that one template runs on double (one lane) and on Lanes<K>:
+// MaskOf<T> is bool or Mask<K>; LaneCount, LaneValue and SetLaneValue address lane i.
+template <typename T>
+using MaskOf = decltype(T() < T());
+inline double Select(bool m, double a, double b) { return m ? a : b; }
+inline bool AnyLane(bool m) { return m; }
+inline bool AllLanes(bool m) { return m; }
+inline bool LaneOf(bool m, int) { return m; }
+template <int K>
+bool AnyLane(Mask<K> m) {
+  return m.Any();
+}
+template <int K>
+bool AllLanes(Mask<K> m) {
+  return m.All();
+}
+template <int K>
+bool LaneOf(Mask<K> m, int i) {
+  return m[i];
+}
+template <typename T>
+inline constexpr int kLaneCount = 1;
+template <int K>
+inline constexpr int kLaneCount<Lanes<K>> = K;
+inline double LaneValue(double x, int) { return x; }
+inline void SetLaneValue(double* x, int, double value) { *x = value; }
+inline void SetLaneValue(bool* m, int, bool value) { *m = value; }
+template <int K>
+double LaneValue(const Lanes<K>& x, int i) {
+  return x[i];
+}
+template <int K>
+void SetLaneValue(Lanes<K>* x, int i, double value) {
+  x->Set(i, value);
+}
+template <int K>
+void SetLaneValue(Mask<K>* m, int i, bool value) {
+  m->Set(i, value);
 }
 
 }  // namespace adrc

@@ -88,15 +88,19 @@ bool ClosedLoopRun::BeginControlStep(const volatile bool* stop, const TaskSample
 }
 
 bool ClosedLoopRun::FinishControlStep(const LinearizationPoint* point, TraceSink* trace) {
-  const SimulationConfig& sim = scenario_.simulation;
-  const PlantState& x = plant_.x;
-  const double t = in_.time;
   if (k_ == 0) controller_.Reset(in_);
   if (point != nullptr) {
     controller_.ComputeAt(in_, *point, &out_);
   } else {
     controller_.Compute(in_, &out_);
   }
+  return ApplyControl(trace);
+}
+
+bool ClosedLoopRun::ApplyControl(TraceSink* trace) {
+  const SimulationConfig& sim = scenario_.simulation;
+  const PlantState& x = plant_.x;
+  const double t = in_.time;
   const Eigen::Vector4d task = TaskPosition(scenario_.plant, x.q);
   const Eigen::Vector4d error = in_.reference.position - task;
   if (!x.q.allFinite() || !x.v.allFinite() || !out_.torque.allFinite()) {

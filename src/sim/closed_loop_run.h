@@ -6,7 +6,8 @@
 //
 //   BeginControlStep(stop)        stop check, X_d(t_k), the sensors at k   (false: run ended)
 //   FinishControlStep(point, ..)  τ_c from the controller (at a prepared nominal point when
-//                                 given), X, error, drives, metrics, the bounds (false: ended)
+//                                 given), X, error, drives, metrics, the bounds (false: ended);
+//                                 or output() written from outside, then ApplyControl(..)
 //   for j < substeps():           BeginSubstep(j) → τ_a, F;   x ← Rk4 step;   EndSubstep()
 //   NextControlStep()             k + 1 (false: every step done)
 //   Finish()                      the RunResult
@@ -42,6 +43,13 @@ class ClosedLoopRun {
   /// Ends control step k; `point` (may be null) is the controller's nominal point at the
   /// measured (q, v) when it was prepared outside. False when the run has ended here.
   bool FinishControlStep(const LinearizationPoint* point, TraceSink* trace);
+  /// The rest of FinishControlStep once the controller's output for this step has been
+  /// written to output() from outside (the batched loop's law for K runs): drives, X, error,
+  /// metrics, the bounds. Without a trace it reads only torque and jacobian_sigma_min.
+  bool ApplyControl(TraceSink* trace);
+  /// Control step k (0 at the first).
+  long step() const { return k_; }
+  ControllerOutput& output() { return out_; }
 
   long substeps() const { return substeps_; }
   double plant_step() const { return hp_; }

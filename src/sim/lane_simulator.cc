@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "src/control/adrc_law_lanes.h"
 #include "src/control/linearization_lanes.h"
 #include "src/model/lane_parameters.h"
 #include "src/sim/closed_loop_run.h"
@@ -40,7 +41,10 @@ template <int K>
 class LaneEngine {
  public:
   LaneEngine(LaneJobSource& source, InstructionSet isa, const volatile bool* stop)
-      : source_(source), isa_(isa), stop_(stop) {}
+      : source_(source),
+        isa_(isa),
+        stop_(stop),
+        law_in_lanes_(K >= 4 && isa != InstructionSet::kBaseline) {}
 
   void Run() {
     for (int i = 0; i < K; ++i) Fill(i);
@@ -56,6 +60,7 @@ class LaneEngine {
     LaneJob job;
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
+    bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law)
     long substep = 0;
   };
 
@@ -79,6 +84,9 @@ class LaneEngine {
       const ModelParams* nominal = job.controller->linearization_model();
       lane.batched_point = nominal != nullptr;
       if (nominal != nullptr) nominal_.SetLane(*nominal, i);
+      const AdrcLaw* law = job.controller->adrc_law();
+      lane.batched_law = law_in_lanes_ && nominal != nullptr && law != nullptr;
+      if (lane.batched_law) SetAdrcLawLane<K>(*law, i, &law_);
       lane.needs_control = true;
       lane.substep = 0;
       ++active_;
@@ -122,6 +130,7 @@ class LaneEngine {
     references_ = 0;
     for (;;) {
       std::array<bool, K> pending{};
+      Mask<K> law_lanes{};
       bool any = false, any_batched = false;
       for (int i = 0; i < K; ++i) {
         Lane& lane = lanes_[static_cast<std::size_t>(i)];
@@ -136,25 +145,58 @@ class LaneEngine {
         const ControllerInput& in = lane.run->input();
         for (int r = 0; r < 5; ++r) q_[r].Set(i, in.q[r]);
         for (int r = 0; r < 4; ++r) v_[r].Set(i, in.v[r]);
+        if (!lane.batched_law) continue;
+        law_lanes.Set(i, true);
+        for (int r = 0; r < 4; ++r) {
+          reference_position_[r].Set(i, in.reference.position[r]);
+          reference_velocity_[r].Set(i, in.reference.velocity[r]);
+          reference_acceleration_[r].Set(i, in.reference.acceleration[r]);
+        }
       }
       if (!any) return;
       if (any_batched) PrepareLinearizationLanes<K>(isa_, nominal_, q_, v_, &points_);
+      if (law_lanes.Any()) StepLaws(law_lanes);
       for (int i = 0; i < K; ++i) {
         Lane& lane = lanes_[static_cast<std::size_t>(i)];
         if (!pending[static_cast<std::size_t>(i)]) continue;
         lane.needs_control = false;
-        const LinearizationPoint* point = nullptr;
-        if (lane.batched_point) {
+        bool going = false;
+        if (lane.batched_law) {
+          WriteLawOutput(i, &lane.run->output());
+          going = lane.run->ApplyControl(nullptr);
+        } else if (lane.batched_point) {
           ExtractLane(points_, i, &point_);
-          point = &point_;
+          going = lane.run->FinishControlStep(&point_, nullptr);
+        } else {
+          going = lane.run->FinishControlStep(nullptr, nullptr);
         }
-        if (lane.run->FinishControlStep(point, nullptr)) {
+        if (going) {
           lane.substep = 0;
         } else {
           End(i);
         }
       }
     }
+  }
+
+  // The law of every lane in `lanes` (at the points just prepared); a lane at its run's first
+  // step starts its observers there first, as Controller::Reset does.
+  void StepLaws(Mask<K> lanes) {
+    for (int i = 0; i < K; ++i) {
+      if (lanes[i] && lanes_[static_cast<std::size_t>(i)].run->step() == 0) {
+        ResetAdrcLawLane(points_, i, &law_state_);
+      }
+    }
+    StepAdrcLawLanes<K>(isa_, law_, points_, reference_position_, reference_velocity_,
+                        reference_acceleration_, lanes, &law_state_, &law_out_);
+  }
+
+  // What ApplyControl reads of lane i's law output, written into its run's controller output
+  // (a traced run, which would read the rest, runs alone: batch_runner.h).
+  void WriteLawOutput(int i, ControllerOutput* out) const {
+    for (int r = 0; r < 4; ++r) out->torque[r] = law_out_.torque[r][i];
+    out->saturated = law_out_.saturated[i];
+    out->jacobian_sigma_min = points_.sigma_min[i];
   }
 
   // One plant substep of every lane with a run; idle lanes integrate a state at rest.
@@ -203,6 +245,10 @@ class LaneEngine {
   LaneJobSource& source_;
   InstructionSet isa_;
   const volatile bool* stop_;
+  // The fuzzy-adrc / adrc law runs in the lanes from 4 lanes of AVX2 up; with 2 lanes, or on
+  // SSE2, its look-ups per lane cost more than the arithmetic it shares, and each lane calls
+  // its controller instead (the same bits either way; docs/speed.md § The control law in lanes).
+  const bool law_in_lanes_;
   std::array<Lane, K> lanes_;
   int active_ = 0;
   double plant_step_ = 0.0;
@@ -215,6 +261,10 @@ class LaneEngine {
   Vec4<Lanes<K>> v_;
   LinearizationPointOf<Lanes<K>> points_;
   LinearizationPoint point_;
+  AdrcLawOf<Lanes<K>> law_;
+  AdrcLawStateOf<Lanes<K>> law_state_;
+  AdrcLawOutputOf<Lanes<K>> law_out_;
+  Vec4<Lanes<K>> reference_position_, reference_velocity_, reference_acceleration_;
   std::array<CachedReference, K> reference_cache_;
   int references_ = 0;  // entries of reference_cache_ valid in this tick
 };

@@ -1,0 +1,114 @@
+#pragma once
+// One control period of the fuzzy-adrc / adrc law (FuzzyAdrcController, whose header comment
+// has the equations 8–14) as one template on the scalar T: double for one run, Lanes<K> for K
+// runs of the batched loop (one run per lane, each with its own gains). The operations and
+// their order are the same for both, so lane i gets the bits of run i alone.
+//
+// Per channel i, at the nominal point of the measured (q, v) (LinearizationPointOf<T>):
+//   z_i ← ESO update with (X_i, Ẋ_i) and u_applied,i of the last period   (UpdateEsoState)
+//   e1 = X_d,i − z1,  e2 = Ẋ_d,i − z2
+//   b1, b2 = max(0, b'1 + Δb1(e1, e2)), max(0, b'2 + Δb2(e1, e2))  where fuzzy, else b'1, b'2
+//   u_i = b1 fal(e1, θ1, δ1) + b2 fal(e2, θ2, δ2) − z3  (+ Ẍ_d,i where feed-forward is on)
+// then τ = Mr J^#(u − J̇ v) + h, clipped (LinearizationTorqueOf), and u_applied for the next
+// period. Branches are masks (fuzzy or not, feed-forward or not, per lane); fal's powers and
+// the damped inverse are computed lane by lane where a lane needs them.
+// Dimensions: 4 channels; z ∈ R^{4×3}; u, τ ∈ R⁴.
+
+#include <array>
+
+#include "src/control/controller_gains.h"
+#include "src/control/extended_state_observer.h"
+#include "src/control/fal.h"
+#include "src/control/feedback_linearization.h"
+#include "src/control/fuzzy_gain_scheduler.h"
+
+namespace adrc {
+
+/// One channel's gains: its observer, fal's (θ, δ, δ^(θ−1)) for e1 and e2, b'1, b'2 and the
+/// fuzzy schedule.
+template <typename T>
+struct AdrcLawChannelOf {
+  EsoCoefficientsOf<T> eso;
+  T theta1 = T(0.5), delta1 = T(0.01), slope1 = T(1.0);
+  T theta2 = T(0.5), delta2 = T(0.01), slope2 = T(1.0);
+  T b1 = T(0.0), b2 = T(0.0);
+  FuzzyScheduleOf<T> fuzzy;
+};
+
+/// The gains of one controller (double) or of K (Lanes<K>, lane i = run i's controller).
+template <typename T>
+struct AdrcLawOf {
+  std::array<AdrcLawChannelOf<T>, 4> channels;
+  TorqueLawOf<T> torque;
+  MaskOf<T> fuzzy{};        ///< fuzzy-adrc (true) or adrc (false)
+  MaskOf<T> feedforward{};  ///< add Ẍ_d to u
+};
+using AdrcLaw = AdrcLawOf<double>;
+
+/// What the law carries from one period to the next.
+template <typename T>
+struct AdrcLawStateOf {
+  T z[4][3] = {};     ///< z1, z2, z3 per channel
+  Vec4<T> u_applied;  ///< the task acceleration applied over the last period
+};
+
+template <typename T>
+struct AdrcLawOutputOf {
+  Vec4<T> torque;  ///< after limits [N·m]
+  Vec4<T> u;       ///< the law's task acceleration [m/s²]
+  Vec4<T> b1, b2;  ///< the feedback gains used
+  MaskOf<T> saturated{};
+};
+
+/// The gains of `config`'s fuzzy-adrc (use_fuzzy) or adrc law, as FuzzyAdrcController uses them.
+AdrcLaw MakeAdrcLaw(const ControllerConfig& config, bool use_fuzzy);
+
+/// The state at the first measurement: z1 = X_i, z2 = Ẋ_i, z3 = 0, no input applied yet.
+template <typename T>
+void ResetAdrcLawState(const LinearizationPointOf<T>& point, AdrcLawStateOf<T>* state) {
+  for (int i = 0; i < 4; ++i) {
+    state->z[i][0] = point.task_position[i];
+    state->z[i][1] = point.task_velocity[i];
+    state->z[i][2] = T(0.0);
+    state->u_applied[i] = T(0.0);
+  }
+}
+
+/// One control period (the header comment) with the reference (X_d, Ẋ_d, Ẍ_d). `Out` has the
+/// members of AdrcLawOutputOf<T> (ControllerOutput has them too, for T = double).
+template <typename T, typename Out>
+void StepAdrcLaw(const AdrcLawOf<T>& law, const LinearizationPointOf<T>& point,
+                 const Vec4<T>& position, const Vec4<T>& velocity, const Vec4<T>& acceleration,
+                 AdrcLawStateOf<T>* state, Out* out) {
+  using std::max;
+  const bool any_fuzzy = AnyLane(law.fuzzy);
+  const bool any_feedforward = AnyLane(law.feedforward);
+  for (int i = 0; i < 4; ++i) {
+    const AdrcLawChannelOf<T>& c = law.channels[static_cast<std::size_t>(i)];
+    T* z = state->z[i];
+    // The observer sees the task acceleration actually applied over the last period (after
+    // torque limits and near-singular damping), not the one the law asked for.
+    UpdateEsoState(c.eso, point.task_position[i], point.task_velocity[i], state->u_applied[i], z);
+    const T e1 = position[i] - z[0];
+    const T e2 = velocity[i] - z[1];
+    T b1 = c.b1, b2 = c.b2;
+    if (any_fuzzy) {
+      T db1, db2;
+      EvaluateFuzzySchedule(c.fuzzy, e1, e2, &db1, &db2);
+      b1 = Select(law.fuzzy, max(T(0.0), b1 + db1), b1);
+      b2 = Select(law.fuzzy, max(T(0.0), b2 + db2), b2);
+    }
+    T u = b1 * FalOf(e1, c.theta1, c.delta1, c.slope1) +
+          b2 * FalOf(e2, c.theta2, c.delta2, c.slope2) - z[2];
+    if (any_feedforward) u = Select(law.feedforward, u + acceleration[i], u);
+    out->u[i] = u;
+    out->b1[i] = b1;
+    out->b2[i] = b2;
+  }
+  const LinearizationResultOf<T> lin = LinearizationTorqueOf(law.torque, point, out->u);
+  state->u_applied = lin.u_applied;
+  out->torque = lin.torque;
+  out->saturated = lin.saturated;
+}
+
+}  // namespace adrc
