@@ -48,8 +48,9 @@ using AdrcLaw = AdrcLawOf<double>;
 /// What the law carries from one period to the next.
 template <typename T>
 struct AdrcLawStateOf {
-  T z[4][3] = {};     ///< z1, z2, z3 per channel
-  Vec4<T> u_applied;  ///< the task acceleration applied over the last period
+  T z[4][3] = {};  ///< z1, z2, z3 per channel
+  Vec4<T> u_applied =
+      Vec4<T>::Constant(T(0.0));  ///< the task acceleration applied over the last period
 };
 
 template <typename T>

@@ -3,8 +3,8 @@
 // every instruction set this CPU has, over consecutive periods. Each lane has its own nominal
 // model, gains (fal's θ and δ, b'1, b'2, the fuzzy scales and shapes), torque limits, fuzzy-adrc
 // or adrc, feed-forward or not, and its own q, v and reference: lanes inside and outside fal's
-// δ, saturated and not, damped (near the singularity) and not, beside each other. A lane left
-// out of a period keeps its state.
+// δ, saturated and not, damped (near the singularity) and not, fuzzy gains clipped at 0, a lane
+// gone NaN or infinite, beside each other. A lane left out of a period keeps its state.
 #include "src/control/adrc_law_lanes.h"
 
 #include <gtest/gtest.h>
@@ -57,6 +57,8 @@ ControllerConfig RandomConfig(std::mt19937_64& rng) {
                                                            : std::pow(10.0, between(0.0, 4.0));
   }
   config.linearization.dls_threshold = between(0.005, 0.05);
+  config.linearization.dls_max_damping = between(0.002, 0.05);
+  config.sample_time = unit(rng) < 0.5 ? 1e-3 : between(2e-4, 4e-3);  // the ESO's h and gains
   return config;
 }
 
@@ -86,7 +88,8 @@ TYPED_TEST(AdrcLawLanes, EveryLaneHasTheBitsOfItsControllerAlone) {
   std::mt19937_64 rng(100 + K);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (InstructionSet isa : lane_test::SupportedInstructionSets()) {
-    int outside_delta = 0, saturated = 0, damped = 0, skipped = 0, steps = 0;
+    int outside_delta = 0, outside_delta2 = 0, gain_clipped = 0, saturated = 0, damped = 0,
+        skipped = 0, non_finite = 0, steps = 0;
     for (int trial = 0; trial < 48 / K; ++trial) {
       std::vector<LaneRun> runs(K);
       NominalLaneParameters<K> nominal;
@@ -125,8 +128,15 @@ TYPED_TEST(AdrcLawLanes, EveryLaneHasTheBitsOfItsControllerAlone) {
           ControllerInput& x = in[static_cast<std::size_t>(i)];
           // The reference near the task position: errors inside and outside δ.
           const double size = std::pow(10.0, -4.0 + 2.5 * unit(rng));
+          // Now and then a lane's reference goes NaN or infinite (its run diverges) beside the
+          // others; its bits must still be those of the run alone.
+          const double poison = trial == 1 && i == K - 1 && period >= 30
+                                    ? (period % 2 ? std::numeric_limits<double>::quiet_NaN()
+                                                  : std::numeric_limits<double>::infinity())
+                                    : 0.0;
           for (int r = 0; r < 4; ++r) {
-            x.reference.position[r] = points.task_position[r][i] + size * (2 * unit(rng) - 1);
+            x.reference.position[r] =
+                points.task_position[r][i] + size * (2 * unit(rng) - 1) + poison;
             x.reference.velocity[r] = points.task_velocity[r][i] + size * (2 * unit(rng) - 1);
             x.reference.acceleration[r] = 2 * unit(rng) - 1;
             position[r].Set(i, x.reference.position[r]);
@@ -156,9 +166,13 @@ TYPED_TEST(AdrcLawLanes, EveryLaneHasTheBitsOfItsControllerAlone) {
             b1[r] = out.b1[r][i];
             b2[r] = out.b2[r][i];
             for (int j = 0; j < 3; ++j) z(r, j) = state.z[r][j][i];
-            outside_delta += std::abs(want.eso_state(r, 0) -
-                                      in[static_cast<std::size_t>(i)].reference.position[r]) >
-                             runs[static_cast<std::size_t>(i)].config.adrc.feedback[r].delta1;
+            const NonlinearFeedbackGains& f =
+                runs[static_cast<std::size_t>(i)].config.adrc.feedback[static_cast<std::size_t>(r)];
+            const ControllerInput& xi = in[static_cast<std::size_t>(i)];
+            outside_delta += std::abs(xi.reference.position[r] - want.eso_state(r, 0)) > f.delta1;
+            outside_delta2 += std::abs(xi.reference.velocity[r] - want.eso_state(r, 1)) > f.delta2;
+            gain_clipped += want.b1[r] == 0.0 || want.b2[r] == 0.0;
+            non_finite += !std::isfinite(want.torque[r]);
           }
           const std::string where = std::string(InstructionSetName(isa)) + ", trial " +
                                     std::to_string(trial) + ", period " + std::to_string(period) +
@@ -184,6 +198,9 @@ TYPED_TEST(AdrcLawLanes, EveryLaneHasTheBitsOfItsControllerAlone) {
     EXPECT_GT(damped, steps / 20) << InstructionSetName(isa);
     EXPECT_LT(damped, steps - steps / 10) << InstructionSetName(isa);
     EXPECT_GT(skipped, 20) << InstructionSetName(isa);
+    EXPECT_GT(outside_delta2, steps / 4) << InstructionSetName(isa);
+    EXPECT_GT(gain_clipped, 0) << InstructionSetName(isa);  // max(0, b' + Δb) at 0
+    EXPECT_GT(non_finite, 0) << InstructionSetName(isa);
   }
 }
 
