@@ -270,8 +270,10 @@ void BM_SmallestSingularValueAtSingularity(benchmark::State& state) {
 BENCHMARK(BM_SmallestSingularValueAtSingularity);
 
 // One Compute() per iteration along the recorded window (consecutive control steps, so the
-// observers see the inputs they would see in the loop; the window wraps every kSamples calls).
-void RunCompute(benchmark::State& state, ControllerKind kind, const std::vector<Sample>& samples) {
+// observers see the inputs they would see in the loop; the window wraps every kSamples calls);
+// with `points` (prepared for every sample), ComputeAt at them instead.
+void RunCompute(benchmark::State& state, ControllerKind kind, const std::vector<Sample>& samples,
+                const std::vector<LinearizationPoint>* points = nullptr) {
   if (!CheckSamples(state, samples)) return;
   Scenario scenario = PaperScenarioFromFile();
   scenario.controller.kind = kind;
@@ -280,7 +282,11 @@ void RunCompute(benchmark::State& state, ControllerKind kind, const std::vector<
   ControllerOutput out;
   std::size_t n = 0;
   for (auto _ : state) {
-    controller->Compute(samples[n].input, &out);
+    if (points != nullptr) {
+      controller->ComputeAt(samples[n].input, (*points)[n], &out);
+    } else {
+      controller->Compute(samples[n].input, &out);
+    }
     benchmark::DoNotOptimize(out);
     benchmark::ClobberMemory();
     n = (n + 1) & (kSamples - 1);
@@ -371,22 +377,9 @@ void BM_AdrcLawLanes(benchmark::State& state) {
     return;
   }
   if (k == 1) {
-    const std::vector<Sample>& samples = RegularSamples();
-    if (!CheckSamples(state, samples)) return;
-    const Scenario& s = PaperScenarioFromFile();
-    const std::vector<LinearizationPoint> points = RecordedPoints(s);
-    auto controller = MakeController(s.controller, s.nominal);
-    controller->Reset(samples.front().input);
-    ControllerOutput out;
-    std::size_t n = 0;
-    for (auto _ : state) {
-      controller->ComputeAt(samples[n].input, points[n], &out);
-      benchmark::DoNotOptimize(out);
-      benchmark::ClobberMemory();
-      n = (n + 1) & (kSamples - 1);
-    }
-    state.SetItemsProcessed(state.iterations());
-    return;
+    if (!CheckSamples(state, RegularSamples())) return;
+    const std::vector<LinearizationPoint> points = RecordedPoints(PaperScenarioFromFile());
+    return RunCompute(state, ControllerKind::kFuzzyAdrc, RegularSamples(), &points);
   }
   if (k == 2) return RunAdrcLawLanes<2>(state, isa);
   if (k == 4) return RunAdrcLawLanes<4>(state, isa);

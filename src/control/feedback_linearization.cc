@@ -10,10 +10,6 @@ namespace adrc {
 
 double SmallestSingularValue(const Eigen::Matrix4d& J) { return SmallestSingularValueOf(J); }
 
-Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4d& b) {
-  return SolveTaskJacobianOf<double>(J, b);
-}
-
 [[gnu::noinline]] Eigen::Vector4d DampedTaskAcceleration(const Eigen::Matrix4d& J,
                                                          const Eigen::Vector4d& b, double sigma_min,
                                                          double threshold, double max_damping) {

@@ -45,9 +45,6 @@ Vec4<T> SolveTaskJacobianOf(const Mat4<T>& J, const Vec4<T>& b) {
   return x;
 }
 
-/// Solves J x = b for the task Jacobian's block structure (J(2:3, 2:3) = 0) by two 2×2 solves.
-Eigen::Vector4d SolveTaskJacobian(const Eigen::Matrix4d& J, const Eigen::Vector4d& b);
-
 /// v̇ = J^# b with the damped inverse J^# = Jᵀ (J Jᵀ + λ² I)⁻¹ at σ_min < ε (header comment).
 /// Out of line on purpose: the lane kernels call it for their damped lanes, and it keeps the
 /// bits of its own compilation (Eigen's LLT) whatever instruction set they are compiled for.
@@ -108,7 +105,8 @@ LinearizationResultOf<T> LinearizationTorqueOf(const TorqueLawOf<T>& law,
   }
   LinearizationResultOf<T> out;
   if constexpr (kLaneCount<T> == 1) {
-    // Eigen's products on double: the association MatVec4 writes out (small_products.h).
+    // Eigen's products and branches on double (the association MatVec4 writes out,
+    // small_products.h): one body with the lanes' selects cost the single run 0.5–2.5 %.
     out.torque.noalias() = point.dynamics.mass * vdot;
     out.torque += point.dynamics.bias;
     for (int i = 0; i < 4; ++i) {
@@ -158,7 +156,6 @@ class FeedbackLinearization {
   }
 
   const ModelParams& model() const { return model_; }
-  const TorqueLawOf<double>& torque_law() const { return torque_law_; }
 
  private:
   ModelParams model_;

@@ -107,7 +107,7 @@ inline void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* d
   const T x = fuzzy_detail::ClampUnit(s.ke * e);
   const T y = fuzzy_detail::ClampUnit(s.kec * edot);
   T cx, wx, cy, wy, a00, a10, a01, a11, b00, b10, b01, b11;
-  if constexpr (kLaneCount<T> == 1) {
+  if constexpr (kLaneCount<T> == 1) {  // directly: the staging below costs the single run
     const int i = fuzzy_detail::CellOf(s, x, 0);
     const int k = fuzzy_detail::CellOf(s, y, 0);
     cx = s.centre[i], wx = s.inv_width[i], cy = s.centre[k], wy = s.inv_width[k];

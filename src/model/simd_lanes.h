@@ -203,7 +203,6 @@ template <int K>
 inline constexpr int kLaneCount<Lanes<K>> = K;
 inline double LaneValue(double x, int) { return x; }
 inline void SetLaneValue(double* x, int, double value) { *x = value; }
-inline void SetLaneValue(bool* m, int, bool value) { *m = value; }
 template <int K>
 double LaneValue(const Lanes<K>& x, int i) {
   return x[i];
@@ -211,10 +210,6 @@ double LaneValue(const Lanes<K>& x, int i) {
 template <int K>
 void SetLaneValue(Lanes<K>* x, int i, double value) {
   x->Set(i, value);
-}
-template <int K>
-void SetLaneValue(Mask<K>* m, int i, bool value) {
-  m->Set(i, value);
 }
 
 }  // namespace adrc
