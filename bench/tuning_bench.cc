@@ -12,7 +12,8 @@
 //                                       both good and poor gains.
 //   BM_TuningObjectiveRobot/threads:T/lanes:L   the same on scenarios/robot.json.
 //   L = 1 runs each training run alone (RunClosedLoop, the path before the batched loop), L = 0
-//   runs them in this CPU's lanes (src/sim/lane_simulator.h; the same objective values).
+//   runs them in this CPU's lanes (src/sim/lane_simulator.h; the same objective values), L = 4
+//   in 4 lanes (robot only): what each of 2 threads runs, as each gets 4 of the 8 runs.
 //
 // Run: ./build/adrc_bench --benchmark_filter=TuningObjective --benchmark_min_time=10
 // (on an otherwise idle machine; a default tune of 1000 evaluations then takes about
@@ -96,7 +97,7 @@ BENCHMARK(BM_TuningObjectivePaper)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_TuningObjectiveRobot)
-    ->ArgsProduct({{1, 2}, {1, 0}})
+    ->ArgsProduct({{1, 2}, {1, 0, 4}})
     ->ArgNames({"threads", "lanes"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

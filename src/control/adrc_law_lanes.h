@@ -33,11 +33,9 @@ void SetAdrcLawLane(const AdrcLaw& law, int lane, AdrcLawOf<Lanes<K>>* lanes) {
     set(&l.fuzzy.kec, c.fuzzy.kec);
     for (int j = 0; j < 7; ++j) set(&l.fuzzy.centre[j], c.fuzzy.centre[j]);
     for (int j = 0; j < 6; ++j) set(&l.fuzzy.inv_width[j], c.fuzzy.inv_width[j]);
-    for (int j = 0; j < 7; ++j) {
-      for (int k = 0; k < 7; ++k) {
-        set(&l.fuzzy.delta_b1[j][k], c.fuzzy.delta_b1[j][k]);
-        set(&l.fuzzy.delta_b2[j][k], c.fuzzy.delta_b2[j][k]);
-      }
+    for (int j = 0; j < 7 * 7; ++j) {
+      set(&l.fuzzy.delta_b1[j], c.fuzzy.delta_b1[j]);
+      set(&l.fuzzy.delta_b2[j], c.fuzzy.delta_b2[j]);
     }
   }
   for (int i = 0; i < 4; ++i) set(&lanes->torque.torque_limit[i], law.torque.torque_limit[i]);

@@ -80,8 +80,8 @@ void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const Fuzzy
       const int m2 = std::clamp(rules.delta_b2[i][k], -3, 3);
       rules_.delta_b1[i][k] = m1;
       rules_.delta_b2[i][k] = m2;
-      schedule_.delta_b1[i][k] = params.kb1 * singleton_[Index(m1)];
-      schedule_.delta_b2[i][k] = params.kb2 * singleton_[Index(m2)];
+      schedule_.delta_b1[7 * i + k] = params.kb1 * singleton_[Index(m1)];
+      schedule_.delta_b2[7 * i + k] = params.kb2 * singleton_[Index(m2)];
     }
   }
 }

@@ -54,14 +54,15 @@ namespace adrc {
 
 /// The precomputed schedule of one channel, on double or Lanes<K> (one run per lane): the
 /// input scales, the centres c_j and inverse cell widths, and the consequent table scaled by
-/// kb1, kb2 (entry [i][k] of rule (i, k)).
+/// kb1, kb2 (entry [7 i + k] of rule (i, k): one flat array, so that a cell's four corners are
+/// at offsets 0, 1, 7 and 8 of its first).
 template <typename T>
 struct FuzzyScheduleOf {
   T ke = T(0.0), kec = T(0.0);
   T centre[7] = {};
   T inv_width[6] = {};  ///< 1 / (c_{j+1} − c_j)
-  T delta_b1[7][7] = {};
-  T delta_b2[7][7] = {};
+  T delta_b1[7 * 7] = {};
+  T delta_b2[7 * 7] = {};
 };
 
 namespace fuzzy_detail {
@@ -107,39 +108,29 @@ inline void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* d
   const T x = fuzzy_detail::ClampUnit(s.ke * e);
   const T y = fuzzy_detail::ClampUnit(s.kec * edot);
   T cx, wx, cy, wy, a00, a10, a01, a11, b00, b10, b01, b11;
-  if constexpr (kLaneCount<T> == 1) {  // directly: the staging below costs the single run
+  if constexpr (kLaneCount<T> == 1) {
     const int i = fuzzy_detail::CellOf(s, x, 0);
     const int k = fuzzy_detail::CellOf(s, y, 0);
+    const int c = 7 * i + k;
     cx = s.centre[i], wx = s.inv_width[i], cy = s.centre[k], wy = s.inv_width[k];
-    a00 = s.delta_b1[i][k], a10 = s.delta_b1[i + 1][k];
-    a01 = s.delta_b1[i][k + 1], a11 = s.delta_b1[i + 1][k + 1];
-    b00 = s.delta_b2[i][k], b10 = s.delta_b2[i + 1][k];
-    b01 = s.delta_b2[i][k + 1], b11 = s.delta_b2[i + 1][k + 1];
+    a00 = s.delta_b1[c], a10 = s.delta_b1[c + 7], a01 = s.delta_b1[c + 1], a11 = s.delta_b1[c + 8];
+    b00 = s.delta_b2[c], b10 = s.delta_b2[c + 7], b01 = s.delta_b2[c + 1], b11 = s.delta_b2[c + 8];
   } else {
-    // The look-ups, lane by lane, into one array per value (lane l at [l]).
+    // The look-ups, one entry per lane, put together in registers (GatherLanes).
     constexpr int L = kLaneCount<T>;
-    int ix[L], iy[L];
+    int ix[L], iy[L], c[L];
     fuzzy_detail::CellsOf(s, x, ix);
     fuzzy_detail::CellsOf(s, y, iy);
-    alignas(64) double g[12][L];
-    for (int l = 0; l < L; ++l) {
-      const int i = ix[l], k = iy[l];
-      g[0][l] = LaneValue(s.centre[i], l);
-      g[1][l] = LaneValue(s.inv_width[i], l);
-      g[2][l] = LaneValue(s.centre[k], l);
-      g[3][l] = LaneValue(s.inv_width[k], l);
-      g[4][l] = LaneValue(s.delta_b1[i][k], l);
-      g[5][l] = LaneValue(s.delta_b1[i + 1][k], l);
-      g[6][l] = LaneValue(s.delta_b1[i][k + 1], l);
-      g[7][l] = LaneValue(s.delta_b1[i + 1][k + 1], l);
-      g[8][l] = LaneValue(s.delta_b2[i][k], l);
-      g[9][l] = LaneValue(s.delta_b2[i + 1][k], l);
-      g[10][l] = LaneValue(s.delta_b2[i][k + 1], l);
-      g[11][l] = LaneValue(s.delta_b2[i + 1][k + 1], l);
-    }
-    cx = T::Load(g[0]), wx = T::Load(g[1]), cy = T::Load(g[2]), wy = T::Load(g[3]);
-    a00 = T::Load(g[4]), a10 = T::Load(g[5]), a01 = T::Load(g[6]), a11 = T::Load(g[7]);
-    b00 = T::Load(g[8]), b10 = T::Load(g[9]), b01 = T::Load(g[10]), b11 = T::Load(g[11]);
+    for (int l = 0; l < L; ++l) c[l] = 7 * ix[l] + iy[l];
+    const auto at = [](const T* table, const int* index, int offset) {
+      return GatherLanes<L>([=](int l) -> const T& { return table[index[l] + offset]; });
+    };
+    cx = at(s.centre, ix, 0), wx = at(s.inv_width, ix, 0);
+    cy = at(s.centre, iy, 0), wy = at(s.inv_width, iy, 0);
+    a00 = at(s.delta_b1, c, 0), a10 = at(s.delta_b1, c, 7);
+    a01 = at(s.delta_b1, c, 1), a11 = at(s.delta_b1, c, 8);
+    b00 = at(s.delta_b2, c, 0), b10 = at(s.delta_b2, c, 7);
+    b01 = at(s.delta_b2, c, 1), b11 = at(s.delta_b2, c, 8);
   }
   // μ of the upper term of the cell; the lower term has 1 − u (partition of unity).
   const T u = (x - cx) * wx;

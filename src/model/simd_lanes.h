@@ -212,6 +212,24 @@ void SetLaneValue(Lanes<K>* x, int i, double value) {
   x->Set(i, value);
 }
 
+/// Lane i = lane i of at(i), a look-up with its own entry per lane: the lanes put together in
+/// registers (a vector literal of loads), not stored one by one and reloaded, which stalls the
+/// load on the stores and leaves the look-up's address on the critical path twice.
+template <int K, typename At>
+Lanes<K> GatherLanes(const At& at) {
+  using Vec = typename Lanes<K>::Vec;
+  const auto lane = [&](int i) { return at(i).v[i]; };
+  if constexpr (K == 2) {
+    return Lanes<K>::FromVec(Vec{lane(0), lane(1)});
+  } else if constexpr (K == 4) {
+    return Lanes<K>::FromVec(Vec{lane(0), lane(1), lane(2), lane(3)});
+  } else {
+    static_assert(K == 8);
+    return Lanes<K>::FromVec(
+        Vec{lane(0), lane(1), lane(2), lane(3), lane(4), lane(5), lane(6), lane(7)});
+  }
+}
+
 }  // namespace adrc
 
 namespace Eigen {
