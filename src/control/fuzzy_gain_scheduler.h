@@ -100,8 +100,8 @@ void CellsOf(const FuzzyScheduleOf<T>& s, const T& x, int* cells) {
 }  // namespace fuzzy_detail
 
 /// Δb1, Δb2 for position error e and velocity error edot (see the header comment): the cell
-/// of each input and its four corner consequents are looked up lane by lane, the bilinear
-/// weights and sums run on T in the scalar order.
+/// of each input and its four corner consequents are looked up with one entry per lane
+/// (GatherLanes), the bilinear weights and sums run on T in the scalar order.
 template <typename T>
 inline void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* delta_b1,
                                   T* delta_b2) {

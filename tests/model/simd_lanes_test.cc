@@ -228,5 +228,32 @@ TYPED_TEST(SimdLanes, MasksCombineLaneByLane) {
   EXPECT_FALSE(one_lane.All());
 }
 
+TYPED_TEST(SimdLanes, GatherLanesTakesEachLaneFromItsOwnEntryOnEveryInstructionSet) {
+  constexpr int K = TypeParam::value;
+  Lanes<K> table[7];
+  for (int e = 0; e < 7; ++e) {
+    for (int l = 0; l < K; ++l) table[e].Set(l, 100.0 * e + l + 0.25);
+  }
+  table[3].Set(0, -0.0);
+  table[5].Set(K - 1, std::numeric_limits<double>::quiet_NaN());
+  int index[K];
+  for (int l = 0; l < K; ++l) index[l] = (3 * l + 5) % 7;  // 5, 1, 4, 0, 3, 6, 2, 5
+  index[0] = 3;
+  index[K - 1] = 5;
+  for (InstructionSet isa :
+       {InstructionSet::kBaseline, InstructionSet::kAvx2, InstructionSet::kAvx512}) {
+    if (!Supports(isa)) continue;
+    Lanes<K> got;
+    RunForInstructionSet(isa, [&] {
+      got = GatherLanes<K>([&](int l) -> const Lanes<K>& { return table[index[l]]; });
+    });
+    for (int l = 0; l < K; ++l) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(got[l]),
+                std::bit_cast<std::uint64_t>(table[index[l]][l]))
+          << InstructionSetName(isa) << " lane " << l;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace adrc
