@@ -86,12 +86,6 @@ struct alignas(8 * K) Lanes {
     r.v = x;
     return r;
   }
-  /// Lane i = x[i].
-  static Lanes Load(const double* x) {
-    Lanes r;
-    std::memcpy(&r.v, x, sizeof r.v);
-    return r;
-  }
   double operator[](int i) const { return v[i]; }
   void Set(int i, double x) { v[i] = x; }
 
