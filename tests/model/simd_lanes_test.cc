@@ -240,9 +240,7 @@ TYPED_TEST(SimdLanes, GatherLanesTakesEachLaneFromItsOwnEntryOnEveryInstructionS
   for (int l = 0; l < K; ++l) index[l] = (3 * l + 5) % 7;  // 5, 1, 4, 0, 3, 6, 2, 5
   index[0] = 3;
   index[K - 1] = 5;
-  for (InstructionSet isa :
-       {InstructionSet::kBaseline, InstructionSet::kAvx2, InstructionSet::kAvx512}) {
-    if (!Supports(isa)) continue;
+  for (InstructionSet isa : lane_test::SupportedInstructionSets()) {
     Lanes<K> got;
     RunForInstructionSet(isa, [&] {
       got = GatherLanes<K>([&](int l) -> const Lanes<K>& { return table[index[l]]; });
