@@ -90,6 +90,7 @@ add_executable(adrc_tests
   sim/hardware_in_the_loop_test.cc
   sim/lane_simulator_test.cc
   sim/plant_lanes_test.cc
+  sim/run_bookkeeping_test.cc
   sim/feedforward_test.cc
   sim/scenario_test.cc
   sim/sensor_model_test.cc

@@ -10,6 +10,8 @@ adrc_layer(sim
     lane_simulator.cc
     plant_lanes.cc
     robot_plant.cc
+    run_bookkeeping.cc
+    run_bookkeeping_lanes.cc
     scenario.cc
     sensor_model.cc
   HEADERS
@@ -25,6 +27,8 @@ adrc_layer(sim
     plant_lanes.h
     plant_step.h
     robot_plant.h
+    run_bookkeeping.h
+    run_bookkeeping_lanes.h
     run_metrics.h
     scenario.h
     sensor_model.h

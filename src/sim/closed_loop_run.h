@@ -7,23 +7,26 @@
 //   BeginControlStep(stop)        stop check, X_d(t_k), the sensors at k   (false: run ended)
 //   FinishControlStep(point, ..)  τ_c from the controller (at a prepared nominal point when
 //                                 given), X, error, drives, metrics, the bounds (false: ended);
-//                                 or output() written from outside, then ApplyControl(..)
+//                                 or output() written from outside, then ApplyControl(..);
+//                                 or, with the metrics kept outside (the lanes'),
+//                                 CommandDrives() and EndControlStep(stop code)
 //   for j < substeps():           BeginSubstep(j) → τ_a, F;   x ← Rk4 step;   EndSubstep()
+//                                 (SubstepInputs(j) when the metrics are kept outside)
 //   NextControlStep()             k + 1 (false: every step done)
 //   Finish()                      the RunResult
 //
 // Allocation-free per step; never throws.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 
 #include "src/control/controller.h"
 #include "src/sim/closed_loop_simulator.h"
-#include "src/sim/deployment_metrics.h"
 #include "src/sim/disturbance_force.h"
 #include "src/sim/robot_plant.h"
-#include "src/sim/run_metrics.h"
+#include "src/sim/run_bookkeeping.h"
 
 namespace adrc {
 
@@ -47,6 +50,14 @@ class ClosedLoopRun {
   /// written to output() from outside (the batched loop's law for K runs): drives, X, error,
   /// metrics, the bounds. Without a trace it reads only torque and jacobian_sigma_min.
   bool ApplyControl(TraceSink* trace);
+  /// ApplyControl in parts, for a caller that keeps the run's metrics (sums()) itself and adds
+  /// this step to them (run_bookkeeping.h) between the parts:
+  ///   the state and output() are not finite: EndNonFinite() (the run ends, as diverged);
+  ///   else CommandDrives() (the saturation flags of the command reaching the drives), then
+  ///   EndControlStep(StopCode(...)) (false: the run ended here).
+  bool EndNonFinite();
+  std::array<bool, 4> CommandDrives();
+  bool EndControlStep(double stop_code);
   /// Control step k (0 at the first).
   long step() const { return k_; }
   ControllerOutput& output() { return out_; }
@@ -55,6 +66,8 @@ class ClosedLoopRun {
   double plant_step() const { return hp_; }
   /// The applied torque and the force for plant substep j of this control step.
   void BeginSubstep(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force);
+  /// BeginSubstep without adding τ_a to the metrics (for a caller that keeps them).
+  void SubstepInputs(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force);
   /// After the plant state has advanced by one substep (state()).
   void EndSubstep();
   /// k + 1; false when every control step is done.
@@ -63,6 +76,10 @@ class ClosedLoopRun {
   PlantState& state() { return plant_.x; }
   const ModelParams& plant_model() const { return scenario_.plant; }
   Controller& controller() { return controller_; }
+
+  /// The metrics' constants and running sums (run_bookkeeping.h).
+  const RunConstantsOf<double>& constants() const { return constants_; }
+  RunSumsOf<double>& sums() { return sums_; }
 
   RunResult Finish();
 
@@ -73,8 +90,8 @@ class ClosedLoopRun {
   long substeps_, control_steps_;
   DisturbanceForce force_;
   RobotPlant plant_;
-  MetricsAccumulator metrics_;
-  DeploymentMetricsAccumulator deployment_;
+  RunConstantsOf<double> constants_;
+  RunSumsOf<double> sums_;
   RunResult result_;
   ControllerInput in_;
   ControllerOutput out_;

@@ -10,6 +10,7 @@
 #include "src/model/lane_parameters.h"
 #include "src/sim/closed_loop_run.h"
 #include "src/sim/plant_lanes.h"
+#include "src/sim/run_bookkeeping_lanes.h"
 
 namespace adrc {
 
@@ -35,8 +36,11 @@ std::string LaneOptions::Validate() const {
 
 namespace {
 
-// K runs in lockstep (see the header). Lane i's plant state, torque and force live in the
-// lane vectors only for the RK4 step; the run's own state (ClosedLoopRun) is the master copy.
+// K runs in lockstep (see the header). Lane i's plant state is kept in the lane vectors (set
+// when the lane takes its run, advanced by the RK4 step) and copied to its run's own state
+// (ClosedLoopRun, which the sensors read) after each step. The metrics of a run whose law runs
+// in the lanes are kept in the lanes too (bookkeeping_) and handed back to its run when it
+// ends; the other runs keep their own.
 template <int K>
 class LaneEngine {
  public:
@@ -60,7 +64,8 @@ class LaneEngine {
     LaneJob job;
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
-    bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law)
+    bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law), and
+                                 // its metrics are kept in the lanes
     long substep = 0;
   };
 
@@ -80,24 +85,39 @@ class LaneEngine {
       plant_step_ = hp;
       lane.job = job;
       lane.run.emplace(*job.scenario, *job.controller, job.seed);
+      SetStateLane(lane.run->state(), i);
       plant_.SetLane(job.scenario->plant, i);
       const ModelParams* nominal = job.controller->linearization_model();
       lane.batched_point = nominal != nullptr;
       if (nominal != nullptr) nominal_.SetLane(*nominal, i);
       const AdrcLaw* law = job.controller->adrc_law();
       lane.batched_law = law_in_lanes_ && nominal != nullptr && law != nullptr;
-      if (lane.batched_law) SetAdrcLawLane<K>(*law, i, &law_);
+      if (lane.batched_law) {
+        SetAdrcLawLane<K>(*law, i, &law_);
+        bookkeeping_.SetLane(lane.run->constants(), lane.run->sums(), i);
+      }
+      batched_law_lanes_.Set(i, lane.batched_law);
       lane.needs_control = true;
       lane.substep = 0;
       ++active_;
       return true;
     }
+    batched_law_lanes_.Set(i, false);
+    SetStateLane(PlantState{}, i);  // an idle lane integrates a state at rest
+    for (int r = 0; r < 4; ++r) torque_[r].Set(i, 0.0);
+    for (int r = 0; r < 2; ++r) force_[r].Set(i, 0.0);
     return false;
+  }
+
+  void SetStateLane(const PlantState& x, int i) {
+    for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x.q[r]);
+    for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x.v[r]);
   }
 
   // The run in lane i has ended: its result goes back and the lane takes the next run.
   void End(int i) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
+    if (lane.batched_law) bookkeeping_.ExtractLane(i, &lane.run->sums());
     source_.Finish(lane.job, lane.run->Finish());
     lane.run.reset();
     --active_;
@@ -147,6 +167,7 @@ class LaneEngine {
         for (int r = 0; r < 4; ++r) v_[r].Set(i, in.v[r]);
         if (!lane.batched_law) continue;
         law_lanes.Set(i, true);
+        time_.Set(i, in.time);
         for (int r = 0; r < 4; ++r) {
           reference_position_[r].Set(i, in.reference.position[r]);
           reference_velocity_[r].Set(i, in.reference.velocity[r]);
@@ -155,15 +176,16 @@ class LaneEngine {
       }
       if (!any) return;
       if (any_batched) PrepareLinearizationLanes<K>(isa_, nominal_, q_, v_, &points_);
-      if (law_lanes.Any()) StepLaws(law_lanes);
+      Lanes<K> stop_code;
+      if (law_lanes.Any()) stop_code = StepLaws(law_lanes);
       for (int i = 0; i < K; ++i) {
         Lane& lane = lanes_[static_cast<std::size_t>(i)];
         if (!pending[static_cast<std::size_t>(i)]) continue;
         lane.needs_control = false;
         bool going = false;
         if (lane.batched_law) {
-          WriteLawOutput(i, &lane.run->output());
-          going = lane.run->ApplyControl(nullptr);
+          going = stop_code[i] == kNonFiniteStopCode ? lane.run->EndNonFinite()
+                                                     : lane.run->EndControlStep(stop_code[i]);
         } else if (lane.batched_point) {
           ExtractLane(points_, i, &point_);
           going = lane.run->FinishControlStep(&point_, nullptr);
@@ -180,8 +202,11 @@ class LaneEngine {
   }
 
   // The law of every lane in `lanes` (at the points just prepared); a lane at its run's first
-  // step starts its observers there first, as Controller::Reset does.
-  void StepLaws(Mask<K> lanes) {
+  // step starts its observers there first, as Controller::Reset does. Then the drives and the
+  // metrics of this step, as ClosedLoopRun::ApplyControl: a lane whose state or torque is not
+  // finite ends without the metrics (its drives, commanded here all the same, are not read
+  // again). Returns the lanes' stop codes (run_bookkeeping_lanes.h).
+  Lanes<K> StepLaws(Mask<K> lanes) {
     for (int i = 0; i < K; ++i) {
       if (lanes[i] && lanes_[static_cast<std::size_t>(i)].run->step() == 0) {
         ResetAdrcLawLane(points_, i, &law_state_);
@@ -189,6 +214,21 @@ class LaneEngine {
     }
     StepAdrcLawLanes<K>(isa_, law_, points_, reference_position_, reference_velocity_,
                         reference_acceleration_, lanes, &law_state_, &law_out_);
+    for (int i = 0; i < K; ++i) {
+      if (!lanes[i]) continue;
+      ClosedLoopRun& run = *lanes_[static_cast<std::size_t>(i)].run;
+      WriteLawOutput(i, &run.output());
+      const std::array<bool, 4> saturated = run.CommandDrives();
+      for (std::size_t r = 0; r < 4; ++r) saturated_[r][i] = saturated[r] ? 1.0 : 0.0;
+    }
+    ControlStepLanes<K> in;
+    in.time = &time_;
+    in.saturated = saturated_;
+    in.state = &x_;
+    in.reference = &reference_position_;
+    in.torque = &law_out_.torque;
+    in.sigma_min = &points_.sigma_min;
+    return AddControlStepLanes<K>(isa_, plant_.model, in, lanes, &bookkeeping_);
   }
 
   // What ApplyControl reads of lane i's law output, written into its run's controller output
@@ -205,19 +245,17 @@ class LaneEngine {
     Eigen::Vector2d force;
     for (int i = 0; i < K; ++i) {
       Lane& lane = lanes_[static_cast<std::size_t>(i)];
-      if (lane.run) {
-        lane.run->BeginSubstep(lane.substep, &torque, &force);
-        const PlantState& x = lane.run->state();
-        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x.q[r]);
-        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x.v[r]);
+      if (!lane.run) continue;
+      if (lane.batched_law) {
+        lane.run->SubstepInputs(lane.substep, &torque, &force);
       } else {
-        torque.setZero();
-        force.setZero();
-        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, 0.0);
-        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, 0.0);
+        lane.run->BeginSubstep(lane.substep, &torque, &force);
       }
       for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
       for (int r = 0; r < 2; ++r) force_[r].Set(i, force[r]);
+    }
+    if (batched_law_lanes_.Any()) {
+      AddAppliedTorqueLanes<K>(isa_, torque_, batched_law_lanes_, &bookkeeping_);
     }
     Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
     for (int i = 0; i < K; ++i) {
@@ -265,6 +303,10 @@ class LaneEngine {
   AdrcLawOf<Lanes<K>> law_;
   AdrcLawStateOf<Lanes<K>> law_state_;
   AdrcLawOutputOf<Lanes<K>> law_out_;
+  Lanes<K> time_;                // t_k of the lanes' control steps
+  double saturated_[4][K] = {};  // the drives' saturation flags of the lanes' last StepLaws
+  Mask<K> batched_law_lanes_{};  // lanes with a run whose law runs in the lanes
+  RunBookkeepingLanes<K> bookkeeping_;
   Vec4<Lanes<K>> reference_position_, reference_velocity_, reference_acceleration_;
   std::array<CachedReference, K> reference_cache_;
   int references_ = 0;  // entries of reference_cache_ valid in this tick

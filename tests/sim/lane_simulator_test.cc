@@ -63,18 +63,19 @@ std::vector<std::string> SingleRuns(const std::vector<Scenario>& scenarios) {
   return out;
 }
 
-// 11 runs of the robot scenario: each controller, perturbed plants, durations from 0.4 s to
-// 1.4 s (so lanes end at different steps), one run that diverges (run 5), one with another
-// plant step (run 8: it runs alone), one with two plant steps per control step (run 9) and
-// one with ideal hardware (run 10).
+// 13 runs of the robot scenario: each controller, perturbed plants, durations from 0.4 s to
+// 1.6 s (so lanes end at different steps), one run that diverges (run 5), one with another
+// plant step (run 8: it runs alone), one with two plant steps per control step (run 9), one
+// with ideal hardware (run 10), and two that fail: on saturation (run 11, fuzzy-adrc) and on
+// the heading (run 12, adrc).
 std::vector<Scenario> MixedRuns() {
   const Scenario robot = LoadScenarioFile("scenarios/robot.json");
   const ControllerKind kinds[] = {ControllerKind::kFuzzyAdrc, ControllerKind::kAdrc,
                                   ControllerKind::kLadrc, ControllerKind::kCtcPd};
   std::vector<Scenario> runs;
-  for (int i = 0; i < 11; ++i) {
+  for (int i = 0; i < 13; ++i) {
     Scenario s = robot;
-    s.controller.kind = kinds[i % 4];
+    s.controller.kind = i < 11 ? kinds[i % 4] : kinds[i - 11];
     s.simulation.duration = 0.4 + 0.1 * i;
     s.plant.m0 *= 1.0 + 0.03 * (i - 5);
     s.plant.J2 *= 1.0 - 0.02 * i;
@@ -87,6 +88,11 @@ std::vector<Scenario> MixedRuns() {
     if (i == 8) s.simulation.plant_step = 0.0005;
     if (i == 9) s.controller.sample_time = 0.002;
     if (i == 10) s.hardware = PlantHardware{};
+    if (i == 11) {
+      s.hardware.actuators.torque_limit = {0.5, 0.5, 0.5, 0.5};
+      s.simulation.failure.saturation_time = 0.05;
+    }
+    if (i == 12) s.simulation.failure.heading_change = 1e-4;
     runs.push_back(s);
   }
   return runs;
@@ -96,6 +102,8 @@ TEST(LaneSimulator, EveryRunHasTheBytesOfItsSingleRunForEveryLaneCountAndInstruc
   const std::vector<Scenario> runs = MixedRuns();
   const std::vector<std::string> expected = SingleRuns(runs);
   ASSERT_NE(expected[5].find("\"diverged\""), std::string::npos) << expected[5];
+  ASSERT_NE(expected[11].find("torque saturated"), std::string::npos) << expected[11];
+  ASSERT_NE(expected[12].find("heading change beyond"), std::string::npos) << expected[12];
   for (InstructionSet isa : lane_test::SupportedInstructionSets()) {
     for (int lanes : {1, 2, 4, 8}) {
       VectorSource source(runs, lanes);
