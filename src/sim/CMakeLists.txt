@@ -6,6 +6,7 @@ adrc_layer(sim
     actuator_model.cc
     closed_loop_run.cc
     closed_loop_simulator.cc
+    drive_lanes.cc
     failure_criteria.cc
     lane_simulator.cc
     plant_lanes.cc
@@ -22,6 +23,7 @@ adrc_layer(sim
     counter_ziggurat.h
     deployment_metrics.h
     disturbance_force.h
+    drive_lanes.h
     failure_criteria.h
     lane_simulator.h
     plant_lanes.h

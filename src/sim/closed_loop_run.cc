@@ -94,7 +94,8 @@ bool ClosedLoopRun::ApplyControl(TraceSink* trace) {
   const Eigen::Vector4d task = TaskPosition(scenario_.plant, x.q);
   const Eigen::Vector4d error = in_.reference.position - task;
   if (!x.q.allFinite() || !x.v.allFinite() || !out_.torque.allFinite()) return EndNonFinite();
-  const std::array<bool, 4> saturated = CommandDrives();
+  const std::array<bool, 4> saturated = plant_.drives.Command(out_.torque);
+  applied_ = plant_.drives.Step();
   AddTracking(constants_, t, error, out_.torque, out_.jacobian_sigma_min, &sums_);
   AddDeploymentControl(t, out_.torque, saturated, x.q[2], PlatformTwist(scenario_.plant, x.v)[1],
                        &sums_);
@@ -113,12 +114,6 @@ bool ClosedLoopRun::EndNonFinite() {
   return false;
 }
 
-std::array<bool, 4> ClosedLoopRun::CommandDrives() {
-  const std::array<bool, 4> saturated = plant_.drives.Command(out_.torque);
-  applied_ = plant_.drives.Step();
-  return saturated;
-}
-
 bool ClosedLoopRun::EndControlStep(double stop_code) {
   result_.steps = k_ + 1;
   if (stop_code == 0.0) return true;
@@ -135,12 +130,12 @@ bool ClosedLoopRun::EndControlStep(double stop_code) {
 }
 
 void ClosedLoopRun::BeginSubstep(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force) {
-  SubstepInputs(j, torque, force);
+  *torque = j == 0 ? applied_ : plant_.drives.Step();
   AddAppliedTorque(constants_, *torque, &sums_);
+  SubstepForce(force);
 }
 
-void ClosedLoopRun::SubstepInputs(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force) {
-  *torque = j == 0 ? applied_ : plant_.drives.Step();
+void ClosedLoopRun::SubstepForce(Eigen::Vector2d* force) {
   *force = force_.Next();
   wheel_rate_ = plant_.x.v.head<2>();
 }

@@ -8,10 +8,10 @@
 //   FinishControlStep(point, ..)  τ_c from the controller (at a prepared nominal point when
 //                                 given), X, error, drives, metrics, the bounds (false: ended);
 //                                 or output() written from outside, then ApplyControl(..);
-//                                 or, with the metrics kept outside (the lanes'),
-//                                 CommandDrives() and EndControlStep(stop code)
+//                                 or, with the drives and the metrics kept outside (the
+//                                 lanes'), EndControlStep(stop code) or EndNonFinite()
 //   for j < substeps():           BeginSubstep(j) → τ_a, F;   x ← Rk4 step;   EndSubstep()
-//                                 (SubstepInputs(j) when the metrics are kept outside)
+//                                 (SubstepForce() → F when τ_a comes from outside)
 //   NextControlStep()             k + 1 (false: every step done)
 //   Finish()                      the RunResult
 //
@@ -50,13 +50,11 @@ class ClosedLoopRun {
   /// written to output() from outside (the batched loop's law for K runs): drives, X, error,
   /// metrics, the bounds. Without a trace it reads only torque and jacobian_sigma_min.
   bool ApplyControl(TraceSink* trace);
-  /// ApplyControl in parts, for a caller that keeps the run's metrics (sums()) itself and adds
-  /// this step to them (run_bookkeeping.h) between the parts:
-  ///   the state and output() are not finite: EndNonFinite() (the run ends, as diverged);
-  ///   else CommandDrives() (the saturation flags of the command reaching the drives), then
-  ///   EndControlStep(StopCode(...)) (false: the run ended here).
+  /// The end of ApplyControl, for a caller that keeps the run's drives (drives()) and metrics
+  /// (sums()) itself and has commanded them and added this step (run_bookkeeping.h): the state
+  /// or the torque is not finite: EndNonFinite() (the run ends, as diverged); else
+  /// EndControlStep(StopCode(...)) (false: the run ended here).
   bool EndNonFinite();
-  std::array<bool, 4> CommandDrives();
   bool EndControlStep(double stop_code);
   /// Control step k (0 at the first).
   long step() const { return k_; }
@@ -66,8 +64,8 @@ class ClosedLoopRun {
   double plant_step() const { return hp_; }
   /// The applied torque and the force for plant substep j of this control step.
   void BeginSubstep(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force);
-  /// BeginSubstep without adding τ_a to the metrics (for a caller that keeps them).
-  void SubstepInputs(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force);
+  /// BeginSubstep's force alone, for a caller that keeps the drives and the metrics.
+  void SubstepForce(Eigen::Vector2d* force);
   /// After the plant state has advanced by one substep (state()).
   void EndSubstep();
   /// k + 1; false when every control step is done.
@@ -75,6 +73,7 @@ class ClosedLoopRun {
 
   PlantState& state() { return plant_.x; }
   const ModelParams& plant_model() const { return scenario_.plant; }
+  const ActuatorModel& drives() const { return plant_.drives; }
   Controller& controller() { return controller_; }
 
   /// The metrics' constants and running sums (run_bookkeeping.h).

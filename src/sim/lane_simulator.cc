@@ -9,6 +9,7 @@
 #include "src/control/linearization_lanes.h"
 #include "src/model/lane_parameters.h"
 #include "src/sim/closed_loop_run.h"
+#include "src/sim/drive_lanes.h"
 #include "src/sim/plant_lanes.h"
 #include "src/sim/run_bookkeeping_lanes.h"
 
@@ -38,9 +39,9 @@ namespace {
 
 // K runs in lockstep (see the header). Lane i's plant state is kept in the lane vectors (set
 // when the lane takes its run, advanced by the RK4 step) and copied to its run's own state
-// (ClosedLoopRun, which the sensors read) after each step. The metrics of a run whose law runs
-// in the lanes are kept in the lanes too (bookkeeping_) and handed back to its run when it
-// ends; the other runs keep their own.
+// (ClosedLoopRun, which the sensors read) after each step. The drives and the metrics of a run
+// whose law runs in the lanes are kept in the lanes too (drives_, bookkeeping_; the metrics are
+// handed back to the run when it ends); the other runs keep their own.
 template <int K>
 class LaneEngine {
  public:
@@ -65,7 +66,7 @@ class LaneEngine {
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
     bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law), and
-                                 // its metrics are kept in the lanes
+                                 // its drives and metrics are kept in the lanes
     long substep = 0;
   };
 
@@ -95,6 +96,7 @@ class LaneEngine {
       if (lane.batched_law) {
         SetAdrcLawLane<K>(*law, i, &law_);
         bookkeeping_.SetLane(lane.run->constants(), lane.run->sums(), i);
+        drives_.SetLane(lane.run->drives(), i);
       }
       batched_law_lanes_.Set(i, lane.batched_law);
       lane.needs_control = true;
@@ -176,16 +178,15 @@ class LaneEngine {
       }
       if (!any) return;
       if (any_batched) PrepareLinearizationLanes<K>(isa_, nominal_, q_, v_, &points_);
-      Lanes<K> stop_code;
-      if (law_lanes.Any()) stop_code = StepLaws(law_lanes);
+      if (law_lanes.Any()) StepLaws(law_lanes);
       for (int i = 0; i < K; ++i) {
         Lane& lane = lanes_[static_cast<std::size_t>(i)];
         if (!pending[static_cast<std::size_t>(i)]) continue;
         lane.needs_control = false;
         bool going = false;
         if (lane.batched_law) {
-          going = stop_code[i] == kNonFiniteStopCode ? lane.run->EndNonFinite()
-                                                     : lane.run->EndControlStep(stop_code[i]);
+          going = stop_code_[i] == kNonFiniteStopCode ? lane.run->EndNonFinite()
+                                                      : lane.run->EndControlStep(stop_code_[i]);
         } else if (lane.batched_point) {
           ExtractLane(points_, i, &point_);
           going = lane.run->FinishControlStep(&point_, nullptr);
@@ -205,8 +206,9 @@ class LaneEngine {
   // step starts its observers there first, as Controller::Reset does. Then the drives and the
   // metrics of this step, as ClosedLoopRun::ApplyControl: a lane whose state or torque is not
   // finite ends without the metrics (its drives, commanded here all the same, are not read
-  // again). Returns the lanes' stop codes (run_bookkeeping_lanes.h).
-  Lanes<K> StepLaws(Mask<K> lanes) {
+  // again). The lanes' stop codes go to stop_code_ (run_bookkeeping_lanes.h); τ_a for the
+  // first plant substep is in drives_.state.applied.
+  void StepLaws(Mask<K> lanes) {
     for (int i = 0; i < K; ++i) {
       if (lanes[i] && lanes_[static_cast<std::size_t>(i)].run->step() == 0) {
         ResetAdrcLawLane(points_, i, &law_state_);
@@ -214,47 +216,39 @@ class LaneEngine {
     }
     StepAdrcLawLanes<K>(isa_, law_, points_, reference_position_, reference_velocity_,
                         reference_acceleration_, lanes, &law_state_, &law_out_);
-    for (int i = 0; i < K; ++i) {
-      if (!lanes[i]) continue;
-      ClosedLoopRun& run = *lanes_[static_cast<std::size_t>(i)].run;
-      WriteLawOutput(i, &run.output());
-      const std::array<bool, 4> saturated = run.CommandDrives();
-      for (std::size_t r = 0; r < 4; ++r) saturated_[r][i] = saturated[r] ? 1.0 : 0.0;
-    }
+    CommandDriveLanes<K>(isa_, law_out_.torque, lanes, &drives_, &saturated_);
     ControlStepLanes<K> in;
+    in.saturated = &saturated_;
     in.time = &time_;
-    in.saturated = saturated_;
     in.state = &x_;
     in.reference = &reference_position_;
     in.torque = &law_out_.torque;
     in.sigma_min = &points_.sigma_min;
-    return AddControlStepLanes<K>(isa_, plant_.model, in, lanes, &bookkeeping_);
-  }
-
-  // What ApplyControl reads of lane i's law output, written into its run's controller output
-  // (a traced run, which would read the rest, runs alone: batch_runner.h).
-  void WriteLawOutput(int i, ControllerOutput* out) const {
-    for (int r = 0; r < 4; ++r) out->torque[r] = law_out_.torque[r][i];
-    out->saturated = law_out_.saturated[i];
-    out->jacobian_sigma_min = points_.sigma_min[i];
+    AddControlStepLanes<K>(isa_, plant_.model, in, lanes, &bookkeeping_, &stop_code_);
   }
 
   // One plant substep of every lane with a run; idle lanes integrate a state at rest.
   void PlantSubstep() {
     Eigen::Vector4d torque;
     Eigen::Vector2d force;
+    Mask<K> later_substep{};  // lanes with τ_a from the drives at substep j > 0
     for (int i = 0; i < K; ++i) {
       Lane& lane = lanes_[static_cast<std::size_t>(i)];
       if (!lane.run) continue;
       if (lane.batched_law) {
-        lane.run->SubstepInputs(lane.substep, &torque, &force);
+        lane.run->SubstepForce(&force);
+        later_substep.Set(i, lane.substep > 0);
       } else {
         lane.run->BeginSubstep(lane.substep, &torque, &force);
+        for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
       }
-      for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
       for (int r = 0; r < 2; ++r) force_[r].Set(i, force[r]);
     }
     if (batched_law_lanes_.Any()) {
+      if (later_substep.Any()) StepDriveLanes<K>(isa_, later_substep, &drives_);
+      for (int r = 0; r < 4; ++r) {
+        torque_[r] = Select(batched_law_lanes_, drives_.state.applied[r], torque_[r]);
+      }
       AddAppliedTorqueLanes<K>(isa_, torque_, batched_law_lanes_, &bookkeeping_);
     }
     Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
@@ -303,9 +297,11 @@ class LaneEngine {
   AdrcLawOf<Lanes<K>> law_;
   AdrcLawStateOf<Lanes<K>> law_state_;
   AdrcLawOutputOf<Lanes<K>> law_out_;
-  Lanes<K> time_;                // t_k of the lanes' control steps
-  double saturated_[4][K] = {};  // the drives' saturation flags of the lanes' last StepLaws
-  Mask<K> batched_law_lanes_{};  // lanes with a run whose law runs in the lanes
+  Lanes<K> time_;  // t_k of the lanes' control steps
+  DriveLanes<K> drives_;
+  std::array<Mask<K>, 4> saturated_{};  // the drives' saturation flags of the last StepLaws
+  Lanes<K> stop_code_;                  // the lanes' stop codes of the last StepLaws
+  Mask<K> batched_law_lanes_{};         // lanes with a run whose law runs in the lanes
   RunBookkeepingLanes<K> bookkeeping_;
   Vec4<Lanes<K>> reference_position_, reference_velocity_, reference_acceleration_;
   std::array<CachedReference, K> reference_cache_;

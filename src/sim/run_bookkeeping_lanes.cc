@@ -1,7 +1,6 @@
 #include "src/sim/run_bookkeeping_lanes.h"
 
 #include <cmath>
-#include <cstring>
 
 namespace adrc {
 
@@ -38,13 +37,7 @@ Lanes<K> AddControlStep(const ModelParameters<Lanes<K>>& plant, const ControlSte
   const Vec4<Lanes<K>> error = *in.reference - TaskPositionLanes(plant, x.q);
   const Lanes<K> t = *in.time;
   AddTracking(c, t, error, *in.torque, *in.sigma_min, s);
-  std::array<Mask<K>, 4> saturated;
-  for (std::size_t i = 0; i < 4; ++i) {
-    Lanes<K> flags;
-    std::memcpy(&flags.v, in.saturated[i], sizeof flags.v);
-    saturated[i] = flags > Lanes<K>(0.0);
-  }
-  AddDeploymentControl(t, *in.torque, saturated, x.q[kPhi], PlatformTwist(plant, x.v)[1], s);
+  AddDeploymentControl(t, *in.torque, *in.saturated, x.q[kPhi], PlatformTwist(plant, x.v)[1], s);
   return StopCode(c, error, *s);
 }
 
@@ -61,18 +54,17 @@ void OnActiveLanes(Mask<K> active, RunSumsOf<Lanes<K>>* sums, F f) {
 }  // namespace
 
 template <int K>
-Lanes<K> AddControlStepLanes(InstructionSet isa, const ModelParameters<Lanes<K>>& plant,
-                             const ControlStepLanes<K>& in, Mask<K> active,
-                             RunBookkeepingLanes<K>* b) {
-  Lanes<K> code;
+void AddControlStepLanes(InstructionSet isa, const ModelParameters<Lanes<K>>& plant,
+                         const ControlStepLanes<K>& in, Mask<K> active, RunBookkeepingLanes<K>* b,
+                         Lanes<K>* stop_code) {
   RunForInstructionSet(isa, [&] {
     const Mask<K> finite = FiniteLanes(*in.state, *in.torque);
+    Lanes<K> code;
     OnActiveLanes(active & finite, &b->sums, [&](RunSumsOf<Lanes<K>>* s) {
       code = AddControlStep(plant, in, b->constants, s);
     });
-    code = Select(finite, code, Lanes<K>(kNonFiniteStopCode));
+    *stop_code = Select(finite, code, Lanes<K>(kNonFiniteStopCode));
   });
-  return code;
 }
 
 template <int K>
@@ -84,11 +76,11 @@ void AddAppliedTorqueLanes(InstructionSet isa, const Vec4<Lanes<K>>& applied, Ma
   });
 }
 
-#define ADRC_DEFINE_RUN_BOOKKEEPING_LANES(K)                                                 \
-  template Lanes<K> AddControlStepLanes<K>(InstructionSet, const ModelParameters<Lanes<K>>&, \
-                                           const ControlStepLanes<K>&, Mask<K>,              \
-                                           RunBookkeepingLanes<K>*);                         \
-  template void AddAppliedTorqueLanes<K>(InstructionSet, const Vec4<Lanes<K>>&, Mask<K>,     \
+#define ADRC_DEFINE_RUN_BOOKKEEPING_LANES(K)                                             \
+  template void AddControlStepLanes<K>(InstructionSet, const ModelParameters<Lanes<K>>&, \
+                                       const ControlStepLanes<K>&, Mask<K>,              \
+                                       RunBookkeepingLanes<K>*, Lanes<K>*);              \
+  template void AddAppliedTorqueLanes<K>(InstructionSet, const Vec4<Lanes<K>>&, Mask<K>, \
                                          RunBookkeepingLanes<K>*);
 ADRC_DEFINE_RUN_BOOKKEEPING_LANES(2)
 ADRC_DEFINE_RUN_BOOKKEEPING_LANES(4)

@@ -37,7 +37,7 @@ struct RunBookkeepingLanes {
 };
 
 /// The inputs of one control step of every lane: t_k [s], the true state, X_d, τ_c, σ_min and
-/// the saturation flags of the command reaching the drives (saturated[i][lane]: 1 or 0).
+/// the saturation flags of the command reaching the drives.
 template <int K>
 struct ControlStepLanes {
   const Lanes<K>* time = nullptr;
@@ -45,7 +45,7 @@ struct ControlStepLanes {
   const Vec4<Lanes<K>>* reference = nullptr;
   const Vec4<Lanes<K>>* torque = nullptr;
   const Lanes<K>* sigma_min = nullptr;
-  const double (*saturated)[K] = nullptr;
+  const std::array<Mask<K>, 4>* saturated = nullptr;
 };
 
 /// The stop code of a lane whose state or torque is not finite: it ends as diverged before
@@ -53,13 +53,13 @@ struct ControlStepLanes {
 inline constexpr double kNonFiniteStopCode = 5.0;
 
 /// Adds control step `in` to the sums of the lanes in `active` whose state and torque are
-/// finite (the others keep theirs) and returns every lane's stop code (run_bookkeeping.h, or
+/// finite (the others keep theirs); `stop_code`: every lane's stop code (run_bookkeeping.h, or
 /// kNonFiniteStopCode; undefined outside `active`). `plant`: the plants' parameters (X(q) and
-/// the heading rate).
+/// the heading rate). (Lane vectors in and out through pointers, as in drive_lanes.h.)
 template <int K>
-Lanes<K> AddControlStepLanes(InstructionSet isa, const ModelParameters<Lanes<K>>& plant,
-                             const ControlStepLanes<K>& in, Mask<K> active,
-                             RunBookkeepingLanes<K>* b);
+void AddControlStepLanes(InstructionSet isa, const ModelParameters<Lanes<K>>& plant,
+                         const ControlStepLanes<K>& in, Mask<K> active, RunBookkeepingLanes<K>* b,
+                         Lanes<K>* stop_code);
 
 /// Adds one plant step with the applied torque to the sums of the lanes in `active`.
 template <int K>
@@ -67,9 +67,9 @@ void AddAppliedTorqueLanes(InstructionSet isa, const Vec4<Lanes<K>>& applied, Ma
                            RunBookkeepingLanes<K>* b);
 
 #define ADRC_DECLARE_RUN_BOOKKEEPING_LANES(K)                                                   \
-  extern template Lanes<K> AddControlStepLanes<K>(                                              \
-      InstructionSet, const ModelParameters<Lanes<K>>&, const ControlStepLanes<K>&, Mask<K>,    \
-      RunBookkeepingLanes<K>*);                                                                 \
+  extern template void AddControlStepLanes<K>(InstructionSet, const ModelParameters<Lanes<K>>&, \
+                                              const ControlStepLanes<K>&, Mask<K>,              \
+                                              RunBookkeepingLanes<K>*, Lanes<K>*);              \
   extern template void AddAppliedTorqueLanes<K>(InstructionSet, const Vec4<Lanes<K>>&, Mask<K>, \
                                                 RunBookkeepingLanes<K>*);
 ADRC_DECLARE_RUN_BOOKKEEPING_LANES(2)

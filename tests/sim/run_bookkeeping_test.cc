@@ -89,8 +89,8 @@ TYPED_TEST(RunBookkeepingLanesTest, EveryLaneHasTheSumsAndStopCodesOfItsRunAlone
       std::vector<StepInput> in;
       PlantStateOf<L> x;
       Vec4<L> reference, torque, applied;
-      L sigma_min, time;
-      double saturated[4][K];
+      L sigma_min, time, code;
+      std::array<Mask<K>, 4> saturated{};
       ControlStepLanes<K> lane_in;
       Mask<K> active{};
       std::vector<double> code_alone(K);
@@ -104,7 +104,7 @@ TYPED_TEST(RunBookkeepingLanesTest, EveryLaneHasTheSumsAndStopCodesOfItsRunAlone
           reference[r].Set(i, s.reference[r]);
           torque[r].Set(i, s.torque[r]);
           applied[r].Set(i, s.applied[r]);
-          saturated[r][i] = s.saturated[static_cast<std::size_t>(r)] ? 1.0 : 0.0;
+          saturated[static_cast<std::size_t>(r)].Set(i, s.saturated[static_cast<std::size_t>(r)]);
         }
         sigma_min.Set(i, s.sigma_min);
         time.Set(i, s.time);
@@ -113,12 +113,12 @@ TYPED_TEST(RunBookkeepingLanesTest, EveryLaneHasTheSumsAndStopCodesOfItsRunAlone
         if (on) code_alone[li] = AddStepAlone(params[li], constants[li], s, &alone[li]);
       }
       lane_in.time = &time;
-      lane_in.saturated = saturated;
+      lane_in.saturated = &saturated;
       lane_in.state = &x;
       lane_in.reference = &reference;
       lane_in.torque = &torque;
       lane_in.sigma_min = &sigma_min;
-      const L code = AddControlStepLanes<K>(isa, lanes_p, lane_in, active, &lanes);
+      AddControlStepLanes<K>(isa, lanes_p, lane_in, active, &lanes, &code);
       AddAppliedTorqueLanes<K>(isa, applied, active, &lanes);
       for (int i = 0; i < K; ++i) {
         const auto li = static_cast<std::size_t>(i);
