@@ -39,9 +39,9 @@ namespace {
 
 // K runs in lockstep (see the header). Lane i's plant state is kept in the lane vectors (set
 // when the lane takes its run, advanced by the RK4 step) and copied to its run's own state
-// (ClosedLoopRun, which the sensors read) after each step. The drives and the metrics of a run
-// whose law runs in the lanes are kept in the lanes too (drives_, bookkeeping_; the metrics are
-// handed back to the run when it ends); the other runs keep their own.
+// (ClosedLoopRun, which the sensors read) after each step. At K = 4, the drives and the metrics
+// of a run whose law runs in the lanes are kept in the lanes too (drives_, bookkeeping_; the
+// metrics are handed back to the run when it ends); the other runs keep their own.
 template <int K>
 class LaneEngine {
  public:
@@ -49,7 +49,8 @@ class LaneEngine {
       : source_(source),
         isa_(isa),
         stop_(stop),
-        law_in_lanes_(K >= 4 && isa != InstructionSet::kBaseline) {}
+        law_in_lanes_(K >= 4 && isa != InstructionSet::kBaseline),
+        metrics_in_lanes_(law_in_lanes_ && K == 4) {}
 
   void Run() {
     for (int i = 0; i < K; ++i) Fill(i);
@@ -65,8 +66,8 @@ class LaneEngine {
     LaneJob job;
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
-    bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law), and
-                                 // its drives and metrics are kept in the lanes
+    bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law)
+    bool lane_metrics = false;   // and its drives and metrics are kept in the lanes
     long substep = 0;
   };
 
@@ -93,18 +94,19 @@ class LaneEngine {
       if (nominal != nullptr) nominal_.SetLane(*nominal, i);
       const AdrcLaw* law = job.controller->adrc_law();
       lane.batched_law = law_in_lanes_ && nominal != nullptr && law != nullptr;
-      if (lane.batched_law) {
-        SetAdrcLawLane<K>(*law, i, &law_);
+      if (lane.batched_law) SetAdrcLawLane<K>(*law, i, &law_);
+      lane.lane_metrics = lane.batched_law && metrics_in_lanes_;
+      if (lane.lane_metrics) {
         bookkeeping_.SetLane(lane.run->constants(), lane.run->sums(), i);
         drives_.SetLane(lane.run->drives(), i);
       }
-      batched_law_lanes_.Set(i, lane.batched_law);
+      metric_lanes_.Set(i, lane.lane_metrics);
       lane.needs_control = true;
       lane.substep = 0;
       ++active_;
       return true;
     }
-    batched_law_lanes_.Set(i, false);
+    metric_lanes_.Set(i, false);
     SetStateLane(PlantState{}, i);  // an idle lane integrates a state at rest
     for (int r = 0; r < 4; ++r) torque_[r].Set(i, 0.0);
     for (int r = 0; r < 2; ++r) force_[r].Set(i, 0.0);
@@ -119,7 +121,7 @@ class LaneEngine {
   // The run in lane i has ended: its result goes back and the lane takes the next run.
   void End(int i) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
-    if (lane.batched_law) bookkeeping_.ExtractLane(i, &lane.run->sums());
+    if (lane.lane_metrics) bookkeeping_.ExtractLane(i, &lane.run->sums());
     source_.Finish(lane.job, lane.run->Finish());
     lane.run.reset();
     --active_;
@@ -184,9 +186,12 @@ class LaneEngine {
         if (!pending[static_cast<std::size_t>(i)]) continue;
         lane.needs_control = false;
         bool going = false;
-        if (lane.batched_law) {
+        if (lane.lane_metrics) {
           going = stop_code_[i] == kNonFiniteStopCode ? lane.run->EndNonFinite()
                                                       : lane.run->EndControlStep(stop_code_[i]);
+        } else if (lane.batched_law) {
+          WriteLawOutput(i, &lane.run->output());
+          going = lane.run->ApplyControl(nullptr);
         } else if (lane.batched_point) {
           ExtractLane(points_, i, &point_);
           going = lane.run->FinishControlStep(&point_, nullptr);
@@ -203,11 +208,11 @@ class LaneEngine {
   }
 
   // The law of every lane in `lanes` (at the points just prepared); a lane at its run's first
-  // step starts its observers there first, as Controller::Reset does. Then the drives and the
-  // metrics of this step, as ClosedLoopRun::ApplyControl: a lane whose state or torque is not
-  // finite ends without the metrics (its drives, commanded here all the same, are not read
-  // again). The lanes' stop codes go to stop_code_ (run_bookkeeping_lanes.h); τ_a for the
-  // first plant substep is in drives_.state.applied.
+  // step starts its observers there first, as Controller::Reset does. Then, on the lanes that
+  // keep their metrics, the drives and the metrics of this step, as ClosedLoopRun::ApplyControl:
+  // a lane whose state or torque is not finite ends without the metrics (its drives, commanded
+  // here all the same, are not read again). Their stop codes go to stop_code_
+  // (run_bookkeeping_lanes.h); τ_a for the first plant substep is in drives_.state.applied.
   void StepLaws(Mask<K> lanes) {
     for (int i = 0; i < K; ++i) {
       if (lanes[i] && lanes_[static_cast<std::size_t>(i)].run->step() == 0) {
@@ -216,7 +221,9 @@ class LaneEngine {
     }
     StepAdrcLawLanes<K>(isa_, law_, points_, reference_position_, reference_velocity_,
                         reference_acceleration_, lanes, &law_state_, &law_out_);
-    CommandDriveLanes<K>(isa_, law_out_.torque, lanes, &drives_, &saturated_);
+    const Mask<K> metrics = lanes & metric_lanes_;
+    if (!metrics.Any()) return;
+    CommandDriveLanes<K>(isa_, law_out_.torque, metrics, &drives_, &saturated_);
     ControlStepLanes<K> in;
     in.saturated = &saturated_;
     in.time = &time_;
@@ -224,7 +231,15 @@ class LaneEngine {
     in.reference = &reference_position_;
     in.torque = &law_out_.torque;
     in.sigma_min = &points_.sigma_min;
-    AddControlStepLanes<K>(isa_, plant_.model, in, lanes, &bookkeeping_, &stop_code_);
+    AddControlStepLanes<K>(isa_, plant_.model, in, metrics, &bookkeeping_, &stop_code_);
+  }
+
+  // What ApplyControl reads of lane i's law output, written into its run's controller output
+  // (a traced run, which would read the rest, runs alone: batch_runner.h).
+  void WriteLawOutput(int i, ControllerOutput* out) const {
+    for (int r = 0; r < 4; ++r) out->torque[r] = law_out_.torque[r][i];
+    out->saturated = law_out_.saturated[i];
+    out->jacobian_sigma_min = points_.sigma_min[i];
   }
 
   // One plant substep of every lane with a run; idle lanes integrate a state at rest.
@@ -235,7 +250,7 @@ class LaneEngine {
     for (int i = 0; i < K; ++i) {
       Lane& lane = lanes_[static_cast<std::size_t>(i)];
       if (!lane.run) continue;
-      if (lane.batched_law) {
+      if (lane.lane_metrics) {
         lane.run->SubstepForce(&force);
         later_substep.Set(i, lane.substep > 0);
       } else {
@@ -244,12 +259,12 @@ class LaneEngine {
       }
       for (int r = 0; r < 2; ++r) force_[r].Set(i, force[r]);
     }
-    if (batched_law_lanes_.Any()) {
+    if (metric_lanes_.Any()) {
       if (later_substep.Any()) StepDriveLanes<K>(isa_, later_substep, &drives_);
       for (int r = 0; r < 4; ++r) {
-        torque_[r] = Select(batched_law_lanes_, drives_.state.applied[r], torque_[r]);
+        torque_[r] = Select(metric_lanes_, drives_.state.applied[r], torque_[r]);
       }
-      AddAppliedTorqueLanes<K>(isa_, torque_, batched_law_lanes_, &bookkeeping_);
+      AddAppliedTorqueLanes<K>(isa_, torque_, metric_lanes_, &bookkeeping_);
     }
     Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
     for (int i = 0; i < K; ++i) {
@@ -282,6 +297,10 @@ class LaneEngine {
   // arithmetic; docs/speed.md § The control law in lanes), and each lane calls its controller
   // instead: the same bits either way.
   const bool law_in_lanes_;
+  // Those runs' drives and metrics are kept in the lanes at K = 4 only: at K = 8, GCC 12
+  // compiles some of their 512-bit comparisons lane by lane, with branches, and the loop was
+  // slower with them (docs/speed.md § The drives and the metrics in lanes).
+  const bool metrics_in_lanes_;
   std::array<Lane, K> lanes_;
   int active_ = 0;
   double plant_step_ = 0.0;
@@ -301,7 +320,7 @@ class LaneEngine {
   DriveLanes<K> drives_;
   std::array<Mask<K>, 4> saturated_{};  // the drives' saturation flags of the last StepLaws
   Lanes<K> stop_code_;                  // the lanes' stop codes of the last StepLaws
-  Mask<K> batched_law_lanes_{};         // lanes with a run whose law runs in the lanes
+  Mask<K> metric_lanes_{};              // lanes with a run whose metrics are kept in the lanes
   RunBookkeepingLanes<K> bookkeeping_;
   Vec4<Lanes<K>> reference_position_, reference_velocity_, reference_acceleration_;
   std::array<CachedReference, K> reference_cache_;

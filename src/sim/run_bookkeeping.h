@@ -126,12 +126,14 @@ void AddDeploymentControl(T t, const Vec4<T>& command, const std::array<MaskOf<T
   using std::abs;
   using std::max;
   const T one(1.0), zero(0.0);
+  std::array<T, 4> flag;  // 1 where saturated (no mask arithmetic: see simd_lanes.h)
   for (std::size_t i = 0; i < 4; ++i) {
     s->peak_demanded[i] = max(s->peak_demanded[i], abs(command[static_cast<int>(i)]));
-    s->saturated_count[i] += Select(saturated[i], one, zero);
+    flag[i] = Select(saturated[i], one, zero);
+    s->saturated_count[i] += flag[i];
   }
-  const auto any = (saturated[0] | saturated[1]) | (saturated[2] | saturated[3]);
-  s->saturated_steps = Select(any, s->saturated_steps + one, zero);
+  const T any = max(max(flag[0], flag[1]), max(flag[2], flag[3]));
+  s->saturated_steps = Select(any > zero, s->saturated_steps + one, zero);
   s->longest_saturated_steps = max(s->longest_saturated_steps, s->saturated_steps);
   s->phi0 = Select(s->steps == zero, phi, s->phi0);
   s->heading_change = abs(phi - s->phi0);

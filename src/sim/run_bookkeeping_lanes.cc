@@ -20,14 +20,16 @@ Vec4<Lanes<K>> TaskPositionLanes(const ModelParameters<Lanes<K>>& p, const Vec5<
   return Vec4<Lanes<K>>(q[kXc] + reach * c, q[kYc] + reach * s, q[kXc], q[kYc]);
 }
 
-// Whether every coordinate of the state and every torque is finite.
+// 0 where every coordinate of the state and every torque is finite, NaN elsewhere (x − x is
+// NaN for ±inf and NaN): arithmetic rather than an & of masks, which GCC 12 compiles lane by
+// lane at K = 8 (simd_lanes.h).
 template <int K>
-Mask<K> FiniteLanes(const PlantStateOf<Lanes<K>>& x, const Vec4<Lanes<K>>& torque) {
-  Mask<K> finite = IsFinite(x.q[4]);
+Lanes<K> NonFiniteLanes(const PlantStateOf<Lanes<K>>& x, const Vec4<Lanes<K>>& torque) {
+  Lanes<K> sum = x.q[4] - x.q[4];
   for (int r = 0; r < 4; ++r) {
-    finite = finite & IsFinite(x.q[r]) & IsFinite(x.v[r]) & IsFinite(torque[r]);
+    sum += (x.q[r] - x.q[r]) + (x.v[r] - x.v[r]) + (torque[r] - torque[r]);
   }
-  return finite;
+  return sum;
 }
 
 template <int K>
@@ -58,12 +60,13 @@ void AddControlStepLanes(InstructionSet isa, const ModelParameters<Lanes<K>>& pl
                          const ControlStepLanes<K>& in, Mask<K> active, RunBookkeepingLanes<K>* b,
                          Lanes<K>* stop_code) {
   RunForInstructionSet(isa, [&] {
-    const Mask<K> finite = FiniteLanes(*in.state, *in.torque);
+    const Lanes<K> non_finite = NonFiniteLanes(*in.state, *in.torque), zero(0.0), one(1.0);
+    const Lanes<K> on = Select(non_finite == zero, Select(active, one, zero), zero);
     Lanes<K> code;
-    OnActiveLanes(active & finite, &b->sums, [&](RunSumsOf<Lanes<K>>* s) {
+    OnActiveLanes(on > zero, &b->sums, [&](RunSumsOf<Lanes<K>>* s) {
       code = AddControlStep(plant, in, b->constants, s);
     });
-    *stop_code = Select(finite, code, Lanes<K>(kNonFiniteStopCode));
+    *stop_code = Select(non_finite == zero, code, Lanes<K>(kNonFiniteStopCode));
   });
 }
 
