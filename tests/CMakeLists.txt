@@ -87,11 +87,9 @@ add_executable(adrc_tests
   runtime/runtime_controller_test.cc
   sim/actuator_model_test.cc
   sim/closed_loop_simulator_test.cc
-  sim/drive_lanes_test.cc
   sim/hardware_in_the_loop_test.cc
   sim/lane_simulator_test.cc
   sim/plant_lanes_test.cc
-  sim/run_bookkeeping_test.cc
   sim/feedforward_test.cc
   sim/scenario_test.cc
   sim/sensor_model_test.cc

@@ -6,13 +6,10 @@ adrc_layer(sim
     actuator_model.cc
     closed_loop_run.cc
     closed_loop_simulator.cc
-    drive_lanes.cc
     failure_criteria.cc
     lane_simulator.cc
     plant_lanes.cc
     robot_plant.cc
-    run_bookkeeping.cc
-    run_bookkeeping_lanes.cc
     scenario.cc
     sensor_model.cc
   HEADERS
@@ -23,14 +20,11 @@ adrc_layer(sim
     counter_ziggurat.h
     deployment_metrics.h
     disturbance_force.h
-    drive_lanes.h
     failure_criteria.h
     lane_simulator.h
     plant_lanes.h
     plant_step.h
     robot_plant.h
-    run_bookkeeping.h
-    run_bookkeeping_lanes.h
     run_metrics.h
     scenario.h
     sensor_model.h

@@ -36,14 +36,33 @@ std::string ActuatorConfig::Validate() const {
 }
 
 ActuatorModel::ActuatorModel(const ActuatorConfig& config, double plant_step)
-    : ideal_(config.ideal()) {
+    : config_(config), ideal_(config.ideal()) {
+  for (std::size_t i = 0; i < 4; ++i) {
+    alpha_[i] = config.lag[i] > 0 ? -std::expm1(-plant_step / config.lag[i]) : 1.0;
+    max_change_[i] = config.rate_limit[i] * plant_step;  // +inf without a rate limit
+  }
+}
+
+std::array<bool, 4> ActuatorModel::CommandReal(const Eigen::Vector4d& torque) {
+  std::array<bool, 4> saturated{};
+  const Eigen::Vector4d& effective = config_.computation_delay ? pending_ : torque;
+  for (int i = 0; i < 4; ++i) {
+    const double lim = config_.torque_limit[static_cast<std::size_t>(i)];
+    saturated[static_cast<std::size_t>(i)] = std::abs(effective[i]) >= lim;
+    command_[i] = std::clamp(effective[i], -lim, lim);
+  }
+  pending_ = torque;
+  return saturated;
+}
+
+const Eigen::Vector4d& ActuatorModel::StepReal() {
   for (int i = 0; i < 4; ++i) {
     const auto j = static_cast<std::size_t>(i);
-    parameters_.torque_limit[i] = config.torque_limit[j];
-    parameters_.alpha[i] = config.lag[j] > 0 ? -std::expm1(-plant_step / config.lag[j]) : 1.0;
-    parameters_.max_change[i] = config.rate_limit[j] * plant_step;  // +inf without a rate limit
+    const double a = applied_[i];
+    const double next = alpha_[j] == 1.0 ? command_[i] : a + alpha_[j] * (command_[i] - a);
+    applied_[i] = std::clamp(next, a - max_change_[j], a + max_change_[j]);
   }
-  parameters_.delay = config.computation_delay;
+  return applied_;
 }
 
 }  // namespace adrc

@@ -19,9 +19,6 @@
 #include <limits>
 #include <string>
 
-#include "src/model/mobile_manipulator.h"
-#include "src/model/simd_lanes.h"
-
 namespace adrc {
 
 struct ActuatorConfig {
@@ -39,48 +36,6 @@ struct ActuatorConfig {
   std::string Validate() const;
 };
 
-/// The drives' parameters per actuator: τ_max, α = 1 − e^(−h/T) (1 without lag) and ρ h (+inf
-/// without a rate limit); ideal drives are τ_max = ρ h = +inf, α = 1, no delay.
-template <typename T>
-struct DriveParametersOf {
-  Vec4<T> torque_limit, alpha, max_change;
-  MaskOf<T> delay{};
-};
-
-/// The drives' state: the command they work towards, the delayed command and τ_a.
-template <typename T>
-struct DriveStateOf {
-  Vec4<T> command = Vec4<T>::Zero(), pending = Vec4<T>::Zero(), applied = Vec4<T>::Zero();
-};
-
-/// A new command (see the header); the saturation flags of the command reaching the drives.
-/// Templated on the scalar: one run (double) and K runs (Lanes<K>) the same operations.
-template <typename T>
-std::array<MaskOf<T>, 4> CommandDrives(const DriveParametersOf<T>& p, const Vec4<T>& torque,
-                                       DriveStateOf<T>* s) {
-  using std::abs;
-  std::array<MaskOf<T>, 4> saturated{};
-  for (int i = 0; i < 4; ++i) {
-    const T effective = Select(p.delay, s->pending[i], torque[i]);
-    const T lim = p.torque_limit[i];
-    saturated[static_cast<std::size_t>(i)] = abs(effective) >= lim;
-    s->command[i] = Select(effective < -lim, -lim, Select(lim < effective, lim, effective));
-  }
-  s->pending = torque;
-  return saturated;
-}
-
-/// One plant step of the drives: τ_a moves towards the command (see the header).
-template <typename T>
-void StepDrives(const DriveParametersOf<T>& p, DriveStateOf<T>* s) {
-  for (int i = 0; i < 4; ++i) {
-    const T a = s->applied[i], command = s->command[i], change = p.max_change[i];
-    const T next = Select(p.alpha[i] == T(1.0), command, a + p.alpha[i] * (command - a));
-    const T low = a - change, high = a + change;
-    s->applied[i] = Select(next < low, low, Select(high < next, high, next));
-  }
-}
-
 /// The drives' state during one run; allocation-free.
 class ActuatorModel {
  public:
@@ -90,30 +45,34 @@ class ActuatorModel {
   /// flags of the command that reaches the drives now (the previous one with a computation
   /// delay): |τ_cmd,i| ≥ τ_max,i, at or beyond the limit.
   std::array<bool, 4> Command(const Eigen::Vector4d& torque) {
-    if (ideal_) {  // no limit to reach, no delay: the same as CommandDrives for finite τ
-      state_.command = torque;
+    if (ideal_) {  // no limit to reach, no delay
+      command_ = torque;
       return {};
     }
-    return CommandDrives(parameters_, torque, &state_);
+    return CommandReal(torque);
   }
   /// Advances the drives by one plant step and returns τ_a for that step.
   const Eigen::Vector4d& Step() {
     if (ideal_) {
-      state_.applied = state_.command;
-    } else {
-      StepDrives(parameters_, &state_);
+      applied_ = command_;
+      return applied_;
     }
-    return state_.applied;
+    return StepReal();
   }
-  const Eigen::Vector4d& applied() const { return state_.applied; }
+  const Eigen::Vector4d& applied() const { return applied_; }
   bool ideal() const { return ideal_; }
-  const DriveParametersOf<double>& parameters() const { return parameters_; }
-  const DriveStateOf<double>& state() const { return state_; }
 
  private:
-  DriveParametersOf<double> parameters_;
+  std::array<bool, 4> CommandReal(const Eigen::Vector4d& torque);
+  const Eigen::Vector4d& StepReal();
+
+  ActuatorConfig config_;
+  std::array<double, 4> alpha_{};  ///< 1 − e^(−h/T), 1 without lag
+  std::array<double, 4> max_change_{};
   bool ideal_ = true;
-  DriveStateOf<double> state_;
+  Eigen::Vector4d command_ = Eigen::Vector4d::Zero();  ///< what the drives work towards
+  Eigen::Vector4d pending_ = Eigen::Vector4d::Zero();  ///< the delayed command
+  Eigen::Vector4d applied_ = Eigen::Vector4d::Zero();
 };
 
 }  // namespace adrc

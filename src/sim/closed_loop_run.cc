@@ -9,16 +9,24 @@ namespace {
 
 long RoundToLong(double x) { return std::lround(x); }
 
-RunConstantsOf<double> ConstantsOf(const Scenario& s, double hc, double hp) {
-  RunConstantsOf<double> c;
-  c.control_period = hc;
-  c.plant_step = hp;
-  c.window_start = s.simulation.evaluation_start;
-  c.divergence_bound = s.simulation.divergence_bound;
-  c.tracking_error = s.simulation.failure.tracking_error;
-  c.saturation_time = s.simulation.failure.saturation_time;
-  c.heading_change = s.simulation.failure.heading_change;
-  return c;
+// Ends the run as diverged or failed when a bound is crossed at this control step.
+bool StopsHere(const SimulationConfig& sim, const Eigen::Vector4d& error,
+               const DeploymentMetricsAccumulator& deployment, RunResult* result) {
+  const double worst = error.cwiseAbs().maxCoeff();
+  if (worst > sim.divergence_bound) {
+    result->status = RunStatus::kDiverged;
+    result->divergence = DivergenceReason::kErrorBound;
+  } else if (worst > sim.failure.tracking_error) {
+    result->failure = FailureReason::kTrackingError;
+  } else if (deployment.saturated_run() > sim.failure.saturation_time) {
+    result->failure = FailureReason::kSaturation;
+  } else if (deployment.heading_change() > sim.failure.heading_change) {
+    result->failure = FailureReason::kHeading;
+  } else {
+    return false;
+  }
+  if (result->failure != FailureReason::kNone) result->status = RunStatus::kFailed;
+  return true;
 }
 
 ControllerOutput NoControllerOutputYet() {
@@ -58,7 +66,8 @@ ClosedLoopRun::ClosedLoopRun(const Scenario& scenario, Controller& controller, s
       control_steps_(RoundToLong(scenario.simulation.duration / hc_)),
       force_(scenario.disturbance, hp_, seed),
       plant_(scenario, seed),
-      constants_(ConstantsOf(scenario, hc_, hp_)),
+      metrics_(hc_, scenario.simulation.evaluation_start),
+      deployment_(hc_, hp_, scenario.simulation.evaluation_start),
       out_(NoControllerOutputYet()) {
   result_.seed = seed;
 }
@@ -89,53 +98,33 @@ bool ClosedLoopRun::FinishControlStep(const LinearizationPoint* point, TraceSink
 }
 
 bool ClosedLoopRun::ApplyControl(TraceSink* trace) {
+  const SimulationConfig& sim = scenario_.simulation;
   const PlantState& x = plant_.x;
   const double t = in_.time;
   const Eigen::Vector4d task = TaskPosition(scenario_.plant, x.q);
   const Eigen::Vector4d error = in_.reference.position - task;
-  if (!x.q.allFinite() || !x.v.allFinite() || !out_.torque.allFinite()) return EndNonFinite();
+  if (!x.q.allFinite() || !x.v.allFinite() || !out_.torque.allFinite()) {
+    result_.status = RunStatus::kDiverged;
+    result_.divergence = DivergenceReason::kNonFiniteState;
+    return false;
+  }
   const std::array<bool, 4> saturated = plant_.drives.Command(out_.torque);
   applied_ = plant_.drives.Step();
-  AddTracking(constants_, t, error, out_.torque, out_.jacobian_sigma_min, &sums_);
-  AddDeploymentControl(t, out_.torque, saturated, x.q[2], PlatformTwist(scenario_.plant, x.v)[1],
-                       &sums_);
+  metrics_.Add(t, error, out_.torque, out_.jacobian_sigma_min);
+  deployment_.AddControl(t, out_.torque, saturated, x.q[2], PlatformTwist(scenario_.plant, x.v)[1]);
   if (trace != nullptr) {
     TraceRow row;
     FillTraceRow(t, x, task, in_, error, out_, force_.At(k_ * substeps_), applied_, saturated,
                  &row);
     trace->Append(row);
   }
-  return EndControlStep(StopCode(constants_, error, sums_));
-}
-
-bool ClosedLoopRun::EndNonFinite() {
-  result_.status = RunStatus::kDiverged;
-  result_.divergence = DivergenceReason::kNonFiniteState;
-  return false;
-}
-
-bool ClosedLoopRun::EndControlStep(double stop_code) {
   result_.steps = k_ + 1;
-  if (stop_code == 0.0) return true;
-  if (stop_code == 1.0) {
-    result_.status = RunStatus::kDiverged;
-    result_.divergence = DivergenceReason::kErrorBound;
-    return false;
-  }
-  result_.status = RunStatus::kFailed;
-  result_.failure = stop_code == 2.0   ? FailureReason::kTrackingError
-                    : stop_code == 3.0 ? FailureReason::kSaturation
-                                       : FailureReason::kHeading;
-  return false;
+  return !StopsHere(sim, error, deployment_, &result_);
 }
 
 void ClosedLoopRun::BeginSubstep(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force) {
   *torque = j == 0 ? applied_ : plant_.drives.Step();
-  AddAppliedTorque(constants_, *torque, &sums_);
-  SubstepForce(force);
-}
-
-void ClosedLoopRun::SubstepForce(Eigen::Vector2d* force) {
+  deployment_.AddApplied(*torque);
   *force = force_.Next();
   wheel_rate_ = plant_.x.v.head<2>();
 }
@@ -150,7 +139,8 @@ RunResult ClosedLoopRun::Finish() {
     result_.status = RunStatus::kDiverged;
     result_.divergence = DivergenceReason::kNonFiniteState;
   }
-  result_.metrics = FinishRunMetrics(constants_, sums_);
+  result_.metrics = metrics_.Finish();
+  result_.metrics.deployment = deployment_.Finish();
   result_.final_state = plant_.x;
   return result_;
 }

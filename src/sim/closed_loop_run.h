@@ -7,26 +7,23 @@
 //   BeginControlStep(stop)        stop check, X_d(t_k), the sensors at k   (false: run ended)
 //   FinishControlStep(point, ..)  τ_c from the controller (at a prepared nominal point when
 //                                 given), X, error, drives, metrics, the bounds (false: ended);
-//                                 or output() written from outside, then ApplyControl(..);
-//                                 or, with the drives and the metrics kept outside (the
-//                                 lanes'), EndControlStep(stop code) or EndNonFinite()
+//                                 or output() written from outside, then ApplyControl(..)
 //   for j < substeps():           BeginSubstep(j) → τ_a, F;   x ← Rk4 step;   EndSubstep()
-//                                 (SubstepForce() → F when τ_a comes from outside)
 //   NextControlStep()             k + 1 (false: every step done)
 //   Finish()                      the RunResult
 //
 // Allocation-free per step; never throws.
 
 #include <Eigen/Core>
-#include <array>
 #include <cstdint>
 #include <optional>
 
 #include "src/control/controller.h"
 #include "src/sim/closed_loop_simulator.h"
+#include "src/sim/deployment_metrics.h"
 #include "src/sim/disturbance_force.h"
 #include "src/sim/robot_plant.h"
-#include "src/sim/run_bookkeeping.h"
+#include "src/sim/run_metrics.h"
 
 namespace adrc {
 
@@ -50,12 +47,6 @@ class ClosedLoopRun {
   /// written to output() from outside (the batched loop's law for K runs): drives, X, error,
   /// metrics, the bounds. Without a trace it reads only torque and jacobian_sigma_min.
   bool ApplyControl(TraceSink* trace);
-  /// The end of ApplyControl, for a caller that keeps the run's drives (drives()) and metrics
-  /// (sums()) itself and has commanded them and added this step (run_bookkeeping.h): the state
-  /// or the torque is not finite: EndNonFinite() (the run ends, as diverged); else
-  /// EndControlStep(StopCode(...)) (false: the run ended here).
-  bool EndNonFinite();
-  bool EndControlStep(double stop_code);
   /// Control step k (0 at the first).
   long step() const { return k_; }
   ControllerOutput& output() { return out_; }
@@ -64,8 +55,6 @@ class ClosedLoopRun {
   double plant_step() const { return hp_; }
   /// The applied torque and the force for plant substep j of this control step.
   void BeginSubstep(long j, Eigen::Vector4d* torque, Eigen::Vector2d* force);
-  /// BeginSubstep's force alone, for a caller that keeps the drives and the metrics.
-  void SubstepForce(Eigen::Vector2d* force);
   /// After the plant state has advanced by one substep (state()).
   void EndSubstep();
   /// k + 1; false when every control step is done.
@@ -73,12 +62,7 @@ class ClosedLoopRun {
 
   PlantState& state() { return plant_.x; }
   const ModelParams& plant_model() const { return scenario_.plant; }
-  const ActuatorModel& drives() const { return plant_.drives; }
   Controller& controller() { return controller_; }
-
-  /// The metrics' constants and running sums (run_bookkeeping.h).
-  const RunConstantsOf<double>& constants() const { return constants_; }
-  RunSumsOf<double>& sums() { return sums_; }
 
   RunResult Finish();
 
@@ -89,8 +73,8 @@ class ClosedLoopRun {
   long substeps_, control_steps_;
   DisturbanceForce force_;
   RobotPlant plant_;
-  RunConstantsOf<double> constants_;
-  RunSumsOf<double> sums_;
+  MetricsAccumulator metrics_;
+  DeploymentMetricsAccumulator deployment_;
   RunResult result_;
   ControllerInput in_;
   ControllerOutput out_;

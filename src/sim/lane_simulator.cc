@@ -9,9 +9,7 @@
 #include "src/control/linearization_lanes.h"
 #include "src/model/lane_parameters.h"
 #include "src/sim/closed_loop_run.h"
-#include "src/sim/drive_lanes.h"
 #include "src/sim/plant_lanes.h"
-#include "src/sim/run_bookkeeping_lanes.h"
 
 namespace adrc {
 
@@ -37,11 +35,8 @@ std::string LaneOptions::Validate() const {
 
 namespace {
 
-// K runs in lockstep (see the header). Lane i's plant state is kept in the lane vectors (set
-// when the lane takes its run, advanced by the RK4 step) and copied to its run's own state
-// (ClosedLoopRun, which the sensors read) after each step. At K = 4, the drives and the metrics
-// of a run whose law runs in the lanes are kept in the lanes too (drives_, bookkeeping_; the
-// metrics are handed back to the run when it ends); the other runs keep their own.
+// K runs in lockstep (see the header). Lane i's plant state, torque and force live in the
+// lane vectors only for the RK4 step; the run's own state (ClosedLoopRun) is the master copy.
 template <int K>
 class LaneEngine {
  public:
@@ -49,8 +44,7 @@ class LaneEngine {
       : source_(source),
         isa_(isa),
         stop_(stop),
-        law_in_lanes_(K >= 4 && isa != InstructionSet::kBaseline),
-        metrics_in_lanes_(law_in_lanes_ && K == 4) {}
+        law_in_lanes_(K >= 4 && isa != InstructionSet::kBaseline) {}
 
   void Run() {
     for (int i = 0; i < K; ++i) Fill(i);
@@ -67,7 +61,6 @@ class LaneEngine {
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
     bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law)
-    bool lane_metrics = false;   // and its drives and metrics are kept in the lanes
     long substep = 0;
   };
 
@@ -87,7 +80,6 @@ class LaneEngine {
       plant_step_ = hp;
       lane.job = job;
       lane.run.emplace(*job.scenario, *job.controller, job.seed);
-      SetStateLane(lane.run->state(), i);
       plant_.SetLane(job.scenario->plant, i);
       const ModelParams* nominal = job.controller->linearization_model();
       lane.batched_point = nominal != nullptr;
@@ -95,33 +87,17 @@ class LaneEngine {
       const AdrcLaw* law = job.controller->adrc_law();
       lane.batched_law = law_in_lanes_ && nominal != nullptr && law != nullptr;
       if (lane.batched_law) SetAdrcLawLane<K>(*law, i, &law_);
-      lane.lane_metrics = lane.batched_law && metrics_in_lanes_;
-      if (lane.lane_metrics) {
-        bookkeeping_.SetLane(lane.run->constants(), lane.run->sums(), i);
-        drives_.SetLane(lane.run->drives(), i);
-      }
-      metric_lanes_.Set(i, lane.lane_metrics);
       lane.needs_control = true;
       lane.substep = 0;
       ++active_;
       return true;
     }
-    metric_lanes_.Set(i, false);
-    SetStateLane(PlantState{}, i);  // an idle lane integrates a state at rest
-    for (int r = 0; r < 4; ++r) torque_[r].Set(i, 0.0);
-    for (int r = 0; r < 2; ++r) force_[r].Set(i, 0.0);
     return false;
-  }
-
-  void SetStateLane(const PlantState& x, int i) {
-    for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x.q[r]);
-    for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x.v[r]);
   }
 
   // The run in lane i has ended: its result goes back and the lane takes the next run.
   void End(int i) {
     Lane& lane = lanes_[static_cast<std::size_t>(i)];
-    if (lane.lane_metrics) bookkeeping_.ExtractLane(i, &lane.run->sums());
     source_.Finish(lane.job, lane.run->Finish());
     lane.run.reset();
     --active_;
@@ -171,7 +147,6 @@ class LaneEngine {
         for (int r = 0; r < 4; ++r) v_[r].Set(i, in.v[r]);
         if (!lane.batched_law) continue;
         law_lanes.Set(i, true);
-        time_.Set(i, in.time);
         for (int r = 0; r < 4; ++r) {
           reference_position_[r].Set(i, in.reference.position[r]);
           reference_velocity_[r].Set(i, in.reference.velocity[r]);
@@ -186,10 +161,7 @@ class LaneEngine {
         if (!pending[static_cast<std::size_t>(i)]) continue;
         lane.needs_control = false;
         bool going = false;
-        if (lane.lane_metrics) {
-          going = stop_code_[i] == kNonFiniteStopCode ? lane.run->EndNonFinite()
-                                                      : lane.run->EndControlStep(stop_code_[i]);
-        } else if (lane.batched_law) {
+        if (lane.batched_law) {
           WriteLawOutput(i, &lane.run->output());
           going = lane.run->ApplyControl(nullptr);
         } else if (lane.batched_point) {
@@ -208,11 +180,7 @@ class LaneEngine {
   }
 
   // The law of every lane in `lanes` (at the points just prepared); a lane at its run's first
-  // step starts its observers there first, as Controller::Reset does. Then, on the lanes that
-  // keep their metrics, the drives and the metrics of this step, as ClosedLoopRun::ApplyControl:
-  // a lane whose state or torque is not finite ends without the metrics (its drives, commanded
-  // here all the same, are not read again). Their stop codes go to stop_code_
-  // (run_bookkeeping_lanes.h); τ_a for the first plant substep is in drives_.state.applied.
+  // step starts its observers there first, as Controller::Reset does.
   void StepLaws(Mask<K> lanes) {
     for (int i = 0; i < K; ++i) {
       if (lanes[i] && lanes_[static_cast<std::size_t>(i)].run->step() == 0) {
@@ -221,17 +189,6 @@ class LaneEngine {
     }
     StepAdrcLawLanes<K>(isa_, law_, points_, reference_position_, reference_velocity_,
                         reference_acceleration_, lanes, &law_state_, &law_out_);
-    const Mask<K> metrics = lanes & metric_lanes_;
-    if (!metrics.Any()) return;
-    CommandDriveLanes<K>(isa_, law_out_.torque, metrics, &drives_, &saturated_);
-    ControlStepLanes<K> in;
-    in.saturated = &saturated_;
-    in.time = &time_;
-    in.state = &x_;
-    in.reference = &reference_position_;
-    in.torque = &law_out_.torque;
-    in.sigma_min = &points_.sigma_min;
-    AddControlStepLanes<K>(isa_, plant_.model, in, metrics, &bookkeeping_, &stop_code_);
   }
 
   // What ApplyControl reads of lane i's law output, written into its run's controller output
@@ -246,25 +203,21 @@ class LaneEngine {
   void PlantSubstep() {
     Eigen::Vector4d torque;
     Eigen::Vector2d force;
-    Mask<K> later_substep{};  // lanes with τ_a from the drives at substep j > 0
     for (int i = 0; i < K; ++i) {
       Lane& lane = lanes_[static_cast<std::size_t>(i)];
-      if (!lane.run) continue;
-      if (lane.lane_metrics) {
-        lane.run->SubstepForce(&force);
-        later_substep.Set(i, lane.substep > 0);
-      } else {
+      if (lane.run) {
         lane.run->BeginSubstep(lane.substep, &torque, &force);
-        for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
+        const PlantState& x = lane.run->state();
+        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x.q[r]);
+        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x.v[r]);
+      } else {
+        torque.setZero();
+        force.setZero();
+        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, 0.0);
+        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, 0.0);
       }
+      for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
       for (int r = 0; r < 2; ++r) force_[r].Set(i, force[r]);
-    }
-    if (metric_lanes_.Any()) {
-      if (later_substep.Any()) StepDriveLanes<K>(isa_, later_substep, &drives_);
-      for (int r = 0; r < 4; ++r) {
-        torque_[r] = Select(metric_lanes_, drives_.state.applied[r], torque_[r]);
-      }
-      AddAppliedTorqueLanes<K>(isa_, torque_, metric_lanes_, &bookkeeping_);
     }
     Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
     for (int i = 0; i < K; ++i) {
@@ -297,10 +250,6 @@ class LaneEngine {
   // arithmetic; docs/speed.md § The control law in lanes), and each lane calls its controller
   // instead: the same bits either way.
   const bool law_in_lanes_;
-  // Those runs' drives and metrics are kept in the lanes at K = 4 only: at K = 8, GCC 12
-  // compiles some of their 512-bit comparisons lane by lane, with branches, and the loop was
-  // slower with them (docs/speed.md § The drives and the metrics in lanes).
-  const bool metrics_in_lanes_;
   std::array<Lane, K> lanes_;
   int active_ = 0;
   double plant_step_ = 0.0;
@@ -316,12 +265,6 @@ class LaneEngine {
   AdrcLawOf<Lanes<K>> law_;
   AdrcLawStateOf<Lanes<K>> law_state_;
   AdrcLawOutputOf<Lanes<K>> law_out_;
-  Lanes<K> time_;  // t_k of the lanes' control steps
-  DriveLanes<K> drives_;
-  std::array<Mask<K>, 4> saturated_{};  // the drives' saturation flags of the last StepLaws
-  Lanes<K> stop_code_;                  // the lanes' stop codes of the last StepLaws
-  Mask<K> metric_lanes_{};              // lanes with a run whose metrics are kept in the lanes
-  RunBookkeepingLanes<K> bookkeeping_;
   Vec4<Lanes<K>> reference_position_, reference_velocity_, reference_acceleration_;
   std::array<CachedReference, K> reference_cache_;
   int references_ = 0;  // entries of reference_cache_ valid in this tick

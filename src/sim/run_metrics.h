@@ -8,6 +8,7 @@
 // the start-up; ITAE there still weighs by t_k, RMS is over the window's length).
 // effort and peak_torque are of the command τ_c; what the drives applied is in `deployment`.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,5 +49,51 @@ inline void ComputeChannelSum(RunMetrics* m) {
   }
   m->sum.rms = m->duration > 0 ? std::sqrt(m->sum.ise / m->duration) : 0.0;
 }
+
+/// Accumulates RunMetrics step by step; no allocation.
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(double control_period, double window_start)
+      : h_(control_period), window_start_(window_start) {
+    m_.window_start = window_start;
+  }
+  void Add(double t, const Eigen::Vector4d& error, const Eigen::Vector4d& torque,
+           double sigma_min) {
+    const bool in_window = t >= window_start_;
+    for (int i = 0; i < 4; ++i) {
+      const double a = std::abs(error[i]);
+      ChannelMetrics& c = m_.channel[static_cast<std::size_t>(i)];
+      c.itae += t * a * h_;
+      c.iae += a * h_;
+      c.ise += a * a * h_;
+      if (a > c.max_abs) c.max_abs = a;
+      if (in_window) {
+        m_.window.itae += t * a * h_;
+        m_.window.iae += a * h_;
+        m_.window.ise += a * a * h_;
+        m_.window.max_abs = std::max(m_.window.max_abs, a);
+      }
+    }
+    m_.control_effort += torque.squaredNorm() * h_;
+    const double peak = torque.cwiseAbs().maxCoeff();
+    if (peak > m_.peak_torque) m_.peak_torque = peak;
+    if (sigma_min < m_.jacobian_sigma_min) m_.jacobian_sigma_min = sigma_min;
+    m_.duration = t + h_;
+  }
+  /// Finalizes RMS and the channel sums.
+  RunMetrics Finish() const {
+    RunMetrics out = m_;
+    for (auto& c : out.channel) c.rms = out.duration > 0 ? std::sqrt(c.ise / out.duration) : 0.0;
+    ComputeChannelSum(&out);
+    const double window = out.duration - window_start_;
+    out.window.rms = window > 0 ? std::sqrt(out.window.ise / window) : 0.0;
+    return out;
+  }
+
+ private:
+  double h_;
+  double window_start_;
+  RunMetrics m_;
+};
 
 }  // namespace adrc
