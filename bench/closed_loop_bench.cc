@@ -20,6 +20,12 @@
 //                                lane l at the recorded step n + 128 l, points prepared
 //                                beforehand); K = 1 is FuzzyAdrcController::ComputeAt.
 //                                items_per_second = law steps per second (lanes × calls).
+//   BM_Rk4StepLanes/K:<K>/isa:<isa>, BM_PrepareLinearizationLanes/K:<K>/isa:<isa>
+//                                the plant's RK4 step and the controllers' nominal point of K
+//                                runs at once (Rk4StepLanes, PrepareLinearizationLanes; lane l
+//                                at the recorded step n + 128 l); items_per_second = lane
+//                                steps per second. K = 1 is BM_Rk4Step,
+//                                BM_FeedbackLinearizationPrepare.
 //
 // The micro-benchmarks cycle through states recorded from a real closed-loop run of the paper
 // scenario (kSamples consecutive control steps from t = 20 s, and, for the *AtSingularity
@@ -47,6 +53,7 @@
 #include "src/control/linearization_lanes.h"
 #include "src/io/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
+#include "src/sim/plant_lanes.h"
 
 namespace adrc {
 namespace {
@@ -388,6 +395,107 @@ void BM_AdrcLawLanes(benchmark::State& state) {
 BENCHMARK(BM_AdrcLawLanes)
     ->ArgNames({"K", "isa"})
     ->Args({1, 0})
+    ->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
+
+// Lane l of step n: the recorded sample n + 128 l.
+const Sample& LaneSample(std::size_t n, int l) {
+  return RegularSamples()[(n + 128 * static_cast<std::size_t>(l)) & (kSamples - 1)];
+}
+
+template <int K>
+void RunRk4StepLanes(benchmark::State& state, InstructionSet isa) {
+  if (!CheckSamples(state, RegularSamples())) return;
+  const Scenario& s = PaperScenarioFromFile();
+  PlantLaneParameters<K> p;
+  for (int l = 0; l < K; ++l) p.SetLane(s.plant, l);
+  struct Step {
+    PlantStateOf<Lanes<K>> x;
+    Vec4<Lanes<K>> torque;
+    Vec2<Lanes<K>> force;
+  };
+  std::vector<Step> steps(kSamples);
+  for (std::size_t n = 0; n < kSamples; ++n) {
+    for (int l = 0; l < K; ++l) {
+      const Sample& sample = LaneSample(n, l);
+      for (int i = 0; i < 5; ++i) steps[n].x.q[i].Set(l, sample.state.q[i]);
+      for (int i = 0; i < 4; ++i) {
+        steps[n].x.v[i].Set(l, sample.state.v[i]);
+        steps[n].torque[i].Set(l, sample.torque[i]);
+      }
+      for (int i = 0; i < 2; ++i) steps[n].force[i].Set(l, sample.force[i]);
+    }
+  }
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const Step& st = steps[n];
+    PlantStateOf<Lanes<K>> x = st.x;
+    Rk4StepLanes<K>(isa, p, s.simulation.plant_step, st.torque, st.force, &x);
+    benchmark::DoNotOptimize(x);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * K);
+}
+
+template <int K>
+void RunPrepareLinearizationLanes(benchmark::State& state, InstructionSet isa) {
+  if (!CheckSamples(state, RegularSamples())) return;
+  const Scenario& s = PaperScenarioFromFile();
+  NominalLaneParameters<K> p;
+  for (int l = 0; l < K; ++l) p.SetLane(s.nominal, l);
+  struct Step {
+    Vec5<Lanes<K>> q;
+    Vec4<Lanes<K>> v;
+  };
+  std::vector<Step> steps(kSamples);
+  for (std::size_t n = 0; n < kSamples; ++n) {
+    for (int l = 0; l < K; ++l) {
+      const Sample& sample = LaneSample(n, l);
+      for (int i = 0; i < 5; ++i) steps[n].q[i].Set(l, sample.input.q[i]);
+      for (int i = 0; i < 4; ++i) steps[n].v[i].Set(l, sample.input.v[i]);
+    }
+  }
+  LinearizationPointOf<Lanes<K>> points;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    PrepareLinearizationLanes<K>(isa, p, steps[n].q, steps[n].v, &points);
+    benchmark::DoNotOptimize(points);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * K);
+}
+
+// K = 2, 4, 8 on instruction set `isa` (skipped where the CPU lacks it).
+template <template <int> class Run>
+void LaneKernelBenchmark(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  const auto isa = static_cast<InstructionSet>(state.range(1));
+  if (!Supports(isa)) {
+    state.SkipWithError("this CPU lacks the instruction set");
+    return;
+  }
+  if (k == 2) return Run<2>::Go(state, isa);
+  if (k == 4) return Run<4>::Go(state, isa);
+  return Run<8>::Go(state, isa);
+}
+template <int K>
+struct Rk4Lanes {
+  static void Go(benchmark::State& state, InstructionSet isa) { RunRk4StepLanes<K>(state, isa); }
+};
+template <int K>
+struct PrepareLanes {
+  static void Go(benchmark::State& state, InstructionSet isa) {
+    RunPrepareLinearizationLanes<K>(state, isa);
+  }
+};
+void BM_Rk4StepLanes(benchmark::State& state) { LaneKernelBenchmark<Rk4Lanes>(state); }
+void BM_PrepareLinearizationLanes(benchmark::State& state) {
+  LaneKernelBenchmark<PrepareLanes>(state);
+}
+BENCHMARK(BM_Rk4StepLanes)->ArgNames({"K", "isa"})->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
+BENCHMARK(BM_PrepareLinearizationLanes)
+    ->ArgNames({"K", "isa"})
     ->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
 
 }  // namespace
