@@ -402,35 +402,18 @@ const Sample& LaneSample(std::size_t n, int l) {
   return RegularSamples()[(n + 128 * static_cast<std::size_t>(l)) & (kSamples - 1)];
 }
 
-template <int K>
-void RunRk4StepLanes(benchmark::State& state, InstructionSet isa) {
+// kernel(steps[n]) for n cycling through kSamples steps of K lanes, each prepared beforehand by
+// fill(sample, l, &step) for its lanes l (LaneSample); items_per_second = lane steps per second.
+template <int K, typename Step, typename Fill, typename Kernel>
+void RunLaneKernel(benchmark::State& state, Fill fill, Kernel kernel) {
   if (!CheckSamples(state, RegularSamples())) return;
-  const Scenario& s = PaperScenarioFromFile();
-  PlantLaneParameters<K> p;
-  for (int l = 0; l < K; ++l) p.SetLane(s.plant, l);
-  struct Step {
-    PlantStateOf<Lanes<K>> x;
-    Vec4<Lanes<K>> torque;
-    Vec2<Lanes<K>> force;
-  };
   std::vector<Step> steps(kSamples);
   for (std::size_t n = 0; n < kSamples; ++n) {
-    for (int l = 0; l < K; ++l) {
-      const Sample& sample = LaneSample(n, l);
-      for (int i = 0; i < 5; ++i) steps[n].x.q[i].Set(l, sample.state.q[i]);
-      for (int i = 0; i < 4; ++i) {
-        steps[n].x.v[i].Set(l, sample.state.v[i]);
-        steps[n].torque[i].Set(l, sample.torque[i]);
-      }
-      for (int i = 0; i < 2; ++i) steps[n].force[i].Set(l, sample.force[i]);
-    }
+    for (int l = 0; l < K; ++l) fill(LaneSample(n, l), l, &steps[n]);
   }
   std::size_t n = 0;
   for (auto _ : state) {
-    const Step& st = steps[n];
-    PlantStateOf<Lanes<K>> x = st.x;
-    Rk4StepLanes<K>(isa, p, s.simulation.plant_step, st.torque, st.force, &x);
-    benchmark::DoNotOptimize(x);
+    kernel(steps[n]);
     benchmark::ClobberMemory();
     n = (n + 1) & (kSamples - 1);
   }
@@ -438,32 +421,51 @@ void RunRk4StepLanes(benchmark::State& state, InstructionSet isa) {
 }
 
 template <int K>
-void RunPrepareLinearizationLanes(benchmark::State& state, InstructionSet isa) {
-  if (!CheckSamples(state, RegularSamples())) return;
+struct PlantStepLanes {
+  PlantStateOf<Lanes<K>> x;
+  Vec4<Lanes<K>> torque;
+  Vec2<Lanes<K>> force;
+};
+
+template <int K>
+void RunRk4StepLanes(benchmark::State& state, InstructionSet isa) {
   const Scenario& s = PaperScenarioFromFile();
-  NominalLaneParameters<K> p;
-  for (int l = 0; l < K; ++l) p.SetLane(s.nominal, l);
-  struct Step {
-    Vec5<Lanes<K>> q;
-    Vec4<Lanes<K>> v;
-  };
-  std::vector<Step> steps(kSamples);
-  for (std::size_t n = 0; n < kSamples; ++n) {
-    for (int l = 0; l < K; ++l) {
-      const Sample& sample = LaneSample(n, l);
-      for (int i = 0; i < 5; ++i) steps[n].q[i].Set(l, sample.input.q[i]);
-      for (int i = 0; i < 4; ++i) steps[n].v[i].Set(l, sample.input.v[i]);
+  PlantLaneParameters<K> p;
+  for (int l = 0; l < K; ++l) p.SetLane(s.plant, l);
+  const auto fill = [](const Sample& sample, int l, PlantStepLanes<K>* step) {
+    for (int i = 0; i < 5; ++i) step->x.q[i].Set(l, sample.state.q[i]);
+    for (int i = 0; i < 4; ++i) {
+      step->x.v[i].Set(l, sample.state.v[i]);
+      step->torque[i].Set(l, sample.torque[i]);
     }
-  }
+    for (int i = 0; i < 2; ++i) step->force[i].Set(l, sample.force[i]);
+  };
+  RunLaneKernel<K, PlantStepLanes<K>>(state, fill, [&](const PlantStepLanes<K>& step) {
+    PlantStateOf<Lanes<K>> x = step.x;
+    Rk4StepLanes<K>(isa, p, s.simulation.plant_step, step.torque, step.force, &x);
+    benchmark::DoNotOptimize(x);
+  });
+}
+
+template <int K>
+struct MeasuredStateLanes {
+  Vec5<Lanes<K>> q;
+  Vec4<Lanes<K>> v;
+};
+
+template <int K>
+void RunPrepareLinearizationLanes(benchmark::State& state, InstructionSet isa) {
+  NominalLaneParameters<K> p;
+  for (int l = 0; l < K; ++l) p.SetLane(PaperScenarioFromFile().nominal, l);
+  const auto fill = [](const Sample& sample, int l, MeasuredStateLanes<K>* step) {
+    for (int i = 0; i < 5; ++i) step->q[i].Set(l, sample.input.q[i]);
+    for (int i = 0; i < 4; ++i) step->v[i].Set(l, sample.input.v[i]);
+  };
   LinearizationPointOf<Lanes<K>> points;
-  std::size_t n = 0;
-  for (auto _ : state) {
-    PrepareLinearizationLanes<K>(isa, p, steps[n].q, steps[n].v, &points);
+  RunLaneKernel<K, MeasuredStateLanes<K>>(state, fill, [&](const MeasuredStateLanes<K>& step) {
+    PrepareLinearizationLanes<K>(isa, p, step.q, step.v, &points);
     benchmark::DoNotOptimize(points);
-    benchmark::ClobberMemory();
-    n = (n + 1) & (kSamples - 1);
-  }
-  state.SetItemsProcessed(state.iterations() * K);
+  });
 }
 
 // K = 2, 4, 8 on instruction set `isa` (skipped where the CPU lacks it).
