@@ -376,21 +376,28 @@ void RunAdrcLawLanes(benchmark::State& state, InstructionSet isa) {
   state.SetItemsProcessed(state.iterations() * K);
 }
 
-void BM_AdrcLawLanes(benchmark::State& state) {
+// K = 2, 4, 8 on instruction set `isa` (skipped where the CPU lacks it).
+template <template <int> class Run>
+void LaneKernelBenchmark(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const auto isa = static_cast<InstructionSet>(state.range(1));
   if (!Supports(isa)) {
     state.SkipWithError("this CPU lacks the instruction set");
     return;
   }
-  if (k == 1) {
-    if (!CheckSamples(state, RegularSamples())) return;
-    const std::vector<LinearizationPoint> points = RecordedPoints(PaperScenarioFromFile());
-    return RunCompute(state, ControllerKind::kFuzzyAdrc, RegularSamples(), &points);
-  }
-  if (k == 2) return RunAdrcLawLanes<2>(state, isa);
-  if (k == 4) return RunAdrcLawLanes<4>(state, isa);
-  return RunAdrcLawLanes<8>(state, isa);
+  if (k == 2) return Run<2>::Go(state, isa);
+  if (k == 4) return Run<4>::Go(state, isa);
+  return Run<8>::Go(state, isa);
+}
+template <int K>
+struct AdrcLawLanesRun {
+  static void Go(benchmark::State& state, InstructionSet isa) { RunAdrcLawLanes<K>(state, isa); }
+};
+void BM_AdrcLawLanes(benchmark::State& state) {
+  if (state.range(0) != 1) return LaneKernelBenchmark<AdrcLawLanesRun>(state);
+  if (!CheckSamples(state, RegularSamples())) return;
+  const std::vector<LinearizationPoint> points = RecordedPoints(PaperScenarioFromFile());
+  RunCompute(state, ControllerKind::kFuzzyAdrc, RegularSamples(), &points);
 }
 BENCHMARK(BM_AdrcLawLanes)
     ->ArgNames({"K", "isa"})
@@ -468,19 +475,6 @@ void RunPrepareLinearizationLanes(benchmark::State& state, InstructionSet isa) {
   });
 }
 
-// K = 2, 4, 8 on instruction set `isa` (skipped where the CPU lacks it).
-template <template <int> class Run>
-void LaneKernelBenchmark(benchmark::State& state) {
-  const int k = static_cast<int>(state.range(0));
-  const auto isa = static_cast<InstructionSet>(state.range(1));
-  if (!Supports(isa)) {
-    state.SkipWithError("this CPU lacks the instruction set");
-    return;
-  }
-  if (k == 2) return Run<2>::Go(state, isa);
-  if (k == 4) return Run<4>::Go(state, isa);
-  return Run<8>::Go(state, isa);
-}
 template <int K>
 struct Rk4Lanes {
   static void Go(benchmark::State& state, InstructionSet isa) { RunRk4StepLanes<K>(state, isa); }
