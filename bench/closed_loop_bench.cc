@@ -44,6 +44,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "bench/full_hardware.h"
@@ -323,6 +324,39 @@ std::vector<LinearizationPoint> RecordedPoints(const Scenario& s) {
   return points;
 }
 
+// Lane l of step n: the recorded sample n + 128 l.
+std::size_t LaneSampleIndex(std::size_t n, int l) {
+  return (n + 128 * static_cast<std::size_t>(l)) & (kSamples - 1);
+}
+
+// kSamples steps of K lanes, lane l of step n filled by fill(LaneSampleIndex(n, l), l, &step).
+template <int K, typename Step, typename Fill>
+std::vector<Step> LaneSteps(Fill fill) {
+  std::vector<Step> steps(kSamples);
+  for (std::size_t n = 0; n < kSamples; ++n) {
+    for (int l = 0; l < K; ++l) fill(LaneSampleIndex(n, l), l, &steps[n]);
+  }
+  return steps;
+}
+
+// kernel(steps[n]) for n cycling through the steps; items_per_second = lane steps per second.
+template <int K, typename Step, typename Kernel>
+void CycleLaneKernel(benchmark::State& state, const std::vector<Step>& steps, Kernel kernel) {
+  std::size_t n = 0;
+  for (auto _ : state) {
+    kernel(steps[n]);
+    benchmark::ClobberMemory();
+    n = (n + 1) & (kSamples - 1);
+  }
+  state.SetItemsProcessed(state.iterations() * K);
+}
+
+template <int K>
+struct LawStepLanes {
+  LinearizationPointOf<Lanes<K>> point;
+  Vec4<Lanes<K>> position, velocity, acceleration;
+};
+
 template <int K>
 void RunAdrcLawLanes(benchmark::State& state, InstructionSet isa) {
   const std::vector<Sample>& samples = RegularSamples();
@@ -332,99 +366,35 @@ void RunAdrcLawLanes(benchmark::State& state, InstructionSet isa) {
   const AdrcLaw law = MakeAdrcLaw(s.controller, true);
   AdrcLawOf<Lanes<K>> lanes;
   for (int l = 0; l < K; ++l) SetAdrcLawLane<K>(law, l, &lanes);
-  struct Step {
-    LinearizationPointOf<Lanes<K>> point;
-    Vec4<Lanes<K>> position, velocity, acceleration;
-  };
-  std::vector<Step> steps(kSamples);
-  for (std::size_t n = 0; n < kSamples; ++n) {
-    for (int l = 0; l < K; ++l) {
-      const std::size_t m = (n + 128 * static_cast<std::size_t>(l)) & (kSamples - 1);
-      const LinearizationPoint& p = points[m];
-      const TaskSample& r = samples[m].input.reference;
-      Step& st = steps[n];
-      for (int i = 0; i < 4; ++i) {
-        st.point.task_position[i].Set(l, p.task_position[i]);
-        st.point.task_velocity[i].Set(l, p.task_velocity[i]);
-        st.point.jacobian_rate_times_v[i].Set(l, p.jacobian_rate_times_v[i]);
-        st.point.dynamics.bias[i].Set(l, p.dynamics.bias[i]);
-        for (int j = 0; j < 4; ++j) {
-          st.point.jacobian(i, j).Set(l, p.jacobian(i, j));
-          st.point.dynamics.mass(i, j).Set(l, p.dynamics.mass(i, j));
-        }
-        st.position[i].Set(l, r.position[i]);
-        st.velocity[i].Set(l, r.velocity[i]);
-        st.acceleration[i].Set(l, r.acceleration[i]);
+  const auto fill = [&](std::size_t m, int l, LawStepLanes<K>* st) {
+    const LinearizationPoint& p = points[m];
+    const TaskSample& r = samples[m].input.reference;
+    for (int i = 0; i < 4; ++i) {
+      st->point.task_position[i].Set(l, p.task_position[i]);
+      st->point.task_velocity[i].Set(l, p.task_velocity[i]);
+      st->point.jacobian_rate_times_v[i].Set(l, p.jacobian_rate_times_v[i]);
+      st->point.dynamics.bias[i].Set(l, p.dynamics.bias[i]);
+      for (int j = 0; j < 4; ++j) {
+        st->point.jacobian(i, j).Set(l, p.jacobian(i, j));
+        st->point.dynamics.mass(i, j).Set(l, p.dynamics.mass(i, j));
       }
-      st.point.sigma_min.Set(l, p.sigma_min);
+      st->position[i].Set(l, r.position[i]);
+      st->velocity[i].Set(l, r.velocity[i]);
+      st->acceleration[i].Set(l, r.acceleration[i]);
     }
-  }
+    st->point.sigma_min.Set(l, p.sigma_min);
+  };
+  const std::vector<LawStepLanes<K>> steps = LaneSteps<K, LawStepLanes<K>>(fill);
   AdrcLawStateOf<Lanes<K>> law_state;
   for (int l = 0; l < K; ++l) ResetAdrcLawLane(steps[0].point, l, &law_state);
   AdrcLawOutputOf<Lanes<K>> out;
   Mask<K> all;
   for (int l = 0; l < K; ++l) all.Set(l, true);
-  std::size_t n = 0;
-  for (auto _ : state) {
-    const Step& st = steps[n];
+  CycleLaneKernel<K>(state, steps, [&](const LawStepLanes<K>& st) {
     StepAdrcLawLanes<K>(isa, lanes, st.point, st.position, st.velocity, st.acceleration, all,
                         &law_state, &out);
     benchmark::DoNotOptimize(out);
-    benchmark::ClobberMemory();
-    n = (n + 1) & (kSamples - 1);
-  }
-  state.SetItemsProcessed(state.iterations() * K);
-}
-
-// K = 2, 4, 8 on instruction set `isa` (skipped where the CPU lacks it).
-template <template <int> class Run>
-void LaneKernelBenchmark(benchmark::State& state) {
-  const int k = static_cast<int>(state.range(0));
-  const auto isa = static_cast<InstructionSet>(state.range(1));
-  if (!Supports(isa)) {
-    state.SkipWithError("this CPU lacks the instruction set");
-    return;
-  }
-  if (k == 2) return Run<2>::Go(state, isa);
-  if (k == 4) return Run<4>::Go(state, isa);
-  return Run<8>::Go(state, isa);
-}
-template <int K>
-struct AdrcLawLanesRun {
-  static void Go(benchmark::State& state, InstructionSet isa) { RunAdrcLawLanes<K>(state, isa); }
-};
-void BM_AdrcLawLanes(benchmark::State& state) {
-  if (state.range(0) != 1) return LaneKernelBenchmark<AdrcLawLanesRun>(state);
-  if (!CheckSamples(state, RegularSamples())) return;
-  const std::vector<LinearizationPoint> points = RecordedPoints(PaperScenarioFromFile());
-  RunCompute(state, ControllerKind::kFuzzyAdrc, RegularSamples(), &points);
-}
-BENCHMARK(BM_AdrcLawLanes)
-    ->ArgNames({"K", "isa"})
-    ->Args({1, 0})
-    ->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
-
-// Lane l of step n: the recorded sample n + 128 l.
-const Sample& LaneSample(std::size_t n, int l) {
-  return RegularSamples()[(n + 128 * static_cast<std::size_t>(l)) & (kSamples - 1)];
-}
-
-// kernel(steps[n]) for n cycling through kSamples steps of K lanes, each prepared beforehand by
-// fill(sample, l, &step) for its lanes l (LaneSample); items_per_second = lane steps per second.
-template <int K, typename Step, typename Fill, typename Kernel>
-void RunLaneKernel(benchmark::State& state, Fill fill, Kernel kernel) {
-  if (!CheckSamples(state, RegularSamples())) return;
-  std::vector<Step> steps(kSamples);
-  for (std::size_t n = 0; n < kSamples; ++n) {
-    for (int l = 0; l < K; ++l) fill(LaneSample(n, l), l, &steps[n]);
-  }
-  std::size_t n = 0;
-  for (auto _ : state) {
-    kernel(steps[n]);
-    benchmark::ClobberMemory();
-    n = (n + 1) & (kSamples - 1);
-  }
-  state.SetItemsProcessed(state.iterations() * K);
+  });
 }
 
 template <int K>
@@ -436,10 +406,13 @@ struct PlantStepLanes {
 
 template <int K>
 void RunRk4StepLanes(benchmark::State& state, InstructionSet isa) {
+  const std::vector<Sample>& samples = RegularSamples();
+  if (!CheckSamples(state, samples)) return;
   const Scenario& s = PaperScenarioFromFile();
   PlantLaneParameters<K> p;
   for (int l = 0; l < K; ++l) p.SetLane(s.plant, l);
-  const auto fill = [](const Sample& sample, int l, PlantStepLanes<K>* step) {
+  const auto fill = [&](std::size_t m, int l, PlantStepLanes<K>* step) {
+    const Sample& sample = samples[m];
     for (int i = 0; i < 5; ++i) step->x.q[i].Set(l, sample.state.q[i]);
     for (int i = 0; i < 4; ++i) {
       step->x.v[i].Set(l, sample.state.v[i]);
@@ -447,7 +420,8 @@ void RunRk4StepLanes(benchmark::State& state, InstructionSet isa) {
     }
     for (int i = 0; i < 2; ++i) step->force[i].Set(l, sample.force[i]);
   };
-  RunLaneKernel<K, PlantStepLanes<K>>(state, fill, [&](const PlantStepLanes<K>& step) {
+  const std::vector<PlantStepLanes<K>> steps = LaneSteps<K, PlantStepLanes<K>>(fill);
+  CycleLaneKernel<K>(state, steps, [&](const PlantStepLanes<K>& step) {
     PlantStateOf<Lanes<K>> x = step.x;
     Rk4StepLanes<K>(isa, p, s.simulation.plant_step, step.torque, step.force, &x);
     benchmark::DoNotOptimize(x);
@@ -462,32 +436,61 @@ struct MeasuredStateLanes {
 
 template <int K>
 void RunPrepareLinearizationLanes(benchmark::State& state, InstructionSet isa) {
+  const std::vector<Sample>& samples = RegularSamples();
+  if (!CheckSamples(state, samples)) return;
   NominalLaneParameters<K> p;
   for (int l = 0; l < K; ++l) p.SetLane(PaperScenarioFromFile().nominal, l);
-  const auto fill = [](const Sample& sample, int l, MeasuredStateLanes<K>* step) {
-    for (int i = 0; i < 5; ++i) step->q[i].Set(l, sample.input.q[i]);
-    for (int i = 0; i < 4; ++i) step->v[i].Set(l, sample.input.v[i]);
+  const auto fill = [&](std::size_t m, int l, MeasuredStateLanes<K>* step) {
+    for (int i = 0; i < 5; ++i) step->q[i].Set(l, samples[m].input.q[i]);
+    for (int i = 0; i < 4; ++i) step->v[i].Set(l, samples[m].input.v[i]);
   };
+  const std::vector<MeasuredStateLanes<K>> steps = LaneSteps<K, MeasuredStateLanes<K>>(fill);
   LinearizationPointOf<Lanes<K>> points;
-  RunLaneKernel<K, MeasuredStateLanes<K>>(state, fill, [&](const MeasuredStateLanes<K>& step) {
+  CycleLaneKernel<K>(state, steps, [&](const MeasuredStateLanes<K>& step) {
     PrepareLinearizationLanes<K>(isa, p, step.q, step.v, &points);
     benchmark::DoNotOptimize(points);
   });
 }
 
-template <int K>
-struct Rk4Lanes {
-  static void Go(benchmark::State& state, InstructionSet isa) { RunRk4StepLanes<K>(state, isa); }
-};
-template <int K>
-struct PrepareLanes {
-  static void Go(benchmark::State& state, InstructionSet isa) {
-    RunPrepareLinearizationLanes<K>(state, isa);
+// run(lanes, isa) with lanes = std::integral_constant<int, K> for the benchmark's K = 2, 4 or 8
+// on its instruction set (skipped where the CPU lacks it).
+template <typename Run>
+void LaneKernelBenchmark(benchmark::State& state, Run run) {
+  const int k = static_cast<int>(state.range(0));
+  const auto isa = static_cast<InstructionSet>(state.range(1));
+  if (!Supports(isa)) {
+    state.SkipWithError("this CPU lacks the instruction set");
+    return;
   }
-};
-void BM_Rk4StepLanes(benchmark::State& state) { LaneKernelBenchmark<Rk4Lanes>(state); }
+  if (k == 2) return run(std::integral_constant<int, 2>{}, isa);
+  if (k == 4) return run(std::integral_constant<int, 4>{}, isa);
+  run(std::integral_constant<int, 8>{}, isa);
+}
+
+void BM_AdrcLawLanes(benchmark::State& state) {
+  if (state.range(0) != 1) {
+    return LaneKernelBenchmark(state, [&](auto lanes, InstructionSet isa) {
+      RunAdrcLawLanes<decltype(lanes)::value>(state, isa);
+    });
+  }
+  if (!CheckSamples(state, RegularSamples())) return;
+  const std::vector<LinearizationPoint> points = RecordedPoints(PaperScenarioFromFile());
+  RunCompute(state, ControllerKind::kFuzzyAdrc, RegularSamples(), &points);
+}
+BENCHMARK(BM_AdrcLawLanes)
+    ->ArgNames({"K", "isa"})
+    ->Args({1, 0})
+    ->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
+
+void BM_Rk4StepLanes(benchmark::State& state) {
+  LaneKernelBenchmark(state, [&](auto lanes, InstructionSet isa) {
+    RunRk4StepLanes<decltype(lanes)::value>(state, isa);
+  });
+}
 void BM_PrepareLinearizationLanes(benchmark::State& state) {
-  LaneKernelBenchmark<PrepareLanes>(state);
+  LaneKernelBenchmark(state, [&](auto lanes, InstructionSet isa) {
+    RunPrepareLinearizationLanes<decltype(lanes)::value>(state, isa);
+  });
 }
 BENCHMARK(BM_Rk4StepLanes)->ArgNames({"K", "isa"})->ArgsProduct({{2, 4, 8}, {0, 1, 2}});
 BENCHMARK(BM_PrepareLinearizationLanes)
