@@ -13,7 +13,11 @@
 //   BM_TuningObjectiveRobot/threads:T/lanes:L   the same on scenarios/robot.json.
 //   L = 1 runs each training run alone (RunClosedLoop, the path before the batched loop), L = 0
 //   runs them in this CPU's lanes (src/sim/lane_simulator.h; the same objective values), L = 4
-//   in 4 lanes (robot only): what each of 2 threads runs, as each gets 4 of the 8 runs.
+//   at most 4 lanes (robot only): what each of 2 threads runs, as each gets 4 of the 8 runs.
+//   BM_TuningObjectiveMainJob/threads:2/lanes:L   the robot objective with the main job's 12
+//   training runs (scripts/main-job.sh). L = 0: the lanes src/batch/lanes_per_task.h chooses
+//   (8 per task on AVX-512), L = 4: at most 4, what halving the lanes to the task's share of 6
+//   gave before.
 //
 // Run: ./build/adrc_bench --benchmark_filter=TuningObjective --benchmark_min_time=10
 // (on an otherwise idle machine; a default tune of 1000 evaluations then takes about
@@ -36,6 +40,7 @@ namespace adrc {
 namespace {
 
 constexpr int kTrainingRuns = 8;
+constexpr int kMainJobTrainingRuns = 12;  // scripts/main-job.sh --train-seeds
 
 // The start point, then points of a fixed low-discrepancy sequence (additive recurrence with
 // the golden ratio's generalization), kept near the start so that few candidates diverge.
@@ -54,7 +59,8 @@ std::vector<std::vector<double>> BenchmarkPoints(const std::vector<double>& star
   return points;
 }
 
-void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file) {
+void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file,
+                              int training_runs = kTrainingRuns) {
   const int threads = static_cast<int>(state.range(0));
   const int lanes = static_cast<int>(state.range(1));
   const Scenario base = LoadScenarioFile(std::string(ADRC_SOURCE_DIR) + "/" + scenario_file);
@@ -64,7 +70,7 @@ void TuningObjectiveBenchmark(benchmark::State& state, const char* scenario_file
     spec.parameters.push_back({n, PerturbationKind::kUniform, 20.0});
   }
   const auto runs =
-      SamplePerturbations(spec, base.plant, base.hardware, kTrainingRuns, 1, SamplingMethod::kLhs);
+      SamplePerturbations(spec, base.plant, base.hardware, training_runs, 1, SamplingMethod::kLhs);
   const BatchRunner runner(threads, lanes);
   const TuningObjective objective(base, space, runs, ObjectiveOptions{}, runner);
   const auto points = BenchmarkPoints(space.StartPoint(base.controller));
@@ -90,6 +96,9 @@ void BM_TuningObjectivePaper(benchmark::State& state) {
 void BM_TuningObjectiveRobot(benchmark::State& state) {
   TuningObjectiveBenchmark(state, "scenarios/robot.json");
 }
+void BM_TuningObjectiveMainJob(benchmark::State& state) {
+  TuningObjectiveBenchmark(state, "scenarios/robot.json", kMainJobTrainingRuns);
+}
 // lanes 1: each run alone (the path before the batched loop); 0: this CPU's lanes.
 BENCHMARK(BM_TuningObjectivePaper)
     ->ArgsProduct({{1, 2}, {1, 0}})
@@ -98,6 +107,11 @@ BENCHMARK(BM_TuningObjectivePaper)
     ->UseRealTime();
 BENCHMARK(BM_TuningObjectiveRobot)
     ->ArgsProduct({{1, 2}, {1, 0, 4}})
+    ->ArgNames({"threads", "lanes"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_TuningObjectiveMainJob)
+    ->ArgsProduct({{2}, {0, 4}})
     ->ArgNames({"threads", "lanes"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -7,6 +7,7 @@ add_executable(adrc_tests
   batch/gathering_evaluator_test.cc
   batch/hardware_perturbation_test.cc
   batch/identified_distribution_test.cc
+  batch/lanes_per_task_test.cc
   batch/paired_deployment_test.cc
   batch/plant_perturbation_test.cc
   batch/robustness_study_test.cc

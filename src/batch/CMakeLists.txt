@@ -9,6 +9,7 @@ adrc_layer(batch
     gathering_evaluator.cc
     hardware_perturbation.cc
     identified_distribution.cc
+    lanes_per_task.cc
     plant_perturbation.cc
     paired_deployment.cc
     robustness_analysis.cc
@@ -23,6 +24,7 @@ adrc_layer(batch
     gathering_evaluator.h
     hardware_perturbation.h
     identified_distribution.h
+    lanes_per_task.h
     plant_perturbation.h
     paired_deployment.h
     robustness_analysis.h

@@ -9,6 +9,8 @@
 #include <mutex>
 #include <optional>
 
+#include "src/batch/lanes_per_task.h"
+
 namespace adrc {
 
 namespace {
@@ -109,15 +111,11 @@ class WorkerJobs final : public LaneJobSource {
   std::vector<Lane> lanes_;
 };
 
-// The lanes of each task: the requested number (0: this CPU's natural one), but no more than
-// a task's share of the jobs, so that a small batch (a tune's training runs) still spreads
-// over every thread.
-LaneOptions LanesPerTask(int requested, std::size_t jobs, int tasks) {
+// The lanes of each task: at most the requested number (0: this CPU's natural one), as many as
+// finish the batch soonest (src/batch/lanes_per_task.h).
+LaneOptions LaneOptionsPerTask(int requested, std::size_t jobs, int tasks) {
   LaneOptions lanes = LaneOptions::ForThisCpu();
-  if (requested > 0) lanes.lanes = requested;
-  const std::size_t share =
-      (jobs + static_cast<std::size_t>(tasks) - 1) / static_cast<std::size_t>(tasks);
-  while (lanes.lanes > 1 && static_cast<std::size_t>(lanes.lanes) > share) lanes.lanes /= 2;
+  lanes.lanes = LanesPerTask(lanes.isa, requested > 0 ? requested : lanes.lanes, jobs, tasks);
   return lanes;
 }
 
@@ -171,7 +169,7 @@ void BatchRunner::EvaluateInto(const Scenario& base, std::span<const ControllerC
   // stay full until then.
   const int tasks = arena.max_concurrency();
   const LaneOptions lanes =
-      LanesPerTask(options.lanes > 0 ? options.lanes : lanes_, shared.total, tasks);
+      LaneOptionsPerTask(options.lanes > 0 ? options.lanes : lanes_, shared.total, tasks);
   arena.execute([&] {
     tbb::parallel_for(
         0, tasks,

@@ -30,9 +30,9 @@ struct BatchOptions {
   /// Worker threads, ≥ 0. RunBatch: 0 = all cores (tbb::info::default_concurrency()).
   /// BatchRunner::Run: > 0 runs the call in an arena of that many threads, 0 in the runner's.
   int threads = 0;
-  /// Runs in lockstep per thread (src/sim/lane_simulator.h): 1 (each run alone), 2, 4 or 8;
-  /// 0 = this CPU's natural number (8 with AVX-512, 4 with AVX2, else 2). The results are the
-  /// same bits for every value.
+  /// The most runs in lockstep per thread (src/sim/lane_simulator.h): 1 (each run alone), 2, 4
+  /// or 8; 0 = this CPU's natural number (8 with AVX-512, 4 with AVX2, else 2). A small batch
+  /// may take fewer (src/batch/lanes_per_task.h). The results are the same bits for every value.
   int lanes = 0;
   /// Polled once per control step of every run; may be null.
   const volatile bool* stop = nullptr;
