@@ -64,6 +64,7 @@ add_executable(adrc_tests
   model/mobile_manipulator_test.cc
   model/model_parameter_table_test.cc
   model/simd_lanes_test.cc
+  model/small_linear_solve_test.cc
   model/small_products_test.cc
   optim/constrained_tune_test.cc
   optim/deployment_constraint_test.cc
