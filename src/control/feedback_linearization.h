@@ -126,14 +126,19 @@ LinearizationResultOf<T> LinearizationTorqueOf(const TorqueLawOf<T>& law,
   }
   out.torque = MatVec4(point.dynamics.mass, vdot);
   out.torque += point.dynamics.bias;
-  MaskOf<T> saturated{};
+  // The drives at a limit counted as numbers, not as a | of masks: GCC 12 compiles a | of
+  // Mask<8> comparisons lane by lane in the AVX-512 entry point (docs/speed.md). |τ_i| > lim
+  // is τ_i > lim or τ_i < −lim for lim ≥ 0, false for NaN as both are.
+  using std::abs;
+  T at_limit(0.0);
   for (int i = 0; i < 4; ++i) {
     const T lim = law.torque_limit[i];
+    at_limit = at_limit + Select(abs(out.torque[i]) > lim, T(1.0), T(0.0));
     const MaskOf<T> above = out.torque[i] > lim;
     const MaskOf<T> below = out.torque[i] < -lim;
     out.torque[i] = Select(above, lim, Select(below, -lim, out.torque[i]));
-    saturated = saturated | above | below;
   }
+  const MaskOf<T> saturated = at_limit > T(0.0);
   if (AnyLane(saturated)) {
     const Vec4<T> held = SolveSpd4<T>(point.dynamics.mass, out.torque - point.dynamics.bias);
     for (int i = 0; i < 4; ++i) vdot[i] = Select(saturated, held[i], vdot[i]);
