@@ -128,7 +128,8 @@ LinearizationResultOf<T> LinearizationTorqueOf(const TorqueLawOf<T>& law,
   out.torque += point.dynamics.bias;
   // The drives at a limit counted as numbers, not as a | of masks: GCC 12 compiles a | of
   // Mask<8> comparisons lane by lane in the AVX-512 entry point (docs/speed.md). |τ_i| > lim
-  // is τ_i > lim or τ_i < −lim for lim ≥ 0, false for NaN as both are.
+  // is τ_i > lim or τ_i < −lim for lim ≥ 0, false for NaN as both are. Counting from above and
+  // below themselves (Select(above, 1, Select(below, 1, 0))) is compiled lane by lane as well.
   using std::abs;
   T at_limit(0.0);
   for (int i = 0; i < 4; ++i) {
