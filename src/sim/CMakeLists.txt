@@ -8,7 +8,6 @@ adrc_layer(sim
     closed_loop_simulator.cc
     failure_criteria.cc
     lane_simulator.cc
-    law_and_plant_lanes.cc
     plant_lanes.cc
     robot_plant.cc
     scenario.cc
@@ -23,7 +22,6 @@ adrc_layer(sim
     disturbance_force.h
     failure_criteria.h
     lane_simulator.h
-    law_and_plant_lanes.h
     plant_lanes.h
     plant_step.h
     robot_plant.h
@@ -32,5 +30,4 @@ adrc_layer(sim
     sensor_model.h
   LAYERS control)
 # The lane kernel: √ as one instruction per lane (the same bits; see the top-level CMakeLists.txt).
-set_source_files_properties(plant_lanes.cc law_and_plant_lanes.cc PROPERTIES COMPILE_OPTIONS
-                            -fno-math-errno)
+set_source_files_properties(plant_lanes.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -43,30 +43,15 @@ ActuatorModel::ActuatorModel(const ActuatorConfig& config, double plant_step)
   }
 }
 
-namespace {
-
-// command = clamp(τ, −τ_max, τ_max), and the flags |τ_i| ≥ τ_max,i.
-std::array<bool, 4> Saturate(const std::array<double, 4>& limit, const Eigen::Vector4d& torque,
-                             Eigen::Vector4d* command) {
-  std::array<bool, 4> saturated{};
-  for (int i = 0; i < 4; ++i) {
-    const double lim = limit[static_cast<std::size_t>(i)];
-    saturated[static_cast<std::size_t>(i)] = std::abs(torque[i]) >= lim;
-    (*command)[i] = std::clamp(torque[i], -lim, lim);
-  }
-  return saturated;
-}
-
-}  // namespace
-
-std::array<bool, 4> ActuatorModel::CommandPending() {
-  return Saturate(config_.torque_limit, pending_, &command_);
-}
-
 std::array<bool, 4> ActuatorModel::CommandReal(const Eigen::Vector4d& torque) {
-  if (!config_.computation_delay) return Saturate(config_.torque_limit, torque, &command_);
-  const std::array<bool, 4> saturated = CommandPending();
-  QueueCommand(torque);
+  std::array<bool, 4> saturated{};
+  const Eigen::Vector4d& effective = config_.computation_delay ? pending_ : torque;
+  for (int i = 0; i < 4; ++i) {
+    const double lim = config_.torque_limit[static_cast<std::size_t>(i)];
+    saturated[static_cast<std::size_t>(i)] = std::abs(effective[i]) >= lim;
+    command_[i] = std::clamp(effective[i], -lim, lim);
+  }
+  pending_ = torque;
   return saturated;
 }
 

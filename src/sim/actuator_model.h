@@ -51,14 +51,6 @@ class ActuatorModel {
     }
     return CommandReal(torque);
   }
-  /// True when the command computed at a control step reaches the drives only at the next one
-  /// (the computation delay): the torque applied over a period does not depend on the command
-  /// computed at its start, which the batched loop uses to step the plant beside the law.
-  bool delays_command() const { return !ideal_ && config_.computation_delay; }
-  /// Command(τ) in two halves, for delays_command() only: the command of the last control step
-  /// reaches the drives (its saturation flags returned), then τ waits for the next step.
-  std::array<bool, 4> CommandPending();
-  void QueueCommand(const Eigen::Vector4d& torque) { pending_ = torque; }
   /// Advances the drives by one plant step and returns τ_a for that step.
   const Eigen::Vector4d& Step() {
     if (ideal_) {

@@ -98,7 +98,11 @@ bool ClosedLoopRun::FinishControlStep(const LinearizationPoint* point, TraceSink
 }
 
 bool ClosedLoopRun::ApplyControl(TraceSink* trace) {
+  const SimulationConfig& sim = scenario_.simulation;
   const PlantState& x = plant_.x;
+  const double t = in_.time;
+  const Eigen::Vector4d task = TaskPosition(scenario_.plant, x.q);
+  const Eigen::Vector4d error = in_.reference.position - task;
   if (!x.q.allFinite() || !x.v.allFinite() || !out_.torque.allFinite()) {
     result_.status = RunStatus::kDiverged;
     result_.divergence = DivergenceReason::kNonFiniteState;
@@ -106,40 +110,6 @@ bool ClosedLoopRun::ApplyControl(TraceSink* trace) {
   }
   const std::array<bool, 4> saturated = plant_.drives.Command(out_.torque);
   applied_ = plant_.drives.Step();
-  return AccountControlStep(saturated, trace);
-}
-
-bool ClosedLoopRun::delays_command() const {
-  return substeps_ == 1 && plant_.drives.delays_command();
-}
-
-void ClosedLoopRun::BeginDelayedSubstep(Eigen::Vector4d* torque, Eigen::Vector2d* force) {
-  delayed_saturated_ = plant_.drives.CommandPending();
-  applied_ = plant_.drives.Step();
-  *torque = applied_;
-  *force = force_.Next();
-  wheel_rate_ = plant_.x.v.head<2>();
-}
-
-bool ClosedLoopRun::ApplyDelayedControl() {
-  const PlantState& x = plant_.x;
-  if (!x.q.allFinite() || !x.v.allFinite() || !out_.torque.allFinite()) {
-    result_.status = RunStatus::kDiverged;
-    result_.divergence = DivergenceReason::kNonFiniteState;
-    return false;
-  }
-  plant_.drives.QueueCommand(out_.torque);
-  if (!AccountControlStep(delayed_saturated_, nullptr)) return false;
-  deployment_.AddApplied(applied_);  // what BeginSubstep(0) accounts, now that the step goes on
-  return true;
-}
-
-bool ClosedLoopRun::AccountControlStep(const std::array<bool, 4>& saturated, TraceSink* trace) {
-  const SimulationConfig& sim = scenario_.simulation;
-  const PlantState& x = plant_.x;
-  const double t = in_.time;
-  const Eigen::Vector4d task = TaskPosition(scenario_.plant, x.q);
-  const Eigen::Vector4d error = in_.reference.position - task;
   metrics_.Add(t, error, out_.torque, out_.jacobian_sigma_min);
   deployment_.AddControl(t, out_.torque, saturated, x.q[2], PlatformTwist(scenario_.plant, x.v)[1]);
   if (trace != nullptr) {

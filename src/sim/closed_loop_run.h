@@ -15,7 +15,6 @@
 // Allocation-free per step; never throws.
 
 #include <Eigen/Core>
-#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -61,21 +60,6 @@ class ClosedLoopRun {
   /// k + 1; false when every control step is done.
   bool NextControlStep();
 
-  /// True when the drives delay the command by a control period and a period is one plant
-  /// step: the torque applied over period k does not depend on the command computed at t_k.
-  /// The batched loop then takes the period in this order, so that the law and the plant's
-  /// step of the same period run together (law_and_plant_lanes.h):
-  ///   BeginControlStep → BeginDelayedSubstep → [output() written; x ← Rk4 step]
-  ///   → ApplyDelayedControl → (state() ← the stepped state) EndSubstep → NextControlStep
-  /// The same operations on the run as in the order above, so the same bits.
-  bool delays_command() const;
-  /// The delayed command reaches the drives; τ_a and F of the period's plant step.
-  void BeginDelayedSubstep(Eigen::Vector4d* torque, Eigen::Vector2d* force);
-  /// ApplyControl without a trace once BeginDelayedSubstep has stepped the drives: the new
-  /// command waits for the next period. False when the run has ended here (the plant's step
-  /// is then dropped: state() is still x(t_k)).
-  bool ApplyDelayedControl();
-
   PlantState& state() { return plant_.x; }
   const ModelParams& plant_model() const { return scenario_.plant; }
   Controller& controller() { return controller_; }
@@ -91,15 +75,11 @@ class ClosedLoopRun {
   RobotPlant plant_;
   MetricsAccumulator metrics_;
   DeploymentMetricsAccumulator deployment_;
-  // X(q), the error, the metrics and the stop criteria of this step (the rest of ApplyControl).
-  bool AccountControlStep(const std::array<bool, 4>& saturated, TraceSink* trace);
-
   RunResult result_;
   ControllerInput in_;
   ControllerOutput out_;
   Eigen::Vector4d applied_ = Eigen::Vector4d::Zero();
   Eigen::Vector2d wheel_rate_ = Eigen::Vector2d::Zero();
-  std::array<bool, 4> delayed_saturated_{};  // of the command BeginDelayedSubstep sent
   long k_ = 0;
 };
 

@@ -9,7 +9,6 @@
 #include "src/control/linearization_lanes.h"
 #include "src/model/lane_parameters.h"
 #include "src/sim/closed_loop_run.h"
-#include "src/sim/law_and_plant_lanes.h"
 #include "src/sim/plant_lanes.h"
 
 namespace adrc {
@@ -62,7 +61,6 @@ class LaneEngine {
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
     bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law)
-    bool plant_stepped = false;  // this tick's plant step taken beside the law
     long substep = 0;
   };
 
@@ -127,25 +125,21 @@ class LaneEngine {
   }
 
   // Every lane at the start of a control step takes it, with the nominal points of the lanes
-  // evaluated together; lanes refilled meanwhile take theirs in another round. When every
-  // lane's law runs in the lanes and its drives delay the command, the plant's step of the
-  // period runs beside the law (StepLawAndPlant).
+  // evaluated together; lanes refilled meanwhile take theirs in another round.
   void ControlSteps() {
     references_ = 0;
     for (;;) {
       std::array<bool, K> pending{};
       Mask<K> law_lanes{};
-      bool any = false, any_batched = false, beside = K >= 4;
+      bool any = false, any_batched = false;
       for (int i = 0; i < K; ++i) {
         Lane& lane = lanes_[static_cast<std::size_t>(i)];
         while (lane.run && lane.needs_control &&
                !lane.run->BeginControlStep(stop_, &Reference(i))) {
           End(i);
         }
-        if (lane.run && !lane.needs_control) beside = false;
         if (!lane.run || !lane.needs_control) continue;
         pending[static_cast<std::size_t>(i)] = any = true;
-        beside = beside && lane.batched_law && lane.run->delays_command() && lane.run->step() > 0;
         if (!lane.batched_point) continue;
         any_batched = true;
         const ControllerInput& in = lane.run->input();
@@ -160,10 +154,6 @@ class LaneEngine {
         }
       }
       if (!any) return;
-      if (beside) {
-        StepLawAndPlant(pending, law_lanes);
-        continue;
-      }
       if (any_batched) PrepareLinearizationLanes<K>(isa_, nominal_, q_, v_, &points_);
       if (law_lanes.Any()) StepLaws(law_lanes);
       for (int i = 0; i < K; ++i) {
@@ -189,62 +179,6 @@ class LaneEngine {
     }
   }
 
-  // The control step of every pending lane with its plant step beside it
-  // (ClosedLoopRun::delays_command): τ_a and F first, then the law and RK4 in one kernel, then
-  // the rest of each run's step. A run that ends here drops its plant step.
-  void StepLawAndPlant(const std::array<bool, K>& pending, Mask<K> law_lanes) {
-    if constexpr (K >= 4) {
-      Eigen::Vector4d torque;
-      Eigen::Vector2d force;
-      for (int i = 0; i < K; ++i) {
-        Lane& lane = lanes_[static_cast<std::size_t>(i)];
-        if (pending[static_cast<std::size_t>(i)]) {
-          lane.run->BeginDelayedSubstep(&torque, &force);
-          SetPlantLane(i, &lane.run->state(), torque, force);
-        } else {
-          SetPlantLane(i, nullptr, torque, force);
-        }
-      }
-      const LawLanesInput<K> law{&nominal_,
-                                 &law_,
-                                 &q_,
-                                 &v_,
-                                 &reference_position_,
-                                 &reference_velocity_,
-                                 &reference_acceleration_,
-                                 law_lanes};
-      const PlantLanesInput<K> plant{&plant_, plant_step_, &torque_, &force_};
-      StepLawAndPlantLanes<K>(isa_, law, plant, &points_, &law_state_, &law_out_, &x_);
-      for (int i = 0; i < K; ++i) {
-        Lane& lane = lanes_[static_cast<std::size_t>(i)];
-        if (!pending[static_cast<std::size_t>(i)]) continue;
-        lane.needs_control = false;
-        WriteLawOutput(i, &lane.run->output());
-        if (!lane.run->ApplyDelayedControl()) {
-          End(i);
-          continue;
-        }
-        GetPlantLane(i, &lane.run->state());
-        lane.run->EndSubstep();
-        lane.plant_stepped = true;
-      }
-    }
-  }
-
-  // Lane i of the plant's lanes: the state x (at rest when null) with τ_a and F (zero then).
-  void SetPlantLane(int i, const PlantState* x, const Eigen::Vector4d& torque,
-                    const Eigen::Vector2d& force) {
-    for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x != nullptr ? x->q[r] : 0.0);
-    for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x != nullptr ? x->v[r] : 0.0);
-    for (int r = 0; r < 4; ++r) torque_[r].Set(i, x != nullptr ? torque[r] : 0.0);
-    for (int r = 0; r < 2; ++r) force_[r].Set(i, x != nullptr ? force[r] : 0.0);
-  }
-
-  void GetPlantLane(int i, PlantState* x) const {
-    for (int r = 0; r < 5; ++r) x->q[r] = x_.q[r][i];
-    for (int r = 0; r < 4; ++r) x->v[r] = x_.v[r][i];
-  }
-
   // The law of every lane in `lanes` (at the points just prepared); a lane at its run's first
   // step starts its observers there first, as Controller::Reset does.
   void StepLaws(Mask<K> lanes) {
@@ -265,33 +199,35 @@ class LaneEngine {
     out->jacobian_sigma_min = points_.sigma_min[i];
   }
 
-  // One plant substep of every lane with a run that has not taken it beside its law; idle
-  // lanes integrate a state at rest.
+  // One plant substep of every lane with a run; idle lanes integrate a state at rest.
   void PlantSubstep() {
     Eigen::Vector4d torque;
     Eigen::Vector2d force;
-    bool any = false;
     for (int i = 0; i < K; ++i) {
       Lane& lane = lanes_[static_cast<std::size_t>(i)];
-      if (lane.run && !lane.plant_stepped) {
+      if (lane.run) {
         lane.run->BeginSubstep(lane.substep, &torque, &force);
-        SetPlantLane(i, &lane.run->state(), torque, force);
-        any = true;
+        const PlantState& x = lane.run->state();
+        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, x.q[r]);
+        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, x.v[r]);
       } else {
-        SetPlantLane(i, nullptr, torque, force);
+        torque.setZero();
+        force.setZero();
+        for (int r = 0; r < 5; ++r) x_.q[r].Set(i, 0.0);
+        for (int r = 0; r < 4; ++r) x_.v[r].Set(i, 0.0);
       }
+      for (int r = 0; r < 4; ++r) torque_[r].Set(i, torque[r]);
+      for (int r = 0; r < 2; ++r) force_[r].Set(i, force[r]);
     }
-    if (any) Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
+    Rk4StepLanes<K>(isa_, plant_, plant_step_, torque_, force_, &x_);
     for (int i = 0; i < K; ++i) {
       Lane& lane = lanes_[static_cast<std::size_t>(i)];
       if (!lane.run) continue;
-      if (lane.plant_stepped) {
-        lane.plant_stepped = false;
-      } else {
-        GetPlantLane(i, &lane.run->state());
-        lane.run->EndSubstep();
-        if (++lane.substep < lane.run->substeps()) continue;
-      }
+      PlantState& x = lane.run->state();
+      for (int r = 0; r < 5; ++r) x.q[r] = x_.q[r][i];
+      for (int r = 0; r < 4; ++r) x.v[r] = x_.v[r][i];
+      lane.run->EndSubstep();
+      if (++lane.substep < lane.run->substeps()) continue;
       if (lane.run->NextControlStep()) {
         lane.needs_control = true;
       } else {

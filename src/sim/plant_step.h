@@ -39,36 +39,24 @@ inline void PlantDerivativeOf(const ModelParameters<T>& p, const ReducedDynamics
   dx->v = SolveSpd4<T>(dyn.mass, torque - dyn.bias + force_torque);
 }
 
-/// One RK4 step of length h with τ and F held; the four derivatives share k. between(s) is
-/// called after derivative s = 1, 2, 3 (work that is independent of the step, placed between
-/// its derivatives so that both chains are in flight: law_and_plant_lanes.h).
-template <typename T, typename Between>
+/// One RK4 step of length h with τ and F held; the four derivatives share k.
+template <typename T>
 inline void Rk4StepOf(const ModelParameters<T>& p, const ReducedDynamicsConstants<T>& k, double h,
-                      const Vec4<T>& torque, const Vec2<T>& force, PlantStateOf<T>* x,
-                      const Between& between) {
+                      const Vec4<T>& torque, const Vec2<T>& force, PlantStateOf<T>* x) {
   const T half_h(0.5 * h), full_h(h), sixth_h(h / 6.0), two(2.0);
   PlantStateOf<T> k1, k2, k3, k4, tmp;
   PlantDerivativeOf(p, k, *x, torque, force, &k1);
   tmp.q = x->q + half_h * k1.q;
   tmp.v = x->v + half_h * k1.v;
-  between(1);
   PlantDerivativeOf(p, k, tmp, torque, force, &k2);
   tmp.q = x->q + half_h * k2.q;
   tmp.v = x->v + half_h * k2.v;
-  between(2);
   PlantDerivativeOf(p, k, tmp, torque, force, &k3);
   tmp.q = x->q + full_h * k3.q;
   tmp.v = x->v + full_h * k3.v;
-  between(3);
   PlantDerivativeOf(p, k, tmp, torque, force, &k4);
   x->q += sixth_h * (k1.q + two * k2.q + two * k3.q + k4.q);
   x->v += sixth_h * (k1.v + two * k2.v + two * k3.v + k4.v);
-}
-
-template <typename T>
-inline void Rk4StepOf(const ModelParameters<T>& p, const ReducedDynamicsConstants<T>& k, double h,
-                      const Vec4<T>& torque, const Vec2<T>& force, PlantStateOf<T>* x) {
-  Rk4StepOf(p, k, h, torque, force, x, [](int) {});
 }
 
 }  // namespace adrc
