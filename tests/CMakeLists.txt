@@ -58,6 +58,8 @@ add_executable(adrc_tests
   io/scenario_json_test.cc
   io/simulation_result_json_test.cc
   io/tune_job_json_test.cc
+  model/fast_power_lanes_test.cc
+  model/fast_power_test.cc
   model/fast_sincos_test.cc
   model/fast_sincos_lanes_test.cc
   model/instruction_set_test.cc

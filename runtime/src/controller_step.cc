@@ -20,6 +20,7 @@
 
 #include "adrc_runtime/characteristic_quartic.h"
 #include "adrc_runtime/controller.h"
+#include "adrc_runtime/fast_power.h"
 #include "adrc_runtime/fast_sincos.h"
 
 namespace adrc_runtime {
@@ -37,7 +38,7 @@ inline double SumPacketOrder(double p0, double p1, double p2, double p3) {
 inline double Fal(double xi, double theta, double delta, double slope) {
   const double a = std::abs(xi);
   if (a <= delta) return xi * slope;
-  const double m = std::exp(theta * std::log(a));
+  const double m = FastPower(a, theta);
   return xi > 0 ? m : -m;
 }
 
@@ -122,11 +123,13 @@ void Cholesky4Solve(double a[4][4], const double b[4], double x[4]) {
 // src/model/small_linear_solve.h SolveSpd4: Cholesky A = L Lᵀ on the lower triangle.
 void SolveSpd4(const double A[4][4], const double b[4], double x[4]) {
   double L[4][4] = {};
+  double inv_diag[4];
   for (int j = 0; j < 4; ++j) {
     double diag = A[j][j];
     for (int k = 0; k < j; ++k) diag -= L[j][k] * L[j][k];
     L[j][j] = std::sqrt(diag);
     const double inv = 1.0 / L[j][j];
+    inv_diag[j] = inv;
     for (int i = j + 1; i < 4; ++i) {
       double sum = A[i][j];
       for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
@@ -137,12 +140,12 @@ void SolveSpd4(const double A[4][4], const double b[4], double x[4]) {
   for (int i = 0; i < 4; ++i) {
     double sum = b[i];
     for (int k = 0; k < i; ++k) sum -= L[i][k] * y[k];
-    y[i] = sum / L[i][i];
+    y[i] = sum * inv_diag[i];
   }
   for (int i = 3; i >= 0; --i) {
     double sum = y[i];
     for (int k = i + 1; k < 4; ++k) sum -= L[k][i] * x[k];
-    x[i] = sum / L[i][i];
+    x[i] = sum * inv_diag[i];
   }
 }
 

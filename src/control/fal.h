@@ -7,13 +7,14 @@
 
 #include <cmath>
 
+#include "src/model/fast_power_lanes.h"
 #include "src/model/simd_lanes.h"
 
 namespace adrc {
 
 /// fal(ξ) with its slope δ^(θ−1) given, on double or Lanes<K> (one run per lane): the linear
-/// branch for every lane, |ξ|^θ = exp(θ log|ξ|) by libm only on the lanes outside δ, so each
-/// lane has the bits of the double.
+/// branch for every lane, |ξ|^θ = exp(θ log|ξ|) by FastPower (fast_power.h: fdlibm's kernels,
+/// no libm) where a lane is outside δ, so each lane has the bits of the double.
 template <typename T>
 T FalOf(T xi, T theta, T delta, T linear_slope) {
   using std::abs;
@@ -21,11 +22,7 @@ T FalOf(T xi, T theta, T delta, T linear_slope) {
   const MaskOf<T> inside = a <= delta;
   const T linear = xi * linear_slope;
   if (AllLanes(inside)) return linear;
-  T m(0.0);
-  for (int l = 0; l < kLaneCount<T>; ++l) {
-    if (LaneOf(inside, l)) continue;
-    SetLaneValue(&m, l, std::exp(LaneValue(theta, l) * std::log(LaneValue(a, l))));
-  }
+  const T m = FastPower(Select(inside, T(1.0), a), theta);  // the lanes inside: 1^θ, unused
   return Select(inside, linear, Select(xi > T(0.0), m, -m));
 }
 

@@ -6,6 +6,8 @@ adrc_layer(model
     instruction_set.cc
     model_parameters.cc
   HEADERS
+    fast_power.h
+    fast_power_lanes.h
     fast_sincos.h
     fast_sincos_lanes.h
     instruction_set.h

@@ -33,16 +33,19 @@ template <>
 struct LaneVectors<2> {
   typedef double Value __attribute__((vector_size(16)));
   typedef std::int64_t Bits __attribute__((vector_size(16)));
+  typedef std::uint64_t UnsignedBits __attribute__((vector_size(16)));
 };
 template <>
 struct LaneVectors<4> {
   typedef double Value __attribute__((vector_size(32)));
   typedef std::int64_t Bits __attribute__((vector_size(32)));
+  typedef std::uint64_t UnsignedBits __attribute__((vector_size(32)));
 };
 template <>
 struct LaneVectors<8> {
   typedef double Value __attribute__((vector_size(64)));
   typedef std::int64_t Bits __attribute__((vector_size(64)));
+  typedef std::uint64_t UnsignedBits __attribute__((vector_size(64)));
 };
 
 // Both structs state their alignment (8 K bytes) explicitly: GCC gives a vector type the
@@ -204,6 +207,22 @@ double LaneValue(const Lanes<K>& x, int i) {
 template <int K>
 void SetLaneValue(Lanes<K>* x, int i, double value) {
   x->Set(i, value);
+}
+
+/// The IEEE-754 bits of each lane as int64, and back: reinterpretations, not conversions.
+template <int K>
+typename LaneVectors<K>::Bits BitsOf(Lanes<K> x) {
+  return (typename LaneVectors<K>::Bits)x.v;  // NOLINT: a vector reinterpretation
+}
+template <int K>
+Lanes<K> LanesOfBits(typename LaneVectors<K>::Bits b) {
+  return Lanes<K>::FromVec((typename Lanes<K>::Vec)b);  // NOLINT: a vector reinterpretation
+}
+/// b >> n per lane without the sign's extension.
+template <int K>
+typename LaneVectors<K>::Bits ShiftRightLogical(typename LaneVectors<K>::Bits b, int n) {
+  using U = typename LaneVectors<K>::UnsignedBits;
+  return (typename LaneVectors<K>::Bits)((U)b >> n);  // NOLINT: a vector reinterpretation
 }
 
 /// Lane i = lane i of at(i), a look-up with its own entry per lane: the lanes put together in

@@ -8,16 +8,19 @@
 namespace adrc {
 
 /// Solves A x = b for a symmetric positive definite 4×4 A by Cholesky (A = L Lᵀ); reads only
-/// the lower triangle. Returns NaN if A is not positive definite.
+/// the lower triangle. The substitutions multiply by the 1 / L_jj the factorization computes
+/// (within an ulp of dividing by L_jj). Returns NaN if A is not positive definite.
 template <typename T>
 Eigen::Matrix<T, 4, 1> SolveSpd4(const Eigen::Matrix<T, 4, 4>& A, const Eigen::Matrix<T, 4, 1>& b) {
   using std::sqrt;
   T L[4][4] = {};
+  T inv_diag[4];  // 1 / L_jj: the substitutions multiply (8 divisions fewer on the chain)
   for (int j = 0; j < 4; ++j) {
     T diag = A(j, j);
     for (int k = 0; k < j; ++k) diag -= L[j][k] * L[j][k];
     L[j][j] = sqrt(diag);
     const T inv = T(1) / L[j][j];
+    inv_diag[j] = inv;
     for (int i = j + 1; i < 4; ++i) {
       T sum = A(i, j);
       for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
@@ -28,13 +31,13 @@ Eigen::Matrix<T, 4, 1> SolveSpd4(const Eigen::Matrix<T, 4, 4>& A, const Eigen::M
   for (int i = 0; i < 4; ++i) {
     T sum = b[i];
     for (int k = 0; k < i; ++k) sum -= L[i][k] * y[k];
-    y[i] = sum / L[i][i];
+    y[i] = sum * inv_diag[i];
   }
   Eigen::Matrix<T, 4, 1> x;
   for (int i = 3; i >= 0; --i) {
     T sum = y[i];
     for (int k = i + 1; k < 4; ++k) sum -= L[k][i] * x[k];
-    x[i] = sum / L[i][i];
+    x[i] = sum * inv_diag[i];
   }
   return x;
 }

@@ -40,8 +40,9 @@
 // reductions, determinant and LLT with SSE2 (noted where it matters in controller_step.cc), and
 // the trigonometry is the workbench's FastSinCos (libm-independent). On x86-64 without AVX/FMA
 // (the default build) the torques are bit-for-bit identical to the workbench's
-// (tests/runtime/); with other vector units the difference is rounding only. fal's exp/log and
-// Configure()'s pow/exp come from the C library, whose last bit may differ on another platform.
+// (tests/runtime/); with other vector units the difference is rounding only. fal's |ξ|^θ is the
+// workbench's FastPower (libm-independent); Configure()'s pow/exp come from the C library, whose
+// last bit may differ on another platform.
 //
 // Cost (bench/runtime_controller_bench.cc, one core of the 2-core reference machine): about
 // 0.3 µs of CPU time per Step() for fuzzy-adrc; Step()'s object code is about 11 KB of text at
