@@ -32,7 +32,7 @@ set yrange [1e-05:*]
 set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
 set output png_out
 plot 'worst-fuzzy-adrc.csv' using (column('t')):(column('e_a_mm')) with lines lt 1 title 'fuzzy-adrc, run 89', \
-     'worst-adrc.csv' using (column('t')):(column('e_a_mm')) with lines lt 2 title 'adrc, run 448'
+     'worst-adrc.csv' using (column('t')):(column('e_a_mm')) with lines lt 2 title 'adrc, run 245'
 set terminal svg size 1000,600 dynamic noenhanced font 'sans,11' background rgb 'white'
 set output svg_out
 replot

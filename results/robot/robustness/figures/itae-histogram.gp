@@ -27,7 +27,7 @@ set bmargin 5.7
 set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 2 box opaque samplen 3
 set style fill transparent solid 0.35 border
 set yrange [0:*]
-set xrange [0.1651362845:0.3878614986]
+set xrange [0.1225669094:0.4300049465]
 
 set terminal pngcairo size 1000,600 noenhanced font 'sans,11' background rgb 'white'
 set output png_out
