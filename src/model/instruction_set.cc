@@ -6,7 +6,9 @@ bool Supports(InstructionSet isa) {
   // libgcc's CPU model also checks that the operating system saves the AVX / AVX-512 state.
   switch (isa) {
     case InstructionSet::kAvx512:
-      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+      // VL too: the 4-lane RK4 step has an AVX-512VL entry point (src/sim/plant_lanes.cc).
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+             __builtin_cpu_supports("avx512vl");
     case InstructionSet::kAvx2:
       return __builtin_cpu_supports("avx2");
     case InstructionSet::kBaseline:

@@ -5,7 +5,8 @@
 //
 // RunForInstructionSet(isa, body) calls body() from one of three entry points, each
 // [[gnu::flatten]] (everything body calls is inlined into it) and compiled for its target:
-//   kAvx512    "avx512f,avx512dq"  (zmm: 8 lanes per instruction)
+//   kAvx512    "avx512f,avx512dq"  (zmm: 8 lanes per instruction; the CPU must have VL as
+//              well, for the 4-lane RK4 step's "avx512f,avx512dq,avx512vl" entry point)
 //   kAvx2      "avx2"              (ymm: 4 lanes)
 //   kBaseline  x86-64 (SSE2)       (xmm: 2 lanes)
 // The inlined copies are private to the entry point, so no function compiled for AVX is ever
