@@ -128,12 +128,11 @@ void SolveSpd4(const double A[4][4], const double b[4], double x[4]) {
     double diag = A[j][j];
     for (int k = 0; k < j; ++k) diag -= L[j][k] * L[j][k];
     L[j][j] = std::sqrt(diag);
-    const double inv = 1.0 / L[j][j];
-    inv_diag[j] = inv;
+    inv_diag[j] = 1.0 / L[j][j];
     for (int i = j + 1; i < 4; ++i) {
       double sum = A[i][j];
       for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
-      L[i][j] = sum * inv;
+      L[i][j] = sum * inv_diag[j];
     }
   }
   double y[4];

@@ -36,6 +36,14 @@ template <typename Body>
 [[gnu::flatten, gnu::target("avx512f,avx512dq")]] void RunAvx512(const Body& body) {
   body();
 }
+/// The AVX-512 entry point with AVX-512VL as well (32 ymm registers for 4-lane kernels), for a
+/// kernel whose bits it has been checked to keep: GCC 12 with VL fused a·b − c·d into
+/// vfmaddsub in the nominal point's kernel despite -ffp-contract=off (docs/speed.md), so it is
+/// not the default. Supports(kAvx512) requires VL.
+template <typename Body>
+[[gnu::flatten, gnu::target("avx512f,avx512dq,avx512vl")]] void RunAvx512Vl(const Body& body) {
+  body();
+}
 template <typename Body>
 [[gnu::flatten, gnu::target("avx2")]] void RunAvx2(const Body& body) {
   body();

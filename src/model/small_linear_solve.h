@@ -19,12 +19,11 @@ Eigen::Matrix<T, 4, 1> SolveSpd4(const Eigen::Matrix<T, 4, 4>& A, const Eigen::M
     T diag = A(j, j);
     for (int k = 0; k < j; ++k) diag -= L[j][k] * L[j][k];
     L[j][j] = sqrt(diag);
-    const T inv = T(1) / L[j][j];
-    inv_diag[j] = inv;
+    inv_diag[j] = T(1) / L[j][j];
     for (int i = j + 1; i < 4; ++i) {
       T sum = A(i, j);
       for (int k = 0; k < j; ++k) sum -= L[i][k] * L[j][k];
-      L[i][j] = sum * inv;
+      L[i][j] = sum * inv_diag[j];
     }
   }
   T y[4];

@@ -2,25 +2,16 @@
 
 namespace adrc {
 
-namespace {
-
-// The AVX-512 entry point with AVX-512VL for the 4-lane step: 32 ymm registers instead of 16,
-// fewer spills (K = 4 alone 404 -> 379 ns). Only here: in the nominal point's entry point VL let
-// GCC 12 fuse a·b − c·d into vfmaddsub despite -ffp-contract=off (docs/speed.md).
-template <typename Body>
-[[gnu::flatten, gnu::target("avx512f,avx512dq,avx512vl")]] void RunAvx512Vl(const Body& body) {
-  body();
-}
-
-}  // namespace
-
 template <int K>
 void Rk4StepLanes(InstructionSet isa, const PlantLaneParameters<K>& p, double h,
                   const Vec4<Lanes<K>>& torque, const Vec2<Lanes<K>>& force,
                   PlantStateOf<Lanes<K>>* x) {
+  // At K = 4 on AVX-512 with VL: 32 ymm registers, fewer spills (404 -> 379 ns alone); the
+  // lane simulator's tests hold its bits against the single run.
   if constexpr (K == 4) {
     if (isa == InstructionSet::kAvx512) {
-      RunAvx512Vl([&] { Rk4StepOf(p.model, p.constants, h, torque, force, x); });
+      instruction_set_detail::RunAvx512Vl(
+          [&] { Rk4StepOf(p.model, p.constants, h, torque, force, x); });
       return;
     }
   }
