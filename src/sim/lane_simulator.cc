@@ -247,7 +247,7 @@ class LaneEngine {
   const volatile bool* stop_;
   // The fuzzy-adrc / adrc law runs in the lanes from 4 lanes of AVX2 up. With 2 lanes, or on
   // SSE2, the whole loop was slower with it (the lanes' copies and look-ups outweigh the shared
-  // arithmetic; docs/speed.md § The control law in lanes), and each lane calls its controller
+  // arithmetic; docs/speed-log.md § The control law in lanes), and each lane calls its controller
   // instead: the same bits either way.
   const bool law_in_lanes_;
   std::array<Lane, K> lanes_;
