@@ -45,8 +45,13 @@ add_compile_options(-ffp-contract=off)
 
 # One static library per layer, each linking only the layers it may use (cmake/adrc_layer.cmake
 # checks every include at build time). From the bottom:
-#   common ← model ← trajectory ← control ← sim ← batch ← optim ← io ← cli
-#   common ← plot ←─────────────────────────────────────────────────────┘
+#   common ← model ← trajectory ← control ← sim ← batch ← optim ←┐
+#   common ← io_json ←────────────────────────────────────── io_inputs ← io_reports ←┐
+#                                        io_inputs, runtime ← io_export ←────────── io ← cli
+#   common ← plot ←──────────────────────────────────────────────────────────────────────┘
+# src/io is split by concern (src/io/CMakeLists.txt): io_json (JSON plumbing), io_inputs (the
+# formats a user gives), io_reports (result and report writers), io_export (deployment exports,
+# the only io layer that includes the runtime's API); io is all four, for cli.
 # (runtime, the deployment controller, stands apart: standard library only; model and control
 # use its headers; distributed, adrc-mpi's layer, sits on cli and alone links MPI).
 # README.md § "What is where" draws the same.
@@ -69,9 +74,10 @@ add_subdirectory(src/batch)
 add_subdirectory(optim)
 add_subdirectory(src/plot)
 add_subdirectory(src/io)
-add_dependencies(adrc_io adrc_version)
+add_dependencies(adrc_io_json adrc_version)
+add_dependencies(adrc_io_export adrc_version)
 # The built-in search spaces (optim/spaces/) are found next to the sources.
-target_compile_definitions(adrc_io PRIVATE ADRC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(adrc_io_inputs PRIVATE ADRC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_subdirectory(src/cli)
 add_dependencies(adrc_cli adrc_version)
 

@@ -29,7 +29,7 @@
 
 #include "src/batch/batch_runner.h"
 #include "src/batch/plant_perturbation.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc {
 namespace {

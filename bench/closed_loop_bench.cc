@@ -52,7 +52,7 @@
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
 #include "src/control/linearization_lanes.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/plant_lanes.h"
 

@@ -17,7 +17,7 @@
 
 #include "bench/full_hardware.h"
 #include "src/control/controller.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/sim/lane_simulator.h"
 
 namespace adrc {

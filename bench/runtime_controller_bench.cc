@@ -33,7 +33,7 @@
 #include "adrc_runtime/controller.h"
 #include "src/control/controller.h"
 #include "src/control/runtime_controller_adapter.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
 
 namespace adrc {

@@ -33,8 +33,8 @@
 #include "optim/tuner/tuning_objective.h"
 #include "src/batch/batch_runner.h"
 #include "src/batch/plant_perturbation.h"
-#include "src/io/scenario_json.h"
-#include "src/io/search_space_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/inputs/search_space_json.h"
 
 namespace adrc {
 namespace {

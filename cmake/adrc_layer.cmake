@@ -6,6 +6,10 @@
 #     SOURCES <file>...     its .cc files, relative to the current CMakeLists.txt
 #     HEADERS <file>...     its .h files, likewise
 #     LAYERS  <layer>...    the layers it may use (their names: common, model, …)
+#     EXCLUDE <prefix>...   include prefixes it may not use although a layer it links may
+#                           (adrc_runtime: io_inputs and the io layers on it leave the runtime's
+#                           API to io_export); layers above it get them back only by linking a
+#                           layer that allows them
 #     LIBS    <target>...   the external libraries it uses (Eigen3::Eigen, TBB::tbb, …)
 #     OTHER   <file>...     files of DIRS built into another target (main.cc), checked alike)
 #
@@ -15,7 +19,8 @@
 #   * a file includes a project header ("src/…", "optim/…", "adrc_runtime/…", "adrc/…") of a
 #     layer that <name> does not link, directly or through the layers it links; or
 #   * a .cc or .h file in DIRS is missing from SOURCES/HEADERS (no file escapes the check).
-# The allowed set is transitive: a layer may include what the layers it links may include.
+# The allowed set is transitive: a layer may include what the layers it links may include, less
+# its EXCLUDE prefixes.
 # Known include prefixes of targets that are not layers: set ADRC_LAYER_PREFIXES_<name> with
 # adrc_layer_prefixes(<name> <prefix>...).
 
@@ -24,7 +29,7 @@ function(adrc_layer_prefixes name)
 endfunction()
 
 function(adrc_layer name)
-  cmake_parse_arguments(L "" "" "DIRS;SOURCES;HEADERS;LAYERS;LIBS;OTHER" ${ARGN})
+  cmake_parse_arguments(L "" "" "DIRS;SOURCES;HEADERS;LAYERS;EXCLUDE;LIBS;OTHER" ${ARGN})
   set(target adrc_${name})
   if(L_SOURCES)
     add_library(${target} STATIC ${L_SOURCES} ${L_HEADERS})
@@ -45,6 +50,9 @@ function(adrc_layer name)
     endif()
   endforeach()
   list(REMOVE_DUPLICATES allowed)
+  if(L_EXCLUDE)
+    list(REMOVE_ITEM allowed ${L_EXCLUDE})
+  endif()
   adrc_layer_prefixes(${name} ${allowed})
   target_link_libraries(${target} ${scope} ${L_LIBS})
   if(L_SOURCES)

@@ -45,19 +45,19 @@ add_executable(adrc_tests
   control/adrc_law_lanes_test.cc
   control/linearization_lanes_test.cc
   io/committed_results_test.cc
-  io/fuzzy_export_test.cc
-  io/gain_export_test.cc
-  io/hardware_provenance_test.cc
-  io/identification_outputs_test.cc
+  io/export/fuzzy_export_test.cc
+  io/export/gain_export_test.cc
+  io/inputs/hardware_provenance_test.cc
+  io/inputs/identified_distribution_json_test.cc
+  io/inputs/perturbation_json_test.cc
+  io/inputs/scenario_json_test.cc
+  io/inputs/tune_job_json_test.cc
+  io/json/json_reader_test.cc
   io/json_schema_test.cc
-  io/identified_distribution_json_test.cc
-  io/json_reader_test.cc
-  io/perturbation_json_test.cc
-  io/robustness_report_test.cc
-  io/robustness_traces_json_test.cc
-  io/scenario_json_test.cc
-  io/simulation_result_json_test.cc
-  io/tune_job_json_test.cc
+  io/reports/identification_outputs_test.cc
+  io/reports/robustness_report_test.cc
+  io/reports/robustness_traces_json_test.cc
+  io/reports/simulation_result_json_test.cc
   model/fast_power_lanes_test.cc
   model/fast_power_test.cc
   model/fast_sincos_test.cc

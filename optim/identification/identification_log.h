@@ -2,7 +2,7 @@
 // An identification log in memory: samples of time t [s], configuration q = [x_c, y_c, φ, θ1, θ2]
 // [m, rad], velocities v = [ω_l, ω_r, θ̇1, θ̇2] [rad/s], applied torques τ [N·m] and (optionally)
 // the measured end-effector force F [N], split into contiguous segments. Reading and writing
-// the CSV form is the io layer's (src/io/identification_log.h, docs/identification.md).
+// the CSV form is the io layer's (src/io/inputs/identification_log.h, docs/identification.md).
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -1,7 +1,7 @@
 #pragma once
 // What `Identify()` (identifier.h) returns: the estimates with their standard deviations, the
 // identifiability analysis, the fit statistics per coordinate and every Ceres solve.
-// identified.json (src/io/identification_json.cc) is written from this struct.
+// identified.json (src/io/reports/identification_json.cc) is written from this struct.
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -1,7 +1,7 @@
 #pragma once
 // Summaries of a Monte Carlo batch (several controllers on the same perturbed runs) for the
-// robustness report (src/io/robustness_report_json.h and robustness_report_markdown.h render
-// them; docs/robustness.md documents them). All statistics are defined in
+// robustness report (src/io/reports/robustness_report_json.h and robustness_report_markdown.h
+// render them; docs/robustness.md documents them). All statistics are defined in
 // src/batch/run_statistics.h.
 //
 // Which runs count where:

@@ -11,9 +11,9 @@
 #include "src/cli/gain_files.h"
 #include "src/common/closest_match.h"
 #include "src/common/input_error.h"
-#include "src/io/gain_set_json.h"
-#include "src/io/identification_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/gain_set_json.h"
+#include "src/io/inputs/model_file_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc::cli {
 

@@ -11,9 +11,10 @@
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/common/output_marker.h"
-#include "src/io/compare_json.h"
-#include "src/io/run_result_json.h"
-#include "src/io/trace_csv.h"
+#include "src/io/json/json_writing.h"
+#include "src/io/reports/compare_json.h"
+#include "src/io/reports/run_result_json.h"
+#include "src/io/reports/trace_csv.h"
 #include "src/model/task_space.h"
 #include "src/plot/compare_figures.h"
 

@@ -10,9 +10,9 @@
 #include "src/cli/cli_common.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
-#include "src/io/excitation_json.h"
-#include "src/io/identification_log.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/identification_log.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/reports/excitation_json.h"
 
 namespace adrc::cli {
 

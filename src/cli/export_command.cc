@@ -8,11 +8,11 @@
 #include "src/cli/cli_common.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
-#include "src/io/gain_export.h"
-#include "src/io/hardware_provenance.h"
-#include "src/io/identification_json.h"
-#include "src/io/plant_hardware_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/export/gain_export.h"
+#include "src/io/inputs/hardware_provenance.h"
+#include "src/io/inputs/model_file_json.h"
+#include "src/io/inputs/plant_hardware_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
 
 namespace adrc::cli {

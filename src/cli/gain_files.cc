@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "src/common/input_error.h"
-#include "src/io/hardware_provenance.h"
+#include "src/io/inputs/hardware_provenance.h"
 
 namespace adrc::cli {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "src/io/gain_set_json.h"
+#include "src/io/inputs/gain_set_json.h"
 #include "src/sim/scenario.h"
 
 namespace adrc::cli {

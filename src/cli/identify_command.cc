@@ -10,10 +10,10 @@
 #include "src/cli/cli_common.h"
 #include "src/common/input_error.h"
 #include "src/common/output_marker.h"
-#include "src/io/identification_figure.h"
-#include "src/io/identification_json.h"
-#include "src/io/identification_log.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/identification_log.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/reports/identification_figure.h"
+#include "src/io/reports/identification_json.h"
 #include "src/plot/identification_figures.h"
 
 namespace adrc::cli {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "src/common/input_error.h"
-#include "src/io/identified_distribution_json.h"
+#include "src/io/inputs/identified_distribution_json.h"
 
 namespace adrc::cli {
 

@@ -18,11 +18,11 @@
 #include "src/common/available_memory.h"
 #include "src/common/input_error.h"
 #include "src/common/output_marker.h"
-#include "src/io/perturbation_json.h"
-#include "src/io/robustness_report_json.h"
-#include "src/io/robustness_report_markdown.h"
-#include "src/io/robustness_runs_json.h"
-#include "src/io/robustness_traces_json.h"
+#include "src/io/inputs/perturbation_json.h"
+#include "src/io/reports/robustness_report_json.h"
+#include "src/io/reports/robustness_report_markdown.h"
+#include "src/io/reports/robustness_runs_json.h"
+#include "src/io/reports/robustness_traces_json.h"
 #include "src/plot/robustness_figures.h"
 
 namespace adrc::cli {

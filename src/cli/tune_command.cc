@@ -22,11 +22,12 @@
 #include "src/common/input_error.h"
 #include "src/common/number_format.h"
 #include "src/common/output_marker.h"
-#include "src/io/perturbation_json.h"
-#include "src/io/run_result_json.h"
-#include "src/io/search_space_json.h"
-#include "src/io/tune_job_json.h"
-#include "src/io/tune_outputs.h"
+#include "src/io/inputs/perturbation_json.h"
+#include "src/io/inputs/search_space_json.h"
+#include "src/io/inputs/tune_job_json.h"
+#include "src/io/json/json_writing.h"
+#include "src/io/reports/run_result_json.h"
+#include "src/io/reports/tune_outputs.h"
 #include "src/plot/tune_figures.h"
 
 namespace adrc::cli {

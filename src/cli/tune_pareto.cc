@@ -10,11 +10,11 @@
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/common/output_marker.h"
-#include "src/io/json_reader.h"
-#include "src/io/pareto_outputs.h"
-#include "src/io/run_result_json.h"
-#include "src/io/tune_job_json.h"
-#include "src/io/tune_outputs.h"
+#include "src/io/inputs/tune_job_json.h"
+#include "src/io/json/json_reader.h"
+#include "src/io/json/json_writing.h"
+#include "src/io/reports/pareto_outputs.h"
+#include "src/io/reports/tune_outputs.h"
 #include "src/plot/tune_figures.h"
 
 namespace adrc::cli {

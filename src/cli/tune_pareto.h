@@ -1,7 +1,7 @@
 #pragma once
 // `adrc tune SCENARIO … --pareto METRIC [--points N]` and its `--resume DIR`: the Pareto front
 // of the training objective against a deployment metric (optim/tuner/pareto_sweep.h; files in
-// src/io/pareto_outputs.h; docs/tuning.md#pareto-fronts).
+// src/io/reports/pareto_outputs.h; docs/tuning.md#pareto-fronts).
 
 #include <filesystem>
 #include <optional>

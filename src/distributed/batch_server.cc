@@ -13,7 +13,7 @@
 #include "src/batch/batch_runner.h"
 #include "src/distributed/mpi_protocol.h"
 #include "src/distributed/wire_format.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc::distributed {
 

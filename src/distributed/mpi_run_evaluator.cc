@@ -11,7 +11,7 @@
 
 #include "src/distributed/mpi_protocol.h"
 #include "src/distributed/wire_format.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc::distributed {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Figures drawn by gnuplot from CSV files with a header row of column names (trace.csv, see
-// src/io/trace_csv.h, or data files written here).
+// src/io/reports/trace_csv.h, or data files written here).
 //
 // Every function writes `<out_stem>.gp`, the gnuplot script (kept, so that a user can edit
 // and re-run it: `cd <dir> && gnuplot <stem>.gp` rewrites <stem>.png and <stem>.svg), then runs

@@ -1,6 +1,6 @@
 #pragma once
 // The torque figure of `adrc identify`: from torques.csv (columns t, tau_l, tau_r, tau_1,
-// tau_2, model_tau_l, …, model_tau_2 [N m]; src/io/identification_figure.h), each measured
+// tau_2, model_tau_l, …, model_tau_2 [N m]; src/io/reports/identification_figure.h), each measured
 // torque (solid) beside the model's prediction (dashed), the pitch torque tau_2 on the right
 // axis (gravity-loaded, several N m).
 

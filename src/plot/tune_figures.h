@@ -1,6 +1,6 @@
 #pragma once
 // The figure of `adrc tune` (see gnuplot_figures.h), from its history.csv (columns evaluation,
-// objective, best_so_far, …; src/io/tune_outputs.h):
+// objective, best_so_far, …; src/io/reports/tune_outputs.h):
 //   convergence   the best training objective so far (line) and each evaluation's objective
 //                 (points) against the evaluation index, log-scaled y
 // and of `adrc tune --pareto`, from its pareto.csv (columns objective, metric, dominated, knee):

@@ -17,7 +17,7 @@
 
 #include "src/batch/robustness_analysis.h"
 #include "src/batch/run_statistics.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
 
 namespace adrc {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc {
 namespace {

@@ -13,8 +13,8 @@
 #include <thread>
 
 #include "src/batch/batch_runner.h"
-#include "src/io/run_result_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/reports/run_result_json.h"
 #include "tests/batch/counting_evaluator.h"
 
 namespace adrc {

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <set>
 
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc {
 namespace {

@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "adrc/version.h"
-#include "src/io/scenario_json.h"
-#include "src/io/trace_csv.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/reports/trace_csv.h"
 #include "tests/cli/cli_test_util.h"
 
 namespace adrc {
@@ -192,7 +192,7 @@ TEST(CliSimulateTest, TraceCsvHasTheDocumentedHeaderAndOneRowPerStep) {
   ASSERT_EQ(RunAdrc(dir, SimulateArgs(ShortScenario(dir), 3, dir / "D1")).exit_code, 0);
   const std::vector<std::string> lines = SplitLines(ReadFile(dir / "D1/trace.csv"));
   ASSERT_EQ(static_cast<long>(lines.size()), kShortSteps + 1);
-  // As documented in src/io/trace_csv.h and docs/output-format.md.
+  // As documented in src/io/reports/trace_csv.h and docs/output-format.md.
   const std::string header =
       "t,q_xc,q_yc,q_phi,q_theta1,q_theta2,v_wl,v_wr,v_j1,v_j2,"
       "X_xa,X_ya,X_xc,X_yc,Xd_xa,Xd_ya,Xd_xc,Xd_yc,dXd_xa,dXd_ya,dXd_xc,dXd_yc,"

@@ -33,9 +33,10 @@
 #include "adrc_runtime/controller.h"
 #include "src/control/fuzzy_gain_scheduler.h"
 #include "src/control/runtime_controller_adapter.h"
-#include "src/io/gain_export.h"
-#include "src/io/gain_set_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/export/gain_export.h"
+#include "src/io/inputs/controller_json.h"
+#include "src/io/inputs/gain_set_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
 #include "tests/cli/cli_test_util.h"
 

@@ -11,11 +11,11 @@
 
 #include "src/cli/cli_common.h"
 #include "src/control/controller.h"
-#include "src/io/gain_set_json.h"
-#include "src/io/hardware_provenance.h"
-#include "src/io/identification_json.h"
-#include "src/io/plant_hardware_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/gain_set_json.h"
+#include "src/io/inputs/hardware_provenance.h"
+#include "src/io/inputs/model_file_json.h"
+#include "src/io/inputs/plant_hardware_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "tests/cli/cli_test_util.h"
 
 namespace adrc {

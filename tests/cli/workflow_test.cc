@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "src/io/identification_json.h"
+#include "src/io/inputs/model_file_json.h"
 #include "src/plot/gnuplot_figures.h"
 #include "tests/cli/cli_test_util.h"
 

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "src/control/controller_gains.h"
-#include "src/io/fuzzy_export.h"
+#include "src/io/export/fuzzy_export.h"
 #include "tests/control/fuzzy_test_util.h"
 
 namespace adrc {

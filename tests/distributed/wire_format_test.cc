@@ -7,7 +7,7 @@
 
 #include "src/batch/batch_runner.h"
 #include "src/batch/robustness_study.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc::distributed {
 namespace {

@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "src/io/gain_set_json.h"
-#include "src/io/identification_json.h"
-#include "src/io/json_reader.h"
-#include "src/io/robustness_runs_json.h"
-#include "src/io/tune_job_json.h"
+#include "src/io/inputs/gain_set_json.h"
+#include "src/io/inputs/model_file_json.h"
+#include "src/io/inputs/tune_job_json.h"
+#include "src/io/json/json_reader.h"
+#include "src/io/reports/robustness_runs_json.h"
 
 namespace adrc {
 namespace {

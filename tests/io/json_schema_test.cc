@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "src/io/gain_export.h"
-#include "src/io/gain_set_json.h"
-#include "src/io/json_reader.h"
-#include "src/io/scenario_json.h"
+#include "src/io/export/gain_export.h"
+#include "src/io/inputs/gain_set_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/json/json_reader.h"
 #include "src/sim/scenario.h"
 
 namespace adrc {

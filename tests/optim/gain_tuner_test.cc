@@ -6,9 +6,9 @@
 
 #include <algorithm>
 
-#include "src/io/gain_set_json.h"
-#include "src/io/scenario_json.h"
-#include "src/io/search_space_json.h"
+#include "src/io/inputs/gain_set_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/inputs/search_space_json.h"
 
 namespace adrc {
 namespace {

@@ -10,9 +10,9 @@
 
 #include "optim/identification/identifier.h"
 #include "src/common/input_error.h"
-#include "src/io/identification_json.h"
-#include "src/io/identification_log.h"
-#include "src/io/run_result_json.h"
+#include "src/io/inputs/identification_log.h"
+#include "src/io/inputs/model_file_json.h"
+#include "src/io/json/json_writing.h"
 #include "tests/optim/identification_test_util.h"
 
 namespace adrc {

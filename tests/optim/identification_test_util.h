@@ -11,7 +11,7 @@
 
 #include "optim/identification/excitation.h"
 #include "optim/identification/identifier.h"
-#include "src/io/identification_log.h"
+#include "src/io/inputs/identification_log.h"
 #include "src/sim/counter_random.h"
 #include "src/sim/scenario.h"
 

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "src/io/search_space_json.h"
+#include "src/io/inputs/search_space_json.h"
 #include "tests/optim/search_space_test_util.h"
 
 namespace adrc {

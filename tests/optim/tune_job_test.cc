@@ -9,8 +9,8 @@
 
 #include <stdexcept>
 
-#include "src/io/scenario_json.h"
-#include "src/io/search_space_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/inputs/search_space_json.h"
 
 namespace adrc {
 namespace {

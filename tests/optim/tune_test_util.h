@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "optim/tuner/tune_job.h"
-#include "src/io/scenario_json.h"
-#include "src/io/search_space_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/inputs/search_space_json.h"
 
 namespace adrc::tune_test {
 

@@ -28,7 +28,7 @@
 #include "src/control/controller.h"
 #include "src/control/extended_state_observer.h"
 #include "src/control/runtime_controller_adapter.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
 
 // ---- allocation counting (global replacement; counts only while g_count_allocations) ----

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "src/io/scenario_json.h"
-#include "src/io/trace_csv.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/reports/trace_csv.h"
 #include "src/model/mobile_manipulator.h"
 
 namespace adrc {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
 
 namespace adrc {

@@ -12,8 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "src/io/run_result_json.h"
-#include "src/io/scenario_json.h"
+#include "src/io/inputs/scenario_json.h"
+#include "src/io/json/json_writing.h"
+#include "src/io/reports/run_result_json.h"
 #include "tests/model/lane_test_util.h"
 
 namespace adrc {
