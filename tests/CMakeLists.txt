@@ -132,6 +132,38 @@ add_test(NAME LayerCheck.AcceptsAnIncludeOfALinkedLayer
           -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
   WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
 
+# The io layers' own allowed sets (src/io/*/CMakeLists.txt, as the build checks them) on
+# fixtures that reach where they may not: a sub-layer of io including one above it or beside it,
+# or the runtime's API outside io_export. `refused`: the lines the check must name; `accepted`:
+# lines of the same file it must not (what the layer links).
+function(adrc_io_layer_check_test name layer file refused accepted)
+  get_property(allowed GLOBAL PROPERTY ADRC_LAYER_PREFIXES_${layer})
+  string(REPLACE ";" "|" allowed "${allowed}")
+  get_filename_component(dir ${file} DIRECTORY)
+  add_test(NAME LayerCheck.${name}
+    COMMAND ${CMAKE_COMMAND} -DLAYER=${layer} -DDIRS=${dir} -DALLOWED=${allowed} -DLISTED=${file}
+            -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-${layer}.ok
+            -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
+    WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+  set_tests_properties(LayerCheck.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${refused}"
+                       FAIL_REGULAR_EXPRESSION "${accepted}")
+endfunction()
+adrc_io_layer_check_test(IoJsonRefusesAnInputFormat io_json src/io/json/reaches_inputs.h
+  "Layer check failed for io_json:.*reaches_inputs.h:4: includes[ \n]+\"src/io/inputs/scenario_json.h\""
+  "reaches_inputs.h:[0-3]:")
+adrc_io_layer_check_test(IoInputsRefusesReportsExportsAndTheRuntime io_inputs
+  src/io/inputs/reaches_up.h
+  "Layer check failed for io_inputs:.*reaches_up.h:6: includes[ \n]+\"src/io/reports/run_result_json.h\".*reaches_up.h:7: includes[ \n]+\"src/io/export/gain_export.h\".*reaches_up.h:8: includes[ \n]+\"adrc_runtime/gains.h\""
+  "reaches_up.h:5:")
+adrc_io_layer_check_test(IoReportsRefusesExportsAndTheRuntime io_reports
+  src/io/reports/reaches_export.h
+  "Layer check failed for io_reports:.*reaches_export.h:6: includes[ \n]+\"src/io/export/gain_export.h\".*reaches_export.h:7: includes[ \n]+\"adrc_runtime/gains.h\""
+  "reaches_export.h:5:")
+adrc_io_layer_check_test(IoExportRefusesReportsButNotTheRuntime io_export
+  src/io/export/reaches_reports.h
+  "Layer check failed for io_export:.*reaches_reports.h:6: includes[ \n]+\"src/io/reports/run_result_json.h\""
+  "reaches_reports.h:[45]:")
+
 # The JSON Schemas through an independent validator (Debian's python3-jsonschema), as
 # docs/deployment.md tells a user to run it; skipped (77) when it is not installed.
 add_test(NAME JsonSchema.AnIndependentValidatorAcceptsTheShippedFilesAndRefusesBrokenOnes
