@@ -57,6 +57,7 @@ add_executable(adrc_tests
   io/reports/identification_outputs_test.cc
   io/reports/robustness_report_test.cc
   io/reports/robustness_traces_json_test.cc
+  io/reports/run_record_test.cc
   io/reports/simulation_result_json_test.cc
   model/fast_power_lanes_test.cc
   model/fast_power_test.cc

@@ -14,6 +14,7 @@ adrc_layer(batch
     paired_deployment.cc
     robustness_analysis.cc
     robustness_study.cc
+    run_record.cc
     run_statistics.cc
     study_memory.cc
   HEADERS
@@ -29,6 +30,7 @@ adrc_layer(batch
     paired_deployment.h
     robustness_analysis.h
     robustness_study.h
+    run_record.h
     run_statistics.h
     study_memory.h
   LAYERS sim

@@ -7,6 +7,7 @@
 #include <span>
 #include <utility>
 
+#include "src/batch/run_record.h"
 #include "src/control/controller.h"
 
 namespace adrc {
@@ -284,28 +285,6 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& o,
   BuildEnvelopes(n_env, study);
   ReplayWorstRuns(summary.interrupted, study, &summary);
   return summary;
-}
-
-bool SameRecord(const RunResult& a, const RunResult& b) {
-  if (a.status != b.status || a.steps != b.steps) return false;
-  if (a.status == RunStatus::kDiverged && a.divergence != b.divergence) return false;
-  if (a.status == RunStatus::kFailed && a.failure != b.failure) return false;
-  const RunMetrics &x = a.metrics, &y = b.metrics;
-  for (double ActuatorMetrics::*field : kRecordedActuatorField) {
-    for (std::size_t i = 0; i < x.deployment.actuator.size(); ++i) {
-      if (!(x.deployment.actuator[i].*field == y.deployment.actuator[i].*field)) return false;
-    }
-  }
-  if (!(x.deployment.heading_excursion == y.deployment.heading_excursion)) return false;
-  for (std::size_t ch = 0; ch < x.channel.size(); ++ch) {
-    const ChannelMetrics &p = x.channel[ch], &q = y.channel[ch];
-    if (!(p.itae == q.itae && p.iae == q.iae && p.ise == q.ise && p.rms == q.rms &&
-          p.max_abs == q.max_abs)) {
-      return false;
-    }
-  }
-  return x.control_effort == y.control_effort && x.peak_torque == y.peak_torque &&
-         x.jacobian_sigma_min == y.jacobian_sigma_min && x.duration == y.duration;
 }
 
 }  // namespace adrc

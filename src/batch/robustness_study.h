@@ -144,10 +144,4 @@ RobustnessRunSummary RunRobustnessStudy(const RobustnessStudyOptions& options,
                                         const std::vector<std::vector<RunResult>>& previous,
                                         const RobustnessStudyHooks& hooks, RobustnessStudy* study);
 
-/// True when two results have the same record: status, steps, divergence reason (of a diverged
-/// run), failure reason (of a failed run), the metrics per channel, the scalar metrics and the
-/// recorded deployment metrics (kRecordedActuatorField per actuator, heading excursion;
-/// compared with ==).
-bool SameRecord(const RunResult& a, const RunResult& b);
-
 }  // namespace adrc

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <set>
 
+#include "src/batch/run_record.h"
 #include "src/io/inputs/scenario_json.h"
 
 namespace adrc {

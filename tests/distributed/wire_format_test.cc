@@ -7,6 +7,7 @@
 
 #include "src/batch/batch_runner.h"
 #include "src/batch/robustness_study.h"
+#include "src/batch/run_record.h"
 #include "src/io/inputs/scenario_json.h"
 
 namespace adrc::distributed {

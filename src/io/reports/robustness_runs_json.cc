@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "src/batch/run_record.h"
 #include "src/common/number_format.h"
 #include "src/common/output_marker.h"
 #include "src/io/inputs/controller_json.h"
@@ -23,18 +24,6 @@ namespace {
 
 using nlohmann::json;
 using ojson = nlohmann::ordered_json;
-
-json Array4(const RunMetrics& m, double ChannelMetrics::*field) {
-  json a = json::array();
-  for (const ChannelMetrics& c : m.channel) a.push_back(c.*field);
-  return a;
-}
-
-json ActuatorArray(const DeploymentMetrics& d, double ActuatorMetrics::*field) {
-  json a = json::array();
-  for (const ActuatorMetrics& m : d.actuator) a.push_back(m.*field);
-  return a;
-}
 
 std::string ShellQuote(const std::string& s) {
   bool plain = !s.empty();
@@ -134,73 +123,60 @@ double NonNegativeNumber(const json& r, const char* key) {
   return x;
 }
 
-// The channel metrics of a record, one array [x_a, y_a, x_c, y_c] each.
-constexpr std::array<std::pair<const char*, double ChannelMetrics::*>, 5> kChannelFields = {{
-    {"itae", &ChannelMetrics::itae},
-    {"iae", &ChannelMetrics::iae},
-    {"ise", &ChannelMetrics::ise},
-    {"rms", &ChannelMetrics::rms},
-    {"max_abs", &ChannelMetrics::max_abs},
-}};
-
-FailureReason FailureReasonFromRecord(const std::string& reason) {
-  for (FailureReason f :
-       {FailureReason::kTrackingError, FailureReason::kSaturation, FailureReason::kHeading}) {
-    if (reason == FailureReasonName(f)) return f;
+// Reads one record's results for one controller into `out`, field by field of VisitRunRecord
+// (src/batch/run_record.h), in its order.
+struct RecordReader {
+  const json& r;
+  RunResult& out;
+  void Status(std::string_view key, auto get) {
+    const std::string status = StringField(r, std::string(key).c_str());
+    if (status == RunStatusName(RunStatus::kCompleted)) {
+      get(out) = RunStatus::kCompleted;
+    } else if (status == RunStatusName(RunStatus::kDiverged)) {
+      get(out) = RunStatus::kDiverged;
+    } else if (status == RunStatusName(RunStatus::kFailed)) {
+      get(out) = RunStatus::kFailed;
+    } else {
+      throw std::invalid_argument("status \"" + status + "\" is not a finished run");
+    }
   }
-  throw std::invalid_argument("unknown failure_reason \"" + reason + "\"");
-}
+  void Reason(std::string_view key, auto get, auto recorded, const auto& values, auto name) {
+    if (!recorded(out)) return;
+    const std::string reason = StringField(r, std::string(key).c_str());
+    for (const auto value : values) {
+      if (reason == name(value)) {
+        get(out) = value;
+        return;
+      }
+    }
+    throw std::invalid_argument("unknown " + std::string(key) + " \"" + reason + "\"");
+  }
+  void Count(std::string_view key, auto get) {
+    const std::uint64_t n = CountField(r, std::string(key).c_str());
+    if (n > static_cast<std::uint64_t>(std::numeric_limits<long>::max())) {
+      throw std::invalid_argument(std::string(key) + " = " + std::to_string(n) + ": too large");
+    }
+    get(out) = static_cast<long>(n);
+  }
+  void Array(std::string_view key, auto get) {
+    const json& a = Field(r, std::string(key).c_str());
+    if (!a.is_array() || a.size() != kRecordArraySize) {
+      throw std::invalid_argument(std::string(key) + ": not 4 numbers");
+    }
+    for (std::size_t i = 0; i < kRecordArraySize; ++i) get(out, i) = adrc::Number(a[i]);
+  }
+  void Number(std::string_view key, auto get) {
+    get(out) = NonNegativeNumber(r, std::string(key).c_str());
+  }
+};
 
-// One record's results for one controller, back to a RunResult (the fields RunRecordJson writes;
-// the channel sums are recomputed as the simulator computes them).
+// One record's results for one controller, back to a RunResult (the channel sums are recomputed
+// as the simulator computes them).
 RunResult RunResultFromRecord(const json& r, std::uint64_t seed) {
   RunResult out;
   out.seed = seed;
-  const std::string status = StringField(r, "status");
-  if (status == RunStatusName(RunStatus::kCompleted)) {
-    out.status = RunStatus::kCompleted;
-  } else if (status == RunStatusName(RunStatus::kDiverged)) {
-    out.status = RunStatus::kDiverged;
-    const std::string reason = StringField(r, "divergence_reason");
-    for (DivergenceReason d : {DivergenceReason::kNonFiniteState, DivergenceReason::kErrorBound}) {
-      if (reason == DivergenceReasonName(d)) out.divergence = d;
-    }
-    if (out.divergence == DivergenceReason::kNone) {
-      throw std::invalid_argument("unknown divergence_reason \"" + reason + "\"");
-    }
-  } else if (status == RunStatusName(RunStatus::kFailed)) {
-    out.status = RunStatus::kFailed;
-    out.failure = FailureReasonFromRecord(StringField(r, "failure_reason"));
-  } else {
-    throw std::invalid_argument("status \"" + status + "\" is not a finished run");
-  }
-  const std::uint64_t steps = CountField(r, "steps");
-  if (steps > static_cast<std::uint64_t>(std::numeric_limits<long>::max())) {
-    throw std::invalid_argument("steps = " + std::to_string(steps) + ": too large");
-  }
-  out.steps = static_cast<long>(steps);
-  RunMetrics& m = out.metrics;
-  const auto read4 = [&r](const char* key, auto&& element) {
-    const json& a = Field(r, key);
-    if (!a.is_array() || a.size() != 4)
-      throw std::invalid_argument(std::string(key) + ": not 4 numbers");
-    for (std::size_t i = 0; i < 4; ++i) element(i) = Number(a[i]);
-  };
-  for (const auto& [key, field] : kChannelFields) {
-    read4(key, [&m, field](std::size_t i) -> double& { return m.channel[i].*field; });
-  }
-  for (std::size_t f = 0; f < kRecordedActuatorField.size(); ++f) {
-    const std::string key(kRecordedActuatorFieldNames[f]);
-    read4(key.c_str(), [&m, f](std::size_t i) -> double& {
-      return m.deployment.actuator[i].*kRecordedActuatorField[f];
-    });
-  }
-  m.deployment.heading_excursion = NonNegativeNumber(r, "heading_excursion");
-  m.control_effort = NonNegativeNumber(r, "control_effort");
-  m.peak_torque = NonNegativeNumber(r, "peak_torque");
-  m.jacobian_sigma_min = NonNegativeNumber(r, "jacobian_sigma_min");
-  m.duration = NonNegativeNumber(r, "duration");
-  ComputeChannelSum(&m);
+  VisitRunRecord(RecordReader{r, out});
+  ComputeChannelSum(&out.metrics);
   return out;
 }
 
@@ -365,23 +341,31 @@ void ValidateReplayRun(const ReplayRun& run, const std::string& index_text) {
 
 }  // namespace
 
-json RunRecordJson(const RunResult& r) {
-  const RunMetrics& m = r.metrics;
-  json j = {{"status", RunStatusName(r.status)},
-            {"steps", r.steps},
-            {"control_effort", m.control_effort},
-            {"peak_torque", m.peak_torque},
-            {"jacobian_sigma_min", m.jacobian_sigma_min},
-            {"duration", m.duration},
-            {"heading_excursion", m.deployment.heading_excursion}};
-  for (const auto& [key, field] : kChannelFields) j[key] = Array4(m, field);
-  for (std::size_t f = 0; f < kRecordedActuatorField.size(); ++f) {
-    j[std::string(kRecordedActuatorFieldNames[f])] =
-        ActuatorArray(m.deployment, kRecordedActuatorField[f]);
+namespace {
+
+// Writes a record, one field of VisitRunRecord at a time.
+struct RecordWriter {
+  const RunResult& r;
+  json j = json::object();
+  void Status(std::string_view key, auto get) { j[std::string(key)] = RunStatusName(get(r)); }
+  void Reason(std::string_view key, auto get, auto recorded, const auto&, auto name) {
+    if (recorded(r)) j[std::string(key)] = name(get(r));
   }
-  if (r.status == RunStatus::kDiverged) j["divergence_reason"] = DivergenceReasonName(r.divergence);
-  if (r.status == RunStatus::kFailed) j["failure_reason"] = FailureReasonName(r.failure);
-  return j;
+  void Count(std::string_view key, auto get) { j[std::string(key)] = get(r); }
+  void Array(std::string_view key, auto get) {
+    json a = json::array();
+    for (std::size_t i = 0; i < kRecordArraySize; ++i) a.push_back(get(r, i));
+    j[std::string(key)] = std::move(a);
+  }
+  void Number(std::string_view key, auto get) { j[std::string(key)] = get(r); }
+};
+
+}  // namespace
+
+json RunRecordJson(const RunResult& r) {
+  RecordWriter write{r};
+  VisitRunRecord(write);
+  return std::move(write.j);
 }
 
 std::string ReplayCommand(const std::string& out_dir, std::size_t index,

@@ -28,7 +28,8 @@ inline constexpr const char* kRobustnessRunsSchema = "adrc.robustness-runs/1";
 /// ["failure_reason"], "itae", "iae", "ise", "rms", "max_abs" (each [x_a, y_a, x_c, y_c]),
 /// "control_effort", "peak_torque", "jacobian_sigma_min", "duration",
 /// "peak_applied_after_start", "saturation_fraction", "total_variation" (each [τ_l, τ_r, τ1,
-/// τ2]), "heading_excursion"}: what the report needs and SameRecord compares.
+/// τ2]), "heading_excursion"}: the fields of VisitRunRecord (src/batch/run_record.h), which
+/// SameRecord compares too.
 nlohmann::json RunRecordJson(const RunResult& result);
 
 /// `adrc simulate --replay <out_dir>/runs.json#<index> --controller <name>`.

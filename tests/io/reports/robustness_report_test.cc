@@ -10,6 +10,7 @@
 #include <functional>
 #include <tuple>
 
+#include "src/batch/run_record.h"
 #include "src/common/atomic_file.h"
 #include "src/common/input_error.h"
 #include "src/io/inputs/scenario_json.h"
