@@ -45,19 +45,20 @@ add_executable(adrc_tests
   control/adrc_law_lanes_test.cc
   control/linearization_lanes_test.cc
   io/committed_results_test.cc
-  io/fuzzy_export_test.cc
-  io/gain_export_test.cc
-  io/hardware_provenance_test.cc
-  io/identification_outputs_test.cc
+  io/export/fuzzy_export_test.cc
+  io/export/gain_export_test.cc
+  io/inputs/hardware_provenance_test.cc
+  io/inputs/identified_distribution_json_test.cc
+  io/inputs/perturbation_json_test.cc
+  io/inputs/scenario_json_test.cc
+  io/inputs/tune_job_json_test.cc
+  io/json/json_reader_test.cc
   io/json_schema_test.cc
-  io/identified_distribution_json_test.cc
-  io/json_reader_test.cc
-  io/perturbation_json_test.cc
-  io/robustness_report_test.cc
-  io/robustness_traces_json_test.cc
-  io/scenario_json_test.cc
-  io/simulation_result_json_test.cc
-  io/tune_job_json_test.cc
+  io/reports/identification_outputs_test.cc
+  io/reports/robustness_report_test.cc
+  io/reports/robustness_traces_json_test.cc
+  io/reports/run_record_test.cc
+  io/reports/simulation_result_json_test.cc
   model/fast_power_lanes_test.cc
   model/fast_power_test.cc
   model/fast_sincos_test.cc
@@ -131,6 +132,38 @@ add_test(NAME LayerCheck.AcceptsAnIncludeOfALinkedLayer
           -DLISTED=src/high/thing.h -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-high.ok
           -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
   WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+
+# The io layers' own allowed sets (src/io/*/CMakeLists.txt, as the build checks them) on
+# fixtures that reach where they may not: a sub-layer of io including one above it or beside it,
+# or the runtime's API outside io_export. `refused`: the lines the check must name; `accepted`:
+# lines of the same file it must not (what the layer links).
+function(adrc_io_layer_check_test name layer file refused accepted)
+  get_property(allowed GLOBAL PROPERTY ADRC_LAYER_PREFIXES_${layer})
+  string(REPLACE ";" "|" allowed "${allowed}")
+  get_filename_component(dir ${file} DIRECTORY)
+  add_test(NAME LayerCheck.${name}
+    COMMAND ${CMAKE_COMMAND} -DLAYER=${layer} -DDIRS=${dir} -DALLOWED=${allowed} -DLISTED=${file}
+            -DSTAMP=${CMAKE_BINARY_DIR}/layer-check-fixture-${layer}.ok
+            -P ${CMAKE_SOURCE_DIR}/${ADRC_LAYER_CHECK}
+    WORKING_DIRECTORY ${ADRC_LAYER_FIXTURE})
+  set_tests_properties(LayerCheck.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${refused}"
+                       FAIL_REGULAR_EXPRESSION "${accepted}")
+endfunction()
+adrc_io_layer_check_test(IoJsonRefusesAnInputFormat io_json src/io/json/reaches_inputs.h
+  "Layer check failed for io_json:.*reaches_inputs.h:4: includes[ \n]+\"src/io/inputs/scenario_json.h\""
+  "reaches_inputs.h:[0-3]:")
+adrc_io_layer_check_test(IoInputsRefusesReportsExportsAndTheRuntime io_inputs
+  src/io/inputs/reaches_up.h
+  "Layer check failed for io_inputs:.*reaches_up.h:6: includes[ \n]+\"src/io/reports/run_result_json.h\".*reaches_up.h:7: includes[ \n]+\"src/io/export/gain_export.h\".*reaches_up.h:8: includes[ \n]+\"adrc_runtime/gains.h\""
+  "reaches_up.h:5:")
+adrc_io_layer_check_test(IoReportsRefusesExportsAndTheRuntime io_reports
+  src/io/reports/reaches_export.h
+  "Layer check failed for io_reports:.*reaches_export.h:6: includes[ \n]+\"src/io/export/gain_export.h\".*reaches_export.h:7: includes[ \n]+\"adrc_runtime/gains.h\""
+  "reaches_export.h:5:")
+adrc_io_layer_check_test(IoExportRefusesReportsButNotTheRuntime io_export
+  src/io/export/reaches_reports.h
+  "Layer check failed for io_export:.*reaches_reports.h:6: includes[ \n]+\"src/io/reports/run_result_json.h\""
+  "reaches_reports.h:[45]:")
 
 # The JSON Schemas through an independent validator (Debian's python3-jsonschema), as
 # docs/deployment.md tells a user to run it; skipped (77) when it is not installed.

@@ -10,7 +10,8 @@
 #include <cmath>
 #include <set>
 
-#include "src/io/scenario_json.h"
+#include "src/batch/run_record.h"
+#include "src/io/inputs/scenario_json.h"
 
 namespace adrc {
 namespace {
