@@ -52,8 +52,10 @@
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
 #include "src/control/linearization_lanes.h"
+#include "src/control/prepared_point_law.h"
 #include "src/io/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
+#include "src/sim/controller_for_plant.h"
 #include "src/sim/plant_lanes.h"
 
 namespace adrc {
@@ -139,7 +141,7 @@ void ClosedLoopRuns(benchmark::State& state, ControllerKind kind, const PlantHar
   Scenario s = PaperScenarioFromFile();
   s.controller.kind = kind;
   s.hardware = hardware;
-  auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
+  auto controller = MakeControllerForPlant(s.controller, s.nominal, s.hardware);
   std::uint64_t seed = s.seed;
   std::int64_t steps = 0;
   for (auto _ : state) {
@@ -287,11 +289,12 @@ void RunCompute(benchmark::State& state, ControllerKind kind, const std::vector<
   scenario.controller.kind = kind;
   auto controller = MakeController(scenario.controller, scenario.nominal);
   controller->Reset(samples.front().input);
+  PreparedPointLaw* prepared = AsPreparedPointLaw(*controller);
   ControllerOutput out;
   std::size_t n = 0;
   for (auto _ : state) {
     if (points != nullptr) {
-      controller->ComputeAt(samples[n].input, (*points)[n], &out);
+      prepared->ComputeAt(samples[n].input, (*points)[n], &out);
     } else {
       controller->Compute(samples[n].input, &out);
     }

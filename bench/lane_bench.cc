@@ -18,6 +18,7 @@
 #include "bench/full_hardware.h"
 #include "src/control/controller.h"
 #include "src/io/scenario_json.h"
+#include "src/sim/controller_for_plant.h"
 #include "src/sim/lane_simulator.h"
 
 namespace adrc {
@@ -30,8 +31,7 @@ class SeedSource final : public LaneJobSource {
  public:
   SeedSource(const Scenario& s, int lanes) : scenario_(s) {
     for (int i = 0; i < lanes; ++i) {
-      controllers_.push_back(
-          MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal));
+      controllers_.push_back(MakeControllerForPlant(s.controller, s.nominal, s.hardware));
     }
   }
   void Restart(std::uint64_t first_seed) {

@@ -91,6 +91,7 @@ add_executable(adrc_tests
   runtime/runtime_controller_test.cc
   sim/actuator_model_test.cc
   sim/closed_loop_simulator_test.cc
+  sim/controller_for_plant_test.cc
   sim/hardware_in_the_loop_test.cc
   sim/lane_simulator_test.cc
   sim/plant_lanes_test.cc

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "src/batch/lanes_per_task.h"
+#include "src/sim/controller_for_plant.h"
 
 namespace adrc {
 
@@ -17,11 +18,11 @@ namespace {
 
 // A controller of its own for a run whose drives have other torque limits than the base's (a
 // hardware perturbation): the controller knows the limits of the drives it runs on
-// (ControllerForPlant), as in a replay. Null otherwise: the lane's controller serves.
+// (MakeControllerForPlant), as in a replay. Null otherwise: the lane's controller serves.
 std::unique_ptr<Controller> ControllerForRun(const ControllerConfig& config, const Scenario& base,
                                              const Scenario& run) {
   if (run.hardware.actuators.torque_limit == base.hardware.actuators.torque_limit) return nullptr;
-  return MakeController(ControllerForPlant(config, run.hardware), base.nominal);
+  return MakeControllerForPlant(config, base.nominal, run.hardware);
 }
 
 // What the call shares between its worker tasks: the jobs (run-major: job = i · configs + c),
@@ -62,7 +63,7 @@ class WorkerJobs final : public LaneJobSource {
       lane.scenario = shared.base;
       for (const ControllerConfig& config : shared.configs) {
         lane.controllers.push_back(
-            MakeController(ControllerForPlant(config, shared.base.hardware), shared.base.nominal));
+            MakeControllerForPlant(config, shared.base.nominal, shared.base.hardware));
       }
     }
   }

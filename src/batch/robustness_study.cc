@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "src/control/controller.h"
+#include "src/sim/controller_for_plant.h"
 
 namespace adrc {
 
@@ -127,7 +128,7 @@ void ReplayWorstRuns(bool interrupted, RobustnessStudy* study, RobustnessRunSumm
     const std::size_t pos = study->analysis[c].worst.front().position;
     Scenario s = ApplyPerturbation(study->scenario, study->samples[pos]);
     s.controller = study->controllers[c].config;
-    auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
+    auto controller = MakeControllerForPlant(s.controller, s.nominal, s.hardware);
     const RunResult again =
         RunClosedLoop(s, *controller, study->samples[pos].seed, &study->worst_traces[c]);
     if (!SameRecord(again, study->results[c][pos])) summary->not_reproduced.push_back(c);

@@ -14,6 +14,7 @@
 #include "src/io/plant_hardware_json.h"
 #include "src/io/scenario_json.h"
 #include "src/model/mobile_manipulator.h"
+#include "src/sim/controller_for_plant.h"
 
 namespace adrc::cli {
 

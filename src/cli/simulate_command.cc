@@ -18,6 +18,7 @@
 #include "src/io/trace_csv.h"
 #include "src/model/task_space.h"
 #include "src/plot/run_figures.h"
+#include "src/sim/controller_for_plant.h"
 
 namespace adrc::cli {
 
@@ -83,8 +84,8 @@ SimulationInput LoadSimulation(const SimulateOptions& o) {
 // `wall` gets the run's wall time [s] (the trace's writing included).
 RunResult RunWithTrace(const SimulationInput& in, const std::filesystem::path& trace_path,
                        double* wall) {
-  auto controller = MakeController(ControllerForPlant(in.scenario.controller, in.scenario.hardware),
-                                   in.scenario.nominal);
+  auto controller =
+      MakeControllerForPlant(in.scenario.controller, in.scenario.nominal, in.scenario.hardware);
   const auto t0 = std::chrono::steady_clock::now();
   RunResult result;
   if (trace_path.empty()) {

@@ -31,6 +31,7 @@ adrc_layer(control
     linear_adrc_controller.h
     linearization_lanes.h
     linearization_point.h
+    prepared_point_law.h
     runtime_controller_adapter.h
   LAYERS model trajectory runtime)
 # The lane kernel: √ as one instruction per lane (the same bits; see the top-level CMakeLists.txt).

@@ -7,10 +7,11 @@
 
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
+#include "src/control/prepared_point_law.h"
 
 namespace adrc {
 
-class ComputedTorqueController final : public Controller {
+class ComputedTorqueController final : public Controller, public PreparedPointLaw {
  public:
   ComputedTorqueController(const ControllerConfig& config, const ModelParams& nominal)
       : linearization_(nominal, config.linearization) {
@@ -25,7 +26,7 @@ class ComputedTorqueController final : public Controller {
     linearization_.Prepare(in.q, in.v, &point_);
     ApplyLaw(in, out);
   }
-  const ModelParams* linearization_model() const override { return &linearization_.model(); }
+  const ModelParams& linearization_model() const override { return linearization_.model(); }
   void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
                  ControllerOutput* out) override {
     point_ = point;

@@ -4,22 +4,20 @@
 //
 // A controller is discrete: the simulator calls Compute() once per control period with the
 // measured q, v and the reference sample, and holds the returned torque (zero-order hold) until
-// the next call. Compute() never allocates and never throws.
+// the next call. Compute() never allocates and never throws. What only the batched loop needs
+// (a law evaluated at a nominal point prepared outside) is PreparedPointLaw
+// (prepared_point_law.h); a controller for a plant's hardware comes from MakeControllerForPlant
+// (src/sim/controller_for_plant.h).
 
 #include <Eigen/Core>
 #include <memory>
 #include <string_view>
 
 #include "src/control/controller_gains.h"
-#include "src/control/linearization_point.h"
 #include "src/model/model_parameters.h"
 #include "src/trajectory/task_sample.h"
 
 namespace adrc {
-
-template <typename T>
-struct AdrcLawOf;
-using AdrcLaw = AdrcLawOf<double>;  // adrc_law.h
 
 struct ControllerInput {
   double time = 0.0;                                                    ///< [s]
@@ -47,21 +45,6 @@ class Controller {
   /// Re-initializes the internal state (observers start at the first measurement, z3 = 0).
   virtual void Reset(const ControllerInput& first) = 0;
   virtual void Compute(const ControllerInput& in, ControllerOutput* out) = 0;
-
-  /// The nominal model whose point (PrepareLinearizationPoint at the measured q, v) Compute
-  /// evaluates first, or null for a law that does not: the batched loop
-  /// (src/sim/lane_simulator.h) evaluates the points of K runs at once and calls ComputeAt.
-  virtual const ModelParams* linearization_model() const { return nullptr; }
-  /// Compute with that point already evaluated at (in.q, in.v): the same output, bit for bit.
-  virtual void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
-                         ControllerOutput* out) {
-    (void)point;
-    Compute(in, out);
-  }
-  /// The gains of a fuzzy-adrc / adrc law (adrc_law.h), or null: the batched loop then runs
-  /// that law for K runs at once (StepAdrcLawLanes) instead of calling ComputeAt, with the
-  /// same bits. Such a controller must take a prepared point (linearization_model()).
-  virtual const AdrcLaw* adrc_law() const { return nullptr; }
 };
 
 /// Builds the controller named by config.kind with its own copy of the nominal model.

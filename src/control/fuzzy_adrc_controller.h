@@ -16,11 +16,12 @@
 #include "src/control/adrc_law.h"
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
+#include "src/control/prepared_point_law.h"
 
 namespace adrc {
 
 /// The law itself is StepAdrcLaw (adrc_law.h), shared with the batched loop.
-class FuzzyAdrcController final : public Controller {
+class FuzzyAdrcController final : public Controller, public PreparedPointLaw {
  public:
   /// `use_fuzzy` false gives the plain `adrc` law with constant b'1, b'2.
   FuzzyAdrcController(const ControllerConfig& config, const ModelParams& nominal, bool use_fuzzy);
@@ -30,7 +31,7 @@ class FuzzyAdrcController final : public Controller {
   }
   void Reset(const ControllerInput& first) override;
   void Compute(const ControllerInput& in, ControllerOutput* out) override;
-  const ModelParams* linearization_model() const override { return &linearization_.model(); }
+  const ModelParams& linearization_model() const override { return linearization_.model(); }
   void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
                  ControllerOutput* out) override;
   const AdrcLaw* adrc_law() const override { return &law_; }

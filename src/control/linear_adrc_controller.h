@@ -12,16 +12,17 @@
 
 #include "src/control/adrc_observer_bank.h"
 #include "src/control/controller.h"
+#include "src/control/prepared_point_law.h"
 
 namespace adrc {
 
-class LinearAdrcController final : public Controller {
+class LinearAdrcController final : public Controller, public PreparedPointLaw {
  public:
   LinearAdrcController(const ControllerConfig& config, const ModelParams& nominal);
   ControllerKind kind() const override { return ControllerKind::kLadrc; }
   void Reset(const ControllerInput& first) override;
   void Compute(const ControllerInput& in, ControllerOutput* out) override;
-  const ModelParams* linearization_model() const override { return &observers_.model(); }
+  const ModelParams& linearization_model() const override { return observers_.model(); }
   void ComputeAt(const ControllerInput& in, const LinearizationPoint& point,
                  ControllerOutput* out) override;
 

@@ -6,6 +6,7 @@ adrc_layer(sim
     actuator_model.cc
     closed_loop_run.cc
     closed_loop_simulator.cc
+    controller_for_plant.cc
     failure_criteria.cc
     lane_simulator.cc
     plant_lanes.cc
@@ -16,6 +17,7 @@ adrc_layer(sim
     actuator_model.h
     closed_loop_run.h
     closed_loop_simulator.h
+    controller_for_plant.h
     counter_random.h
     counter_ziggurat.h
     deployment_metrics.h

@@ -60,6 +60,7 @@ void FillTraceRow(double t, const PlantState& x, const Eigen::Vector4d& task,
 ClosedLoopRun::ClosedLoopRun(const Scenario& scenario, Controller& controller, std::uint64_t seed)
     : scenario_(scenario),
       controller_(controller),
+      prepared_(AsPreparedPointLaw(controller)),
       hp_(scenario.simulation.plant_step),
       hc_(scenario.controller.sample_time),
       substeps_(std::max(1L, RoundToLong(hc_ / hp_))),
@@ -89,8 +90,8 @@ bool ClosedLoopRun::BeginControlStep(const volatile bool* stop, const TaskSample
 
 bool ClosedLoopRun::FinishControlStep(const LinearizationPoint* point, TraceSink* trace) {
   if (k_ == 0) controller_.Reset(in_);
-  if (point != nullptr) {
-    controller_.ComputeAt(in_, *point, &out_);
+  if (point != nullptr && prepared_ != nullptr) {
+    prepared_->ComputeAt(in_, *point, &out_);
   } else {
     controller_.Compute(in_, &out_);
   }

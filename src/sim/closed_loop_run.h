@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "src/control/controller.h"
+#include "src/control/prepared_point_law.h"
 #include "src/sim/closed_loop_simulator.h"
 #include "src/sim/deployment_metrics.h"
 #include "src/sim/disturbance_force.h"
@@ -41,7 +42,8 @@ class ClosedLoopRun {
   /// What the controller sees at this step (after BeginControlStep).
   const ControllerInput& input() const { return in_; }
   /// Ends control step k; `point` (may be null) is the controller's nominal point at the
-  /// measured (q, v) when it was prepared outside. False when the run has ended here.
+  /// measured (q, v) when it was prepared outside (used when the controller is a
+  /// PreparedPointLaw). False when the run has ended here.
   bool FinishControlStep(const LinearizationPoint* point, TraceSink* trace);
   /// The rest of FinishControlStep once the controller's output for this step has been
   /// written to output() from outside (the batched loop's law for K runs): drives, X, error,
@@ -69,6 +71,7 @@ class ClosedLoopRun {
  private:
   const Scenario& scenario_;
   Controller& controller_;
+  PreparedPointLaw* prepared_;  // the controller's, or null: FinishControlStep's point unused
   double hp_, hc_;
   long substeps_, control_steps_;
   DisturbanceForce force_;

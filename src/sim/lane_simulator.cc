@@ -60,7 +60,7 @@ class LaneEngine {
     LaneJob job;
     bool needs_control = false;  // at the start of a control step
     bool batched_point = false;  // the controller takes a prepared nominal point
-    bool batched_law = false;    // and its law runs in the lanes (Controller::adrc_law)
+    bool batched_law = false;    // and its law runs in the lanes (PreparedPointLaw::adrc_law)
     long substep = 0;
   };
 
@@ -81,11 +81,11 @@ class LaneEngine {
       lane.job = job;
       lane.run.emplace(*job.scenario, *job.controller, job.seed);
       plant_.SetLane(job.scenario->plant, i);
-      const ModelParams* nominal = job.controller->linearization_model();
-      lane.batched_point = nominal != nullptr;
-      if (nominal != nullptr) nominal_.SetLane(*nominal, i);
-      const AdrcLaw* law = job.controller->adrc_law();
-      lane.batched_law = law_in_lanes_ && nominal != nullptr && law != nullptr;
+      const PreparedPointLaw* prepared = AsPreparedPointLaw(*job.controller);
+      lane.batched_point = prepared != nullptr;
+      if (prepared != nullptr) nominal_.SetLane(prepared->linearization_model(), i);
+      const AdrcLaw* law = prepared != nullptr ? prepared->adrc_law() : nullptr;
+      lane.batched_law = law_in_lanes_ && law != nullptr;
       if (lane.batched_law) SetAdrcLawLane<K>(*law, i, &law_);
       lane.needs_control = true;
       lane.substep = 0;

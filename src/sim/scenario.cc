@@ -127,16 +127,6 @@ std::string CheckEvaluation(const Scenario& s) {
 
 }  // namespace
 
-ControllerConfig ControllerForPlant(const ControllerConfig& config, const PlantHardware& hardware) {
-  ControllerConfig c = config;
-  if (hardware.actuators.known_to_controller) {
-    c.linearization.torque_limit = hardware.actuators.torque_limit;
-  } else {
-    c.linearization.torque_limit.fill(ActuatorConfig::kNone);
-  }
-  return c;
-}
-
 std::string ValidateScenarioController(const Scenario& s) {
   if (auto e = ValidateControllerConfig(s.controller); !e.empty()) return "$.controller." + e;
   if (auto e = CheckSampleTime(s); !e.empty()) return e;

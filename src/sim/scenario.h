@@ -98,11 +98,6 @@ std::string ValidateScenario(const Scenario& scenario);
 /// ValidateScenario would, without re-checking the rest (the trajectory's reach, …).
 std::string ValidateScenarioController(const Scenario& scenario);
 
-/// The controller configuration as it runs on this hardware: it knows the drives' torque limits
-/// (clips its command and feeds its ESO the clipped torque) when known_to_controller, else
-/// none. A gain set never carries the limits: they are the plant's.
-ControllerConfig ControllerForPlant(const ControllerConfig& config, const PlantHardware& hardware);
-
 /// The paper's scenario as the struct defaults give it (same as scenarios/paper.json).
 Scenario PaperScenario();
 

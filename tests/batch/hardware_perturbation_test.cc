@@ -13,6 +13,7 @@
 #include "src/batch/batch_runner.h"
 #include "src/batch/plant_perturbation.h"
 #include "src/control/controller.h"
+#include "src/sim/controller_for_plant.h"
 
 namespace adrc {
 namespace {
@@ -159,7 +160,7 @@ TEST(HardwarePerturbation, ABatchRunsEachRunOnItsOwnLimitsAsASingleRunDoes) {
   const std::vector<RunResult> batch = runner.Run(base, base.controller, runs);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Scenario s = ApplyPerturbation(base, runs[i]);
-    auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
+    auto controller = MakeControllerForPlant(s.controller, s.nominal, s.hardware);
     const RunResult single = RunClosedLoop(s, *controller, runs[i].seed);
     EXPECT_EQ(batch[i].metrics.sum.itae, single.metrics.sum.itae) << i;
     for (std::size_t a = 0; a < 4; ++a) {

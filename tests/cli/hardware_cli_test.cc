@@ -16,6 +16,7 @@
 #include "src/io/identification_json.h"
 #include "src/io/plant_hardware_json.h"
 #include "src/io/scenario_json.h"
+#include "src/sim/controller_for_plant.h"
 #include "tests/cli/cli_test_util.h"
 
 namespace adrc {
@@ -74,7 +75,7 @@ TEST(HardwareCli, GainsAndModelNeverChangeThePlantAndItsLimitsHold) {
   EXPECT_EQ(SensorsToJson(s.hardware.sensors), SensorsToJson(plain.hardware.sensors));
   EXPECT_EQ(ModelParamsToJson(s.plant), ModelParamsToJson(plain.plant));
 
-  auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
+  auto controller = MakeControllerForPlant(s.controller, s.nominal, s.hardware);
   const RunResult r = RunClosedLoop(s, *controller, s.seed);
   bool saturated = false;
   for (std::size_t i = 0; i < 4; ++i) {

@@ -30,6 +30,7 @@
 #include "src/control/runtime_controller_adapter.h"
 #include "src/io/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
+#include "src/sim/controller_for_plant.h"
 
 // ---- allocation counting (global replacement; counts only while g_count_allocations) ----
 namespace {

@@ -9,12 +9,13 @@
 
 #include "src/io/scenario_json.h"
 #include "src/sim/closed_loop_simulator.h"
+#include "src/sim/controller_for_plant.h"
 
 namespace adrc {
 namespace {
 
 RunResult RunOnce(const Scenario& s, std::uint64_t seed = 1) {
-  auto controller = MakeController(ControllerForPlant(s.controller, s.hardware), s.nominal);
+  auto controller = MakeControllerForPlant(s.controller, s.nominal, s.hardware);
   return RunClosedLoop(s, *controller, seed);
 }
 
