@@ -35,6 +35,7 @@ add_executable(adrc_tests
   control/characteristic_quartic_lanes_test.cc
   control/computed_torque_controller_test.cc
   control/controller_gains_test.cc
+  control/gain_field_table_test.cc
   control/controller_test.cc
   control/extended_state_observer_test.cc
   control/fal_test.cc

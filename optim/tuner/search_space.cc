@@ -6,67 +6,43 @@
 
 #include "src/common/closest_match.h"
 #include "src/common/number_format.h"
+#include "src/control/gain_field_table.h"
 #include "src/model/mobile_manipulator.h"
 
 namespace adrc {
 
 namespace {
 
-using Getter = double* (*)(ControllerConfig*, std::size_t);
-
+// The catalogue: the per-channel rows of the gain table, named by their path in the controller
+// JSON object ("adrc.eso.gamma1").
 struct Entry {
   TunableParameter info;
-  Getter get;
+  const GainField* field;
 };
 
 const std::vector<Entry>& Catalogue() {
-  static const std::vector<Entry> entries = {
-      {{"adrc.eso.gamma1", "ESO gain on the position innovation [1/s]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].gamma1; }},
-      {{"adrc.eso.gamma2", "ESO gain on the velocity innovation [1/s]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].gamma2; }},
-      {{"adrc.eso.gamma3", "ESO gain of the extended state [1/s²]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].gamma3; }},
-      {{"adrc.eso.eta1", "ESO error coefficient of ẽ1 [1/s]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].eta1; }},
-      {{"adrc.eso.eta2", "ESO error coefficient of ẽ2 [-]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.eso[i].eta2; }},
-      {{"adrc.feedback.b1", "initial proportional gain b'1", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].b1; }},
-      {{"adrc.feedback.b2", "initial derivative gain b'2", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].b2; }},
-      {{"adrc.feedback.theta1", "fal θ of e1, in (0, 1)", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].theta1; }},
-      {{"adrc.feedback.delta1", "fal δ of e1 [m]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].delta1; }},
-      {{"adrc.feedback.theta2", "fal θ of e2, in (0, 1)", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].theta2; }},
-      {{"adrc.feedback.delta2", "fal δ of e2 [m/s]", true, false, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.feedback[i].delta2; }},
-      {{"adrc.fuzzy.ke", "fuzzy input scale of e1 [1/m]", true, true, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].ke; }},
-      {{"adrc.fuzzy.kec", "fuzzy input scale of e2 [s/m]", true, true, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].kec; }},
-      {{"adrc.fuzzy.kb1", "fuzzy output scale of Δb1", true, true, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].kb1; }},
-      {{"adrc.fuzzy.kb2", "fuzzy output scale of Δb2", true, true, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].kb2; }},
-      {{"adrc.fuzzy.input_shape", "membership shape α (term spacing), > 0", true, true, false,
-        false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].input_shape; }},
-      {{"adrc.fuzzy.output_shape", "consequent shape β, > 0", true, true, false, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->adrc.fuzzy[i].output_shape; }},
-      {{"ladrc.omega_o", "LADRC observer bandwidth [rad/s]", false, false, true, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->ladrc[i].omega_o; }},
-      {{"ladrc.omega_c", "LADRC controller bandwidth [rad/s]", false, false, true, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->ladrc[i].omega_c; }},
-      {{"ladrc.b0", "LADRC input gain estimate", false, false, true, false},
-       [](ControllerConfig* c, std::size_t i) { return &c->ladrc[i].b0; }},
-      {{"ctc_pd.kp", "computed-torque proportional gain [1/s²]", false, false, false, true},
-       [](ControllerConfig* c, std::size_t i) { return &c->ctc_pd[i].kp; }},
-      {{"ctc_pd.kd", "computed-torque derivative gain [1/s]", false, false, false, true},
-       [](ControllerConfig* c, std::size_t i) { return &c->ctc_pd[i].kd; }},
-  };
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const GainField& f : kGainFields) {
+      if (f.layout() == GainLayout::kPerChannel) v.push_back(FieldPath(f));
+    }
+    return v;
+  }();
+  static const std::vector<Entry> entries = [] {
+    std::vector<Entry> v;
+    std::size_t k = 0;
+    for (const GainField& f : kGainFields) {
+      if (f.layout() != GainLayout::kPerChannel) continue;
+      const TunableParameter info = {names[k++],
+                                     f.doc,
+                                     FieldUsedBy(f, ControllerKind::kFuzzyAdrc),
+                                     f.section == GainSection::kFuzzy,
+                                     FieldUsedBy(f, ControllerKind::kLadrc),
+                                     FieldUsedBy(f, ControllerKind::kCtcPd)};
+      v.push_back({info, &f});
+    }
+    return v;
+  }();
   return entries;
 }
 
@@ -113,14 +89,14 @@ bool ParameterUsedBy(std::string_view name, ControllerKind kind) {
 bool GetGain(const ControllerConfig& config, std::string_view name, int channel, double* value) {
   const Entry* e = Find(name);
   if (e == nullptr || channel < 0 || channel >= kChannels) return false;
-  *value = *e->get(const_cast<ControllerConfig*>(&config), static_cast<std::size_t>(channel));
+  *value = FieldOf(*e->field, config, static_cast<std::size_t>(channel));
   return true;
 }
 
 bool SetGain(ControllerConfig* config, std::string_view name, int channel, double value) {
   const Entry* e = Find(name);
   if (e == nullptr || channel < 0 || channel >= kChannels) return false;
-  *e->get(config, static_cast<std::size_t>(channel)) = value;
+  FieldOf(*e->field, *config, static_cast<std::size_t>(channel)) = value;
   return true;
 }
 

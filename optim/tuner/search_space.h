@@ -17,17 +17,19 @@
 
 namespace adrc {
 
-/// A parameter the tuner can move: its name and which controllers use it.
+/// A parameter the tuner can move (a per-channel row of the gain table,
+/// src/control/gain_field_table.h): its name and which controllers use it.
 struct TunableParameter {
-  std::string_view name;         ///< e.g. "adrc.feedback.b1"
-  std::string_view description;  ///< one line, with units
+  std::string_view name;         ///< its JSON path under the controller, e.g. "adrc.feedback.b1"
+  std::string_view description;  ///< one line, with units (the table's doc)
   bool for_adrc;                 ///< used by adrc and fuzzy-adrc
   bool fuzzy_only;               ///< only fuzzy-adrc (the fuzzy correction)
   bool for_ladrc;
   bool for_ctc_pd;
 };
 
-/// The catalogue of tunable parameters (every numeric per-channel gain of ControllerConfig).
+/// The catalogue of tunable parameters (every numeric per-channel gain of ControllerConfig, in
+/// the order of the gain table).
 const std::vector<TunableParameter>& TunableParameters();
 /// True if the parameter exists and is used by `kind`.
 bool ParameterUsedBy(std::string_view name, ControllerKind kind);

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "adrc_runtime/controller.h"
+#include "adrc_runtime/gain_fields.h"
 
 namespace adrc_runtime {
 
@@ -14,7 +15,6 @@ namespace {
 
 bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
 bool NonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
-bool OpenUnit(double x) { return std::isfinite(x) && x > 0.0 && x < 1.0; }
 
 // Schur–Cohn/Jury test: all roots of z³ + a2 z² + a1 z + a0 strictly inside the unit circle.
 bool CubicIsSchurStable(double a2, double a1, double a0) {
@@ -57,33 +57,57 @@ double TermValue(int j, double shape) {
   return j > 0 ? magnitude : -magnitude;
 }
 
+// The Status that names a section of the gain table.
+Status SectionStatus(GainSection section) {
+  switch (section) {
+    case GainSection::kTop:
+      return Status::kBadSampleTime;
+    case GainSection::kLinearization:
+      return Status::kBadLinearization;
+    case GainSection::kEso:
+      return Status::kBadEso;
+    case GainSection::kFeedback:
+      return Status::kBadFeedback;
+    case GainSection::kFuzzy:
+      return Status::kBadFuzzy;
+    case GainSection::kLadrc:
+      return Status::kBadLadrc;
+    case GainSection::kCtcPd:
+      break;
+  }
+  return Status::kBadCtcPd;
+}
+
+// Every value of the rows of `section` with index i (all of a global or per-actuator row) is
+// in its range (gain_fields.h).
+bool SectionInRange(const Gains& g, GainSection section, std::size_t i) {
+  for (const GainField& f : kGainFields) {
+    if (f.section != section) continue;
+    if (f.layout() == GainLayout::kPerChannel) {
+      if (!f.range.Contains(f.Of(g, i))) return false;
+      continue;
+    }
+    for (int k = 0; k < f.size(); ++k) {
+      if (!f.range.Contains(f.Of(g, static_cast<std::size_t>(k)))) return false;
+    }
+  }
+  return true;
+}
+
 Status Validate(const Gains& g, const ModelParams& p) {
   const int kind = static_cast<int>(g.kind);
   if (kind < 0 || kind > 3) return Status::kBadKind;
-  if (!Positive(g.sample_time)) return Status::kBadSampleTime;
-  const Linearization& lin = g.linearization;
-  if (!NonNegative(lin.dls_threshold) || !NonNegative(lin.dls_max_damping))
-    return Status::kBadLinearization;
-  for (double lim : lin.torque_limit) {
-    if (!(lim > 0.0)) return Status::kBadLinearization;  // +inf allowed (no limit)
+  for (const GainSection s : {GainSection::kTop, GainSection::kLinearization}) {
+    if (!SectionInRange(g, s, 0)) return SectionStatus(s);
   }
   for (std::size_t i = 0; i < 4; ++i) {
-    const EsoGains& e = g.eso[i];
-    if (!Positive(e.gamma1) || !Positive(e.gamma2) || !Positive(e.gamma3) || !NonNegative(e.eta1) ||
-        !NonNegative(e.eta2) || !(e.eta1 > 0.0 || e.eta2 > 0.0))
-      return Status::kBadEso;
-    const FeedbackGains& f = g.feedback[i];
-    if (!NonNegative(f.b1) || !NonNegative(f.b2) || !OpenUnit(f.theta1) || !OpenUnit(f.theta2) ||
-        !Positive(f.delta1) || !Positive(f.delta2))
-      return Status::kBadFeedback;
-    const FuzzyParams& z = g.fuzzy[i];
-    if (!Positive(z.ke) || !Positive(z.kec) || !Positive(z.input_shape) ||
-        !Positive(z.output_shape) || !NonNegative(z.kb1) || !NonNegative(z.kb2))
-      return Status::kBadFuzzy;
-    const LadrcGains& l = g.ladrc[i];
-    if (!Positive(l.omega_o) || !Positive(l.omega_c) || !Positive(l.b0)) return Status::kBadLadrc;
-    const CtcPdGains& c = g.ctc_pd[i];
-    if (!NonNegative(c.kp) || !NonNegative(c.kd)) return Status::kBadCtcPd;
+    for (const GainSection s : {GainSection::kEso, GainSection::kFeedback, GainSection::kFuzzy,
+                                GainSection::kLadrc, GainSection::kCtcPd}) {
+      if (!SectionInRange(g, s, i)) return SectionStatus(s);
+      // The one rule that joins two fields (the observer's stability is checked by Configure).
+      if (s == GainSection::kEso && !(g.eso[i].eta1 > 0.0 || g.eso[i].eta2 > 0.0))
+        return Status::kBadEso;
+    }
   }
   for (const RuleTable* t : {&g.rules_delta_b1, &g.rules_delta_b2}) {
     for (const auto& row : *t) {

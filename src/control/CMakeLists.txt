@@ -28,6 +28,7 @@ adrc_layer(control
     feedback_linearization.h
     fuzzy_adrc_controller.h
     fuzzy_gain_scheduler.h
+    gain_field_table.h
     linear_adrc_controller.h
     linearization_lanes.h
     linearization_point.h

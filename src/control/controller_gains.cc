@@ -5,6 +5,7 @@
 
 #include "src/common/number_format.h"
 #include "src/control/extended_state_observer.h"
+#include "src/control/gain_field_table.h"
 
 namespace adrc {
 
@@ -22,117 +23,117 @@ bool ParseControllerKind(std::string_view name, ControllerKind* kind) {
   return false;
 }
 
+std::string SectionPath(GainSection section) {
+  const GainSectionJson json = SectionJson(section);
+  if (json.parent.empty()) return std::string(json.key);
+  return std::string(json.parent) + "." + std::string(json.key);
+}
+
+std::string FieldPath(const GainField& field) {
+  const std::string section = SectionPath(field.section);
+  return section.empty() ? std::string(field.name) : section + "." + std::string(field.name);
+}
+
+std::string GainRangeText(const GainRange& range) {
+  if (!std::isfinite(range.hi)) {
+    return std::string(range.lo_closed ? ">= " : "> ") + FormatNumber(range.lo);
+  }
+  return std::string("in ") + (range.lo_closed ? "[" : "(") + FormatNumber(range.lo) + ", " +
+         FormatNumber(range.hi) + (range.hi_closed ? "]" : ")");
+}
+
+bool FieldUsedBy(const GainField& field, ControllerKind kind) {
+  switch (field.section) {
+    case GainSection::kTop:
+    case GainSection::kLinearization:
+      return true;
+    case GainSection::kEso:
+    case GainSection::kFeedback:
+      return kind == ControllerKind::kFuzzyAdrc || kind == ControllerKind::kAdrc;
+    case GainSection::kFuzzy:
+      return kind == ControllerKind::kFuzzyAdrc;
+    case GainSection::kLadrc:
+      return kind == ControllerKind::kLadrc;
+    case GainSection::kCtcPd:
+      return kind == ControllerKind::kCtcPd;
+  }
+  return false;
+}
+
 namespace {
 
 // Builds "path = value: must be …" messages.
-std::string Bad(const std::string& path, double value, const char* allowed) {
+std::string Bad(const std::string& path, double value, const std::string& allowed) {
   return path + " = " + FormatNumber(value) + ": " + allowed;
 }
 
-std::string Indexed(const char* group, int channel, const char* field) {
-  return std::string(group) + "[" + std::to_string(channel) + "]." + field;
+// The message path of value i of a field: "sample_time", "linearization.torque_limit[2]",
+// "adrc.eso[1].gamma2" (a per-channel field's index follows its section).
+std::string MessagePath(const GainField& f, int i) {
+  switch (f.layout()) {
+    case GainLayout::kGlobal:
+      return FieldPath(f);
+    case GainLayout::kPerActuator:
+      return FieldPath(f) + "[" + std::to_string(i) + "]";
+    case GainLayout::kPerChannel:
+      break;
+  }
+  return SectionPath(f.section) + "[" + std::to_string(i) + "]." + std::string(f.name);
 }
 
-bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
-bool NonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
-bool OpenUnit(double x) { return std::isfinite(x) && x > 0.0 && x < 1.0; }
+// "must be > 0" from the table's range; the top-level field (sample_time) states its unit, a
+// field that allows +inf (torque_limit) how JSON writes it.
+std::string Allowed(const GainField& f) {
+  std::string s = "must be " + GainRangeText(f.range);
+  if (f.section == GainSection::kTop) s += " [" + std::string(f.unit) + "]";
+  if (f.range.infinity_allowed) s += " (or null for no limit)";
+  return s;
+}
 
-// Each section's validator returns the first bad field's message, or "" when the section is
-// valid; ValidateControllerConfig calls them in the order of the fields (per channel: eso,
-// feedback, fuzzy, ladrc, ctc_pd; then the rule tables).
-
-std::string ValidateLinearization(const FeedbackLinearizationOptions& lin) {
-  if (!NonNegative(lin.dls_threshold))
-    return Bad("linearization.dls_threshold", lin.dls_threshold, "must be >= 0");
-  if (!NonNegative(lin.dls_max_damping))
-    return Bad("linearization.dls_max_damping", lin.dls_max_damping, "must be >= 0");
-  for (int i = 0; i < 4; ++i) {
-    const double lim = lin.torque_limit[static_cast<std::size_t>(i)];
-    if (!(lim > 0.0))  // +inf allowed (no limit)
-      return Bad("linearization.torque_limit[" + std::to_string(i) + "]", lim,
-                 "must be > 0 (or null for no limit)");
+// The first value of the rows of `section` outside its range: for a per-channel section, on
+// channel ch; for a global section, every value.
+std::string ValidateSectionRanges(const ControllerConfig& c, GainSection section, int ch) {
+  for (const GainField& f : kGainFields) {
+    if (f.section != section) continue;
+    const bool per_channel = f.layout() == GainLayout::kPerChannel;
+    for (int i = per_channel ? ch : 0; i < (per_channel ? ch + 1 : f.size()); ++i) {
+      const double value = FieldOf(f, c, static_cast<std::size_t>(i));
+      if (!f.range.Contains(value)) return Bad(MessagePath(f, i), value, Allowed(f));
+    }
   }
   return {};
 }
 
 // The discrete observer's error dynamics at `sample_time` must be stable (spectral radius < 1).
-std::string ValidateEsoStability(const EsoGains& e, int ch, double sample_time) {
+std::string ValidateEsoStability(const ControllerConfig& c, int ch) {
+  const EsoGains& e = c.adrc.eso[static_cast<std::size_t>(ch)];
+  const double sample_time = c.sample_time;
   const ExtendedStateObserver eso(
       ExtendedStateObserver::PaperGain(e.gamma1, e.gamma2, e.gamma3, e.eta1, e.eta2, sample_time),
       1.0, sample_time);
   const double rho = eso.ErrorSpectralRadius();
   if (rho < 1.0) return {};
   std::ostringstream os;
-  os << "adrc.eso[" << ch << "] = {gamma1: " << FormatNumber(e.gamma1)
-     << ", gamma2: " << FormatNumber(e.gamma2) << ", gamma3: " << FormatNumber(e.gamma3)
-     << ", eta1: " << FormatNumber(e.eta1) << ", eta2: " << FormatNumber(e.eta2)
-     << "}: the discrete observer is unstable at sample_time = " << FormatNumber(sample_time)
+  os << "adrc.eso[" << ch << "] = {";
+  const char* separator = "";
+  for (const GainField& f : kGainFields) {
+    if (f.section != GainSection::kEso) continue;
+    os << separator << f.name << ": " << FormatNumber(FieldOf(f, c, static_cast<std::size_t>(ch)));
+    separator = ", ";
+  }
+  os << "}: the discrete observer is unstable at sample_time = " << FormatNumber(sample_time)
      << " s (spectral radius " << FormatNumber(rho) << " >= 1); lower the gains or the sample time";
   return os.str();
 }
 
-std::string ValidateEso(const EsoGains& e, int ch, double sample_time) {
-  const std::pair<const char*, double> positive[] = {
-      {"gamma1", e.gamma1}, {"gamma2", e.gamma2}, {"gamma3", e.gamma3}};
-  for (const auto& [name, value] : positive) {
-    if (!Positive(value)) return Bad(Indexed("adrc.eso", ch, name), value, "must be > 0");
-  }
-  if (!NonNegative(e.eta1)) return Bad(Indexed("adrc.eso", ch, "eta1"), e.eta1, "must be >= 0");
-  if (!NonNegative(e.eta2)) return Bad(Indexed("adrc.eso", ch, "eta2"), e.eta2, "must be >= 0");
+// The rules that join fields of a section, after its ranges.
+std::string ValidateJointRules(const ControllerConfig& c, GainSection section, int ch) {
+  if (section != GainSection::kEso) return {};
+  const EsoGains& e = c.adrc.eso[static_cast<std::size_t>(ch)];
   if (!(e.eta1 > 0.0 || e.eta2 > 0.0))
-    return Bad(Indexed("adrc.eso", ch, "eta2"), e.eta2,
+    return Bad("adrc.eso[" + std::to_string(ch) + "].eta2", e.eta2,
                "eta1 and eta2 cannot both be 0 (z3 would never be corrected)");
-  return ValidateEsoStability(e, ch, sample_time);
-}
-
-std::string ValidateFeedback(const NonlinearFeedbackGains& f, int ch) {
-  if (!NonNegative(f.b1)) return Bad(Indexed("adrc.feedback", ch, "b1"), f.b1, "must be >= 0");
-  if (!NonNegative(f.b2)) return Bad(Indexed("adrc.feedback", ch, "b2"), f.b2, "must be >= 0");
-  if (!OpenUnit(f.theta1))
-    return Bad(Indexed("adrc.feedback", ch, "theta1"), f.theta1, "must be in (0, 1)");
-  if (!OpenUnit(f.theta2))
-    return Bad(Indexed("adrc.feedback", ch, "theta2"), f.theta2, "must be in (0, 1)");
-  if (!Positive(f.delta1))
-    return Bad(Indexed("adrc.feedback", ch, "delta1"), f.delta1, "must be > 0");
-  if (!Positive(f.delta2))
-    return Bad(Indexed("adrc.feedback", ch, "delta2"), f.delta2, "must be > 0");
-  return {};
-}
-
-std::string ValidateFuzzy(const FuzzyChannelParams& z, int ch) {
-  const std::pair<const char*, double> positive[] = {{"ke", z.ke},
-                                                     {"kec", z.kec},
-                                                     {"input_shape", z.input_shape},
-                                                     {"output_shape", z.output_shape}};
-  for (const auto& [name, value] : positive) {
-    if (!Positive(value)) return Bad(Indexed("adrc.fuzzy", ch, name), value, "must be > 0");
-  }
-  if (!NonNegative(z.kb1)) return Bad(Indexed("adrc.fuzzy", ch, "kb1"), z.kb1, "must be >= 0");
-  if (!NonNegative(z.kb2)) return Bad(Indexed("adrc.fuzzy", ch, "kb2"), z.kb2, "must be >= 0");
-  return {};
-}
-
-std::string ValidateLadrc(const LadrcChannelGains& l, int ch) {
-  if (!Positive(l.omega_o)) return Bad(Indexed("ladrc", ch, "omega_o"), l.omega_o, "must be > 0");
-  if (!Positive(l.omega_c)) return Bad(Indexed("ladrc", ch, "omega_c"), l.omega_c, "must be > 0");
-  if (!Positive(l.b0)) return Bad(Indexed("ladrc", ch, "b0"), l.b0, "must be > 0");
-  return {};
-}
-
-std::string ValidateCtcPd(const CtcPdChannelGains& p, int ch) {
-  if (!NonNegative(p.kp)) return Bad(Indexed("ctc_pd", ch, "kp"), p.kp, "must be >= 0");
-  if (!NonNegative(p.kd)) return Bad(Indexed("ctc_pd", ch, "kd"), p.kd, "must be >= 0");
-  return {};
-}
-
-// Every section of one channel, in field order.
-std::string ValidateChannel(const ControllerConfig& c, int ch) {
-  const auto k = static_cast<std::size_t>(ch);
-  if (auto e = ValidateEso(c.adrc.eso[k], ch, c.sample_time); !e.empty()) return e;
-  if (auto e = ValidateFeedback(c.adrc.feedback[k], ch); !e.empty()) return e;
-  if (auto e = ValidateFuzzy(c.adrc.fuzzy[k], ch); !e.empty()) return e;
-  if (auto e = ValidateLadrc(c.ladrc[k], ch); !e.empty()) return e;
-  return ValidateCtcPd(c.ctc_pd[k], ch);
+  return ValidateEsoStability(c, ch);
 }
 
 std::string ValidateRuleTable(const FuzzyRuleTable& table, const std::string& name) {
@@ -150,10 +151,15 @@ std::string ValidateRuleTable(const FuzzyRuleTable& table, const std::string& na
 }  // namespace
 
 std::string ValidateControllerConfig(const ControllerConfig& c) {
-  if (!Positive(c.sample_time)) return Bad("sample_time", c.sample_time, "must be > 0 [s]");
-  if (auto e = ValidateLinearization(c.linearization); !e.empty()) return e;
+  for (const GainSection s : {GainSection::kTop, GainSection::kLinearization}) {
+    if (auto e = ValidateSectionRanges(c, s, 0); !e.empty()) return e;
+  }
   for (int ch = 0; ch < kChannels; ++ch) {
-    if (auto e = ValidateChannel(c, ch); !e.empty()) return e;
+    for (const GainSection s : {GainSection::kEso, GainSection::kFeedback, GainSection::kFuzzy,
+                                GainSection::kLadrc, GainSection::kCtcPd}) {
+      if (auto e = ValidateSectionRanges(c, s, ch); !e.empty()) return e;
+      if (auto e = ValidateJointRules(c, s, ch); !e.empty()) return e;
+    }
   }
   if (auto e = ValidateRuleTable(c.adrc.rules.delta_b1, "adrc.rules.delta_b1"); !e.empty())
     return e;

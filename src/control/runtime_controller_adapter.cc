@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "src/control/gain_field_table.h"
 #include "src/model/model_parameter_table.h"
 
 namespace adrc {
@@ -18,24 +19,28 @@ adrc_runtime::Measurement ToMeasurement(const ControllerInput& in) {
 
 }  // namespace
 
+// ControllerConfig holds the runtime's gain structs (controller_gains.h), only arranged
+// differently (the ADRC sections under .adrc): the same members, nothing else.
+static_assert(sizeof(ControllerConfig) == sizeof(adrc_runtime::Gains));
+// Every numeric member of the runtime's gains is a row of the gain table (the per-struct checks
+// are in adrc_runtime/gain_fields.h): besides the rows only kind, feedforward and the two rule
+// tables, with the padding of this (LP64) layout after kind and feedforward.
+static_assert(sizeof(adrc_runtime::Gains) ==
+              sizeof(double) *
+                      (2 + adrc_runtime::GainSectionDoubles(GainSection::kTop) +
+                       adrc_runtime::GainSectionDoubles(GainSection::kLinearization) +
+                       kChannels * (adrc_runtime::GainSectionDoubles(GainSection::kEso) +
+                                    adrc_runtime::GainSectionDoubles(GainSection::kFeedback) +
+                                    adrc_runtime::GainSectionDoubles(GainSection::kFuzzy) +
+                                    adrc_runtime::GainSectionDoubles(GainSection::kLadrc) +
+                                    adrc_runtime::GainSectionDoubles(GainSection::kCtcPd))) +
+                  2 * sizeof(adrc_runtime::RuleTable));
+
 adrc_runtime::Gains ToRuntimeGains(const ControllerConfig& c) {
   adrc_runtime::Gains g;
-  g.kind = static_cast<adrc_runtime::ControllerKind>(static_cast<int>(c.kind));
-  g.sample_time = c.sample_time;
+  g.kind = c.kind;
   g.feedforward = c.feedforward;
-  g.linearization.dls_threshold = c.linearization.dls_threshold;
-  g.linearization.dls_max_damping = c.linearization.dls_max_damping;
-  g.linearization.torque_limit = c.linearization.torque_limit;
-  for (std::size_t i = 0; i < 4; ++i) {
-    const EsoGains& e = c.adrc.eso[i];
-    g.eso[i] = {e.gamma1, e.gamma2, e.gamma3, e.eta1, e.eta2};
-    const NonlinearFeedbackGains& f = c.adrc.feedback[i];
-    g.feedback[i] = {f.b1, f.b2, f.theta1, f.delta1, f.theta2, f.delta2};
-    const FuzzyChannelParams& z = c.adrc.fuzzy[i];
-    g.fuzzy[i] = {z.ke, z.kec, z.kb1, z.kb2, z.input_shape, z.output_shape};
-    g.ladrc[i] = {c.ladrc[i].omega_o, c.ladrc[i].omega_c, c.ladrc[i].b0};
-    g.ctc_pd[i] = {c.ctc_pd[i].kp, c.ctc_pd[i].kd};
-  }
+  adrc_runtime::CopyGainFields(GainRefsOf(c), adrc_runtime::GainRefsOf(g));  // every table row
   g.rules_delta_b1 = c.adrc.rules.delta_b1;
   g.rules_delta_b2 = c.adrc.rules.delta_b2;
   return g;

@@ -3,11 +3,12 @@
 // Controller interface, so that the simulator, the batch runner and the tests can run the code
 // that goes onto the robot in the loop (docs/deployment.md).
 //
-// ToRuntimeGains / ToRuntimeModel convert the workbench's structs field for field (the runtime
-// structs mirror them); the adapter converts the Eigen inputs to plain arrays and back. With the
-// default build (x86-64, SSE2) RuntimeControllerAdapter produces bit-for-bit the torques, task
-// accelerations, observer states and gains of the workbench controller MakeController() builds
-// (tests/runtime/runtime_controller_test.cc).
+// ToRuntimeGains copies the rows of the gain table (the workbench's gain structs are the
+// runtime's, src/control/gain_field_table.h), ToRuntimeModel those of the model parameter table
+// (the runtime's model mirrors the workbench's); the adapter converts the Eigen inputs to plain
+// arrays and back. With the default build (x86-64, SSE2) RuntimeControllerAdapter produces
+// bit-for-bit the torques, task accelerations, observer states and gains of the workbench
+// controller MakeController() builds (tests/runtime/runtime_controller_test.cc).
 
 #include <string>
 
@@ -16,7 +17,8 @@
 
 namespace adrc {
 
-/// The runtime's gain struct for a workbench configuration (every field copied).
+/// The runtime's gain struct for a workbench configuration (every row of the gain table, the
+/// kind, feedforward and the rule tables).
 adrc_runtime::Gains ToRuntimeGains(const ControllerConfig& config);
 /// The runtime's model struct (every field copied).
 adrc_runtime::ModelParams ToRuntimeModel(const ModelParams& model);
