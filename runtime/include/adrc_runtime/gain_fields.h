@@ -274,6 +274,30 @@ static_assert(sizeof(CtcPdGains) == GainSectionDoubles(GainSection::kCtcPd) * si
 static_assert(GainSectionDoubles(GainSection::kTop) == 1,
               "Gains has one numeric member: sample_time");
 
+namespace gain_fields_detail {
+
+// True when no two rows (and indices) address the same value: each written a distinct number,
+// each reads its own back. With the size checks above, every member is exactly one row.
+constexpr bool EveryRowHasItsOwnMember() {
+  Gains g{};
+  double id = 1.0;
+  for (const GainField& f : kGainFields) {
+    for (int i = 0; i < f.size(); ++i) f.Of(g, static_cast<std::size_t>(i)) = id++;
+  }
+  id = 1.0;
+  for (const GainField& f : kGainFields) {
+    for (int i = 0; i < f.size(); ++i) {
+      if (f.Of(g, static_cast<std::size_t>(i)) != id++) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace gain_fields_detail
+
+static_assert(gain_fields_detail::EveryRowHasItsOwnMember(),
+              "two rows of kGainFields address the same member");
+
 /// Copies every field of the table from `from` to `to` (the non-numeric members, kind,
 /// feedforward and the rule tables, are not rows and are not copied).
 constexpr void CopyGainFields(const GainRefs& from, const GainRefs& to) {

@@ -35,16 +35,17 @@ FieldSpec Leaves(std::string key, const std::vector<std::string>& names) {
   return spec;
 }
 
-// A section of the per-channel gain table as a FieldSpec ("eso": gamma1 … eta2).
-FieldSpec SectionSpec(gain_export::GainSection section) {
-  return Leaves(gain_export::SectionInfo(section).key, gain_export::SectionFieldNames(section));
+// A section of the gain table as a FieldSpec ("eso": gamma1 … eta2).
+FieldSpec SectionSpec(GainSection section) {
+  return Leaves(std::string(SectionJson(section).key), gain_export::SectionFieldNames(section));
 }
 
 std::vector<FieldSpec> RequiredControllerFields(ControllerKind kind) {
-  using gain_export::GainSection;
-  std::vector<FieldSpec> fields = {{"name", {}},
-                                   {"sample_time", {}},
-                                   Leaves("linearization", {"dls_threshold", "dls_max_damping"})};
+  std::vector<FieldSpec> fields = {{"name", {}}};
+  for (const std::string& name : gain_export::SectionFieldNames(GainSection::kTop)) {
+    fields.push_back({name, {}});  // sample_time
+  }
+  fields.push_back(SectionSpec(GainSection::kLinearization));
   const FieldSpec eso = SectionSpec(GainSection::kEso);
   const FieldSpec feedback = SectionSpec(GainSection::kFeedback);
   switch (kind) {

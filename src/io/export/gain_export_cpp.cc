@@ -119,17 +119,28 @@ void WriteOpening(std::ostream& o, const std::string& guard, const ControllerCon
     << "inline constexpr const char* kExporterCommit = " << CppString(kGitCommit) << ";\n\n";
 }
 
+// One assignment per value of the table's global and per-actuator fields, with the unit:
+// "g.sample_time = …;  // [s]", "g.linearization.torque_limit[0] = …;  // [N·m]"; the
+// feed-forward flag after the top-level fields.
 void WriteLinearization(std::ostream& o, const ControllerConfig& c) {
-  o << "  g.sample_time = " << CppDouble(c.sample_time) << ";  // [s]\n"
-    << "  g.feedforward = " << (c.feedforward ? "true" : "false")
-    << ";  // fuzzy-adrc, adrc: + Xdd_d in u (our extension of eq. 12)\n"
-    << "  g.linearization.dls_threshold = " << CppDouble(c.linearization.dls_threshold)
-    << ";  // [m/rad]\n"
-    << "  g.linearization.dls_max_damping = " << CppDouble(c.linearization.dls_max_damping)
-    << ";  // [m/rad]\n";
-  for (std::size_t i = 0; i < 4; ++i) {
-    o << "  g.linearization.torque_limit[" << i
-      << "] = " << CppDouble(c.linearization.torque_limit[i]) << ";  // [N·m]\n";
+  for (const GainSection section : {GainSection::kTop, GainSection::kLinearization}) {
+    for (const GainField& field : kGainFields) {
+      if (field.section != section) continue;
+      const std::string member = section == GainSection::kTop
+                                     ? std::string(field.name)
+                                     : std::string(adrc_runtime::GainSectionMember(section)) + "." +
+                                           std::string(field.name);
+      for (int i = 0; i < field.size(); ++i) {
+        o << "  g." << member;
+        if (field.layout() == GainLayout::kPerActuator) o << "[" << i << "]";
+        o << " = " << CppDouble(FieldOf(field, c, static_cast<std::size_t>(i))) << ";  // ["
+          << gain_export::UnitSpelling(field.unit, "·", "²") << "]\n";
+      }
+    }
+    if (section == GainSection::kTop) {
+      o << "  g.feedforward = " << (c.feedforward ? "true" : "false")
+        << ";  // fuzzy-adrc, adrc: + Xdd_d in u (our extension of eq. 12)\n";
+    }
   }
 }
 
@@ -137,9 +148,10 @@ void WriteLinearization(std::ostream& o, const ControllerConfig& c) {
 void WriteChannelGains(std::ostream& o, const ControllerConfig& c) {
   for (std::size_t i = 0; i < 4; ++i) {
     o << "  // channel " << i << " (" << kChannelNames[i] << ")\n";
-    for (const gain_export::ChannelGainField& field : gain_export::ChannelGainFields()) {
-      o << "  g." << gain_export::SectionInfo(field.section).key << "[" << i << "]." << field.name
-        << " = " << CppDouble(field.value(c, i)) << ";\n";
+    for (const GainField& field : kGainFields) {
+      if (field.layout() != GainLayout::kPerChannel) continue;
+      o << "  g." << adrc_runtime::GainSectionMember(field.section) << "[" << i << "]."
+        << field.name << " = " << CppDouble(FieldOf(field, c, i)) << ";\n";
     }
   }
 }

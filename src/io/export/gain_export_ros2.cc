@@ -62,36 +62,43 @@ void AddProvenance(Parameters* p, const ControllerConfig& c, const GainExportOpt
                 {"x_a", "y_a", "x_c", "y_c"}});
 }
 
+// The global and per-actuator fields of `section` (gain_field_table.h), by their JSON path:
+// "sample_time", "linearization.dls_threshold", "linearization.torque_limit" (an array).
+void AddTableFields(Parameters* p, const ControllerConfig& c, GainSection section) {
+  for (const GainField& field : kGainFields) {
+    if (field.section != section) continue;
+    if (field.layout() == GainLayout::kGlobal) {
+      AddDouble(p, FieldPath(field), std::string(field.doc), FieldOf(field, c, 0));
+    } else {
+      AddDoubleArray(p, FieldPath(field), std::string(field.doc),
+                     gain_export::FieldValues(field, c));
+    }
+  }
+}
+
 // controller, sample_time, feedforward and linearization.*.
 void AddControllerAndLinearization(Parameters* p, const ControllerConfig& c) {
   AddString(p, "controller", "control law: fuzzy-adrc, adrc, ladrc or ctc-pd",
             std::string(ControllerName(c.kind)));
-  AddDouble(p, "sample_time", "[s] control period h (call the controller every h)", c.sample_time);
+  AddTableFields(p, c, GainSection::kTop);  // sample_time
   p->push_back({"feedforward",
                 T::kBool,
                 "fuzzy-adrc, adrc: add the reference acceleration to u (our extension of eq. 12); "
                 "ladrc and ctc-pd always do",
                 {c.feedforward ? 1.0 : 0.0},
                 {}});
-  AddDouble(p, "linearization.dls_threshold",
-            "[m/rad] epsilon: damped least squares below this smallest singular value of J",
-            c.linearization.dls_threshold);
-  AddDouble(p, "linearization.dls_max_damping", "[m/rad] lambda_max: damping at sigma_min(J) = 0",
-            c.linearization.dls_max_damping);
-  AddDoubleArray(p, "linearization.torque_limit",
-                 "[N*m] |tau_i| limit for [tau_l, tau_r, tau_1, tau_2]; .inf = no limit",
-                 {c.linearization.torque_limit.begin(), c.linearization.torque_limit.end()});
+  AddTableFields(p, c, GainSection::kLinearization);
 }
 
 // One array over the channels per row of the per-channel gain table whose section is (or is
 // not, `under_adrc` = false) part of the "adrc" object: "adrc.eso.gamma1: [...]".
 void AddChannelGains(Parameters* p, const ControllerConfig& c, bool under_adrc) {
-  for (const gain_export::ChannelGainField& field : gain_export::ChannelGainFields()) {
-    const gain_export::GainSectionInfo& section = gain_export::SectionInfo(field.section);
-    if (section.under_adrc != under_adrc) continue;
-    AddDoubleArray(p, std::string(section.path) + "." + field.name,
+  for (const GainField& field : kGainFields) {
+    if (field.layout() != GainLayout::kPerChannel) continue;
+    if (SectionJson(field.section).UnderAdrc() != under_adrc) continue;
+    AddDoubleArray(p, FieldPath(field),
                    std::string(field.doc) + ", per channel [x_a, y_a, x_c, y_c]",
-                   gain_export::ChannelValues(field, c));
+                   gain_export::FieldValues(field, c));
   }
 }
 

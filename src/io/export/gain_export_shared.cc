@@ -6,77 +6,20 @@
 
 namespace adrc::gain_export {
 
-namespace {
-
-// Value readers for the table: a field of a per-channel member of AdrcGains or of
-// ControllerConfig.
-template <auto kGroup, auto kField>
-double AdrcGain(const ControllerConfig& c, std::size_t channel) {
-  return (c.adrc.*kGroup)[channel].*kField;
-}
-template <auto kGroup, auto kField>
-double ConfigGain(const ControllerConfig& c, std::size_t channel) {
-  return (c.*kGroup)[channel].*kField;
-}
-
-using S = GainSection;
-using E = EsoGains;
-using F = NonlinearFeedbackGains;
-using Z = FuzzyChannelParams;
-using L = LadrcChannelGains;
-using P = CtcPdChannelGains;
-constexpr auto kEso = &AdrcGains::eso;
-constexpr auto kFeedback = &AdrcGains::feedback;
-constexpr auto kFuzzy = &AdrcGains::fuzzy;
-constexpr auto kLadrc = &ControllerConfig::ladrc;
-constexpr auto kCtcPd = &ControllerConfig::ctc_pd;
-
-// clang-format off
-constexpr std::array<ChannelGainField, 22> kChannelGainFields = {{
-    {S::kEso, "gamma1", "[1/s] ESO gain gamma1 (eq. 11)", &AdrcGain<kEso, &E::gamma1>},
-    {S::kEso, "gamma2", "[1/s] ESO gain gamma2", &AdrcGain<kEso, &E::gamma2>},
-    {S::kEso, "gamma3", "[1/s^2] ESO gain gamma3", &AdrcGain<kEso, &E::gamma3>},
-    {S::kEso, "eta1", "[1/s] ESO gain eta1", &AdrcGain<kEso, &E::eta1>},
-    {S::kEso, "eta2", "[-] ESO gain eta2", &AdrcGain<kEso, &E::eta2>},
-    {S::kFeedback, "b1", "b'1, proportional gain of the NLSEF (eq. 12)",
-     &AdrcGain<kFeedback, &F::b1>},
-    {S::kFeedback, "b2", "b'2, derivative gain of the NLSEF", &AdrcGain<kFeedback, &F::b2>},
-    {S::kFeedback, "theta1", "[-] fal exponent of e1, in (0, 1)", &AdrcGain<kFeedback, &F::theta1>},
-    {S::kFeedback, "delta1", "[m] fal linear zone of e1", &AdrcGain<kFeedback, &F::delta1>},
-    {S::kFeedback, "theta2", "[-] fal exponent of e2, in (0, 1)", &AdrcGain<kFeedback, &F::theta2>},
-    {S::kFeedback, "delta2", "[m/s] fal linear zone of e2", &AdrcGain<kFeedback, &F::delta2>},
-    {S::kFuzzy, "ke", "[1/m] fuzzy input scale of e1 (eq. 14)", &AdrcGain<kFuzzy, &Z::ke>},
-    {S::kFuzzy, "kec", "[s/m] fuzzy input scale of e2", &AdrcGain<kFuzzy, &Z::kec>},
-    {S::kFuzzy, "kb1", "output scale of delta b1 (same unit as b1)", &AdrcGain<kFuzzy, &Z::kb1>},
-    {S::kFuzzy, "kb2", "output scale of delta b2 (same unit as b2)", &AdrcGain<kFuzzy, &Z::kb2>},
-    {S::kFuzzy, "input_shape", "[-] alpha: input term centres sgn(j)(|j|/3)^alpha",
-     &AdrcGain<kFuzzy, &Z::input_shape>},
-    {S::kFuzzy, "output_shape", "[-] beta: output singletons sgn(m)(|m|/3)^beta",
-     &AdrcGain<kFuzzy, &Z::output_shape>},
-    {S::kLadrc, "omega_o", "[rad/s] LADRC observer bandwidth", &ConfigGain<kLadrc, &L::omega_o>},
-    {S::kLadrc, "omega_c", "[rad/s] LADRC controller bandwidth", &ConfigGain<kLadrc, &L::omega_c>},
-    {S::kLadrc, "b0", "[-] LADRC input gain estimate", &ConfigGain<kLadrc, &L::b0>},
-    {S::kCtcPd, "kp", "[1/s^2] computed-torque proportional gain", &ConfigGain<kCtcPd, &P::kp>},
-    {S::kCtcPd, "kd", "[1/s] computed-torque derivative gain", &ConfigGain<kCtcPd, &P::kd>},
-}};
-// clang-format on
-
-}  // namespace
-
-std::span<const ChannelGainField> ChannelGainFields() { return kChannelGainFields; }
-
-std::vector<double> ChannelValues(const ChannelGainField& field, const ControllerConfig& config) {
+std::vector<double> FieldValues(const GainField& field, const ControllerConfig& config) {
   std::vector<double> values;
-  for (std::size_t ch = 0; ch < static_cast<std::size_t>(kChannels); ++ch) {
-    values.push_back(field.value(config, ch));
+  for (int i = 0; i < field.size(); ++i) {
+    values.push_back(FieldOf(field, config, static_cast<std::size_t>(i)));
   }
   return values;
 }
 
 std::vector<std::string> SectionFieldNames(GainSection section) {
   std::vector<std::string> names;
-  for (const ChannelGainField& field : kChannelGainFields) {
-    if (field.section == section) names.emplace_back(field.name);
+  for (const GainField& field : kGainFields) {
+    if (field.section == section && field.layout() != GainLayout::kPerActuator) {
+      names.emplace_back(field.name);
+    }
   }
   return names;
 }

@@ -1,66 +1,30 @@
 #pragma once
-// What the gain exports (src/io/gain_export*.cc) share: the per-channel gains of a
-// ControllerConfig as one table, and a few text helpers. The complete-mode key check, the C++
-// header (per channel, one assignment per row) and the ROS 2 parameters (per row, one array over
-// the channels) all walk it in the same order:
-//
-//   adrc.eso       gamma1 gamma2 gamma3 eta1 eta2
-//   adrc.feedback  b1 b2 theta1 delta1 theta2 delta2
-//   adrc.fuzzy     ke kec kb1 kb2 input_shape output_shape
-//   ladrc          omega_o omega_c b0
-//   ctc_pd         kp kd
+// What the gain exports (src/io/export/gain_export*.cc) share: the gain table's values of a
+// ControllerConfig, and a few text helpers. The complete-mode key check, the C++ header (per
+// channel, one assignment per row) and the ROS 2 parameters (per row, one array over the
+// channels) all walk the gain table (src/control/gain_field_table.h) in its order: the
+// sections adrc.eso, adrc.feedback, adrc.fuzzy, ladrc, ctc_pd, each field in its struct's order.
 //
 // A section's key ("eso", "ladrc") is both its JSON key in the gain set and its member in
 // adrc_runtime::Gains; its path ("adrc.eso") is the dotted JSON path under the controller object
 // and the prefix of the ROS 2 parameter names.
 
-#include <array>
 #include <cstddef>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "src/control/controller_gains.h"
+#include "src/control/gain_field_table.h"
 
 namespace adrc::gain_export {
 
-enum class GainSection { kEso, kFeedback, kFuzzy, kLadrc, kCtcPd };
+/// The field's values on the channels [x_a, y_a, x_c, y_c] (a per-channel field) or the
+/// actuators (torque_limit); one value for a global field.
+std::vector<double> FieldValues(const GainField& field, const ControllerConfig& config);
 
-struct GainSectionInfo {
-  const char* path;  ///< "adrc.eso", "ladrc"
-  const char* key;   ///< "eso", "ladrc"
-  bool under_adrc;   ///< a section of the "adrc" object (fuzzy-adrc and adrc)
-};
-
-inline constexpr std::array<GainSectionInfo, 5> kGainSections = {{
-    {"adrc.eso", "eso", true},
-    {"adrc.feedback", "feedback", true},
-    {"adrc.fuzzy", "fuzzy", true},
-    {"ladrc", "ladrc", false},
-    {"ctc_pd", "ctc_pd", false},
-}};
-
-inline constexpr const GainSectionInfo& SectionInfo(GainSection section) {
-  return kGainSections[static_cast<std::size_t>(section)];
-}
-
-/// One per-channel gain: its section, its field name, what it means (with the unit, as the
-/// ROS 2 comment says it) and where its value lives.
-struct ChannelGainField {
-  GainSection section;
-  const char* name;  ///< "gamma1"
-  const char* doc;   ///< "[1/s] ESO gain gamma1 (eq. 11)"
-  double (*value)(const ControllerConfig& config, std::size_t channel);
-};
-
-/// The table, in the order above.
-std::span<const ChannelGainField> ChannelGainFields();
-
-/// The field's values on the channels [x_a, y_a, x_c, y_c].
-std::vector<double> ChannelValues(const ChannelGainField& field, const ControllerConfig& config);
-
-/// The names of the table's fields in `section`, in table order.
+/// The names of the table's fields in `section`, in table order, except the torque limits (the
+/// plant's; no gain set holds them).
 std::vector<std::string> SectionFieldNames(GainSection section);
 
 // Text both the C++ header and the ROS 2 YAML write.

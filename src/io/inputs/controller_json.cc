@@ -9,6 +9,7 @@
 
 #include "src/common/closest_match.h"
 #include "src/common/message_prefix.h"
+#include "src/control/gain_field_table.h"
 #include "src/io/json/json_reader.h"
 #include "src/io/json/json_writing.h"
 
@@ -24,14 +25,21 @@ constexpr std::array<const char*, 7> kTermNames = {"NB", "NM", "NS", "ZO", "PS",
 // ---------------------------------------------------------------------------------------------
 // Reading
 
-// One per-channel leaf: a scalar (all channels) or 4 values, in channel order.
-template <typename S>
-void ReadChannelField(JsonObjectReader& obj, std::string_view key, PerChannel<S>* channels,
-                      double S::*field, const NumberRange& range) {
-  std::array<double, kChannels> values;
-  for (std::size_t i = 0; i < kChannels; ++i) values[i] = (*channels)[i].*field;
-  if (obj.Read(key, &values, range, ArrayForm::kScalarOrArray)) {
-    for (std::size_t i = 0; i < kChannels; ++i) (*channels)[i].*field = values[i];
+// The table's range as the JSON reader's (the same interval, the same words).
+NumberRange JsonRange(const GainRange& range) {
+  return {range.lo, range.hi, range.lo_closed, range.hi_closed};
+}
+
+// The per-channel fields of `section` (gain_field_table.h) in `obj`: each a scalar (all
+// channels) or 4 values, in channel order.
+void ReadChannelFields(JsonObjectReader& obj, GainSection section, ControllerConfig* c) {
+  for (const GainField& f : kGainFields) {
+    if (f.section != section) continue;
+    std::array<double, kChannels> values;
+    for (std::size_t i = 0; i < kChannels; ++i) values[i] = FieldOf(f, *c, i);
+    if (obj.Read(f.name, &values, JsonRange(f.range), ArrayForm::kScalarOrArray)) {
+      for (std::size_t i = 0; i < kChannels; ++i) FieldOf(f, *c, i) = values[i];
+    }
   }
 }
 
@@ -64,9 +72,6 @@ void ReadRuleTable(const JsonNode& node, FuzzyRuleTable* table) {
   }
 }
 
-const NumberRange kPositive = NumberRange::Positive();
-const NumberRange kNonNegative = NumberRange::NonNegative();
-
 // $.controller.name: one of kControllerNames (with a did-you-mean).
 void ReadControllerKind(JsonObjectReader& obj, ControllerKind* kind) {
   const auto name_node = obj.Get("name");
@@ -89,9 +94,17 @@ bool AllNull(const json& value) {
          std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_null(); });
 }
 
-void ReadLinearization(JsonObjectReader lin, FeedbackLinearizationOptions* l) {
-  lin.Read("dls_threshold", &l->dls_threshold, kNonNegative);
-  lin.Read("dls_max_damping", &l->dls_max_damping, kNonNegative);
+// The global fields of `section` (sample_time; dls_threshold, dls_max_damping) in `obj`.
+void ReadGlobalFields(JsonObjectReader& obj, GainSection section, ControllerConfig* c) {
+  for (const GainField& f : kGainFields) {
+    if (f.section == section && f.layout() == GainLayout::kGlobal) {
+      obj.Read(f.name, &FieldOf(f, *c, 0), JsonRange(f.range));
+    }
+  }
+}
+
+void ReadLinearization(JsonObjectReader lin, ControllerConfig* c) {
+  ReadGlobalFields(lin, GainSection::kLinearization, c);
   // The torque limits are the plant's. Gain sets and scenarios written before they moved carry
   // `"torque_limit": null` (no limit), which claims nothing and is accepted; any limit is refused.
   if (const auto node = lin.Get("torque_limit"); node && !AllNull(node->value())) {
@@ -103,15 +116,12 @@ void ReadLinearization(JsonObjectReader lin, FeedbackLinearizationOptions* l) {
   lin.Finish();
 }
 
-void ReadEso(JsonObjectReader eso, PerChannel<EsoGains>* g) {
-  ReadChannelField(eso, "gamma1", g, &EsoGains::gamma1, kPositive);
-  ReadChannelField(eso, "gamma2", g, &EsoGains::gamma2, kPositive);
-  ReadChannelField(eso, "gamma3", g, &EsoGains::gamma3, kPositive);
-  ReadChannelField(eso, "eta1", g, &EsoGains::eta1, kNonNegative);
-  ReadChannelField(eso, "eta2", g, &EsoGains::eta2, kNonNegative);
+void ReadEso(JsonObjectReader eso, ControllerConfig* c) {
+  ReadChannelFields(eso, GainSection::kEso, c);
   eso.Finish();
   for (std::size_t i = 0; i < kChannels; ++i) {
-    if (!((*g)[i].eta1 > 0.0 || (*g)[i].eta2 > 0.0)) {
+    const EsoGains& g = c->adrc.eso[i];
+    if (!(g.eta1 > 0.0 || g.eta2 > 0.0)) {
       throw InputError(MessagePrefix(eso.node().source()) + eso.path() + ": channel " +
                        kChannelKeys[i] +
                        ": eta1 = 0 and eta2 = 0: at least one must be > 0 (otherwise z3 is "
@@ -120,51 +130,22 @@ void ReadEso(JsonObjectReader eso, PerChannel<EsoGains>* g) {
   }
 }
 
-void ReadFeedback(JsonObjectReader fb, PerChannel<NonlinearFeedbackGains>* g) {
-  using F = NonlinearFeedbackGains;
-  ReadChannelField(fb, "b1", g, &F::b1, kNonNegative);
-  ReadChannelField(fb, "b2", g, &F::b2, kNonNegative);
-  ReadChannelField(fb, "theta1", g, &F::theta1, NumberRange::Open(0.0, 1.0));
-  ReadChannelField(fb, "delta1", g, &F::delta1, kPositive);
-  ReadChannelField(fb, "theta2", g, &F::theta2, NumberRange::Open(0.0, 1.0));
-  ReadChannelField(fb, "delta2", g, &F::delta2, kPositive);
-  fb.Finish();
-}
-
-void ReadFuzzy(JsonObjectReader fz, PerChannel<FuzzyChannelParams>* g) {
-  using F = FuzzyChannelParams;
-  ReadChannelField(fz, "ke", g, &F::ke, kPositive);
-  ReadChannelField(fz, "kec", g, &F::kec, kPositive);
-  ReadChannelField(fz, "kb1", g, &F::kb1, kNonNegative);
-  ReadChannelField(fz, "kb2", g, &F::kb2, kNonNegative);
-  ReadChannelField(fz, "input_shape", g, &F::input_shape, kPositive);
-  ReadChannelField(fz, "output_shape", g, &F::output_shape, kPositive);
-  fz.Finish();
+// A section of per-channel fields and nothing else (feedback, fuzzy, ladrc, ctc_pd).
+void ReadChannelSection(JsonObjectReader obj, GainSection section, ControllerConfig* c) {
+  ReadChannelFields(obj, section, c);
+  obj.Finish();
 }
 
 // $.controller.adrc: eso, feedback, fuzzy and rules (shared by fuzzy-adrc and adrc).
-void ReadAdrc(JsonObjectReader adrc, AdrcGains* c) {
-  ReadEso(adrc.Object("eso"), &c->eso);
-  ReadFeedback(adrc.Object("feedback"), &c->feedback);
-  ReadFuzzy(adrc.Object("fuzzy"), &c->fuzzy);
+void ReadAdrc(JsonObjectReader adrc, ControllerConfig* c) {
+  ReadEso(adrc.Object("eso"), c);
+  ReadChannelSection(adrc.Object("feedback"), GainSection::kFeedback, c);
+  ReadChannelSection(adrc.Object("fuzzy"), GainSection::kFuzzy, c);
   JsonObjectReader rules = adrc.Object("rules");
-  if (const auto t = rules.Get("delta_b1")) ReadRuleTable(*t, &c->rules.delta_b1);
-  if (const auto t = rules.Get("delta_b2")) ReadRuleTable(*t, &c->rules.delta_b2);
+  if (const auto t = rules.Get("delta_b1")) ReadRuleTable(*t, &c->adrc.rules.delta_b1);
+  if (const auto t = rules.Get("delta_b2")) ReadRuleTable(*t, &c->adrc.rules.delta_b2);
   rules.Finish();
   adrc.Finish();
-}
-
-void ReadLadrc(JsonObjectReader l, PerChannel<LadrcChannelGains>* g) {
-  ReadChannelField(l, "omega_o", g, &LadrcChannelGains::omega_o, kPositive);
-  ReadChannelField(l, "omega_c", g, &LadrcChannelGains::omega_c, kPositive);
-  ReadChannelField(l, "b0", g, &LadrcChannelGains::b0, kPositive);
-  l.Finish();
-}
-
-void ReadCtcPd(JsonObjectReader p, PerChannel<CtcPdChannelGains>* g) {
-  ReadChannelField(p, "kp", g, &CtcPdChannelGains::kp, kNonNegative);
-  ReadChannelField(p, "kd", g, &CtcPdChannelGains::kd, kNonNegative);
-  p.Finish();
 }
 
 }  // namespace
@@ -172,12 +153,12 @@ void ReadCtcPd(JsonObjectReader p, PerChannel<CtcPdChannelGains>* g) {
 ControllerConfig ReadController(JsonObjectReader& obj) {
   ControllerConfig c;
   ReadControllerKind(obj, &c.kind);
-  obj.Read("sample_time", &c.sample_time, kPositive);
+  ReadGlobalFields(obj, GainSection::kTop, &c);  // sample_time
   obj.Read("feedforward", &c.feedforward);
-  ReadLinearization(obj.Object("linearization"), &c.linearization);
-  ReadAdrc(obj.Object("adrc"), &c.adrc);
-  ReadLadrc(obj.Object("ladrc"), &c.ladrc);
-  ReadCtcPd(obj.Object("ctc_pd"), &c.ctc_pd);
+  ReadLinearization(obj.Object("linearization"), &c);
+  ReadAdrc(obj.Object("adrc"), &c);
+  ReadChannelSection(obj.Object("ladrc"), GainSection::kLadrc, &c);
+  ReadChannelSection(obj.Object("ctc_pd"), GainSection::kCtcPd, &c);
   obj.Finish();
   // Backstop: the controller's own validation (paths relative to the controller object).
   if (const std::string err = ValidateControllerConfig(c); !err.empty()) {
@@ -191,10 +172,11 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Writing
 
-template <typename S>
-json ChannelField(const PerChannel<S>& channels, double S::*field) {
+// A field's values: one number for a global field, else a scalar (all the same) or 4 values.
+json FieldJson(const GainField& f, const ControllerConfig& c) {
+  if (f.layout() == GainLayout::kGlobal) return FieldOf(f, c, 0);
   std::array<double, kChannels> values;
-  for (std::size_t i = 0; i < kChannels; ++i) values[i] = channels[i].*field;
+  for (std::size_t i = 0; i < kChannels; ++i) values[i] = FieldOf(f, c, i);
   return ScalarOrArray(values);
 }
 
@@ -219,42 +201,18 @@ json RuleTableToJson(const FuzzyRuleTable& table) {
 json ControllerToJson(const ControllerConfig& c) {
   json out;
   out["name"] = std::string(kControllerNames[static_cast<std::size_t>(c.kind)]);
-  out["sample_time"] = c.sample_time;
   // Only when on, so that a gain set or scenario without it keeps its form and hash.
   if (c.feedforward) out["feedforward"] = true;
-  out["linearization"] = {{"dls_threshold", c.linearization.dls_threshold},
-                          {"dls_max_damping", c.linearization.dls_max_damping}};
-  const auto& e = c.adrc.eso;
-  const auto& f = c.adrc.feedback;
-  const auto& z = c.adrc.fuzzy;
-  out["adrc"] = {{"eso",
-                  {{"gamma1", ChannelField(e, &EsoGains::gamma1)},
-                   {"gamma2", ChannelField(e, &EsoGains::gamma2)},
-                   {"gamma3", ChannelField(e, &EsoGains::gamma3)},
-                   {"eta1", ChannelField(e, &EsoGains::eta1)},
-                   {"eta2", ChannelField(e, &EsoGains::eta2)}}},
-                 {"feedback",
-                  {{"b1", ChannelField(f, &NonlinearFeedbackGains::b1)},
-                   {"b2", ChannelField(f, &NonlinearFeedbackGains::b2)},
-                   {"theta1", ChannelField(f, &NonlinearFeedbackGains::theta1)},
-                   {"delta1", ChannelField(f, &NonlinearFeedbackGains::delta1)},
-                   {"theta2", ChannelField(f, &NonlinearFeedbackGains::theta2)},
-                   {"delta2", ChannelField(f, &NonlinearFeedbackGains::delta2)}}},
-                 {"fuzzy",
-                  {{"ke", ChannelField(z, &FuzzyChannelParams::ke)},
-                   {"kec", ChannelField(z, &FuzzyChannelParams::kec)},
-                   {"kb1", ChannelField(z, &FuzzyChannelParams::kb1)},
-                   {"kb2", ChannelField(z, &FuzzyChannelParams::kb2)},
-                   {"input_shape", ChannelField(z, &FuzzyChannelParams::input_shape)},
-                   {"output_shape", ChannelField(z, &FuzzyChannelParams::output_shape)}}},
-                 {"rules",
-                  {{"delta_b1", RuleTableToJson(c.adrc.rules.delta_b1)},
-                   {"delta_b2", RuleTableToJson(c.adrc.rules.delta_b2)}}}};
-  out["ladrc"] = {{"omega_o", ChannelField(c.ladrc, &LadrcChannelGains::omega_o)},
-                  {"omega_c", ChannelField(c.ladrc, &LadrcChannelGains::omega_c)},
-                  {"b0", ChannelField(c.ladrc, &LadrcChannelGains::b0)}};
-  out["ctc_pd"] = {{"kp", ChannelField(c.ctc_pd, &CtcPdChannelGains::kp)},
-                   {"kd", ChannelField(c.ctc_pd, &CtcPdChannelGains::kd)}};
+  // Every field of the gain table at its JSON path, except the torque limits (the plant's).
+  for (const GainField& f : kGainFields) {
+    if (f.layout() == GainLayout::kPerActuator) continue;
+    const GainSectionJson section = SectionJson(f.section);
+    json& parent = section.parent.empty() ? out : out[std::string(section.parent)];
+    json& object = section.key.empty() ? parent : parent[std::string(section.key)];
+    object[std::string(f.name)] = FieldJson(f, c);
+  }
+  out["adrc"]["rules"] = {{"delta_b1", RuleTableToJson(c.adrc.rules.delta_b1)},
+                          {"delta_b2", RuleTableToJson(c.adrc.rules.delta_b2)}};
   return out;
 }
 
