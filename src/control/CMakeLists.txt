@@ -12,6 +12,7 @@ adrc_layer(control
     feedback_linearization.cc
     fuzzy_adrc_controller.cc
     fuzzy_gain_scheduler.cc
+    gain_field_table.cc
     linear_adrc_controller.cc
     linearization_lanes.cc
     runtime_controller_adapter.cc
