@@ -12,6 +12,7 @@ adrc_layer(control
     feedback_linearization.cc
     fuzzy_adrc_controller.cc
     fuzzy_gain_scheduler.cc
+    gain_field_table.cc
     linear_adrc_controller.cc
     linearization_lanes.cc
     runtime_controller_adapter.cc
@@ -28,6 +29,7 @@ adrc_layer(control
     feedback_linearization.h
     fuzzy_adrc_controller.h
     fuzzy_gain_scheduler.h
+    gain_field_table.h
     linear_adrc_controller.h
     linearization_lanes.h
     linearization_point.h
