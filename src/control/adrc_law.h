@@ -4,7 +4,8 @@
 // runs of the batched loop (one run per lane, each with its own gains). The operations and
 // their order are the same for both, so lane i gets the bits of run i alone.
 //
-// Per channel i, at the nominal point of the measured (q, v) (LinearizationPointOf<T>):
+// Per channel i, at the nominal point of the measured (q, v) (LinearizationPointOf<T>), by
+// adrc_runtime::StepAdrcChannel (adrc_runtime/adrc_law.h, which the deployed controller runs):
 //   z_i ← ESO update with (X_i, Ẋ_i) and u_applied,i of the last period   (UpdateEsoState)
 //   e1 = X_d,i − z1,  e2 = Ẋ_d,i − z2
 //   b1, b2 = max(0, b'1 + Δb1(e1, e2)), max(0, b'2 + Δb2(e1, e2))  where fuzzy, else b'1, b'2
@@ -25,15 +26,8 @@
 namespace adrc {
 
 /// One channel's gains: its observer, fal's (θ, δ, δ^(θ−1)) for e1 and e2, b'1, b'2 and the
-/// fuzzy schedule.
-template <typename T>
-struct AdrcLawChannelOf {
-  EsoCoefficientsOf<T> eso;
-  T theta1 = T(0.5), delta1 = T(0.01), slope1 = T(1.0);
-  T theta2 = T(0.5), delta2 = T(0.01), slope2 = T(1.0);
-  T b1 = T(0.0), b2 = T(0.0);
-  FuzzyScheduleOf<T> fuzzy;
-};
+/// fuzzy schedule (adrc_runtime/adrc_law.h, shared with the deployed controller).
+using adrc_runtime::AdrcLawChannelOf;
 
 /// The gains of one controller (double) or of K (Lanes<K>, lane i = run i's controller).
 template <typename T>
@@ -81,28 +75,16 @@ template <typename T, typename Out>
 void StepAdrcLaw(const AdrcLawOf<T>& law, const LinearizationPointOf<T>& point,
                  const Vec4<T>& position, const Vec4<T>& velocity, const Vec4<T>& acceleration,
                  AdrcLawStateOf<T>* state, Out* out) {
-  using std::max;
-  const bool any_fuzzy = AnyLane(law.fuzzy);
-  const bool any_feedforward = AnyLane(law.feedforward);
+  const adrc_runtime::AdrcLawModeOf<T> mode{law.fuzzy, law.feedforward, AnyLane(law.fuzzy),
+                                            AnyLane(law.feedforward)};
   for (int i = 0; i < 4; ++i) {
-    const AdrcLawChannelOf<T>& c = law.channels[static_cast<std::size_t>(i)];
-    T* z = state->z[i];
     // The observer sees the task acceleration actually applied over the last period (after
     // torque limits and near-singular damping), not the one the law asked for.
-    UpdateEsoState(c.eso, point.task_position[i], point.task_velocity[i], state->u_applied[i], z);
-    const T e1 = position[i] - z[0];
-    const T e2 = velocity[i] - z[1];
-    T b1 = c.b1, b2 = c.b2;
-    if (any_fuzzy) {
-      T db1, db2;
-      EvaluateFuzzySchedule(c.fuzzy, e1, e2, &db1, &db2);
-      b1 = Select(law.fuzzy, max(T(0.0), b1 + db1), b1);
-      b2 = Select(law.fuzzy, max(T(0.0), b2 + db2), b2);
-    }
-    T u = b1 * FalOf(e1, c.theta1, c.delta1, c.slope1) +
-          b2 * FalOf(e2, c.theta2, c.delta2, c.slope2) - z[2];
-    if (any_feedforward) u = Select(law.feedforward, u + acceleration[i], u);
-    out->u[i] = u;
+    T b1, b2;
+    out->u[i] = adrc_runtime::StepAdrcChannel(law.channels[static_cast<std::size_t>(i)], mode,
+                                              point.task_position[i], point.task_velocity[i],
+                                              state->u_applied[i], position[i], velocity[i],
+                                              acceleration[i], state->z[i], &b1, &b2);
     out->b1[i] = b1;
     out->b2[i] = b2;
   }

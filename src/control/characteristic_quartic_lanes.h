@@ -9,7 +9,7 @@
 namespace adrc {
 
 template <int K>
-Lanes<K> SmallestRootOfQuartic(Lanes<K> e1, Lanes<K> e2, Lanes<K> e3, Lanes<K> e4) {
+Lanes<K> SmallestRootOfCharacteristicQuartic(Lanes<K> e1, Lanes<K> e2, Lanes<K> e3, Lanes<K> e4) {
   using L = Lanes<K>;
   const L zero(0.0);
   Mask<K> active = !((e4 <= zero) | (e3 <= zero));  // else the root is 0 (G singular)

@@ -5,6 +5,7 @@
 
 #include <limits>
 
+#include "adrc_runtime/adrc_law.h"
 #include "src/control/controller.h"
 #include "src/control/feedback_linearization.h"
 
@@ -34,9 +35,12 @@ class ComputedTorqueController final : public Controller {
 
  private:
   void ApplyLaw(const ControllerInput& in, ControllerOutput* out) {
-    const Eigen::Vector4d u = in.reference.acceleration +
-                              kp_.cwiseProduct(in.reference.position - point_.task_position) +
-                              kd_.cwiseProduct(in.reference.velocity - point_.task_velocity);
+    Eigen::Vector4d u;
+    for (int i = 0; i < 4; ++i) {
+      u[i] = adrc_runtime::CtcPdLaw(kp_[i], kd_[i], in.reference.position[i],
+                                    in.reference.velocity[i], in.reference.acceleration[i],
+                                    point_.task_position[i], point_.task_velocity[i]);
+    }
     const LinearizationResult lin = linearization_.Torque(point_, u);
     out->torque = lin.torque;
     out->u = u;

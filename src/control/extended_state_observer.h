@@ -21,29 +21,16 @@
 
 #include <Eigen/Core>
 
+#include "adrc_runtime/adrc_law.h"
+
 namespace adrc {
 
-/// L_d (3×2), b0 and h of one observer, on double or Lanes<K> (one run per lane).
-template <typename T>
-struct EsoCoefficientsOf {
-  T gain[3][2] = {};
-  T b0 = T(1.0);
-  T h = T(1e-3);
-};
-
-/// One period of the current estimator above on z = [z1, z2, z3]: predict with the input
-/// applied over the last period, correct with (y, ẏ).
-template <typename T>
-void UpdateEsoState(const EsoCoefficientsOf<T>& c, T y, T ydot, T u_previous, T z[3]) {
-  const T h = c.h;
-  const T p1 = z[0] + h * z[1] + T(0.5) * h * h * (z[2] + c.b0 * u_previous);
-  const T p2 = z[1] + h * (z[2] + c.b0 * u_previous);
-  const T p3 = z[2];
-  const T r1 = y - p1, r2 = ydot - p2;
-  z[0] = p1 + c.gain[0][0] * r1 + c.gain[0][1] * r2;
-  z[1] = p2 + c.gain[1][0] * r1 + c.gain[1][1] * r2;
-  z[2] = p3 + c.gain[2][0] * r1 + c.gain[2][1] * r2;
-}
+/// L_d (3×2), b0 and h of one observer, on double or Lanes<K> (one run per lane), and one
+/// period of the current estimator above on z = [z1, z2, z3] (predict with the input applied
+/// over the last period, correct with (y, ẏ)): the runtime's (adrc_runtime/adrc_law.h), which
+/// the deployed controller runs too.
+using adrc_runtime::EsoCoefficientsOf;
+using adrc_runtime::UpdateEsoState;
 
 class ExtendedStateObserver {
  public:

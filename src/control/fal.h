@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "adrc_runtime/adrc_law.h"
 #include "src/model/fast_power_lanes.h"
 #include "src/model/simd_lanes.h"
 
@@ -14,17 +15,9 @@ namespace adrc {
 
 /// fal(ξ) with its slope δ^(θ−1) given, on double or Lanes<K> (one run per lane): the linear
 /// branch for every lane, |ξ|^θ = exp(θ log|ξ|) by FastPower (fast_power.h: fdlibm's kernels,
-/// no libm) where a lane is outside δ, so each lane has the bits of the double.
-template <typename T>
-T FalOf(T xi, T theta, T delta, T linear_slope) {
-  using std::abs;
-  const T a = abs(xi);
-  const MaskOf<T> inside = a <= delta;
-  const T linear = xi * linear_slope;
-  if (AllLanes(inside)) return linear;
-  const T m = FastPower(Select(inside, T(1.0), a), theta);  // the lanes inside: 1^θ, unused
-  return Select(inside, linear, Select(xi > T(0.0), m, -m));
-}
+/// no libm; on lanes fast_power_lanes.h) where a lane is outside δ, so each lane has the bits
+/// of the double. The runtime's (adrc_runtime/adrc_law.h), which the deployed controller runs.
+using adrc_runtime::FalOf;
 
 /// Precomputed fal for fixed (θ, δ): the slope δ^(θ−1) is computed once.
 struct FalFunction {

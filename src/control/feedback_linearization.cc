@@ -10,16 +10,16 @@ namespace adrc {
 
 double SmallestSingularValue(const Eigen::Matrix4d& J) { return SmallestSingularValueOf(J); }
 
-[[gnu::noinline]] Eigen::Vector4d DampedTaskAcceleration(const Eigen::Matrix4d& J,
-                                                         const Eigen::Vector4d& b, double sigma_min,
-                                                         double threshold, double max_damping) {
-  const double ratio = sigma_min / threshold;
-  const double damping2 = max_damping * max_damping * (1.0 - ratio * ratio);
-  Eigen::Matrix4d JJt = J * J.transpose();
-  JJt.diagonal().array() += damping2;
-  Eigen::Vector4d vdot;
-  vdot.noalias() = J.transpose() * JJt.llt().solve(b);
-  return vdot;
+Eigen::Vector4d DampedTaskAcceleration(const Eigen::Matrix4d& J, const Eigen::Vector4d& b,
+                                       double sigma_min, double threshold, double max_damping) {
+  adrc_runtime::Matrix4Of<double> j;
+  adrc_runtime::Vector4Of<double> rhs, vdot;
+  for (int r = 0; r < 4; ++r) {
+    rhs[r] = b[r];
+    for (int c = 0; c < 4; ++c) j(r, c) = J(r, c);
+  }
+  adrc_runtime::DampedTaskAcceleration(j, rhs, sigma_min, threshold, max_damping, &vdot);
+  return Eigen::Vector4d(vdot[0], vdot[1], vdot[2], vdot[3]);
 }
 
 TorqueLawOf<double> MakeTorqueLaw(const FeedbackLinearizationOptions& options) {

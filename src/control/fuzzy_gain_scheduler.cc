@@ -89,7 +89,7 @@ void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const Fuzzy
 std::array<double, 7> FuzzyGainScheduler::Memberships(double x) const {
   std::array<double, 7> mu{};
   x = std::clamp(x, -1.0, 1.0);
-  const int c = fuzzy_detail::CellOf(schedule_, x, 0);
+  const int c = adrc_runtime::FuzzyCellIndexOf(schedule_, x);
   const double u = (x - centre_[static_cast<std::size_t>(c)]) * schedule_.inv_width[c];
   mu[static_cast<std::size_t>(c)] = 1.0 - u;
   mu[static_cast<std::size_t>(c) + 1] = u;

@@ -47,6 +47,7 @@
 #include <array>
 #include <string_view>
 
+#include "adrc_runtime/adrc_law.h"
 #include "src/control/controller_gains.h"
 #include "src/model/simd_lanes.h"
 
@@ -54,93 +55,38 @@ namespace adrc {
 
 /// The precomputed schedule of one channel, on double or Lanes<K> (one run per lane): the
 /// input scales, the centres c_j and inverse cell widths, and the consequent table scaled by
-/// kb1, kb2 (entry [7 i + k] of rule (i, k): one flat array, so that a cell's four corners are
-/// at offsets 0, 1, 7 and 8 of its first).
-template <typename T>
-struct FuzzyScheduleOf {
-  T ke = T(0.0), kec = T(0.0);
-  T centre[7] = {};
-  T inv_width[6] = {};  ///< 1 / (c_{j+1} − c_j)
-  T delta_b1[7 * 7] = {};
-  T delta_b2[7 * 7] = {};
-};
+/// kb1, kb2 (entry [7 i + k] of rule (i, k)); EvaluateFuzzySchedule, Δb1, Δb2 for the position
+/// error e and the velocity error edot (see the header comment): the runtime's
+/// (adrc_runtime/adrc_law.h), which the deployed controller runs too.
+using adrc_runtime::EvaluateFuzzySchedule;
+using adrc_runtime::FuzzyCellOf;
+using adrc_runtime::FuzzyScheduleOf;
 
-namespace fuzzy_detail {
-
-/// clamp(x, −1, 1) as std::clamp: (x < −1) ? −1 : (1 < x) ? 1 : x (NaN stays NaN).
-template <typename T>
-T ClampUnit(T x) {
-  return Select(x < T(-1.0), T(-1.0), Select(T(1.0) < x, T(1.0), x));
-}
-
-/// Index c of the cell [c_c, c_{c+1}] holding x ∈ [−1, 1] in lane l, c in 0…5.
-template <typename T>
-int CellOf(const FuzzyScheduleOf<T>& s, const T& x, int l) {
-  const double xl = LaneValue(x, l);
-  return static_cast<int>(xl > LaneValue(s.centre[1], l)) +
-         static_cast<int>(xl > LaneValue(s.centre[2], l)) +
-         static_cast<int>(xl > LaneValue(s.centre[3], l)) +
-         static_cast<int>(xl > LaneValue(s.centre[4], l)) +
-         static_cast<int>(xl > LaneValue(s.centre[5], l));
-}
-
-/// CellOf for every lane: the five comparisons on T, counted per lane.
-template <typename T>
-void CellsOf(const FuzzyScheduleOf<T>& s, const T& x, int* cells) {
-  if constexpr (kLaneCount<T> == 1) {
-    cells[0] = CellOf(s, x, 0);
-  } else {
-    const auto minus_count = (x > s.centre[1]).bits + (x > s.centre[2]).bits +
-                             (x > s.centre[3]).bits + (x > s.centre[4]).bits +
-                             (x > s.centre[5]).bits;  // true is −1 per lane
-    for (int l = 0; l < kLaneCount<T>; ++l) cells[l] = static_cast<int>(-minus_count[l]);
-  }
-}
-
-}  // namespace fuzzy_detail
-
-/// Δb1, Δb2 for position error e and velocity error edot (see the header comment): the cell
-/// of each input and its four corner consequents are looked up with one entry per lane
-/// (GatherLanes), the bilinear weights and sums run on T in the scalar order.
-template <typename T>
-inline void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* delta_b1,
-                                  T* delta_b2) {
-  const T x = fuzzy_detail::ClampUnit(s.ke * e);
-  const T y = fuzzy_detail::ClampUnit(s.kec * edot);
-  T cx, wx, cy, wy, a00, a10, a01, a11, b00, b10, b01, b11;
-  if constexpr (kLaneCount<T> == 1) {
-    const int i = fuzzy_detail::CellOf(s, x, 0);
-    const int k = fuzzy_detail::CellOf(s, y, 0);
-    const int c = 7 * i + k;
-    cx = s.centre[i], wx = s.inv_width[i], cy = s.centre[k], wy = s.inv_width[k];
-    a00 = s.delta_b1[c], a10 = s.delta_b1[c + 7], a01 = s.delta_b1[c + 1], a11 = s.delta_b1[c + 8];
-    b00 = s.delta_b2[c], b10 = s.delta_b2[c + 7], b01 = s.delta_b2[c + 1], b11 = s.delta_b2[c + 8];
-  } else {
-    // The look-ups, one entry per lane, put together in registers (GatherLanes).
-    constexpr int L = kLaneCount<T>;
-    int ix[L], iy[L], c[L];
-    fuzzy_detail::CellsOf(s, x, ix);
-    fuzzy_detail::CellsOf(s, y, iy);
-    for (int l = 0; l < L; ++l) c[l] = 7 * ix[l] + iy[l];
-    const auto at = [](const T* table, const int* index, int offset) {
-      return GatherLanes<L>([=](int l) -> const T& { return table[index[l] + offset]; });
-    };
-    cx = at(s.centre, ix, 0), wx = at(s.inv_width, ix, 0);
-    cy = at(s.centre, iy, 0), wy = at(s.inv_width, iy, 0);
-    a00 = at(s.delta_b1, c, 0), a10 = at(s.delta_b1, c, 7);
-    a01 = at(s.delta_b1, c, 1), a11 = at(s.delta_b1, c, 8);
-    b00 = at(s.delta_b2, c, 0), b10 = at(s.delta_b2, c, 7);
-    b01 = at(s.delta_b2, c, 1), b11 = at(s.delta_b2, c, 8);
-  }
-  // μ of the upper term of the cell; the lower term has 1 − u (partition of unity).
-  const T u = (x - cx) * wx;
-  const T v = (y - cy) * wy;
-  const T w00 = (T(1.0) - u) * (T(1.0) - v);
-  const T w10 = u * (T(1.0) - v);
-  const T w01 = (T(1.0) - u) * v;
-  const T w11 = u * v;
-  *delta_b1 = w00 * a00 + w10 * a10 + w01 * a01 + w11 * a11;
-  *delta_b2 = w00 * b00 + w10 * b10 + w01 * b01 + w11 * b11;
+/// The cell of (x, y) on Lanes<K> for EvaluateFuzzySchedule (found by argument-dependent
+/// lookup): each input's cell by the five comparisons on the lanes, counted per lane, and its
+/// four corner consequents looked up with one entry per lane (GatherLanes).
+template <int K>
+FuzzyCellOf<Lanes<K>> LookUpFuzzyCell(const FuzzyScheduleOf<Lanes<K>>& s, const Lanes<K>& x,
+                                      const Lanes<K>& y) {
+  using T = Lanes<K>;
+  const auto cells_of = [&](const T& value, int* cells) {
+    const auto minus_count = (value > s.centre[1]).bits + (value > s.centre[2]).bits +
+                             (value > s.centre[3]).bits + (value > s.centre[4]).bits +
+                             (value > s.centre[5]).bits;  // true is −1 per lane
+    for (int l = 0; l < K; ++l) cells[l] = static_cast<int>(-minus_count[l]);
+  };
+  // The look-ups, one entry per lane, put together in registers (GatherLanes).
+  int ix[K], iy[K], c[K];
+  cells_of(x, ix);
+  cells_of(y, iy);
+  for (int l = 0; l < K; ++l) c[l] = 7 * ix[l] + iy[l];
+  const auto at = [](const T* table, const int* index, int offset) {
+    return GatherLanes<K>([=](int l) -> const T& { return table[index[l] + offset]; });
+  };
+  return {at(s.centre, ix, 0),    at(s.inv_width, ix, 0), at(s.centre, iy, 0),
+          at(s.inv_width, iy, 0), at(s.delta_b1, c, 0),   at(s.delta_b1, c, 7),
+          at(s.delta_b1, c, 1),   at(s.delta_b1, c, 8),   at(s.delta_b2, c, 0),
+          at(s.delta_b2, c, 7),   at(s.delta_b2, c, 1),   at(s.delta_b2, c, 8)};
 }
 
 /// Linguistic term names, index 0…6 = term −3…3.

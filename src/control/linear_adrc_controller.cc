@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "adrc_runtime/adrc_law.h"
+
 namespace adrc {
 
 namespace {
@@ -52,9 +54,8 @@ void LinearAdrcController::ApplyLaw(const ControllerInput& in, ControllerOutput*
   for (int i = 0; i < kChannels; ++i) {
     const Channel& c = channels_[static_cast<std::size_t>(i)];
     const Eigen::Vector3d& z = observers_.state(i);
-    u[i] = (c.kp * (in.reference.position[i] - z[0]) + c.kd * (in.reference.velocity[i] - z[1]) +
-            in.reference.acceleration[i] - z[2]) /
-           c.b0;
+    u[i] = adrc_runtime::LadrcLaw(c.kp, c.kd, c.b0, in.reference.position[i],
+                                  in.reference.velocity[i], in.reference.acceleration[i], z.data());
   }
   observers_.Actuate(u, out);
   out->b1.setConstant(std::numeric_limits<double>::quiet_NaN());

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "adrc_runtime/nominal_model.h"
 #include "src/model/fast_sincos.h"
 #include "src/model/fast_sincos_lanes.h"
 #include "src/model/model_parameters.h"
@@ -45,11 +46,8 @@ enum QIndex { kXc = 0, kYc = 1, kPhi = 2, kTheta1 = 3, kTheta2 = 4 };
 enum VIndex { kWheelLeft = 0, kWheelRight = 1, kJoint1 = 2, kJoint2 = 3 };
 
 /// sin/cos of the configuration's angles, computed once and shared by the fast functions
-/// (ψ = φ + θ1 by the angle-addition formulas).
-template <typename T>
-struct ConfigurationTrig {
-  T cphi, sphi, c1, s1, c2, s2, cpsi, spsi;
-};
+/// (ψ = φ + θ1 by the angle-addition formulas): the runtime's (adrc_runtime/nominal_model.h).
+using adrc_runtime::ConfigurationTrig;
 
 template <typename T>
 ConfigurationTrig<T> ComputeTrig(const Vec5<T>& q) {
@@ -71,13 +69,7 @@ ConfigurationTrig<T> ComputeTrig(const Vec5<T>& q) {
 /// Lanes<K> (the double function's bits per lane).
 template <typename T>
 ConfigurationTrig<T> ComputeTrigWithFastSinCos(const Vec5<T>& q) {
-  ConfigurationTrig<T> t;
-  FastSinCos(q[kPhi], &t.sphi, &t.cphi);
-  FastSinCos(q[kTheta1], &t.s1, &t.c1);
-  FastSinCos(q[kTheta2], &t.s2, &t.c2);
-  t.cpsi = t.cphi * t.c1 - t.sphi * t.s1;
-  t.spsi = t.sphi * t.c1 + t.cphi * t.s1;
-  return t;
+  return adrc_runtime::ComputeTrigWithFastSinCos<T>(q);
 }
 
 /// The double overload (preferred over the template).
@@ -219,7 +211,8 @@ Vec4<T> TaskPosition(const ModelParameters<T>& p, const Vec5<T>& q) {
 }
 
 /// X(q), J(q) and J̇(q, v) v together, sharing the trigonometry (the controller needs all
-/// three each step); the one implementation of J and J̇ v. With ψ = φ + θ1, ρ = l2 cos θ2:
+/// three each step): adrc_runtime::ComputeTaskKinematics (adrc_runtime/nominal_model.h), the
+/// one implementation of X, J and J̇ v. With ψ = φ + θ1, ρ = l2 cos θ2:
 ///   J = [S_xy + ∂(x_a, y_a)/∂ψ S_φ, ∂(x_a, y_a)/∂θ1, ∂(x_a, y_a)/∂θ2 ; S_xy, 0, 0]
 ///       with ∂(x_a, y_a)/∂ψ = ρ (−sin ψ, cos ψ), ∂(x_a, y_a)/∂θ2 = −l2 sin θ2 (cos ψ, sin ψ),
 ///       S_xy, S_φ the platform rows of S(q) (wheel columns only);
@@ -235,41 +228,9 @@ struct TaskKinematics {
 template <typename T>
 TaskKinematics<T> ComputeTaskKinematics(const ModelParameters<T>& p, const Vec5<T>& q,
                                         const Vec4<T>& v, const ConfigurationTrig<T>& trig) {
-  const T cphi = trig.cphi, sphi = trig.sphi;
-  const T cp = trig.cpsi, sp = trig.spsi, c2 = trig.c2, s2 = trig.s2;
-  const T hv = p.r / T(2), hw = p.r / (T(2) * p.b);
   TaskKinematics<T> k;
-  const T reach = p.l2 * c2;
-  k.position << q[kXc] + reach * cp, q[kYc] + reach * sp, q[kXc], q[kYc];
-  // Platform columns: ∂(ẋ_c, ẏ_c, φ̇)/∂(θ̇_l, θ̇_r).
-  const T sx[2] = {hv * cphi + p.d * hw * sphi, hv * cphi - p.d * hw * sphi};
-  const T sy[2] = {hv * sphi - p.d * hw * cphi, hv * sphi + p.d * hw * cphi};
-  const T sw[2] = {-hw, hw};
-  const T dxa_dpsi = -reach * sp, dya_dpsi = reach * cp;
-  const T dxa_dt2 = -p.l2 * s2 * cp, dya_dt2 = -p.l2 * s2 * sp;
-  Mat4<T>& J = k.jacobian;
-  for (int c = 0; c < 2; ++c) {
-    J(0, c) = sx[c] + dxa_dpsi * sw[c];
-    J(1, c) = sy[c] + dya_dpsi * sw[c];
-    J(2, c) = sx[c];
-    J(3, c) = sy[c];
-  }
-  J(0, 2) = dxa_dpsi;
-  J(1, 2) = dya_dpsi;
-  J(0, 3) = dxa_dt2;
-  J(1, 3) = dya_dt2;
-  J(2, 2) = J(2, 3) = J(3, 2) = J(3, 3) = T(0);
-  // J̇ v: platform part Ṡ v, arm part from ρ̈ at zero joint accelerations.
-  const T V = hv * (v[0] + v[1]);
-  const T w = hw * (v[1] - v[0]);
-  const T psid = w + v[kJoint1];
-  const T t2d = v[kJoint2];
-  const T sq = t2d * t2d + psid * psid;
-  const T ax_c = -V * w * sphi - p.d * w * w * cphi;
-  const T ay_c = V * w * cphi - p.d * w * w * sphi;
-  const T ax = p.l2 * (-c2 * cp * sq + T(2) * s2 * sp * t2d * psid);
-  const T ay = p.l2 * (-c2 * sp * sq - T(2) * s2 * cp * t2d * psid);
-  k.jacobian_rate_times_v << ax_c + ax, ay_c + ay, ax_c, ay_c;
+  adrc_runtime::ComputeTaskKinematics(p, q, v, trig, k.position, k.jacobian,
+                                      k.jacobian_rate_times_v);
   return k;
 }
 
@@ -319,30 +280,8 @@ ReducedDynamics<T> ComputeReducedDynamicsReference(const ModelParameters<T>& p, 
 
 /// The parameter products ComputeReducedDynamics needs (m = m0 + m1 + m2, a = l2/2, K = m2 a,
 /// I2 = J2 + m2 a², hv = r/2, hw = r/2b and the constant factors of its products), computed
-/// once per parameter set. The expressions are the ones the products had inline, evaluated
-/// left to right as before, so the dynamics have the same bits with or without reuse.
-template <typename T>
-struct ReducedDynamicsConstants {
-  explicit ReducedDynamicsConstants(const ModelParameters<T>& p)
-      : m(p.m0 + p.m1 + p.m2),
-        a(p.l2 / T(2)),
-        K(p.m2 * a),
-        neg_K(-K),
-        two_K(T(2) * K),
-        I2(p.J2 + p.m2 * a * a),
-        neg_two_I2(T(-2) * I2),
-        hv(p.r / T(2)),
-        hw(p.r / (T(2) * p.b)),
-        hv_hv(hv * hv),
-        two_hv_hw(T(2) * hv * hw),
-        hw_hw(hw * hw),
-        neg_d(-p.d),
-        two_d(T(2) * p.d),
-        d_d_m(p.d * p.d * m),
-        gravity(p.m2 * p.g * a) {}
-  T m, a, K, neg_K, two_K, I2, neg_two_I2, hv, hw, hv_hv, two_hv_hw, hw_hw, neg_d, two_d, d_d_m;
-  T gravity;  ///< m2 g a
-};
+/// once per parameter set (adrc_runtime/nominal_model.h).
+using adrc_runtime::ReducedDynamicsConstants;
 
 /// The same quantities, fast: Mr and h do not depend on (x_c, y_c, φ) (the plane's translations
 /// and rotations are symmetries), so they are evaluated in the platform frame (φ = 0, ψ = θ1)
@@ -352,73 +291,19 @@ struct ReducedDynamicsConstants {
 /// Only sin/cos of θ1 and θ2 are needed. If `force_body` is given (the end-effector force in
 /// the platform frame, F_b = R(φ)ᵀ F), also returns J_aᵀ F in `force_torque`. `k` holds the
 /// products of p alone (ReducedDynamicsConstants(p)); the hot paths compute it once per run.
+/// The body is adrc_runtime::ComputeReducedDynamics and EndEffectorForceTorque
+/// (adrc_runtime/nominal_model.h), shared with the deployed controller.
 template <typename T>
 ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p,
                                           const ReducedDynamicsConstants<T>& k,
                                           const ConfigurationTrig<T>& trig, const Vec4<T>& v,
                                           const Vec2<T>* force_body = nullptr,
                                           Vec4<T>* force_torque = nullptr) {
-  const T c1 = trig.c1, s1 = trig.s1;
-  const T c2 = trig.c2, s2 = trig.s2;
-  const T m = k.m;
-  const T I2 = k.I2;
-  const T Ipsi = p.J1 + I2 * c2 * c2;
-  const T hv = k.hv;
-  const T hw = k.hw;
-  const T V = hv * (v[0] + v[1]);
-  const T w = hw * (v[1] - v[0]);
-  const T psid = w + v[2];
-  const T t2d = v[3];
-  const T d = p.d;
-  // Non-zero entries of M at ψ = θ1 that couple the platform with the arm.
-  const T Mxpsi = k.neg_K * c2 * s1, Mypsi = k.K * c2 * c1;
-  const T Mxt2 = k.neg_K * s2 * c1, Myt2 = k.neg_K * s2 * s1;
-  // Mr_w = S_wᵀ M S_w, S_w columns: x ; d·y + φ ; θ1 ; θ2.
-  Mat4<T> Mw;
-  Mw(0, 0) = m;
-  Mw(0, 1) = Mxpsi;
-  Mw(0, 2) = Mxpsi;
-  Mw(0, 3) = Mxt2;
-  Mw(1, 1) = k.d_d_m + k.two_d * Mypsi + p.J0 + Ipsi;
-  Mw(1, 2) = d * Mypsi + Ipsi;
-  Mw(1, 3) = d * Myt2;
-  Mw(2, 2) = Ipsi;
-  Mw(2, 3) = T(0);
-  Mw(3, 3) = I2;
-  // a = M Ṡ_w w + c + G at φ = 0, with Ṡ_w w = [−d ω², V ω, 0, 0, 0].
-  const T ax0 = k.neg_d * w * w, ay0 = V * w;
-  const T sq = t2d * t2d + psid * psid;
-  const T cx = k.neg_K * c2 * c1 * sq + k.two_K * s2 * s1 * psid * t2d;
-  const T cy = k.neg_K * c2 * s1 * sq - k.two_K * s2 * c1 * psid * t2d;
-  const T cpsi = k.neg_two_I2 * c2 * s2 * t2d * psid;
-  const T ct2 = I2 * c2 * s2 * psid * psid;
-  const T a_x = m * ax0 + cx;
-  const T a_y = m * ay0 + cy;
-  const T a_psi = Mxpsi * ax0 + Mypsi * ay0 + cpsi;  // φ and θ1 rows are equal
-  const T a_t2 = Mxt2 * ax0 + Myt2 * ay0 + ct2 + k.gravity * c2;
-  const Vec4<T> hwv(a_x, d * a_y + a_psi, a_psi, a_t2);
-  // Back to v: Mr = Tᵀ Mr_w T, h = Tᵀ h_w (+ friction).
   ReducedDynamics<T> out;
-  const T A00 = Mw(0, 0), A01 = Mw(0, 1), A11 = Mw(1, 1);
-  out.mass(0, 0) = k.hv_hv * A00 - k.two_hv_hw * A01 + k.hw_hw * A11;
-  out.mass(1, 1) = k.hv_hv * A00 + k.two_hv_hw * A01 + k.hw_hw * A11;
-  out.mass(0, 1) = out.mass(1, 0) = k.hv_hv * A00 - k.hw_hw * A11;
-  for (int j = 2; j < 4; ++j) {
-    out.mass(0, j) = out.mass(j, 0) = hv * Mw(0, j) - hw * Mw(1, j);
-    out.mass(1, j) = out.mass(j, 1) = hv * Mw(0, j) + hw * Mw(1, j);
-  }
-  out.mass(2, 2) = Mw(2, 2);
-  out.mass(2, 3) = out.mass(3, 2) = Mw(2, 3);
-  out.mass(3, 3) = Mw(3, 3);
-  out.bias << hv * hwv[0] - hw * hwv[1], hv * hwv[0] + hw * hwv[1], hwv[2], hwv[3];
-  for (int i = 0; i < 4; ++i) out.bias[i] += p.viscous[static_cast<std::size_t>(i)] * v[i];
+  adrc_runtime::ComputeReducedDynamics(p, k, trig, v, out.mass, out.bias);
   if (force_body != nullptr && force_torque != nullptr) {
-    const T fx = (*force_body)[0];
-    const T fy = (*force_body)[1];
-    const T q_psi = p.l2 * c2 * (-s1 * fx + c1 * fy);
-    const T q_t2 = -p.l2 * s2 * (c1 * fx + s1 * fy);
-    const T w0 = fx, w1 = d * fy + q_psi;
-    *force_torque << hv * w0 - hw * w1, hv * w0 + hw * w1, q_psi, q_t2;
+    adrc_runtime::EndEffectorForceTorque(p, trig, (*force_body)[0], (*force_body)[1],
+                                         *force_torque);
   }
   return out;
 }

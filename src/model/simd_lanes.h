@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "adrc_runtime/lane_ops.h"
+
 namespace adrc {
 
 template <int K>
@@ -175,13 +177,18 @@ Mask<K> IsFinite(Lanes<K> a) {
 }
 
 // The scalar counterparts, so that one template runs on double (one lane) and on Lanes<K>:
-// MaskOf<T> is bool or Mask<K>; LaneCount, LaneValue and SetLaneValue address lane i.
-template <typename T>
-using MaskOf = decltype(T() < T());
-inline double Select(bool m, double a, double b) { return m ? a : b; }
-inline bool AnyLane(bool m) { return m; }
-inline bool AllLanes(bool m) { return m; }
-inline bool LaneOf(bool m, int) { return m; }
+// MaskOf<T> is bool or Mask<K>; LaneCount, LaneValue and SetLaneValue address lane i. The
+// double/bool versions are the runtime's (adrc_runtime/lane_ops.h, for the shared kernels of
+// runtime/include/adrc_runtime/); the Lanes<K> versions here are found by argument-dependent
+// lookup from those kernels.
+using adrc_runtime::AllLanes;
+using adrc_runtime::AnyLane;
+using adrc_runtime::kLaneCount;
+using adrc_runtime::LaneOf;
+using adrc_runtime::LaneValue;
+using adrc_runtime::MaskOf;
+using adrc_runtime::Select;
+using adrc_runtime::SetLaneValue;
 template <int K>
 bool AnyLane(Mask<K> m) {
   return m.Any();
@@ -194,12 +201,6 @@ template <int K>
 bool LaneOf(Mask<K> m, int i) {
   return m[i];
 }
-template <typename T>
-inline constexpr int kLaneCount = 1;
-template <int K>
-inline constexpr int kLaneCount<Lanes<K>> = K;
-inline double LaneValue(double x, int) { return x; }
-inline void SetLaneValue(double* x, int, double value) { *x = value; }
 template <int K>
 double LaneValue(const Lanes<K>& x, int i) {
   return x[i];
@@ -208,6 +209,15 @@ template <int K>
 void SetLaneValue(Lanes<K>* x, int i, double value) {
   x->Set(i, value);
 }
+
+}  // namespace adrc
+
+namespace adrc_runtime {
+template <int K>
+inline constexpr int kLaneCount<adrc::Lanes<K>> = K;
+}  // namespace adrc_runtime
+
+namespace adrc {
 
 /// The IEEE-754 bits of each lane as int64, and back: reinterpretations, not conversions.
 template <int K>

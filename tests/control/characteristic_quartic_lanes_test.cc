@@ -1,5 +1,5 @@
-// SmallestRootOfQuartic on Lanes<K> (src/control/characteristic_quartic_lanes.h) gives every
-// lane the bits of adrc_runtime::SmallestRootOfCharacteristicQuartic on that lane's
+// SmallestRootOfCharacteristicQuartic on Lanes<K> (src/control/characteristic_quartic_lanes.h)
+// gives every lane the bits of adrc_runtime::SmallestRootOfCharacteristicQuartic on that lane's
 // coefficients, for K = 2, 4, 8 on every instruction set this CPU has, with lanes that stop at
 // different iterations side by side: real-rooted quartics whose roots span many magnitudes
 // (smallest root from 1e-14 to 1e3, double and quadruple roots), the singular cases e3 ≤ 0 and
@@ -89,7 +89,8 @@ TYPED_TEST(CharacteristicQuarticLanes, EveryLaneHasTheScalarBits) {
       const Lanes<K> e1 = lane_test::LanesOf<K>(e[0]), e2 = lane_test::LanesOf<K>(e[1]),
                      e3 = lane_test::LanesOf<K>(e[2]), e4 = lane_test::LanesOf<K>(e[3]);
       Lanes<K> root;
-      RunForInstructionSet(isa, [&] { root = SmallestRootOfQuartic(e1, e2, e3, e4); });
+      RunForInstructionSet(isa,
+                           [&] { root = SmallestRootOfCharacteristicQuartic(e1, e2, e3, e4); });
       for (int i = 0; i < K; ++i) {
         const Coefficients& c = lane_e[i];
         const double want =
@@ -113,8 +114,9 @@ TYPED_TEST(CharacteristicQuarticLanes, EveryLaneHasTheScalarBits) {
 TEST(CharacteristicQuarticLanes, FindsTheSmallestRoot) {
   const Coefficients e = FromRoots({0.25, 1.5, 4.0, 9.0});
   double e1[2] = {e[0], e[0]}, e2[2] = {e[1], e[1]}, e3[2] = {e[2], e[2]}, e4[2] = {e[3], 0.0};
-  const Lanes<2> root = SmallestRootOfQuartic(lane_test::LanesOf<2>(e1), lane_test::LanesOf<2>(e2),
-                                              lane_test::LanesOf<2>(e3), lane_test::LanesOf<2>(e4));
+  const Lanes<2> root =
+      SmallestRootOfCharacteristicQuartic(lane_test::LanesOf<2>(e1), lane_test::LanesOf<2>(e2),
+                                          lane_test::LanesOf<2>(e3), lane_test::LanesOf<2>(e4));
   EXPECT_NEAR(root[0], 0.25, 0.25e-9);
   EXPECT_EQ(root[1], 0.0);
 }

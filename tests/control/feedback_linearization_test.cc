@@ -2,11 +2,56 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
+#include <cmath>
+#include <cstring>
 #include <random>
 
 namespace adrc {
 namespace {
+
+bool SameBits(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+}
+
+// The damped inverse (adrc_runtime::DampedTaskAcceleration, shared with the runtime) has the
+// bits of the Eigen 3.4 expression it replaced, Jᵀ (J Jᵀ + λ² I).llt().solve(b), on random,
+// nearly singular and manipulator Jacobians of mixed magnitudes.
+TEST(DampedTaskAcceleration, HasTheBitsOfEigensLltOnDouble) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-8, 8);
+  std::uniform_real_distribution<double> angle(-3.2, 3.2);
+  const ModelParams p;
+  int checked = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    Eigen::Matrix4d J;
+    if (trial % 2 == 0) {
+      for (int i = 0; i < 16; ++i) J(i) = std::ldexp(mantissa(rng), exponent(rng));
+      if (trial % 4 == 2) J.col(3) = J.col(2) * 0.5 + 1e-6 * J.col(3);  // nearly singular
+    } else {
+      Vec5<double> q;
+      q << angle(rng), angle(rng), angle(rng), angle(rng), 1e-3 * angle(rng);  // θ2 ≈ 0
+      J = TaskJacobian(p, q);
+    }
+    Eigen::Vector4d b;
+    for (int i = 0; i < 4; ++i) b[i] = std::ldexp(mantissa(rng), exponent(rng));
+    const double threshold = 0.01 * (1.0 + trial % 7);
+    const double max_damping = 0.01 * (1.0 + trial % 5);
+    const double sigma_min = threshold * (trial % 11) / 11.0;
+    const double ratio = sigma_min / threshold;
+    const double damping2 = max_damping * max_damping * (1.0 - ratio * ratio);
+    Eigen::Matrix4d JJt = J * J.transpose();
+    JJt.diagonal().array() += damping2;
+    Eigen::Vector4d expected;
+    expected.noalias() = J.transpose() * JJt.llt().solve(b);
+    EXPECT_TRUE(SameBits(DampedTaskAcceleration(J, b, sigma_min, threshold, max_damping), expected))
+        << "trial " << trial;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6000);
+}
 
 TEST(SmallestSingularValue, MatchesSvdOnRandomAndNearSingularMatrices) {
   std::mt19937_64 rng(11);

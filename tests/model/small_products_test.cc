@@ -1,6 +1,7 @@
 // The written-out 4×4 products (src/model/small_products.h) have the bits of the Eigen 3.4
 // expressions they replace, on double: MatVec4 = A*x, Gram4 = Aᵀ*A, MatMul4 = A*B,
-// Trace4 = A.trace(), SumTimesTransposed4 = A.cwiseProduct(Bᵀ).sum(); over random matrices of
+// Trace4 = A.trace(), SumTimesTransposed4 = A.cwiseProduct(Bᵀ).sum(), Determinant4 =
+// A.determinant(); over random matrices of
 // mixed magnitudes (where another association would round differently), fully random ones and
 // ones with the task Jacobian's zero lower-right 2×2 block. And on Lanes<K> (K = 2, 4, 8, every
 // instruction set this CPU has) each lane has the bits of the double function on its matrices.
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -78,6 +80,8 @@ TEST(SmallProducts, HaveTheBitsOfTheEigenExpressionsOnDouble) {
       EXPECT_TRUE(SameBits(Trace4(a), trace)) << "Trace4" << Context(c, trial, a, b);
       EXPECT_TRUE(SameBits(SumTimesTransposed4(a, b), sum))
           << "SumTimesTransposed4" << Context(c, trial, a, b);
+      EXPECT_TRUE(SameBits(Determinant4(a), a.determinant()))
+          << "Determinant4" << Context(c, trial, a, b);
       if (::testing::Test::HasFailure()) return;
     }
   }

@@ -35,14 +35,15 @@
 //   The observers are fed the task acceleration the model predicts for the torque actually
 //   sent: u⁻ = J v̇_a + J̇ v, v̇_a = Mr⁻¹ (τ_clipped − h) (= J v̇_d + J̇ v when nothing clips).
 //
-// Agreement with the workbench: every expression is evaluated in the same order as in the
-// workbench, including the summation order Eigen 3.4 uses for its fixed-size 4×4 products,
-// reductions, determinant and LLT with SSE2 (noted where it matters in controller_step.cc), and
-// the trigonometry is the workbench's FastSinCos (libm-independent). On x86-64 without AVX/FMA
-// (the default build) the torques are bit-for-bit identical to the workbench's
-// (tests/runtime/); with other vector units the difference is rounding only. fal's |ξ|^θ is the
-// workbench's FastPower (libm-independent); Configure()'s pow/exp come from the C library, whose
-// last bit may differ on another platform.
+// Agreement with the workbench: the model, the solves, the observer, fal, the fuzzy look-up and
+// the laws are the workbench's own code, standard-library-only templates in this folder
+// (nominal_model.h, linear_solve.h, torque_law.h, adrc_law.h, small_matrix.h) that the
+// workbench instantiates on Eigen matrices of double and of its lanes. The 4×4 products,
+// reductions, determinant and the damped inverse's Cholesky solve are written in the summation
+// order Eigen 3.4 uses with SSE2 (small_matrix.h, linear_solve.h), and the trigonometry and
+// fal's |ξ|^θ are FastSinCos and FastPower (libm-independent), so the torques are bit-for-bit
+// the workbench's (tests/runtime/). Configure()'s pow/exp come from the C library, whose last
+// bit may differ on another platform.
 //
 // Cost (bench/runtime_controller_bench.cc, one core of the 2-core reference machine): about
 // 0.3 µs of CPU time per Step() for fuzzy-adrc; Step()'s object code is about 11 KB of text at
@@ -50,7 +51,9 @@
 
 #include <array>
 
+#include "adrc_runtime/adrc_law.h"
 #include "adrc_runtime/gains.h"
+#include "adrc_runtime/small_matrix.h"
 
 namespace adrc_runtime {
 
@@ -123,36 +126,25 @@ class Controller {
   }
 
  private:
-  // Per-channel precomputed values.
-  struct Channel {
-    double gain[3][2] = {};  // L_d
-    double b0 = 1.0;         // ESO input gain
-    double z[3] = {};        // ESO state
-    double fal1_theta = 0.5, fal1_delta = 0.01, fal1_slope = 1.0;
-    double fal2_theta = 0.5, fal2_delta = 0.01, fal2_slope = 1.0;
-    double b1 = 0.0, b2 = 0.0;  // b'1, b'2 (adrc) or kp, kd (ladrc: ω_c², 2ω_c; ctc-pd)
-    // Fuzzy scheduler: centres c_j, inverse cell widths, scaled consequents kb·o_R[i][k].
-    double ke = 0.0, kec = 0.0;
-    double centre[7] = {};
-    double inv_width[6] = {};
-    double table_b1[7][7] = {};
-    double table_b2[7][7] = {};
+  // Per-channel precomputed values (adrc_law.h): L_d, b0, h; fal's (θ, δ, δ^(θ−1)); b'1, b'2
+  // (adrc) or kp, kd (ladrc: ω_c², 2ω_c; ctc-pd); the fuzzy schedule. And the ESO state z.
+  struct Channel : AdrcLawChannelOf<double> {
+    double z[3] = {};
   };
-  // The nominal model evaluated at (q, v).
+  // The nominal model evaluated at (q, v) (nominal_model.h's PrepareLinearizationPoint).
   struct Point {
-    double position[4];     // X
-    double velocity[4];     // Ẋ = J v
-    double jacobian[4][4];  // J (row, column)
-    double jrv[4];          // J̇ v
-    double mass[4][4];      // Mr
-    double bias[4];         // h
+    Vector4Of<double> task_position;          // X
+    Vector4Of<double> task_velocity;          // Ẋ = J v
+    Matrix4Of<double> jacobian;               // J (row, column)
+    Vector4Of<double> jacobian_rate_times_v;  // J̇ v
+    struct {
+      Matrix4Of<double> mass;  // Mr
+      Vector4Of<double> bias;  // h
+    } dynamics;
     double sigma_min;
   };
 
   void Prepare(const Measurement& m, Point* p) const noexcept;
-  // τ (clipped) and u_applied for the auxiliary input u; returns whether a limit was active.
-  bool Torque(const Point& p, const double u[4], double torque[4],
-              double u_applied[4]) const noexcept;
 
   Gains gains_{};
   ModelParams model_{};
