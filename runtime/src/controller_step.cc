@@ -24,14 +24,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 void Controller::Prepare(const Measurement& m, Point* pt) const noexcept {
   const double* q = m.q.data();
   const double* v = m.v.data();
-  const ReducedDynamicsConstants<double> k(model_);
-  PrepareLinearizationPoint(model_, k, q, v, ComputeTrigWithFastSinCos<double>(q), pt);
+  PrepareLinearizationPoint(model_, constants_, q, v, ComputeTrigWithFastSinCos<double>(q), pt);
 }
 
 void Controller::Reset(const Measurement& first) noexcept {
   reset_ = true;
   for (double& u : last_u_applied_) u = 0.0;
   if (status_ != Status::kOk) return;
+  constants_ = ReducedDynamicsConstants<double>(model_);  // Configure() always precedes Reset()
   Point pt;
   Prepare(first, &pt);
   for (int i = 0; i < 4; ++i) {
@@ -81,10 +81,17 @@ void Controller::Step(const Measurement& measured, const Reference& ref, Output*
     for (int i = 0; i < 4; ++i) {
       Channel& c = channels_[static_cast<std::size_t>(i)];
       const std::size_t k = static_cast<std::size_t>(i);
+      // z, b1 and b2 in locals: written through pointers into c or *out, they would have to be
+      // reread after every store.
+      double z[3] = {c.z[0], c.z[1], c.z[2]};
+      double b1, b2;
       u[i] = StepAdrcChannel<double>(c, mode, pt.task_position[i], pt.task_velocity[i],
                                      last_u_applied_[i], ref.position[k], ref.velocity[k],
-                                     ref.acceleration[k], c.z, &out->b1[k], &out->b2[k]);
-      out->eso[k] = {c.z[0], c.z[1], c.z[2]};
+                                     ref.acceleration[k], z, &b1, &b2);
+      for (int j = 0; j < 3; ++j) c.z[j] = z[j];
+      out->eso[k] = {z[0], z[1], z[2]};
+      out->b1[k] = b1;
+      out->b2[k] = b2;
     }
   }
   Vector4Of<double> torque, u_applied;

@@ -47,12 +47,13 @@
 //
 // Cost (bench/runtime_controller_bench.cc, one core of the 2-core reference machine): about
 // 0.3 µs of CPU time per Step() for fuzzy-adrc; Step()'s object code is about 11 KB of text at
-// -O2 (8 KB at -Os). sizeof(Controller) = 5528 bytes, no heap.
+// -O2 (8 KB at -Os). sizeof(Controller) = 5688 bytes, no heap.
 
 #include <array>
 
 #include "adrc_runtime/adrc_law.h"
 #include "adrc_runtime/gains.h"
+#include "adrc_runtime/nominal_model.h"
 #include "adrc_runtime/small_matrix.h"
 
 namespace adrc_runtime {
@@ -148,6 +149,7 @@ class Controller {
 
   Gains gains_{};
   ModelParams model_{};
+  ReducedDynamicsConstants<double> constants_{ModelParams{}};  // of model_, set by Reset()
   Status status_ = Status::kNotConfigured;
   bool reset_ = false;
   std::array<Channel, 4> channels_{};
