@@ -64,10 +64,12 @@ using adrc_runtime::FuzzyScheduleOf;
 
 /// The cell of (x, y) on Lanes<K> for EvaluateFuzzySchedule (found by argument-dependent
 /// lookup): each input's cell by the five comparisons on the lanes, counted per lane, and its
-/// four corner consequents looked up with one entry per lane (GatherLanes).
+/// four corner consequents looked up with one entry per lane (GatherLanes). Always inlined: a
+/// returned cell of 12 Lanes<K> left out of line goes through memory, and each reload of it
+/// waits on its stores (the stall GatherLanes exists to avoid).
 template <int K>
-FuzzyCellOf<Lanes<K>> LookUpFuzzyCell(const FuzzyScheduleOf<Lanes<K>>& s, const Lanes<K>& x,
-                                      const Lanes<K>& y) {
+[[gnu::always_inline]] inline FuzzyCellOf<Lanes<K>> LookUpFuzzyCell(
+    const FuzzyScheduleOf<Lanes<K>>& s, const Lanes<K>& x, const Lanes<K>& y) {
   using T = Lanes<K>;
   const auto cells_of = [&](const T& value, int* cells) {
     const auto minus_count = (value > s.centre[1]).bits + (value > s.centre[2]).bits +

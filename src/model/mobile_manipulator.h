@@ -302,7 +302,7 @@ ReducedDynamics<T> ComputeReducedDynamics(const ModelParameters<T>& p,
   ReducedDynamics<T> out;
   adrc_runtime::ComputeReducedDynamics(p, k, trig, v, out.mass, out.bias);
   if (force_body != nullptr && force_torque != nullptr) {
-    adrc_runtime::EndEffectorForceTorque(p, trig, (*force_body)[0], (*force_body)[1],
+    adrc_runtime::EndEffectorForceTorque(p, k, trig, (*force_body)[0], (*force_body)[1],
                                          *force_torque);
   }
   return out;

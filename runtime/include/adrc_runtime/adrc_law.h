@@ -158,11 +158,13 @@ struct AdrcLawModeOf {
 /// One period of the fuzzy-adrc / adrc law on one channel (the header comment): updates z with
 /// the measured (y, ẏ) and the task acceleration u⁻ applied over the last period, returns u_i
 /// and the gains used in b1_used, b2_used. (position, velocity, acceleration) = (X_d,i, Ẋ_d,i,
-/// Ẍ_d,i).
+/// Ẍ_d,i). Always inlined into its caller's loop over the channels, as the law's body was before
+/// it was shared: its by-value lane arguments then stay in registers.
 template <typename T>
-T StepAdrcChannel(const AdrcLawChannelOf<T>& c, const AdrcLawModeOf<T>& mode, T y, T ydot,
-                  T u_previous, T position, T velocity, T acceleration, T z[3], T* b1_used,
-                  T* b2_used) {
+[[gnu::always_inline]] inline T StepAdrcChannel(const AdrcLawChannelOf<T>& c,
+                                                const AdrcLawModeOf<T>& mode, T y, T ydot,
+                                                T u_previous, T position, T velocity,
+                                                T acceleration, T z[3], T* b1_used, T* b2_used) {
   using std::max;
   UpdateEsoState(c.eso, y, ydot, u_previous, z);
   const T e1 = position - z[0];

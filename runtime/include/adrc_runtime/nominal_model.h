@@ -189,13 +189,14 @@ void ComputeReducedDynamics(const P& p, const ReducedDynamicsConstants<T>& k,
 }
 
 /// J_aᵀ F (4) [N·m] of the end-effector force F_b = (fx, fy) [N] in the platform frame
-/// (F_b = R(φ)ᵀ F).
+/// (F_b = R(φ)ᵀ F); k = ReducedDynamicsConstants(p).
 template <typename T, typename P, typename Vec>
-void EndEffectorForceTorque(const P& p, const ConfigurationTrig<T>& trig, const T& fx, const T& fy,
+void EndEffectorForceTorque(const P& p, const ReducedDynamicsConstants<T>& k,
+                            const ConfigurationTrig<T>& trig, const T& fx, const T& fy,
                             Vec& force_torque) {
   const T c1 = trig.c1, s1 = trig.s1;
   const T c2 = trig.c2, s2 = trig.s2;
-  const T hv = p.r / T(2), hw = p.r / (T(2) * p.b);
+  const T hv = k.hv, hw = k.hw;
   const T q_psi = p.l2 * c2 * (-s1 * fx + c1 * fy);
   const T q_t2 = -p.l2 * s2 * (c1 * fx + s1 * fy);
   const T w0 = fx, w1 = p.d * fy + q_psi;

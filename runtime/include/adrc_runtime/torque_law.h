@@ -27,12 +27,11 @@
 
 namespace adrc_runtime {
 
-/// v̇ = J^# b with the damped inverse J^# = Jᵀ (J Jᵀ + λ² I)⁻¹ (the header comment), on double.
-/// Out of line: the lanes call it for their damped lanes only.
-[[gnu::noinline]] inline void DampedTaskAcceleration(const Matrix4Of<double>& J,
-                                                     const Vector4Of<double>& b, double sigma_min,
-                                                     double threshold, double max_damping,
-                                                     Vector4Of<double>* vdot) {
+/// v̇ = J^# b with the damped inverse J^# = Jᵀ (J Jᵀ + λ² I)⁻¹ (the header comment), on double,
+/// for any 4×4 matrix type (J(i, j)) and vectors (b[i]).
+template <typename Mat, typename VecB, typename VecOut>
+void DampedTaskAccelerationOf(const Mat& J, const VecB& b, double sigma_min, double threshold,
+                              double max_damping, VecOut& vdot) {
   const double ratio = sigma_min / threshold;
   const double damping2 = max_damping * max_damping * (1.0 - ratio * ratio);
   double JJt[4][4];
@@ -45,8 +44,16 @@ namespace adrc_runtime {
   Vector4Of<double> y;
   SolveSpd4AsEigenLlt(JJt, b, y);
   for (int i = 0; i < 4; ++i) {
-    (*vdot)[i] = (J(0, i) * y[0] + J(2, i) * y[2]) + (J(1, i) * y[1] + J(3, i) * y[3]);
+    vdot[i] = (J(0, i) * y[0] + J(2, i) * y[2]) + (J(1, i) * y[1] + J(3, i) * y[3]);
   }
+}
+
+/// The same out of line: the lanes call it for their damped lanes only, one lane at a time.
+[[gnu::noinline]] inline void DampedTaskAcceleration(const Matrix4Of<double>& J,
+                                                     const Vector4Of<double>& b, double sigma_min,
+                                                     double threshold, double max_damping,
+                                                     Vector4Of<double>* vdot) {
+  DampedTaskAccelerationOf(J, b, sigma_min, threshold, max_damping, *vdot);
 }
 
 /// τ (clipped) and u_applied for the auxiliary input u at `point` (nominal_model.h's
@@ -65,12 +72,8 @@ MaskOf<T> LinearizationTorque(const Law& law, const Point& point, const U& u, Ve
   Vector4Of<T> vdot;
   if constexpr (kLaneCount<T> == 1) {
     if (damped) {
-      Matrix4Of<double> Jd;
-      for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) Jd(i, j) = J(i, j);
-      }
-      DampedTaskAcceleration(Jd, rhs, point.sigma_min, law.dls_threshold, law.dls_max_damping,
-                             &vdot);
+      DampedTaskAccelerationOf(J, rhs, point.sigma_min, law.dls_threshold, law.dls_max_damping,
+                               vdot);
     } else {
       SolveTaskJacobian<T>(J, rhs, vdot);
     }
