@@ -117,9 +117,13 @@ FuzzyCellOf<T> LookUpFuzzyCell(const FuzzyScheduleOf<T>& s, const T& x, const T&
           s.delta_b2[c], s.delta_b2[c + 7], s.delta_b2[c + 1], s.delta_b2[c + 8]};
 }
 
-/// Δb1, Δb2 for the position error e and the velocity error edot (the header comment).
+/// Δb1, Δb2 for the position error e and the velocity error edot (the header comment), in
+/// the body of its caller: StepAdrcChannel takes it so on double (the runtime called the
+/// function out of line once per channel, 4 % of a Step()), not on Lanes<8>, where the
+/// inlined body is 7 % slower (register pressure; BM_AdrcLawLanes, paired).
 template <typename T>
-void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* delta_b1, T* delta_b2) {
+[[gnu::always_inline]] inline void EvaluateFuzzyScheduleInline(const FuzzyScheduleOf<T>& s, T e,
+                                                               T edot, T* delta_b1, T* delta_b2) {
   const T x = ClampUnit(s.ke * e);
   const T y = ClampUnit(s.kec * edot);
   const FuzzyCellOf<T> k = LookUpFuzzyCell(s, x, y);
@@ -132,6 +136,12 @@ void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* delta_b1
   const T w11 = u * v;
   *delta_b1 = w00 * k.a00 + w10 * k.a10 + w01 * k.a01 + w11 * k.a11;
   *delta_b2 = w00 * k.b00 + w10 * k.b10 + w01 * k.b01 + w11 * k.b11;
+}
+
+/// The same, inlined where the compiler chooses.
+template <typename T>
+void EvaluateFuzzySchedule(const FuzzyScheduleOf<T>& s, T e, T edot, T* delta_b1, T* delta_b2) {
+  EvaluateFuzzyScheduleInline(s, e, edot, delta_b1, delta_b2);
 }
 
 /// One channel's gains of the fuzzy-adrc / adrc law: its observer, fal's (θ, δ, δ^(θ−1)) for
@@ -172,7 +182,11 @@ template <typename T>
   T b1 = c.b1, b2 = c.b2;
   if (mode.any_fuzzy) {
     T db1, db2;
-    EvaluateFuzzySchedule(c.fuzzy, e1, e2, &db1, &db2);
+    if constexpr (kLaneCount<T> == 1) {
+      EvaluateFuzzyScheduleInline(c.fuzzy, e1, e2, &db1, &db2);
+    } else {
+      EvaluateFuzzySchedule(c.fuzzy, e1, e2, &db1, &db2);
+    }
     b1 = Select(mode.fuzzy, max(T(0.0), b1 + db1), b1);
     b2 = Select(mode.fuzzy, max(T(0.0), b2 + db2), b2);
   }

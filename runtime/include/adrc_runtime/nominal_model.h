@@ -208,8 +208,10 @@ void EndEffectorForceTorque(const P& p, const ReducedDynamicsConstants<T>& k,
 
 /// σ_min(J) of a 4×4 matrix (the header comment). SmallestRootOfCharacteristicQuartic is the
 /// double one of characteristic_quartic.h, or the lanes' one by argument-dependent lookup.
+/// Always inlined (as the small products it calls): the runtime's Prepare called it and
+/// SumTimesTransposed4 out of line, 4 % of a Step() (BM_RuntimeStep, paired).
 template <typename T, typename Mat>
-T SmallestSingularValueOf(const Mat& J) {
+[[gnu::always_inline]] inline T SmallestSingularValueOf(const Mat& J) {
   using std::max;
   using std::sqrt;
   Matrix4Of<T> G, G2;

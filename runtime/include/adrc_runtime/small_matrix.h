@@ -67,7 +67,7 @@ auto Trace4(const A& a) {
 
 /// Σ_ij A_ij B_ji.
 template <typename A, typename B>
-auto SumTimesTransposed4(const A& a, const B& b) {
+[[gnu::always_inline]] inline auto SumTimesTransposed4(const A& a, const B& b) {
   using T = decltype(a(0, 0) * b(0, 0));
   T e[16];
   for (int c = 0; c < 4; ++c) {
