@@ -8,6 +8,7 @@
 
 #include "adrc_runtime/controller.h"
 #include "adrc_runtime/gain_fields.h"
+#include "adrc_runtime/law_coefficients.h"
 
 namespace adrc_runtime {
 
@@ -48,13 +49,6 @@ bool EsoIsStable(const double L[3][2], double h) {
                      E[0][2] * (E[1][0] * E[2][1] - E[1][1] * E[2][0]);
   // det(zI − E) = z³ − tr z² + minors z − det.
   return CubicIsSchurStable(-trace, minors, -det);
-}
-
-// sgn(j)·(|j|/3)^shape, j in −3…3 (FuzzyGainScheduler::TermValue).
-double TermValue(int j, double shape) {
-  if (j == 0) return 0.0;
-  const double magnitude = (j == 3 || j == -3) ? 1.0 : std::pow(std::abs(j) / 3.0, shape);
-  return j > 0 ? magnitude : -magnitude;
 }
 
 // The Status that names a section of the gain table.
@@ -176,60 +170,15 @@ Status Controller::Configure(const Gains& gains, const ModelParams& nominal) noe
     c.eso.h = h;
     switch (gains.kind) {
       case ControllerKind::kFuzzyAdrc:
-      case ControllerKind::kAdrc: {
-        // L_d = L h, L = [γ1 0; 0 γ2; γ3η1 γ3η2] (ExtendedStateObserver::PaperGain).
-        const EsoGains& e = gains.eso[i];
-        c.eso.gain[0][0] = e.gamma1 * h;
-        c.eso.gain[0][1] = 0.0 * h;
-        c.eso.gain[1][0] = 0.0 * h;
-        c.eso.gain[1][1] = e.gamma2 * h;
-        c.eso.gain[2][0] = e.gamma3 * e.eta1 * h;
-        c.eso.gain[2][1] = e.gamma3 * e.eta2 * h;
-        c.eso.b0 = 1.0;
+      case ControllerKind::kAdrc:
+        static_cast<AdrcLawChannelOf<double>&>(c) =
+            MakeAdrcLawChannel(gains.eso[i], gains.feedback[i], gains.fuzzy[i],
+                               gains.rules_delta_b1, gains.rules_delta_b2, h);
         if (!EsoIsStable(c.eso.gain, h)) s = Status::kBadEso;
-        const FeedbackGains& f = gains.feedback[i];
-        c.theta1 = f.theta1;
-        c.delta1 = f.delta1;
-        c.slope1 = std::pow(f.delta1, f.theta1 - 1.0);
-        c.theta2 = f.theta2;
-        c.delta2 = f.delta2;
-        c.slope2 = std::pow(f.delta2, f.theta2 - 1.0);
-        c.b1 = f.b1;
-        c.b2 = f.b2;
-        // Fuzzy scheduler tables (FuzzyGainScheduler::Configure).
-        const FuzzyParams& z = gains.fuzzy[i];
-        c.fuzzy.ke = z.ke;
-        c.fuzzy.kec = z.kec;
-        double singleton[7] = {};
-        for (int j = 1; j <= 3; ++j) {
-          const double cj = TermValue(j, z.input_shape);
-          const double oj = TermValue(j, z.output_shape);
-          c.fuzzy.centre[j + 3] = cj;
-          c.fuzzy.centre[-j + 3] = -cj;
-          singleton[j + 3] = oj;
-          singleton[-j + 3] = -oj;
-        }
-        for (int w = 0; w < 6; ++w)
-          c.fuzzy.inv_width[w] = 1.0 / (c.fuzzy.centre[w + 1] - c.fuzzy.centre[w]);
-        for (std::size_t a = 0; a < 7; ++a) {
-          for (std::size_t b = 0; b < 7; ++b) {
-            const int m1 = std::clamp(gains.rules_delta_b1[a][b], -3, 3);
-            const int m2 = std::clamp(gains.rules_delta_b2[a][b], -3, 3);
-            c.fuzzy.delta_b1[7 * a + b] = z.kb1 * singleton[m1 + 3];
-            c.fuzzy.delta_b2[7 * a + b] = z.kb2 * singleton[m2 + 3];
-          }
-        }
         break;
-      }
       case ControllerKind::kLadrc: {
-        // Discrete poles at β = e^{−ω_o h} (ExtendedStateObserver::BandwidthGain).
         const LadrcGains& l = gains.ladrc[i];
-        const double beta = std::exp(-l.omega_o * h);
-        const double a = 1.0 - beta;
-        c.eso.gain[0][0] = 1.0 - beta * beta * beta;
-        c.eso.gain[1][0] = 1.5 * a * a * (1.0 + beta) / h;
-        c.eso.gain[2][0] = a * a * a / (h * h);
-        c.eso.b0 = l.b0;
+        c.eso = BandwidthEsoCoefficients(l.omega_o, l.b0, h);
         if (!EsoIsStable(c.eso.gain, h)) s = Status::kBadEso;
         c.b1 = l.omega_c * l.omega_c;
         c.b2 = 2.0 * l.omega_c;

@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "adrc_runtime/law_coefficients.h"
+
 namespace adrc {
 
 ExtendedStateObserver::ExtendedStateObserver(const Eigen::Matrix<double, 3, 2>& discrete_gain,
@@ -14,23 +16,26 @@ ExtendedStateObserver::ExtendedStateObserver(const Eigen::Matrix<double, 3, 2>& 
   coefficients_.h = sample_time;
 }
 
+namespace {
+
+Eigen::Matrix<double, 3, 2> GainOf(const EsoCoefficientsOf<double>& c) {
+  Eigen::Matrix<double, 3, 2> L;
+  L << c.gain[0][0], c.gain[0][1], c.gain[1][0], c.gain[1][1], c.gain[2][0], c.gain[2][1];
+  return L;
+}
+
+}  // namespace
+
 Eigen::Matrix<double, 3, 2> ExtendedStateObserver::PaperGain(double gamma1, double gamma2,
                                                              double gamma3, double eta1,
                                                              double eta2, double sample_time) {
-  Eigen::Matrix<double, 3, 2> L;
-  L << gamma1, 0.0, 0.0, gamma2, gamma3 * eta1, gamma3 * eta2;
-  return L * sample_time;
+  return GainOf(
+      adrc_runtime::PaperEsoCoefficients({gamma1, gamma2, gamma3, eta1, eta2}, sample_time));
 }
 
 Eigen::Matrix<double, 3, 2> ExtendedStateObserver::BandwidthGain(double omega_o,
                                                                  double sample_time) {
-  const double beta = std::exp(-omega_o * sample_time);
-  const double a = 1.0 - beta;
-  Eigen::Matrix<double, 3, 2> L = Eigen::Matrix<double, 3, 2>::Zero();
-  L(0, 0) = 1.0 - beta * beta * beta;
-  L(1, 0) = 1.5 * a * a * (1.0 + beta) / sample_time;
-  L(2, 0) = a * a * a / (sample_time * sample_time);
-  return L;
+  return GainOf(adrc_runtime::BandwidthEsoCoefficients(omega_o, 1.0, sample_time));
 }
 
 double ExtendedStateObserver::ErrorSpectralRadius() const {

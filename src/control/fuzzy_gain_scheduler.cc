@@ -1,7 +1,10 @@
 #include "src/control/fuzzy_gain_scheduler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+
+#include "adrc_runtime/law_coefficients.h"
 
 namespace adrc {
 
@@ -43,9 +46,7 @@ FuzzyRules DefaultFuzzyRules() {
 }
 
 double FuzzyGainScheduler::TermValue(int j, double shape) {
-  if (j == 0) return 0.0;
-  const double magnitude = (j == 3 || j == -3) ? 1.0 : std::pow(std::abs(j) / 3.0, shape);
-  return j > 0 ? magnitude : -magnitude;
+  return adrc_runtime::FuzzyTermValue(j, shape);
 }
 
 FuzzyGainScheduler::FuzzyGainScheduler() : FuzzyGainScheduler({}, DefaultFuzzyRules()) {}
@@ -57,31 +58,12 @@ FuzzyGainScheduler::FuzzyGainScheduler(const FuzzyChannelParams& params, const F
 void FuzzyGainScheduler::Configure(const FuzzyChannelParams& params, const FuzzyRules& rules) {
   params_ = params;
   rules_ = rules;
-  schedule_.ke = params.ke;
-  schedule_.kec = params.kec;
-  // Positive side computed once and mirrored, so the centres are exactly antisymmetric.
-  centre_[Index(0)] = 0.0;
-  singleton_[Index(0)] = 0.0;
-  for (int j = 1; j <= 3; ++j) {
-    const double c = TermValue(j, params.input_shape);
-    const double o = TermValue(j, params.output_shape);
-    centre_[Index(j)] = c;
-    centre_[Index(-j)] = -c;
-    singleton_[Index(j)] = o;
-    singleton_[Index(-j)] = -o;
-  }
-  for (std::size_t c = 0; c < centre_.size(); ++c) schedule_.centre[c] = centre_[c];
-  for (std::size_t c = 0; c + 1 < centre_.size(); ++c) {
-    schedule_.inv_width[c] = 1.0 / (centre_[c + 1] - centre_[c]);
-  }
-  for (std::size_t i = 0; i < 7; ++i) {
-    for (std::size_t k = 0; k < 7; ++k) {
-      const int m1 = std::clamp(rules.delta_b1[i][k], -3, 3);
-      const int m2 = std::clamp(rules.delta_b2[i][k], -3, 3);
-      rules_.delta_b1[i][k] = m1;
-      rules_.delta_b2[i][k] = m2;
-      schedule_.delta_b1[7 * i + k] = params.kb1 * singleton_[Index(m1)];
-      schedule_.delta_b2[7 * i + k] = params.kb2 * singleton_[Index(m2)];
+  schedule_ = adrc_runtime::MakeFuzzySchedule(params, rules.delta_b1, rules.delta_b2);
+  for (std::size_t c = 0; c < centre_.size(); ++c) centre_[c] = schedule_.centre[c];
+  for (int j = -3; j <= 3; ++j) singleton_[Index(j)] = TermValue(j, params.output_shape);
+  for (auto* table : {&rules_.delta_b1, &rules_.delta_b2}) {
+    for (auto& row : *table) {
+      for (int& m : row) m = std::clamp(m, -3, 3);
     }
   }
 }
